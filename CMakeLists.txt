@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.16)
+project(crossquad LANGUAGES CXX)
+
+# One file, two targets (../shared/DESIGN.md):
+#   native      crossquad_core (static library), crossquad_tests (GoogleTest, CTest),
+#               crossquad_bench (native timing tool)
+#   Emscripten  crossquad.mjs + crossquad.wasm (ES module, Embind), from the same core
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CROSSQUAD_SANITIZE "Build native tests with AddressSanitizer and UBSan" OFF)
+
+# Eigen from Debian's libeigen3-dev. Under the Emscripten toolchain the find root is
+# the sysroot, so look outside it (header-only, no -I/usr/include added).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE NO_CMAKE_FIND_ROOT_PATH)
+
+file(GLOB_RECURSE CROSSQUAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(crossquad_core STATIC ${CROSSQUAD_CORE_SOURCES})
+target_include_directories(crossquad_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(crossquad_core PUBLIC Eigen3::Eigen)
+if(NOT MSVC)
+  target_compile_options(crossquad_core PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+if(EMSCRIPTEN)
+  # Without -fexceptions on every TU and the link, C++ catch blocks never run and a
+  # throw reaches JS as a bare number (TOOLCHAIN.md section 3, P7).
+  target_compile_options(crossquad_core PUBLIC -fexceptions)
+  add_executable(crossquad_wasm bindings/embind.cpp)
+  target_link_libraries(crossquad_wasm PRIVATE crossquad_core)
+  set_target_properties(crossquad_wasm PROPERTIES OUTPUT_NAME crossquad SUFFIX ".mjs")
+  # ENVIRONMENT=web,worker plus the pre-js is what loads in Node 20 too (P4, P5).
+  target_link_options(crossquad_wasm PRIVATE --bind -fexceptions
+    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createCrossquadModule
+    -sENVIRONMENT=web,worker
+    -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB
+    --pre-js ${CMAKE_CURRENT_SOURCE_DIR}/bindings/node-wasm-binary.pre.js)
+  set_property(TARGET crossquad_wasm APPEND PROPERTY LINK_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/bindings/node-wasm-binary.pre.js)
+  add_custom_command(TARGET crossquad_wasm POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different
+    ${CMAKE_CURRENT_SOURCE_DIR}/bindings/crossquad.d.mts $<TARGET_FILE_DIR:crossquad_wasm>/crossquad.d.mts)
+else()
+  if(CROSSQUAD_SANITIZE)
+    target_compile_options(crossquad_core PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(crossquad_core PUBLIC -fsanitize=address,undefined)
+  endif()
+  find_package(GTest REQUIRED)
+  enable_testing()
+  file(GLOB CROSSQUAD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
+  add_executable(crossquad_tests ${CROSSQUAD_TEST_SOURCES})
+  target_link_libraries(crossquad_tests PRIVATE crossquad_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(crossquad_tests PRIVATE CROSSQUAD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(crossquad_tests DISCOVERY_TIMEOUT 60)
+
+  file(GLOB CROSSQUAD_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/native/*.cpp)
+  if(CROSSQUAD_BENCH_SOURCES)
+    add_executable(crossquad_bench ${CROSSQUAD_BENCH_SOURCES})
+    target_link_libraries(crossquad_bench PRIVATE crossquad_core)
+  endif()
+endif()

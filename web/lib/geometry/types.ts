@@ -1,0 +1,129 @@
+// The parsed, validated geometry model: what `parseGeometry` returns and what the
+// background triangulation consumes. Raw JSON (CONTRACT.md section 1) goes in,
+// this comes out; nothing downstream ever looks at the raw JSON again.
+
+export type Vec2 = readonly [number, number];
+
+/** A point on a smooth piece of a curve, evaluated from the exact curve (not from samples). */
+export interface CurveSample {
+  point: Vec2;
+  /** Unit tangent in the direction of increasing parameter. */
+  tangent: Vec2;
+  /** Signed curvature (positive when the curve turns left, i.e. counter-clockwise). */
+  curvature: number;
+}
+
+/**
+ * A C1 piece of a curve between two corners. The parameter u runs over [0, 1];
+ * it need not be proportional to arc length (the sampler builds its own table).
+ */
+export interface SmoothPiece {
+  /** Arc length of the piece. */
+  readonly length: number;
+  evaluate(u: number): CurveSample;
+}
+
+export type CurveType = 'line' | 'polyline' | 'spline' | 'arc' | 'svg';
+
+export interface Curve {
+  /** The id from the input JSON. */
+  readonly id: string;
+  /** Position in `Geometry.curves`; the tag written on boundary edges. */
+  readonly index: number;
+  readonly type: CurveType;
+  /** A closed curve (full circle, closed spline, closed svg path) forms a loop on its own. */
+  readonly closed: boolean;
+  /** Consecutive smooth pieces; the joints between pieces are corners of the curve. */
+  readonly pieces: readonly SmoothPiece[];
+  readonly length: number;
+  /** Index into `Geometry.vertices` of the curve's start and end (equal when closed). */
+  readonly startVertex: number;
+  readonly endVertex: number;
+  /** Optional target size from the input (`"size"` on the curve), else undefined. */
+  readonly size: number | undefined;
+}
+
+/**
+ * A geometric vertex: a curve end (shared by every curve that ends there) or, for a
+ * closed curve, its start point. Curve ends are always kept as triangulation points.
+ */
+export interface GeometryVertex {
+  readonly index: number;
+  readonly point: Vec2;
+  /** Indices of the curves that start or end here. */
+  readonly curves: readonly number[];
+}
+
+/** A use of a curve in a loop, in the loop's running direction. */
+export interface LoopCurve {
+  readonly curve: number;
+  /** True when the loop runs the curve from its end to its start. */
+  readonly reversed: boolean;
+}
+
+export interface Loop {
+  /** Curves in boundary order, chained end to end. */
+  readonly curves: readonly LoopCurve[];
+  /** Signed area enclosed as the loop runs (positive = counter-clockwise). */
+  readonly signedArea: number;
+  /** Position of the loop in its domain: 0 is the outer boundary, > 0 a hole. */
+  readonly indexInDomain: number;
+}
+
+export interface Domain {
+  readonly id: string;
+  readonly index: number;
+  /** loops[0] is the outer boundary, the others are holes. */
+  readonly loops: readonly Loop[];
+  readonly size: number | undefined;
+}
+
+export interface BoundingBox {
+  readonly min: Vec2;
+  readonly max: Vec2;
+}
+
+export interface Geometry {
+  readonly name: string;
+  readonly curves: readonly Curve[];
+  readonly vertices: readonly GeometryVertex[];
+  readonly domains: readonly Domain[];
+  readonly bbox: BoundingBox;
+  /** Length of the bounding box diagonal: the scale every relative tolerance uses. */
+  readonly diagonal: number;
+}
+
+export interface GeometryOptions {
+  /** A polyline or svg path vertex is a corner where the turn exceeds this (degrees). Default 30. */
+  cornerAngleDeg?: number;
+}
+
+/** Which kind of fault an input has; `GeometryError.kind`. */
+export type GeometryErrorKind =
+  | 'syntax' // not JSON, wrong types, missing fields
+  | 'empty' // no curves or no domains
+  | 'duplicate-id'
+  | 'unknown-id'
+  | 'non-finite'
+  | 'zero-length'
+  | 'too-few-points'
+  | 'bad-arc'
+  | 'bad-svg'
+  | 'open-loop'
+  | 'loop-twice'
+  | 'curve-used-thrice'
+  | 'self-intersection'
+  | 'hole-outside'
+  | 'holes-overlap'
+  | 'overlapping-domains'
+  | 'too-large';
+
+/** Bad input: the message names the curve, loop or domain at fault. */
+export class GeometryError extends Error {
+  readonly kind: GeometryErrorKind;
+  constructor(kind: GeometryErrorKind, message: string) {
+    super(message);
+    this.name = 'GeometryError';
+    this.kind = kind;
+  }
+}

@@ -1,0 +1,61 @@
+// The background triangulation T_h (paper section 1.2): what `triangulate` returns
+// and what crosses to the C++ core as flat typed arrays (no call per element).
+
+export interface TriangulationOptions {
+  /** Target edge length h of the background triangles. */
+  size: number;
+  /** The boundary tangent may turn by at most this much between samples (degrees). Default 20. */
+  maxTurnDeg?: number;
+  /** Smallest angle the refinement aims for (degrees). Default 30. */
+  minAngleDeg?: number;
+  /** Bound on batched refinement rounds. Default 80. */
+  maxRefinementRounds?: number;
+  /** Rotation of the interior hexagonal lattice (radians). Default 0.38. */
+  latticeRotation?: number;
+}
+
+export interface TriangulationQuality {
+  vertices: number;
+  triangles: number;
+  /** Smallest angle over all triangles (degrees). */
+  minAngleDeg: number;
+  /** 1st percentile of the per-triangle minimum angle (degrees). */
+  p1MinAngleDeg: number;
+  /** Largest angle over all triangles (degrees). */
+  maxAngleDeg: number;
+  /** Shortest and longest edge divided by h. */
+  minEdgeOverH: number;
+  maxEdgeOverH: number;
+  /** Triangles with an angle > 90 degrees opposite a boundary or interface edge (should be 0). */
+  obtuseOppositeConstrained: number;
+  /** Boundary samples and constrained edges. */
+  boundaryVertices: number;
+  constrainedEdges: number;
+  refinementRounds: number;
+  /** The h used. */
+  size: number;
+}
+
+export interface Triangulation {
+  /** n vertices, interleaved x, y, in the input's coordinates. */
+  positions: Float64Array;
+  /** m triangles, 3 vertex indices each, counter-clockwise (y up). */
+  triangles: Uint32Array;
+  /** Domain index (Geometry.domains) of each triangle. */
+  triangleDomain: Int32Array;
+  /** k constrained edges (every boundary and interface edge), 2 vertex indices each. */
+  constrainedEdges: Uint32Array;
+  /** Curve index (Geometry.curves) of each constrained edge. */
+  constrainedEdgeCurve: Int32Array;
+  /**
+   * Exact boundary tangents, one entry per (vertex, curve piece meeting there): a
+   * smooth boundary point has one, a corner two (three at an interface T-junction).
+   * Taken from the exact curve, not from the chords. Unit vectors, sign arbitrary.
+   */
+  tangentVertex: Uint32Array;
+  tangentCurve: Int32Array;
+  tangentDirection: Float64Array;
+  /** Vertices that are geometric vertices or piece joints (curve ends, polyline corners). */
+  cornerVertices: Uint32Array;
+  quality: TriangulationQuality;
+}

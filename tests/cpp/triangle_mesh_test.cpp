@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
 
 namespace crossquad {
@@ -165,6 +166,36 @@ TEST(TriangleMesh, KeepsTangentsPerVertex) {
   EXPECT_FALSE(mesh.isCornerVertex(1));
   EXPECT_TRUE(mesh.isConstrainedVertex(1));
   EXPECT_FALSE(mesh.isConstrainedVertex(4));
+}
+
+
+TEST(MeshSummary, GridFigures) {
+  const TriangleMesh mesh(gridInput(4, 3, 2));
+  const MeshSummary s = summarizeMesh(mesh);
+  EXPECT_EQ(s.vertices, 20);
+  EXPECT_EQ(s.triangles, 24);
+  EXPECT_EQ(s.constrainedEdges, 17);
+  EXPECT_EQ(s.interfaceEdges, 3);
+  EXPECT_NEAR(s.minAngleDeg, 45.0, 1e-12);
+  EXPECT_NEAR(s.maxAngleDeg, 90.0, 1e-12);
+  EXPECT_EQ(s.obtuseOppositeConstrained, 0);
+  ASSERT_EQ(s.areaPerDomain.size(), 2u);
+  EXPECT_NEAR(s.areaPerDomain[0], 6.0, 1e-12);
+  EXPECT_NEAR(s.areaPerDomain[1], 6.0, 1e-12);
+  EXPECT_EQ(s.loopsPerDomain, (std::vector<int>{1, 1}));
+}
+
+TEST(MeshSummary, CountsObtuseAngleOppositeBoundary) {
+  // One triangle with a 120 degree angle opposite its (boundary) base.
+  TriangleMeshInput in;
+  in.positions = {0, 0, 2, 0, 1, 0.57735026919};
+  in.triangles = {0, 1, 2};
+  in.triangleDomain = {0};
+  in.constrainedEdges = {0, 1, 1, 2, 2, 0};
+  in.constrainedEdgeCurve = {0, 0, 0};
+  const MeshSummary s = summarizeMesh(TriangleMesh(in));
+  EXPECT_EQ(s.obtuseOppositeConstrained, 1);
+  EXPECT_NEAR(s.maxAngleDeg, 120.0, 1e-6);
 }
 
 }  // namespace

@@ -1,0 +1,82 @@
+// The block layout (paper section 3.3): the planar graph made of boundary curves,
+// interfaces and separatrices, and its faces, the four-sided blocks. This is the
+// interface between the partition stage (layout/) and the quad stage (quad/).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace crossquad {
+
+enum class LayoutNodeKind {
+  BoundaryCorner,   ///< a C0 corner of a domain boundary or a curve end
+  FieldSingularity, ///< a valence 3 or 5 singularity of the cross field
+  Crossing,         ///< two separatrices cross
+  BoundaryEnd,      ///< a separatrix ends on a boundary or interface curve
+  InterfaceCrossing ///< joint mode: a separatrix crosses an interface curve
+};
+
+struct LayoutNode {
+  Eigen::Vector2d point;
+  LayoutNodeKind kind = LayoutNodeKind::BoundaryCorner;
+  int valence = 4;       ///< 3 or 5 for a field singularity, else 4
+  int meshVertex = -1;   ///< background mesh vertex when the node is one (corners), else -1
+};
+
+/// An edge of the layout graph: a polyline between two nodes, with no node inside.
+struct LayoutEdge {
+  int from = -1, to = -1;                 ///< node indices
+  std::vector<Eigen::Vector2d> polyline;  ///< from the `from` point to the `to` point, inclusive
+  int curve = -1;       ///< input curve index when the edge runs along a boundary / interface curve, else -1
+  int separatrix = -1;  ///< the separatrix it is part of, else -1
+  double length() const {
+    double s = 0;
+    for (std::size_t i = 1; i < polyline.size(); ++i) s += (polyline[i] - polyline[i - 1]).norm();
+    return s;
+  }
+};
+
+/// A side of a block: consecutive layout edges from one block corner to the next.
+struct BlockSide {
+  std::vector<int> edges;      ///< layout edge indices, in order along the side
+  std::vector<bool> reversed;  ///< true where the side runs the edge from `to` to `from`
+};
+
+/// A face of the layout graph that is meshed as one structured grid.
+struct Block {
+  int domain = -1;
+  /// Block corners counter-clockwise: 4 for a quadrilateral block, 3 for a
+  /// three-sided block (Prop. 2), given as layout node indices.
+  std::vector<int> corners;
+  /// sides[i] runs from corners[i] to corners[(i + 1) % corners.size()]; as many
+  /// sides as corners.
+  std::vector<BlockSide> sides;
+  bool threeSided() const { return corners.size() == 3; }
+};
+
+/// A traced separatrix: a polyline from a singularity or concave corner to where it ends.
+struct Separatrix {
+  std::vector<Eigen::Vector2d> polyline;
+  int startNode = -1, endNode = -1;
+  std::string endReason;  ///< "boundary", "singularity", "corner", "interface", "length-bound", ...
+};
+
+/// Something the partition found wrong and what it did about it (never silent).
+struct LayoutDefect {
+  std::string what;       ///< e.g. "face with 5 corners"
+  Eigen::Vector2d where;  ///< a point near the defect
+  bool repaired = false;
+};
+
+struct BlockLayout {
+  std::vector<LayoutNode> nodes;
+  std::vector<LayoutEdge> edges;
+  std::vector<Block> blocks;
+  std::vector<Separatrix> separatrices;
+  std::vector<LayoutDefect> defects;
+};
+
+}  // namespace crossquad

@@ -1,0 +1,57 @@
+#include "mesh/mesh_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crossquad {
+
+std::array<double, 3> triangleAngles(const TriangleMesh& mesh, int t) {
+  std::array<double, 3> angles{};
+  const auto& tri = mesh.triangle(t);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector2d a = mesh.point(tri[(i + 1) % 3]) - mesh.point(tri[i]);
+    const Eigen::Vector2d b = mesh.point(tri[(i + 2) % 3]) - mesh.point(tri[i]);
+    // atan2 of cross and dot is accurate for angles near 0 and pi, unlike acos.
+    angles[i] = std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+  }
+  return angles;
+}
+
+MeshSummary summarizeMesh(const TriangleMesh& mesh) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  MeshSummary s;
+  s.vertices = mesh.vertexCount();
+  s.triangles = mesh.triangleCount();
+  s.edges = mesh.edgeCount();
+  s.minEdgeLength = mesh.minEdgeLength();
+  s.maxEdgeLength = mesh.maxEdgeLength();
+  for (int e = 0; e < mesh.edgeCount(); ++e) {
+    if (!mesh.isConstrainedEdge(e)) continue;
+    ++s.constrainedEdges;
+    const auto& et = mesh.edgeTriangles(e);
+    if (et[1] >= 0 && mesh.triangleDomain(et[0]) != mesh.triangleDomain(et[1])) ++s.interfaceEdges;
+  }
+  for (int v = 0; v < mesh.vertexCount(); ++v) s.constrainedVertices += mesh.isConstrainedVertex(v) ? 1 : 0;
+
+  double minAngle = 1e300, maxAngle = 0;
+  s.areaPerDomain.assign(mesh.domainCount(), 0.0);
+  for (int t = 0; t < mesh.triangleCount(); ++t) {
+    const auto angles = triangleAngles(mesh, t);
+    s.areaPerDomain[mesh.triangleDomain(t)] += mesh.triangleArea(t);
+    bool obtuseOpposite = false;
+    for (int i = 0; i < 3; ++i) {
+      minAngle = std::min(minAngle, angles[i]);
+      maxAngle = std::max(maxAngle, angles[i]);
+      // The edge opposite vertex i is triangleEdge(t, i).
+      if (angles[i] > 0.5 * 3.14159265358979323846 + 1e-12 && mesh.isConstrainedEdge(mesh.triangleEdge(t, i)))
+        obtuseOpposite = true;
+    }
+    s.obtuseOppositeConstrained += obtuseOpposite ? 1 : 0;
+  }
+  s.minAngleDeg = minAngle * kDeg;
+  s.maxAngleDeg = maxAngle * kDeg;
+  for (int d = 0; d < mesh.domainCount(); ++d) s.loopsPerDomain.push_back(static_cast<int>(mesh.domainLoops(d).size()));
+  return s;
+}
+
+}  // namespace crossquad

@@ -1,0 +1,36 @@
+// Figures of a checked background triangulation, computed in the core so that the
+// front end's own quality report can be cross-checked independently.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "mesh/triangle_mesh.hpp"
+
+namespace crossquad {
+
+struct MeshSummary {
+  int vertices = 0;
+  int triangles = 0;
+  int edges = 0;
+  int constrainedEdges = 0;   ///< boundary + interface edges
+  int interfaceEdges = 0;     ///< constrained edges with triangles of two domains
+  int constrainedVertices = 0;
+  std::vector<int> loopsPerDomain;  ///< boundary loops of each domain (1 + holes)
+  std::vector<double> areaPerDomain;
+  double minEdgeLength = 0;
+  double maxEdgeLength = 0;
+  double minAngleDeg = 0;
+  double maxAngleDeg = 0;
+  /// Triangles whose angle opposite a constrained edge exceeds 90 degrees: these
+  /// give negative cotangent weights on the boundary (DESIGN.md, energy argument).
+  int obtuseOppositeConstrained = 0;
+};
+
+/// Counts, angles and per-domain loops/areas of `mesh`.
+MeshSummary summarizeMesh(const TriangleMesh& mesh);
+
+/// The three corner angles of triangle t in radians, angle i at vertex i.
+std::array<double, 3> triangleAngles(const TriangleMesh& mesh, int t);
+
+}  // namespace crossquad

@@ -1,0 +1,100 @@
+// The command line of ../shared/CONTRACT.md section 2, run as a user runs it: the
+// compiled CLI (dist/) on every example, with its exit codes and report.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { mkdtempSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { describe, expect, it } from 'vitest';
+
+const repo = fileURLToPath(new URL('../..', import.meta.url));
+const cli = join(repo, 'bin/crossquad.mjs');
+const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
+
+function run(args: string[]): { status: number; stdout: string; stderr: string } {
+  const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 120000 });
+  return { status: r.status ?? -1, stdout: r.stdout, stderr: r.stderr };
+}
+
+describe('crossquad mesh', () => {
+  it('has the paper cases as examples', () => {
+    for (const name of [
+      'unit_square', 'disk', 'l_shape', 'rect_two_quarter_circles_sym', 'rect_two_quarter_circles_asym_13',
+      'rect_two_quarter_circles_asym_16', 'plate_with_hole', 'aerofoil_3element', 'two_domains_shared_curve', 'symmetric_holes',
+    ])
+      expect(examples).toContain(`${name}.json`);
+  });
+
+  it.each(examples)('prints a valid report for %s', (file) => {
+    const r = run(['mesh', `examples/${file}`, '--report', '-']);
+    expect(r.status, r.stderr).toBe(0);
+    const report = JSON.parse(r.stdout);
+    const geometry = JSON.parse(readFileSync(join(repo, 'examples', file), 'utf8'));
+    expect(report.input.domains).toBe(geometry.domains.length);
+    expect(report.input.curves).toBe(geometry.curves.length);
+    expect(report.options.mode).toBe('joint');
+    const t = report.triangulation;
+    expect(t.triangles).toBeGreaterThan(100);
+    expect(t.vertices).toBeGreaterThan(50);
+    expect(t.minAngleDeg).toBeGreaterThanOrEqual(20);
+    expect(t.obtuseOppositeConstrained).toBe(0);
+    expect(t.maxEdgeOverH).toBeLessThanOrEqual(2);
+    expect(report.timingsMs.total).toBeGreaterThan(0);
+  });
+
+  it('honours --size and --background-size', () => {
+    const coarse = JSON.parse(run(['mesh', 'examples/unit_square.json', '--background-size', '0.1', '--report', '-']).stdout);
+    const fine = JSON.parse(run(['mesh', 'examples/unit_square.json', '--background-size', '0.05', '--size', '0.2', '--report', '-']).stdout);
+    expect(coarse.options.backgroundSize).toBe(0.1);
+    expect(fine.options.size).toBe(0.2);
+    // Halving h about quadruples the triangle count.
+    expect(fine.triangulation.triangles / coarse.triangulation.triangles).toBeGreaterThan(3);
+    expect(fine.triangulation.triangles / coarse.triangulation.triangles).toBeLessThan(5);
+  });
+
+  it('writes the report to a file and .json / .svg outputs', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crossquad-cli-'));
+    const r = run(['mesh', 'examples/disk.json', '--report', join(dir, 'r.json'), '--out', join(dir, 'm.json'), '--out', join(dir, 'm.svg')]);
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toBe('');
+    const report = JSON.parse(readFileSync(join(dir, 'r.json'), 'utf8'));
+    const out = JSON.parse(readFileSync(join(dir, 'm.json'), 'utf8'));
+    expect(out.triangulation.triangles.length).toBe(3 * report.triangulation.triangles);
+    expect(out.triangulation.positions.length).toBe(2 * report.triangulation.vertices);
+    const svg = readFileSync(join(dir, 'm.svg'), 'utf8');
+    expect(svg.startsWith('<svg')).toBe(true);
+    expect(svg.match(/<path /g)!.length).toBeGreaterThanOrEqual(2);
+  });
+
+  it('exits 2 naming the fault for bad input', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'crossquad-cli-'));
+    const bad = join(dir, 'bad.json');
+    writeFileSync(bad, JSON.stringify({ curves: [{ id: 'a', type: 'line', points: [[0, 0], [1, 0]] }], domains: [{ id: 'd', loops: [['a', 'zzz']] }] }));
+    const r = run(['mesh', bad, '--report', '-']);
+    expect(r.status).toBe(2);
+    expect(r.stdout).toBe('');
+    expect(r.stderr).toMatch(/zzz/);
+    writeFileSync(bad, '{ not json');
+    expect(run(['mesh', bad]).status).toBe(2);
+  });
+
+  it('exits 2 on bad command lines', () => {
+    expect(run([]).status).toBe(2);
+    expect(run(['mush', 'examples/disk.json']).status).toBe(2);
+    expect(run(['mesh']).status).toBe(2);
+    expect(run(['mesh', 'examples/does_not_exist.json']).stderr).toMatch(/does_not_exist/);
+    expect(run(['mesh', 'examples/disk.json', '--size', '-1']).stderr).toMatch(/--size/);
+    expect(run(['mesh', 'examples/disk.json', '--mode', 'both']).status).toBe(2);
+    expect(run(['mesh', 'examples/disk.json', '--out', 'x.stl']).stderr).toMatch(/extension/);
+    expect(run(['mesh', 'examples/disk.json', '--bogus']).stderr).toMatch(/--bogus/);
+  });
+
+  it('runs through npx like a user does', () => {
+    const out = execFileSync('npx', ['--no-install', 'crossquad', 'mesh', 'examples/unit_square.json', '--report', '-'], {
+      cwd: repo,
+      encoding: 'utf8',
+    });
+    expect(JSON.parse(out).input.domains).toBe(1);
+  });
+});

@@ -1,0 +1,126 @@
+// `crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
+//                [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`
+// (../shared/CONTRACT.md section 2). Exit 0 success, 2 bad input, 1 internal failure;
+// messages on stderr; with `--report -` stdout holds the report and nothing else.
+import { readFileSync, writeFileSync, statSync } from 'node:fs';
+import { extname } from 'node:path';
+
+import { isInputError } from '../lib/errors.js';
+import { resultJson } from '../lib/io/result_json.js';
+import { triangulationSvg } from '../lib/io/svg.js';
+import { createMesher, type MeshMode, type MeshOptions, type MeshResult } from '../lib/mesher.js';
+
+const USAGE = `usage: crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
+                      [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`;
+
+/** Geometry files larger than this are refused before reading (bytes). */
+const MAX_INPUT_BYTES = 50 * 1024 * 1024;
+
+class UsageError extends Error {}
+
+interface CliArguments {
+  geometryPath: string;
+  options: MeshOptions;
+  outputs: string[];
+  report: string | undefined;
+}
+
+function parseNumber(flag: string, text: string | undefined): number {
+  if (text === undefined) throw new UsageError(`${flag} needs a value`);
+  const value = Number(text);
+  if (!Number.isFinite(value) || value <= 0) throw new UsageError(`${flag} must be a positive number, got "${text}"`);
+  return value;
+}
+
+export function parseArguments(argv: readonly string[]): CliArguments {
+  const [command, ...rest] = argv;
+  if (command !== 'mesh') throw new UsageError(command === undefined ? 'no command given' : `unknown command "${command}"`);
+  const options: MeshOptions = {};
+  const outputs: string[] = [];
+  let report: string | undefined;
+  let geometryPath: string | undefined;
+  for (let i = 0; i < rest.length; ++i) {
+    const arg = rest[i]!;
+    const value = (): string | undefined => rest[++i];
+    switch (arg) {
+      case '--size':
+        options.size = parseNumber(arg, value());
+        break;
+      case '--background-size':
+        options.backgroundSize = parseNumber(arg, value());
+        break;
+      case '--mode': {
+        const mode = value();
+        if (mode !== 'joint' && mode !== 'separate') throw new UsageError(`--mode must be joint or separate, got "${mode ?? ''}"`);
+        options.mode = mode as MeshMode;
+        break;
+      }
+      case '--out': {
+        const file = value();
+        if (file === undefined) throw new UsageError('--out needs a file name');
+        if (!['.msh', '.vtk', '.svg', '.json'].includes(extname(file).toLowerCase()))
+          throw new UsageError(`--out ${file}: the extension must be .msh, .vtk, .svg or .json`);
+        outputs.push(file);
+        break;
+      }
+      case '--report': {
+        report = value();
+        if (report === undefined) throw new UsageError('--report needs a file name or -');
+        break;
+      }
+      default:
+        if (arg.startsWith('-')) throw new UsageError(`unknown option ${arg}`);
+        if (geometryPath !== undefined) throw new UsageError(`only one geometry file, got "${geometryPath}" and "${arg}"`);
+        geometryPath = arg;
+    }
+  }
+  if (geometryPath === undefined) throw new UsageError('no geometry file given');
+  return { geometryPath, options, outputs, report };
+}
+
+function readGeometry(path: string): string {
+  let size: number;
+  try {
+    size = statSync(path).size;
+  } catch {
+    throw new UsageError(`cannot read geometry file "${path}"`);
+  }
+  if (size > MAX_INPUT_BYTES) throw new UsageError(`geometry file "${path}" is ${size} bytes, more than the limit of ${MAX_INPUT_BYTES}`);
+  return readFileSync(path, 'utf8');
+}
+
+function writeOutput(file: string, result: MeshResult): void {
+  const ext = extname(file).toLowerCase();
+  if (ext === '.json') writeFileSync(file, JSON.stringify(resultJson(result)));
+  else if (ext === '.svg') writeFileSync(file, triangulationSvg(result.triangulation));
+  else throw new UsageError(`--out ${file}: ${ext} output needs the quad mesh stage, which this version does not have yet`);
+}
+
+export async function main(argv: readonly string[]): Promise<number> {
+  try {
+    const args = parseArguments(argv);
+    const text = readGeometry(args.geometryPath);
+    const mesher = await createMesher();
+    const result = mesher.mesh(text, args.options);
+    for (const file of args.outputs) writeOutput(file, result);
+    if (args.report !== undefined) {
+      const json = JSON.stringify(result.report, null, 2) + '\n';
+      if (args.report === '-') process.stdout.write(json);
+      else writeFileSync(args.report, json);
+    }
+    for (const warning of result.report.warnings) process.stderr.write(`crossquad: warning: ${warning}\n`);
+    return 0;
+  } catch (error) {
+    const message = error instanceof Error ? error.message : String(error);
+    if (error instanceof UsageError) {
+      process.stderr.write(`crossquad: ${message}\n${USAGE}\n`);
+      return 2;
+    }
+    if (isInputError(error)) {
+      process.stderr.write(`crossquad: bad input: ${message}\n`);
+      return 2;
+    }
+    process.stderr.write(`crossquad: internal error: ${error instanceof Error && error.stack ? error.stack : message}\n`);
+    return 1;
+  }
+}

@@ -1,0 +1,15 @@
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vite';
+
+const root = fileURLToPath(new URL('.', import.meta.url));
+const repo = fileURLToPath(new URL('../..', import.meta.url));
+
+// The demo imports the library from web/lib and the .wasm from build-wasm/, both
+// outside this folder; `base: './'` makes the built files work from any static server.
+export default defineConfig({
+  root,
+  base: './',
+  server: { fs: { allow: [repo] } },
+  worker: { format: 'es' },
+  build: { target: 'es2022', outDir: 'dist', emptyOutDir: true },
+});

@@ -1,0 +1,10 @@
+// The core reports failures as {ok: false, errorKind, error} (bindings/embind.cpp);
+// turn them into the library's typed errors.
+import type { CoreResult } from '../../../build-wasm/crossquad.mjs';
+import { InputError, InternalError } from '../errors.js';
+
+export function unwrapCoreResult<T>(result: CoreResult<T>, stage: string): T {
+  if (result.ok) return result;
+  const message = `${stage}: ${result.error}`;
+  throw result.errorKind === 'input' ? new InputError(message) : new InternalError(message);
+}

@@ -1,0 +1,26 @@
+// The error classes a caller can tell apart: bad input (the geometry, the options or
+// the triangulation handed in) versus a failure inside crossquad.
+import { GeometryError } from './geometry/types.js';
+
+export { GeometryError };
+
+/** The input is wrong; the message says what and where. CLI exit status 2. */
+export class InputError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'InputError';
+  }
+}
+
+/** crossquad itself failed (numerical trouble, a bug). CLI exit status 1. */
+export class InternalError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'InternalError';
+  }
+}
+
+/** True for every error that means "fix your input". */
+export function isInputError(error: unknown): boolean {
+  return error instanceof InputError || error instanceof GeometryError;
+}

@@ -1,0 +1,15 @@
+// crossquad: block-structured all-quad meshing of 2D domains (Kowalski, Ledoux,
+// Frey), in the browser and in Node. The package's main export.
+export { createMesher, Mesher, resolveMeshOptions, coreMeshInput } from './mesher.js';
+export type { MeshOptions, MeshResult, MeshMode, ResolvedMeshOptions } from './mesher.js';
+export { parseGeometry } from './geometry/parse_geometry.js';
+export type * from './geometry/types.js';
+export { GeometryError } from './geometry/types.js';
+export { triangulate } from './triangulation/triangulate.js';
+export type * from './triangulation/types.js';
+export { findGeometricCorners } from './analysis/corners.js';
+export type { GeometricCorner } from './analysis/corners.js';
+export { InputError, InternalError, isInputError } from './errors.js';
+export type * from './report.js';
+export { triangulationSvg } from './io/svg.js';
+export type { LoadModuleOptions } from './core/load_module.js';

@@ -1,0 +1,149 @@
+// The pipeline as a user calls it: geometry JSON in, every stage's result and the
+// report out. One short function per stage, called in order (DESIGN.md).
+import { findGeometricCorners, type GeometricCorner } from './analysis/corners.js';
+import { loadCrossquadModule, type CrossquadModule, type LoadModuleOptions } from './core/load_module.js';
+import { unwrapCoreResult } from './core/unwrap.js';
+import { InputError } from './errors.js';
+import { parseGeometry } from './geometry/parse_geometry.js';
+import type { Geometry, GeometryOptions } from './geometry/types.js';
+import type { Report } from './report.js';
+import { triangulate } from './triangulation/triangulate.js';
+import type { Triangulation } from './triangulation/types.js';
+import type { CoreMeshInput, CoreMeshSummary } from '../../build-wasm/crossquad.mjs';
+
+export type MeshMode = 'joint' | 'separate';
+
+export interface MeshOptions extends GeometryOptions {
+  /** Target quad edge length. Default: bounding box diagonal / 50. */
+  size?: number;
+  /** Background triangulation edge length. Default: min(size, diagonal / 100). */
+  backgroundSize?: number;
+  mode?: MeshMode;
+}
+
+export interface ResolvedMeshOptions {
+  size: number;
+  backgroundSize: number;
+  mode: MeshMode;
+}
+
+export interface MeshResult {
+  geometry: Geometry;
+  corners: GeometricCorner[];
+  triangulation: Triangulation;
+  /** The core's own check of the triangulation (computed in C++). */
+  coreSummary: CoreMeshSummary;
+  options: ResolvedMeshOptions;
+  report: Report;
+}
+
+function checkPositive(name: string, value: number | undefined): void {
+  if (value !== undefined && !(Number.isFinite(value) && value > 0))
+    throw new InputError(`option ${name} must be a positive finite number, got ${String(value)}`);
+}
+
+/** The defaults of ../shared/CONTRACT.md section 2. */
+export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): ResolvedMeshOptions {
+  checkPositive('size', options.size);
+  checkPositive('backgroundSize', options.backgroundSize);
+  const mode = options.mode ?? 'joint';
+  if (mode !== 'joint' && mode !== 'separate') throw new InputError(`option mode must be "joint" or "separate", got "${String(mode)}"`);
+  const size = options.size ?? geometry.diagonal / 50;
+  const backgroundSize = options.backgroundSize ?? Math.min(size, geometry.diagonal / 100);
+  // A background finer than this would take minutes for nothing (about 1e7 triangles).
+  const finest = geometry.diagonal / 4000;
+  if (backgroundSize < finest)
+    throw new InputError(`backgroundSize ${backgroundSize} is finer than diagonal / 4000 = ${finest}; use a larger --background-size`);
+  return { size, backgroundSize, mode };
+}
+
+/** The flat arrays the core takes (no call per element). */
+export function coreMeshInput(geometry: Geometry, t: Triangulation): CoreMeshInput {
+  return {
+    positions: t.positions,
+    triangles: t.triangles,
+    triangleDomain: t.triangleDomain,
+    constrainedEdges: t.constrainedEdges,
+    constrainedEdgeCurve: t.constrainedEdgeCurve,
+    tangentVertex: t.tangentVertex,
+    tangentCurve: t.tangentCurve,
+    tangentDirection: t.tangentDirection,
+    cornerVertices: t.cornerVertices,
+    domainCount: geometry.domains.length,
+    curveCount: geometry.curves.length,
+  };
+}
+
+function elapsed(start: number): number {
+  return Math.round((performance.now() - start) * 100) / 100;
+}
+
+export class Mesher {
+  readonly module: CrossquadModule;
+
+  constructor(module: CrossquadModule) {
+    this.module = module;
+  }
+
+  /** Check a triangulation in the core: adjacency, orientation, tags, figures. */
+  analyzeTriangulation(geometry: Geometry, triangulation: Triangulation): CoreMeshSummary {
+    const result = this.module.analyzeTriangulation(coreMeshInput(geometry, triangulation));
+    return unwrapCoreResult(result, 'background triangulation').summary;
+  }
+
+  /** Run every stage that exists on `input` (geometry JSON text, object or parsed Geometry). */
+  mesh(input: unknown, options: MeshOptions = {}): MeshResult {
+    const started = performance.now();
+    const geometry = isGeometry(input) ? input : parseGeometry(input, options);
+    const resolved = resolveMeshOptions(geometry, options);
+    const corners = findGeometricCorners(geometry);
+
+    const triangulateStart = performance.now();
+    const triangulation = triangulate(geometry, { size: resolved.backgroundSize });
+    const triangulateMs = elapsed(triangulateStart);
+
+    const coreStart = performance.now();
+    const coreSummary = this.analyzeTriangulation(geometry, triangulation);
+    const coreMs = elapsed(coreStart);
+
+    const q = triangulation.quality;
+    const warnings: string[] = [];
+    if (q.obtuseOppositeConstrained > 0)
+      warnings.push(`${q.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
+    const report: Report = {
+      input: {
+        domains: geometry.domains.length,
+        curves: geometry.curves.length,
+        corners: corners.length,
+        concaveCorners: corners.filter((c) => c.concave).length,
+      },
+      triangulation: {
+        vertices: coreSummary.vertices,
+        triangles: coreSummary.triangles,
+        minAngleDeg: coreSummary.minAngleDeg,
+        p1MinAngleDeg: q.p1MinAngleDeg,
+        maxAngleDeg: coreSummary.maxAngleDeg,
+        minEdgeOverH: coreSummary.minEdgeLength / resolved.backgroundSize,
+        maxEdgeOverH: coreSummary.maxEdgeLength / resolved.backgroundSize,
+        obtuseOppositeConstrained: coreSummary.obtuseOppositeConstrained,
+        boundaryVertices: coreSummary.constrainedVertices,
+        constrainedEdges: coreSummary.constrainedEdges,
+        interfaceEdges: coreSummary.interfaceEdges,
+        refinementRounds: q.refinementRounds,
+      },
+      options: resolved,
+      timingsMs: { triangulate: triangulateMs, mesh: coreMs, total: elapsed(started) },
+      warnings,
+    };
+    return { geometry, corners, triangulation, coreSummary, options: resolved, report };
+  }
+}
+
+function isGeometry(value: unknown): value is Geometry {
+  return typeof value === 'object' && value !== null && 'diagonal' in value && 'vertices' in value && 'bbox' in value;
+}
+
+/** Load the WebAssembly core and return a mesher bound to it. */
+export async function createMesher(options: LoadModuleOptions = {}): Promise<Mesher> {
+  return new Mesher(await loadCrossquadModule(options));
+}

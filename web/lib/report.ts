@@ -1,0 +1,82 @@
+// The run report of ../shared/CONTRACT.md section 3. Field names are binding; the
+// sections of stages that have not run yet are absent rather than filled with zeros.
+
+export interface MinMeanP5 {
+  min: number;
+  mean: number;
+  p5: number;
+}
+
+export interface InputReport {
+  domains: number;
+  curves: number;
+  corners: number;
+  concaveCorners: number;
+}
+
+export interface TriangulationReport {
+  vertices: number;
+  triangles: number;
+  minAngleDeg: number;
+  /** Added: further quality figures of the background triangulation. */
+  p1MinAngleDeg: number;
+  maxAngleDeg: number;
+  minEdgeOverH: number;
+  maxEdgeOverH: number;
+  obtuseOppositeConstrained: number;
+  boundaryVertices: number;
+  constrainedEdges: number;
+  interfaceEdges: number;
+  refinementRounds: number;
+}
+
+export interface FieldReport {
+  iterations: number;
+  energyLinear: number;
+  energyFinal: number;
+  maxNormDeviation: number;
+  linearSolves: number;
+  solver: string;
+  converged: boolean;
+}
+
+export interface SingularityEntry {
+  x: number;
+  y: number;
+  valence: number;
+  domain: string;
+}
+
+export interface SingularitiesReport {
+  valence3: number;
+  valence5: number;
+  list: SingularityEntry[];
+}
+
+export interface OptionsReport {
+  size: number;
+  backgroundSize: number;
+  mode: 'joint' | 'separate';
+}
+
+export interface TimingsReport {
+  triangulate: number;
+  field?: number;
+  singularities?: number;
+  separatrices?: number;
+  layout?: number;
+  quads?: number;
+  total: number;
+  [stage: string]: number | undefined;
+}
+
+export interface Report {
+  input: InputReport;
+  triangulation: TriangulationReport;
+  field?: FieldReport;
+  singularities?: SingularitiesReport;
+  options: OptionsReport;
+  timingsMs: TimingsReport;
+  /** Problems that did not stop the run but that a user should know about. */
+  warnings: string[];
+}

@@ -55,6 +55,8 @@ export interface Triangulation {
   tangentVertex: Uint32Array;
   tangentCurve: Int32Array;
   tangentDirection: Float64Array;
+  /** Added: index of the piece (Curve.pieces) of each tangent entry. */
+  tangentPiece: Int32Array;
   /** Vertices that are geometric vertices or piece joints (curve ends, polyline corners). */
   cornerVertices: Uint32Array;
   quality: TriangulationQuality;

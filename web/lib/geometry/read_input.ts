@@ -1,0 +1,161 @@
+// Raw JSON (CONTRACT.md section 1) to typed records, checking only shapes and
+// numbers: wrong types are 'syntax', NaN/Infinity 'non-finite'. Every message names
+// the field (and the curve or domain) so nothing later meets a malformed value.
+
+import { GeometryError, type Vec2 } from './types.js';
+import { parseSvgPath, type SvgPath } from './svg_path.js';
+
+/** Inputs past these sizes are refused before any work ('too-large'). */
+export const MAX_INPUT_CHARS = 50 * 1024 * 1024;
+export const MAX_POINTS = 4_000_000;
+
+interface RawCurveBase {
+  readonly id: string;
+  readonly size: number | undefined;
+}
+export type RawCurve = RawCurveBase &
+  (
+    | { readonly type: 'line' | 'polyline' | 'spline'; readonly points: readonly Vec2[] }
+    | {
+        readonly type: 'arc';
+        readonly center: Vec2;
+        readonly radius: number;
+        readonly startDeg: number;
+        readonly endDeg: number;
+      }
+    | { readonly type: 'svg'; readonly path: SvgPath }
+  );
+
+export interface RawDomain {
+  readonly id: string;
+  readonly loops: readonly (readonly string[])[];
+  readonly size: number | undefined;
+}
+
+export interface RawGeometry {
+  readonly name: string;
+  readonly curves: readonly RawCurve[];
+  readonly domains: readonly RawDomain[];
+}
+
+const syntax = (msg: string): GeometryError => new GeometryError('syntax', msg);
+
+function isRecord(v: unknown): v is Record<string, unknown> {
+  return typeof v === 'object' && v !== null && !Array.isArray(v);
+}
+
+function finiteNumber(v: unknown, where: string): number {
+  if (typeof v !== 'number') throw syntax(`${where} must be a number, got ${describe(v)}`);
+  if (!Number.isFinite(v)) throw new GeometryError('non-finite', `${where} is ${String(v)}; it must be finite`);
+  return v;
+}
+
+function describe(v: unknown): string {
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return 'an array';
+  if (typeof v === 'string') return `the string ${JSON.stringify(v.length > 40 ? v.slice(0, 40) + '...' : v)}`;
+  return typeof v === 'object' ? 'an object' : `${typeof v} ${String(v)}`;
+}
+
+function point(v: unknown, where: string): Vec2 {
+  if (!Array.isArray(v) || v.length !== 2) throw syntax(`${where} must be a point [x, y], got ${describe(v)}`);
+  return [finiteNumber(v[0], `${where}[0]`), finiteNumber(v[1], `${where}[1]`)];
+}
+
+function optionalSize(v: unknown, where: string): number | undefined {
+  if (v === undefined) return undefined;
+  const s = finiteNumber(v, where);
+  if (!(s > 0)) throw syntax(`${where} must be positive, got ${s}`);
+  return s;
+}
+
+function readCurve(v: unknown, i: number, pointBudget: { left: number }): RawCurve {
+  if (!isRecord(v)) throw syntax(`curves[${i}] must be an object, got ${describe(v)}`);
+  const id = v['id'];
+  if (typeof id !== 'string' || id.length === 0) {
+    throw syntax(`curves[${i}].id must be a non-empty string, got ${describe(id)}`);
+  }
+  const at = `curve "${id}"`;
+  const size = optionalSize(v['size'], `${at}: "size"`);
+  const type = v['type'];
+  switch (type) {
+    case 'line':
+    case 'polyline':
+    case 'spline': {
+      const pts = v['points'];
+      if (!Array.isArray(pts)) throw syntax(`${at}: "points" must be an array of [x, y], got ${describe(pts)}`);
+      pointBudget.left -= pts.length;
+      if (pointBudget.left < 0) throw new GeometryError('too-large', `${at}: more than ${MAX_POINTS} points in total`);
+      return { id, size, type, points: pts.map((p, k) => point(p, `${at}: points[${k}]`)) };
+    }
+    case 'arc': {
+      const center = point(v['center'], `${at}: "center"`);
+      const radius = finiteNumber(v['radius'], `${at}: "radius"`);
+      const startDeg = finiteNumber(v['start_deg'] ?? 0, `${at}: "start_deg"`);
+      const endDeg = finiteNumber(v['end_deg'] ?? 360, `${at}: "end_deg"`);
+      return { id, size, type, center, radius, startDeg, endDeg };
+    }
+    case 'svg': {
+      const d = v['d'];
+      if (typeof d !== 'string') throw syntax(`${at}: "d" must be an SVG path string, got ${describe(d)}`);
+      if (d.length > MAX_INPUT_CHARS) throw new GeometryError('too-large', `${at}: "d" is longer than 50 MB`);
+      return { id, size, type, path: parseSvgPath(d, id) };
+    }
+    default:
+      throw syntax(`${at}: "type" must be one of line, polyline, spline, arc, svg; got ${describe(type)}`);
+  }
+}
+
+function readDomain(v: unknown, i: number): RawDomain {
+  if (!isRecord(v)) throw syntax(`domains[${i}] must be an object, got ${describe(v)}`);
+  const id = v['id'] ?? `domain${i + 1}`;
+  if (typeof id !== 'string' || id.length === 0) {
+    throw syntax(`domains[${i}].id must be a non-empty string, got ${describe(id)}`);
+  }
+  const at = `domain "${id}"`;
+  const loops = v['loops'];
+  if (!Array.isArray(loops)) throw syntax(`${at}: "loops" must be an array of curve id lists, got ${describe(loops)}`);
+  if (loops.length === 0) throw new GeometryError('empty', `${at} has no loops`);
+  const out = loops.map((loop, k) => {
+    if (!Array.isArray(loop)) throw syntax(`${at}: loop ${k + 1} must be an array of curve ids, got ${describe(loop)}`);
+    if (loop.length === 0) throw new GeometryError('empty', `loop ${k + 1} of ${at} is empty`);
+    return loop.map((c, j) => {
+      if (typeof c !== 'string') throw syntax(`${at}: loop ${k + 1} entry ${j + 1} must be a curve id string, got ${describe(c)}`);
+      return c;
+    });
+  });
+  return { id, loops: out, size: optionalSize(v['size'], `${at}: "size"`) };
+}
+
+/** Parse (if a string) and shape-check the input. */
+export function readInput(json: unknown): RawGeometry {
+  let root = json;
+  if (typeof json === 'string') {
+    if (json.length > MAX_INPUT_CHARS) {
+      throw new GeometryError('too-large', `input is ${(json.length / 1048576).toFixed(1)} MB; the limit is 50 MB`);
+    }
+    if (json.trim() === '') throw new GeometryError('empty', 'the input is empty');
+    try {
+      root = JSON.parse(json);
+    } catch (e) {
+      throw syntax(`input is not valid JSON: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  }
+  if (!isRecord(root)) throw syntax(`the geometry must be a JSON object, got ${describe(root)}`);
+  const name = root['name'] ?? 'geometry';
+  if (typeof name !== 'string') throw syntax(`"name" must be a string, got ${describe(name)}`);
+  const curves = root['curves'];
+  const domains = root['domains'];
+  if (curves === undefined) throw syntax('field "curves" is missing');
+  if (!Array.isArray(curves)) throw syntax(`field "curves" must be an array, got ${describe(curves)}`);
+  if (domains === undefined) throw syntax('field "domains" is missing');
+  if (!Array.isArray(domains)) throw syntax(`field "domains" must be an array, got ${describe(domains)}`);
+  if (curves.length === 0) throw new GeometryError('empty', 'the geometry has no curves');
+  if (domains.length === 0) throw new GeometryError('empty', 'the geometry has no domains');
+  const budget = { left: MAX_POINTS };
+  return {
+    name,
+    curves: curves.map((c, i) => readCurve(c, i, budget)),
+    domains: domains.map(readDomain),
+  };
+}

@@ -1,0 +1,271 @@
+// An `svg` curve: the "d" string of an SVG path with M/L/H/V/C/S/Q/T/A/Z, absolute and
+// relative. Coordinates are taken as given (y up, like every other curve): flip them
+// yourself if the path comes from a y-down drawing. Only one subpath is supported: a
+// second M after drawing is an error (use one svg curve per loop piece instead).
+// Parsing (this file's first half) needs no tolerance; building pieces does.
+
+import { GeometryError, type Vec2 } from './types.js';
+import type { CurveShape, BuildContext } from './curve_shape.js';
+import { cubicPiece, quadraticPiece } from './bezier.js';
+import { linePiece, makeParamPiece, splitAtCorners, type PieceImpl } from './piece.js';
+import { dist } from './vec.js';
+
+export type SvgSegment =
+  | { readonly kind: 'L'; readonly from: Vec2; readonly to: Vec2 }
+  | { readonly kind: 'C'; readonly from: Vec2; readonly c1: Vec2; readonly c2: Vec2; readonly to: Vec2 }
+  | { readonly kind: 'Q'; readonly from: Vec2; readonly c: Vec2; readonly to: Vec2 }
+  | {
+      readonly kind: 'A';
+      readonly from: Vec2;
+      readonly rx: number;
+      readonly ry: number;
+      readonly phiDeg: number;
+      readonly largeArc: boolean;
+      readonly sweep: boolean;
+      readonly to: Vec2;
+    };
+
+export interface SvgPath {
+  readonly segments: readonly SvgSegment[];
+  /** The path ended with Z/z. */
+  readonly closedByZ: boolean;
+}
+
+const ARG_COUNT: Record<string, number> = { M: 2, L: 2, H: 1, V: 1, C: 6, S: 4, Q: 4, T: 2, A: 7, Z: 0 };
+const NUMBER = /[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?/y;
+
+/** Cursor over the path string; every failure names the curve and the character position. */
+class Scanner {
+  pos = 0;
+  constructor(
+    readonly d: string,
+    readonly id: string,
+  ) {}
+  fail(what: string): never {
+    throw new GeometryError('bad-svg', `svg curve "${this.id}": ${what} at character ${this.pos} of its "d"`);
+  }
+  skipSeparators(): void {
+    while (this.pos < this.d.length && /[\s,]/.test(this.d[this.pos]!)) this.pos++;
+  }
+  atNumber(): boolean {
+    this.skipSeparators();
+    return this.pos < this.d.length && /[-+.\d]/.test(this.d[this.pos]!);
+  }
+  number(): number {
+    this.skipSeparators();
+    NUMBER.lastIndex = this.pos;
+    const m = NUMBER.exec(this.d);
+    if (m === null) this.fail('expected a number');
+    this.pos += m[0].length;
+    const v = Number(m[0]);
+    if (!Number.isFinite(v)) {
+      throw new GeometryError('non-finite', `svg curve "${this.id}": number "${m[0]}" is not finite`);
+    }
+    return v;
+  }
+  /** Arc flags may be written without separators ("a1 1 0 011 0"): one character each. */
+  flag(): boolean {
+    this.skipSeparators();
+    const c = this.d[this.pos];
+    if (c !== '0' && c !== '1') this.fail('expected an arc flag 0 or 1');
+    this.pos++;
+    return c === '1';
+  }
+}
+
+/** State of the pen while parsing: current point, subpath start, last control point for S/T. */
+interface Pen {
+  cur: Vec2;
+  start: Vec2;
+  lastCubic: Vec2 | undefined;
+  lastQuad: Vec2 | undefined;
+}
+
+const reflect = (ctrl: Vec2 | undefined, about: Vec2): Vec2 =>
+  ctrl === undefined ? about : [2 * about[0] - ctrl[0], 2 * about[1] - ctrl[1]];
+
+/** One command's arguments to a segment (or none for a move). Mutates the pen. */
+function applyCommand(s: Scanner, cmd: string, pen: Pen, out: SvgSegment[]): void {
+  const rel = cmd === cmd.toLowerCase();
+  const C = cmd.toUpperCase();
+  const from = pen.cur;
+  const pt = (): Vec2 => {
+    const x = s.number();
+    const y = s.number();
+    return rel ? [from[0] + x, from[1] + y] : [x, y];
+  };
+  let cubic: Vec2 | undefined;
+  let quad: Vec2 | undefined;
+  switch (C) {
+    case 'M': {
+      pen.cur = pt();
+      pen.start = pen.cur;
+      break;
+    }
+    case 'L':
+    case 'H':
+    case 'V': {
+      let to: Vec2;
+      if (C === 'L') to = pt();
+      else if (C === 'H') to = [rel ? from[0] + s.number() : s.number(), from[1]];
+      else to = [from[0], rel ? from[1] + s.number() : s.number()];
+      out.push({ kind: 'L', from, to });
+      pen.cur = to;
+      break;
+    }
+    case 'C':
+    case 'S': {
+      const c1 = C === 'C' ? pt() : reflect(pen.lastCubic, from);
+      const c2 = pt();
+      const to = pt();
+      out.push({ kind: 'C', from, c1, c2, to });
+      pen.cur = to;
+      cubic = c2;
+      break;
+    }
+    case 'Q':
+    case 'T': {
+      const c = C === 'Q' ? pt() : reflect(pen.lastQuad, from);
+      const to = pt();
+      out.push({ kind: 'Q', from, c, to });
+      pen.cur = to;
+      quad = c;
+      break;
+    }
+    case 'A': {
+      const rx = s.number();
+      const ry = s.number();
+      const phiDeg = s.number();
+      const largeArc = s.flag();
+      const sweep = s.flag();
+      const to = pt();
+      out.push({ kind: 'A', from, rx, ry, phiDeg, largeArc, sweep, to });
+      pen.cur = to;
+      break;
+    }
+    default:
+      s.fail(`unknown command "${cmd}"`);
+  }
+  pen.lastCubic = cubic;
+  pen.lastQuad = quad;
+}
+
+export function parseSvgPath(d: string, id: string): SvgPath {
+  const s = new Scanner(d, id);
+  const segments: SvgSegment[] = [];
+  const pen: Pen = { cur: [0, 0], start: [0, 0], lastCubic: undefined, lastQuad: undefined };
+  let closedByZ = false;
+  let moved = false;
+  s.skipSeparators();
+  while (s.pos < d.length) {
+    const cmd = d[s.pos]!;
+    const C = cmd.toUpperCase();
+    if (!(C in ARG_COUNT)) s.fail(`unexpected "${cmd}"`);
+    if (!moved && C !== 'M') s.fail('a path must start with M');
+    if (closedByZ) s.fail(`"${cmd}" after Z: only one subpath is supported`);
+    if (C === 'M' && segments.length > 0) {
+      s.fail('a second subpath (M after drawing) is not supported; use one svg curve per subpath');
+    }
+    s.pos++;
+    if (C === 'Z') {
+      closedByZ = true;
+      if (dist(pen.cur, pen.start) > 0) segments.push({ kind: 'L', from: pen.cur, to: pen.start });
+      pen.cur = pen.start;
+      s.skipSeparators();
+      continue;
+    }
+    // A command repeats while numbers follow; after M the repeats are line-tos.
+    let current = cmd;
+    do {
+      applyCommand(s, current, pen, segments);
+      if (current === 'M') current = 'L';
+      if (current === 'm') current = 'l';
+    } while (s.atNumber());
+    moved = true;
+    s.skipSeparators();
+  }
+  if (!moved) s.fail('empty path');
+  return { segments, closedByZ };
+}
+
+/** SVG elliptical arc (endpoint form) as an exact piece, via the centre parametrisation (SVG 1.1 F.6.5). */
+function ellipticalArcPiece(seg: Extract<SvgSegment, { kind: 'A' }>): PieceImpl {
+  const { from: p1, to: p2 } = seg;
+  let rx = Math.abs(seg.rx);
+  let ry = Math.abs(seg.ry);
+  if (rx === 0 || ry === 0) return linePiece(p1, p2); // the spec says: a straight line
+  const phi = (seg.phiDeg * Math.PI) / 180;
+  const cs = Math.cos(phi);
+  const sn = Math.sin(phi);
+  const dx2 = (p1[0] - p2[0]) / 2;
+  const dy2 = (p1[1] - p2[1]) / 2;
+  const x1p = cs * dx2 + sn * dy2;
+  const y1p = -sn * dx2 + cs * dy2;
+  const lambda = (x1p * x1p) / (rx * rx) + (y1p * y1p) / (ry * ry);
+  if (lambda > 1) {
+    rx *= Math.sqrt(lambda);
+    ry *= Math.sqrt(lambda);
+  }
+  const num = rx * rx * ry * ry - rx * rx * y1p * y1p - ry * ry * x1p * x1p;
+  const den = rx * rx * y1p * y1p + ry * ry * x1p * x1p;
+  let coef = Math.sqrt(Math.max(0, num / den));
+  if (seg.largeArc === seg.sweep) coef = -coef;
+  const cxp = (coef * rx * y1p) / ry;
+  const cyp = (-coef * ry * x1p) / rx;
+  const cx = cs * cxp - sn * cyp + (p1[0] + p2[0]) / 2;
+  const cy = sn * cxp + cs * cyp + (p1[1] + p2[1]) / 2;
+  const angle = (ux: number, uy: number, vx: number, vy: number): number =>
+    Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  const ux = (x1p - cxp) / rx;
+  const uy = (y1p - cyp) / ry;
+  const theta1 = angle(1, 0, ux, uy);
+  let dtheta = angle(ux, uy, (-x1p - cxp) / rx, (-y1p - cyp) / ry);
+  if (!seg.sweep && dtheta > 0) dtheta -= 2 * Math.PI;
+  if (seg.sweep && dtheta < 0) dtheta += 2 * Math.PI;
+  const rot = (x: number, y: number): Vec2 => [cs * x - sn * y, sn * x + cs * y];
+  return makeParamPiece({
+    pos(u) {
+      const t = theta1 + u * dtheta;
+      const r = rot(rx * Math.cos(t), ry * Math.sin(t));
+      return [cx + r[0], cy + r[1]];
+    },
+    d1(u) {
+      const t = theta1 + u * dtheta;
+      return rot(-rx * Math.sin(t) * dtheta, ry * Math.cos(t) * dtheta);
+    },
+    d2(u) {
+      const t = theta1 + u * dtheta;
+      const k = dtheta * dtheta;
+      return rot(-rx * Math.cos(t) * k, -ry * Math.sin(t) * k);
+    },
+  });
+}
+
+function segmentPiece(seg: SvgSegment): PieceImpl {
+  switch (seg.kind) {
+    case 'L':
+      return linePiece(seg.from, seg.to);
+    case 'C':
+      return cubicPiece(seg.from, seg.c1, seg.c2, seg.to);
+    case 'Q':
+      return quadraticPiece(seg.from, seg.c, seg.to);
+    case 'A':
+      return ellipticalArcPiece(seg);
+  }
+}
+
+/**
+ * Pieces of the path: segments shorter than tol are dropped (a repeated point, an
+ * arc to its own start), consecutive segments meeting with a turn of at most the
+ * corner angle share a piece. Closed by Z or by ending on its start point.
+ */
+export function buildSvg(id: string, path: SvgPath, ctx: BuildContext): CurveShape {
+  const parts = path.segments.map(segmentPiece).filter((p) => p.length > ctx.tol);
+  if (parts.length === 0) {
+    throw new GeometryError('zero-length', `svg curve "${id}" has zero length: its path draws nothing`);
+  }
+  const first = parts[0]!;
+  const last = parts[parts.length - 1]!;
+  const closed = path.closedByZ || dist(first.start, last.end) <= ctx.tol;
+  return { type: 'svg', closed, pieces: splitAtCorners(parts, ctx.cornerRad) };
+}

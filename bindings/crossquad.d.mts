@@ -40,7 +40,91 @@ export interface CoreFailure {
 
 export type CoreResult<T> = ({ ok: true } & T) | CoreFailure;
 
+
+export interface FieldSolveOptions {
+  /** 'newton' (default, fast), 'paper-lagrange' (eq. 7), 'paper-tangent' (same step, tangent form). */
+  method?: 'newton' | 'paper-lagrange' | 'paper-tangent';
+  /** Converged when the largest change of the field in one iteration is below this. Default 1e-6. */
+  tolerance?: number;
+  maxIterations?: number;
+}
+
+export interface FieldIterationInfo {
+  iteration: number;
+  energy: number;
+  maxChange: number;
+  linearSolves: number;
+  step: string;
+}
+
+export interface CoreField {
+  /** n unit representation vectors (cos 4t, sin 4t), interleaved. */
+  field: Float64Array;
+  /** The linear step's field (section 2.3), |u| <= 1. */
+  linearField: Float64Array;
+  energyLinear: number;
+  energyFinal: number;
+  iterations: number;
+  linearSolves: number;
+  converged: boolean;
+  cancelled: boolean;
+  finalMaxChange: number;
+  maxNormDeviation: number;
+  solver: string;
+  dirichletVertices: number;
+  freeCorners: Int32Array;
+  /** J after the first normalisation, then after every iteration. */
+  energyHistory: Float64Array;
+  secondsLinear: number;
+  secondsNormalisation: number;
+}
+
+export interface CoreSingularity {
+  x: number;
+  y: number;
+  index: number;
+  valence: number;
+  domain: number;
+  triangle: number;
+  vertex: number;
+}
+
+export interface CoreConcaveCorner {
+  x: number;
+  y: number;
+  angleDeg: number;
+  domain: number;
+  vertex: number;
+}
+
+export interface CoreLoopWinding {
+  domain: number;
+  loop: number;
+  discreteWinding: number;
+  geometricWinding: number;
+  ambiguousCorners: number;
+  resolved: boolean;
+}
+
+export interface CoreSingularities {
+  singularities: CoreSingularity[];
+  concaveCorners: CoreConcaveCorner[];
+  loops: CoreLoopWinding[];
+  boundaryResolved: boolean;
+  valence3: number;
+  valence5: number;
+}
+
+/** One background mesh and every stage's result on it. Call delete() when done. */
+export interface CoreSession {
+  load(input: CoreMeshInput): CoreResult<{ summary: CoreMeshSummary }>;
+  solveField(options: FieldSolveOptions, onIteration?: (info: FieldIterationInfo) => boolean | void): CoreResult<CoreField>;
+  findSingularities(): CoreResult<CoreSingularities>;
+  delete(): void;
+}
+
 export interface CrossquadModule {
+  CoreSession: new () => CoreSession;
   analyzeTriangulation(input: CoreMeshInput): CoreResult<{ summary: CoreMeshSummary }>;
   HEAP8: Int8Array;
 }

@@ -6,12 +6,14 @@
 #include <emscripten/val.h>
 
 #include <exception>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
+#include "pipeline.hpp"
 
 using emscripten::val;
 
@@ -96,8 +98,150 @@ val analyzeTriangulation(val input) {
   });
 }
 
+
+template <typename T>
+T optionOr(const val& options, const char* name, T fallback) {
+  if (options.isUndefined() || options.isNull()) return fallback;
+  const val v = options[name];
+  return (v.isUndefined() || v.isNull()) ? fallback : v.as<T>();
+}
+
+crossquad::Normalisation normalisationFrom(const std::string& name) {
+  if (name == "newton") return crossquad::Normalisation::Newton;
+  if (name == "paper-lagrange") return crossquad::Normalisation::PaperLagrange;
+  if (name == "paper-tangent") return crossquad::Normalisation::PaperTangent;
+  throw std::invalid_argument("field: unknown normalisation \"" + name + "\" (newton, paper-lagrange or paper-tangent)");
+}
+
+val matrixRows(const Eigen::MatrixX2d& m) {
+  std::vector<double> flat(2 * m.rows());
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    flat[2 * i] = m(i, 0);
+    flat[2 * i + 1] = m(i, 1);
+  }
+  return typedArray("Float64Array", flat);
+}
+
+/// One background mesh and the results of every stage run on it. Stage methods
+/// return {ok: true, ...} or {ok: false, errorKind, error}; JS must delete() it.
+class CoreSession {
+ public:
+  val load(val input) {
+    return guarded([&] {
+      pipeline_ = std::make_unique<crossquad::Pipeline>(meshInputFrom(input));
+      val out = val::object();
+      out.set("ok", true);
+      out.set("summary", summaryObject(pipeline_->summary()));
+      return out;
+    });
+  }
+
+  /// options: {method, tolerance, maxIterations}; onIteration(info) may return false to cancel.
+  val solveField(val options, val onIteration) {
+    return guarded([&] {
+      crossquad::CrossFieldOptions o;
+      o.normalisation.method = normalisationFrom(optionOr<std::string>(options, "method", "newton"));
+      o.normalisation.tolerance = optionOr<double>(options, "tolerance", o.normalisation.tolerance);
+      const int maxIterations = optionOr<int>(options, "maxIterations", -1);
+      if (maxIterations >= 0) o.normalisation.maxPaperIterations = o.normalisation.maxNewtonIterations = maxIterations;
+      if (onIteration.typeOf().as<std::string>() == "function") {
+        o.normalisation.onIteration = [&](const crossquad::IterationInfo& info) {
+          val i = val::object();
+          i.set("iteration", info.iteration);
+          i.set("energy", info.energy);
+          i.set("maxChange", info.maxChange);
+          i.set("linearSolves", info.linearSolves);
+          i.set("step", std::string(info.step));
+          const val r = onIteration(i);
+          return !(r.isFalse());
+        };
+      }
+      const crossquad::CrossFieldResult& r = session().solveField(o);
+      val out = val::object();
+      out.set("ok", true);
+      out.set("field", matrixRows(r.field));
+      out.set("linearField", matrixRows(r.linearField));
+      out.set("energyLinear", r.energyLinear);
+      out.set("energyFinal", r.energyFinal);
+      out.set("iterations", r.iterations);
+      out.set("linearSolves", r.linearSolves);
+      out.set("converged", r.converged);
+      out.set("cancelled", r.cancelled);
+      out.set("finalMaxChange", r.finalMaxChange);
+      out.set("maxNormDeviation", r.maxNormDeviation);
+      out.set("solver", r.solver);
+      out.set("dirichletVertices", r.dirichletVertices);
+      out.set("freeCorners", typedArray("Int32Array", r.freeCorners));
+      out.set("energyHistory", typedArray("Float64Array", r.energyHistory));
+      out.set("secondsLinear", r.secondsLinear);
+      out.set("secondsNormalisation", r.secondsNormalisation);
+      return out;
+    });
+  }
+
+  val findSingularities() {
+    return guarded([&] {
+      const crossquad::SingularityResult& r = session().findSingularities();
+      val list = val::array();
+      for (const auto& s : r.singularities) {
+        val e = val::object();
+        e.set("x", s.x);
+        e.set("y", s.y);
+        e.set("index", s.index);
+        e.set("valence", s.valence);
+        e.set("domain", s.domain);
+        e.set("triangle", s.triangle);
+        e.set("vertex", s.vertex);
+        list.call<void>("push", e);
+      }
+      val corners = val::array();
+      for (const auto& c : r.concaveCorners) {
+        val e = val::object();
+        e.set("x", c.x);
+        e.set("y", c.y);
+        e.set("angleDeg", c.angleDeg);
+        e.set("domain", c.domain);
+        e.set("vertex", c.vertex);
+        corners.call<void>("push", e);
+      }
+      val loops = val::array();
+      for (const auto& l : r.loops) {
+        val e = val::object();
+        e.set("domain", l.domain);
+        e.set("loop", l.loop);
+        e.set("discreteWinding", l.discreteWinding);
+        e.set("geometricWinding", l.geometricWinding);
+        e.set("ambiguousCorners", l.ambiguousCorners);
+        e.set("resolved", l.resolved);
+        loops.call<void>("push", e);
+      }
+      val out = val::object();
+      out.set("ok", true);
+      out.set("singularities", list);
+      out.set("concaveCorners", corners);
+      out.set("loops", loops);
+      out.set("boundaryResolved", r.boundaryResolved);
+      out.set("valence3", r.valence3);
+      out.set("valence5", r.valence5);
+      return out;
+    });
+  }
+
+ private:
+  crossquad::Pipeline& session() {
+    if (!pipeline_) throw std::logic_error("session: load a triangulation first");
+    return *pipeline_;
+  }
+  std::unique_ptr<crossquad::Pipeline> pipeline_;
+};
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(crossquad) {
   emscripten::function("analyzeTriangulation", &analyzeTriangulation);
+  emscripten::class_<CoreSession>("CoreSession")
+      .constructor<>()
+      .function("load", &CoreSession::load)
+      .function("solveField", &CoreSession::solveField)
+      .function("findSingularities", &CoreSession::findSingularities);
 }

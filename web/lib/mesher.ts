@@ -2,6 +2,7 @@
 // report out. One short function per stage, called in order (DESIGN.md).
 import { findGeometricCorners, type GeometricCorner } from './analysis/corners.js';
 import { loadCrossquadModule, type CrossquadModule, type LoadModuleOptions } from './core/load_module.js';
+import { Session, type CoreField, type CoreSingularities, type FieldIterationInfo, type FieldSolveOptions } from './core/session.js';
 import { unwrapCoreResult } from './core/unwrap.js';
 import { InputError } from './errors.js';
 import { parseGeometry } from './geometry/parse_geometry.js';
@@ -19,6 +20,10 @@ export interface MeshOptions extends GeometryOptions {
   /** Background triangulation edge length. Default: min(size, diagonal / 100). */
   backgroundSize?: number;
   mode?: MeshMode;
+  /** Normalisation method and tolerance of the field solve (section 2.4). */
+  field?: FieldSolveOptions;
+  /** Called after every normalisation iteration; return false to stop. */
+  onFieldIteration?: (info: FieldIterationInfo) => boolean | void;
 }
 
 export interface ResolvedMeshOptions {
@@ -33,6 +38,8 @@ export interface MeshResult {
   triangulation: Triangulation;
   /** The core's own check of the triangulation (computed in C++). */
   coreSummary: CoreMeshSummary;
+  field: CoreField;
+  singularities: CoreSingularities;
   options: ResolvedMeshOptions;
   report: Report;
 }
@@ -103,11 +110,36 @@ export class Mesher {
     const triangulateMs = elapsed(triangulateStart);
 
     const coreStart = performance.now();
-    const coreSummary = this.analyzeTriangulation(geometry, triangulation);
-    const coreMs = elapsed(coreStart);
+    const session = new Session(this.module, coreMeshInput(geometry, triangulation));
+    let field: CoreField, singularities: CoreSingularities;
+    let fieldMs: number, singularitiesMs: number;
+    try {
+      const fieldStart = performance.now();
+      field = session.solveField(options.field ?? {}, options.onFieldIteration);
+      fieldMs = elapsed(fieldStart);
+      const singularitiesStart = performance.now();
+      singularities = session.findSingularities();
+      singularitiesMs = elapsed(singularitiesStart);
+    } finally {
+      session.dispose();
+    }
+    const coreSummary = session.summary;
+    const coreMs = elapsed(coreStart) - fieldMs - singularitiesMs;
 
     const q = triangulation.quality;
     const warnings: string[] = [];
+    if (!field.converged)
+      warnings.push(
+        field.cancelled
+          ? `field normalisation cancelled after ${field.iterations} iterations`
+          : `field normalisation did not converge in ${field.iterations} iterations (last change ${field.finalMaxChange.toExponential(2)})`,
+      );
+    for (const loop of singularities.loops)
+      if (!loop.resolved)
+        warnings.push(
+          `boundary loop ${loop.loop} of domain "${geometry.domains[loop.domain]?.id}" is under-resolved: the field winds ` +
+            `${loop.discreteWinding} times along it, the geometry says ${loop.geometricWinding}; use a smaller --background-size`,
+        );
     if (q.obtuseOppositeConstrained > 0)
       warnings.push(`${q.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
     const report: Report = {
@@ -131,11 +163,32 @@ export class Mesher {
         interfaceEdges: coreSummary.interfaceEdges,
         refinementRounds: q.refinementRounds,
       },
+      field: {
+        iterations: field.iterations,
+        energyLinear: field.energyLinear,
+        energyFinal: field.energyFinal,
+        maxNormDeviation: field.maxNormDeviation,
+        linearSolves: field.linearSolves,
+        solver: field.solver,
+        converged: field.converged,
+      },
+      singularities: {
+        valence3: singularities.valence3,
+        valence5: singularities.valence5,
+        list: singularities.singularities.map((s) => ({
+          x: s.x,
+          y: s.y,
+          valence: s.valence,
+          domain: geometry.domains[s.domain]?.id ?? String(s.domain),
+        })),
+        concaveCorners: singularities.concaveCorners.length,
+        boundaryResolved: singularities.boundaryResolved,
+      },
       options: resolved,
-      timingsMs: { triangulate: triangulateMs, mesh: coreMs, total: elapsed(started) },
+      timingsMs: { triangulate: triangulateMs, mesh: coreMs, field: fieldMs, singularities: singularitiesMs, total: elapsed(started) },
       warnings,
     };
-    return { geometry, corners, triangulation, coreSummary, options: resolved, report };
+    return { geometry, corners, triangulation, coreSummary, field, singularities, options: resolved, report };
   }
 }
 

@@ -51,6 +51,9 @@ export interface SingularitiesReport {
   valence3: number;
   valence5: number;
   list: SingularityEntry[];
+  /** Added: concave corners (geometric singularities) and whether every loop winds as it must. */
+  concaveCorners: number;
+  boundaryResolved: boolean;
 }
 
 export interface OptionsReport {

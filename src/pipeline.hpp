@@ -1,0 +1,42 @@
+// The core pipeline in one place, stage by stage (DESIGN.md): mesh -> field ->
+// singularities -> (layout -> quads). Each stage keeps its result so that a caller
+// (the bindings, a test, the teaching views) can look at every step; a stage run
+// before the one it needs is an error, never a silent default.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "field/cross_field.hpp"
+#include "field/singularities.hpp"
+#include "mesh/mesh_summary.hpp"
+#include "mesh/triangle_mesh.hpp"
+
+namespace crossquad {
+
+class Pipeline {
+ public:
+  /// Builds and checks the background mesh (throws std::invalid_argument if bad).
+  explicit Pipeline(const TriangleMeshInput& input);
+
+  const TriangleMesh& mesh() const { return mesh_; }
+  const MeshSummary& summary() const { return summary_; }
+
+  /// Paper section 2: boundary conditions, linear step, normalisation.
+  const CrossFieldResult& solveField(const CrossFieldOptions& options = {});
+  /// Paper section 3.1 on the solved field.
+  const SingularityResult& findSingularities(const SingularityOptions& options = {});
+
+  const CrossFieldResult& field() const;
+  const SingularityResult& singularities() const;
+  bool hasField() const { return field_.has_value(); }
+  bool hasSingularities() const { return singularities_.has_value(); }
+
+ private:
+  TriangleMesh mesh_;
+  MeshSummary summary_;
+  std::optional<CrossFieldResult> field_;
+  std::optional<SingularityResult> singularities_;
+};
+
+}  // namespace crossquad

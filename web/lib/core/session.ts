@@ -1,0 +1,51 @@
+// A typed wrapper over the core's CoreSession (bindings/embind.cpp): one background
+// mesh, every stage's result on it, failures as typed errors, and the WebAssembly
+// memory freed by dispose() (Embind objects are not garbage collected).
+import type {
+  CoreField,
+  CoreMeshInput,
+  CoreMeshSummary,
+  CoreSession,
+  CoreSingularities,
+  CrossquadModule,
+  FieldIterationInfo,
+  FieldSolveOptions,
+} from '../../../build-wasm/crossquad.mjs';
+import { unwrapCoreResult } from './unwrap.js';
+
+export type { CoreField, CoreSingularities, FieldIterationInfo, FieldSolveOptions };
+
+export class Session {
+  private core: CoreSession | undefined;
+  readonly summary: CoreMeshSummary;
+
+  constructor(module: CrossquadModule, input: CoreMeshInput) {
+    this.core = new module.CoreSession();
+    try {
+      this.summary = unwrapCoreResult(this.core.load(input), 'background triangulation').summary;
+    } catch (error) {
+      this.dispose();
+      throw error;
+    }
+  }
+
+  private get live(): CoreSession {
+    if (!this.core) throw new Error('crossquad session used after dispose()');
+    return this.core;
+  }
+
+  /** Paper section 2: the unit representation field. */
+  solveField(options: FieldSolveOptions = {}, onIteration?: (info: FieldIterationInfo) => boolean | void): CoreField {
+    return unwrapCoreResult(this.live.solveField(options, onIteration), 'cross field');
+  }
+
+  /** Paper section 3.1: singularities of the solved field, concave corners, winding checks. */
+  findSingularities(): CoreSingularities {
+    return unwrapCoreResult(this.live.findSingularities(), 'singularities');
+  }
+
+  dispose(): void {
+    this.core?.delete();
+    this.core = undefined;
+  }
+}

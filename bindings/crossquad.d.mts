@@ -115,11 +115,60 @@ export interface CoreSingularities {
   valence5: number;
 }
 
+
+export type LayoutNodeKind = 'boundary-corner' | 'singularity' | 'crossing' | 'boundary-end' | 'interface-crossing';
+
+export interface CoreLayoutNode {
+  x: number;
+  y: number;
+  kind: LayoutNodeKind;
+  valence: number;
+  meshVertex: number;
+}
+
+export interface CoreBlockSide {
+  /** Layout edge indices along the side, and whether each is run backwards. */
+  edges: number[];
+  reversed: boolean[];
+}
+
+export interface CoreBlock {
+  domain: number;
+  /** Layout node indices, counter-clockwise: 4, or 3 for a three-sided block. */
+  corners: number[];
+  sides: CoreBlockSide[];
+  threeSided: boolean;
+}
+
+export interface CoreLayout {
+  nodes: CoreLayoutNode[];
+  edgeFrom: Int32Array;
+  edgeTo: Int32Array;
+  /** Input curve of each edge, or -1 for a separatrix edge. */
+  edgeCurve: Int32Array;
+  edgeSeparatrix: Int32Array;
+  /** Edge e's polyline is points edgePointOffsets[e] .. edgePointOffsets[e+1]-1 of edgePoints (x, y interleaved). */
+  edgePoints: Float64Array;
+  edgePointOffsets: Uint32Array;
+  blocks: CoreBlock[];
+  separatrices: { startNode: number; endNode: number; endReason: string }[];
+  separatrixPoints: Float64Array;
+  separatrixPointOffsets: Uint32Array;
+  defects: { what: string; x: number; y: number; repaired: boolean }[];
+  threeSided: number;
+  smallestBlockSide: number;
+  h: number;
+  secondsSeparatrices: number;
+  secondsLayout: number;
+}
+
 /** One background mesh and every stage's result on it. Call delete() when done. */
 export interface CoreSession {
   load(input: CoreMeshInput): CoreResult<{ summary: CoreMeshSummary }>;
   solveField(options: FieldSolveOptions, onIteration?: (info: FieldIterationInfo) => boolean | void): CoreResult<CoreField>;
   findSingularities(): CoreResult<CoreSingularities>;
+  buildLayout(options: { mode?: 'joint' | 'separate' }): CoreResult<CoreLayout>;
+  layoutSvg(): CoreResult<{ svg: string }>;
   delete(): void;
 }
 

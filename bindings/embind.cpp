@@ -13,6 +13,7 @@
 
 #include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
+#include "layout/layout_svg.hpp"
 #include "pipeline.hpp"
 
 using emscripten::val;
@@ -122,6 +123,111 @@ val matrixRows(const Eigen::MatrixX2d& m) {
   return typedArray("Float64Array", flat);
 }
 
+
+/// Polylines as one flat point array plus offsets: polyline i is points
+/// offsets[i] .. offsets[i+1]-1 (in points, not numbers).
+template <typename Range, typename GetPolyline>
+void setPolylines(val& out, const char* pointsName, const char* offsetsName, const Range& items, GetPolyline polylineOf) {
+  std::vector<double> points;
+  std::vector<std::uint32_t> offsets{0};
+  for (const auto& item : items) {
+    for (const Eigen::Vector2d& p : polylineOf(item)) {
+      points.push_back(p.x());
+      points.push_back(p.y());
+    }
+    offsets.push_back(static_cast<std::uint32_t>(points.size() / 2));
+  }
+  out.set(pointsName, typedArray("Float64Array", points));
+  out.set(offsetsName, typedArray("Uint32Array", offsets));
+}
+
+const char* nodeKindName(crossquad::LayoutNodeKind k) {
+  switch (k) {
+    case crossquad::LayoutNodeKind::BoundaryCorner: return "boundary-corner";
+    case crossquad::LayoutNodeKind::FieldSingularity: return "singularity";
+    case crossquad::LayoutNodeKind::Crossing: return "crossing";
+    case crossquad::LayoutNodeKind::BoundaryEnd: return "boundary-end";
+    case crossquad::LayoutNodeKind::InterfaceCrossing: return "interface-crossing";
+  }
+  return "unknown";
+}
+
+val layoutObject(const crossquad::BlockLayout& layout, const crossquad::BlockLayoutDetails& details) {
+  val out = val::object();
+  out.set("ok", true);
+  val nodes = val::array();
+  for (const auto& n : layout.nodes) {
+    val e = val::object();
+    e.set("x", n.point.x());
+    e.set("y", n.point.y());
+    e.set("kind", std::string(nodeKindName(n.kind)));
+    e.set("valence", n.valence);
+    e.set("meshVertex", n.meshVertex);
+    nodes.call<void>("push", e);
+  }
+  out.set("nodes", nodes);
+  std::vector<std::int32_t> edgeFrom, edgeTo, edgeCurve, edgeSeparatrix;
+  for (const auto& e : layout.edges) {
+    edgeFrom.push_back(e.from);
+    edgeTo.push_back(e.to);
+    edgeCurve.push_back(e.curve);
+    edgeSeparatrix.push_back(e.separatrix);
+  }
+  out.set("edgeFrom", typedArray("Int32Array", edgeFrom));
+  out.set("edgeTo", typedArray("Int32Array", edgeTo));
+  out.set("edgeCurve", typedArray("Int32Array", edgeCurve));
+  out.set("edgeSeparatrix", typedArray("Int32Array", edgeSeparatrix));
+  setPolylines(out, "edgePoints", "edgePointOffsets", layout.edges, [](const auto& e) { return e.polyline; });
+  val blocks = val::array();
+  for (const auto& b : layout.blocks) {
+    val e = val::object();
+    e.set("domain", b.domain);
+    val corners = val::array();
+    for (int c : b.corners) corners.call<void>("push", c);
+    e.set("corners", corners);
+    val sides = val::array();
+    for (const auto& side : b.sides) {
+      val sd = val::object();
+      val edges = val::array(), reversed = val::array();
+      for (int k : side.edges) edges.call<void>("push", k);
+      for (bool r : side.reversed) reversed.call<void>("push", r);
+      sd.set("edges", edges);
+      sd.set("reversed", reversed);
+      sides.call<void>("push", sd);
+    }
+    e.set("sides", sides);
+    e.set("threeSided", b.threeSided());
+    blocks.call<void>("push", e);
+  }
+  out.set("blocks", blocks);
+  val separatrices = val::array();
+  for (const auto& sx : layout.separatrices) {
+    val e = val::object();
+    e.set("startNode", sx.startNode);
+    e.set("endNode", sx.endNode);
+    e.set("endReason", sx.endReason);
+    separatrices.call<void>("push", e);
+  }
+  out.set("separatrices", separatrices);
+  setPolylines(out, "separatrixPoints", "separatrixPointOffsets", layout.separatrices, [](const auto& sx) { return sx.polyline; });
+  val defects = val::array();
+  for (const auto& d : layout.defects) {
+    val e = val::object();
+    e.set("what", d.what);
+    e.set("x", d.where.x());
+    e.set("y", d.where.y());
+    e.set("repaired", d.repaired);
+    defects.call<void>("push", e);
+  }
+  out.set("defects", defects);
+  out.set("threeSided", details.threeSided);
+  out.set("smallestBlockSide", details.smallestBlockSide);
+  out.set("h", details.h);
+  out.set("secondsSeparatrices", details.secondsSeparatrices);
+  out.set("secondsLayout", details.secondsLayout);
+  return out;
+}
+
 /// One background mesh and the results of every stage run on it. Stage methods
 /// return {ok: true, ...} or {ok: false, errorKind, error}; JS must delete() it.
 class CoreSession {
@@ -227,6 +333,29 @@ class CoreSession {
     });
   }
 
+  /// options: {mode: 'joint' | 'separate'}.
+  val buildLayout(val options) {
+    return guarded([&] {
+      crossquad::LayoutOptions o;
+      const std::string mode = optionOr<std::string>(options, "mode", "joint");
+      if (mode == "joint") o.mode = crossquad::LayoutMode::Joint;
+      else if (mode == "separate") o.mode = crossquad::LayoutMode::Separate;
+      else throw std::invalid_argument("layout: mode must be \"joint\" or \"separate\", got \"" + mode + "\"");
+      session().buildLayout(o);
+      return layoutObject(session().layout(), session().layoutDetails());
+    });
+  }
+
+  /// The layout as an SVG picture (boundary, separatrices, singularities, blocks).
+  val layoutSvg() {
+    return guarded([&] {
+      val out = val::object();
+      out.set("ok", true);
+      out.set("svg", crossquad::layoutSvg(session().layout()));
+      return out;
+    });
+  }
+
  private:
   crossquad::Pipeline& session() {
     if (!pipeline_) throw std::logic_error("session: load a triangulation first");
@@ -243,5 +372,7 @@ EMSCRIPTEN_BINDINGS(crossquad) {
       .constructor<>()
       .function("load", &CoreSession::load)
       .function("solveField", &CoreSession::solveField)
-      .function("findSingularities", &CoreSession::findSingularities);
+      .function("findSingularities", &CoreSession::findSingularities)
+      .function("buildLayout", &CoreSession::buildLayout)
+      .function("layoutSvg", &CoreSession::layoutSvg);
 }

@@ -9,6 +9,8 @@
 
 #include "field/cross_field.hpp"
 #include "field/singularities.hpp"
+#include "layout/block_layout.hpp"
+#include "layout/build_block_layout.hpp"
 #include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
 
@@ -27,16 +29,23 @@ class Pipeline {
   /// Paper section 3.1 on the solved field.
   const SingularityResult& findSingularities(const SingularityOptions& options = {});
 
+  /// Paper sections 3.2 and 3.3: separatrices, the planar graph, its blocks.
+  const BlockLayout& buildLayout(const LayoutOptions& options = {});
+
   const CrossFieldResult& field() const;
   const SingularityResult& singularities() const;
   bool hasField() const { return field_.has_value(); }
   bool hasSingularities() const { return singularities_.has_value(); }
+  const BlockLayout& layout() const;
+  const BlockLayoutDetails& layoutDetails() const;
 
  private:
   TriangleMesh mesh_;
   MeshSummary summary_;
   std::optional<CrossFieldResult> field_;
   std::optional<SingularityResult> singularities_;
+  std::optional<BlockLayout> layout_;
+  BlockLayoutDetails layoutDetails_;
 };
 
 }  // namespace crossquad

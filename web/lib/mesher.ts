@@ -2,7 +2,7 @@
 // report out. One short function per stage, called in order (DESIGN.md).
 import { findGeometricCorners, type GeometricCorner } from './analysis/corners.js';
 import { loadCrossquadModule, type CrossquadModule, type LoadModuleOptions } from './core/load_module.js';
-import { Session, type CoreField, type CoreSingularities, type FieldIterationInfo, type FieldSolveOptions } from './core/session.js';
+import { Session, type CoreField, type CoreLayout, type CoreSingularities, type FieldIterationInfo, type FieldSolveOptions } from './core/session.js';
 import { unwrapCoreResult } from './core/unwrap.js';
 import { InputError } from './errors.js';
 import { parseGeometry } from './geometry/parse_geometry.js';
@@ -40,6 +40,9 @@ export interface MeshResult {
   coreSummary: CoreMeshSummary;
   field: CoreField;
   singularities: CoreSingularities;
+  layout: CoreLayout;
+  /** The layout drawn as SVG (boundary, separatrices, singularities, blocks). */
+  layoutSvg: string;
   options: ResolvedMeshOptions;
   report: Report;
 }
@@ -111,8 +114,8 @@ export class Mesher {
 
     const coreStart = performance.now();
     const session = new Session(this.module, coreMeshInput(geometry, triangulation));
-    let field: CoreField, singularities: CoreSingularities;
-    let fieldMs: number, singularitiesMs: number;
+    let field: CoreField, singularities: CoreSingularities, layout: CoreLayout, layoutSvg: string;
+    let fieldMs: number, singularitiesMs: number, layoutMs: number;
     try {
       const fieldStart = performance.now();
       field = session.solveField(options.field ?? {}, options.onFieldIteration);
@@ -120,11 +123,15 @@ export class Mesher {
       const singularitiesStart = performance.now();
       singularities = session.findSingularities();
       singularitiesMs = elapsed(singularitiesStart);
+      const layoutStart = performance.now();
+      layout = session.buildLayout({ mode: resolved.mode });
+      layoutMs = elapsed(layoutStart);
+      layoutSvg = session.layoutSvg();
     } finally {
       session.dispose();
     }
     const coreSummary = session.summary;
-    const coreMs = elapsed(coreStart) - fieldMs - singularitiesMs;
+    const coreMs = elapsed(coreStart) - fieldMs - singularitiesMs - layoutMs;
 
     const q = triangulation.quality;
     const warnings: string[] = [];
@@ -140,6 +147,8 @@ export class Mesher {
           `boundary loop ${loop.loop} of domain "${geometry.domains[loop.domain]?.id}" is under-resolved: the field winds ` +
             `${loop.discreteWinding} times along it, the geometry says ${loop.geometricWinding}; use a smaller --background-size`,
         );
+    for (const d of layout.defects)
+      warnings.push(`layout: ${d.what} near (${d.x.toPrecision(4)}, ${d.y.toPrecision(4)})${d.repaired ? ' (repaired)' : ''}`);
     if (q.obtuseOppositeConstrained > 0)
       warnings.push(`${q.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
     const report: Report = {
@@ -184,11 +193,19 @@ export class Mesher {
         concaveCorners: singularities.concaveCorners.length,
         boundaryResolved: singularities.boundaryResolved,
       },
+      layout: {
+        blocks: layout.blocks.length,
+        threeSided: layout.threeSided,
+        separatrices: layout.separatrices.length,
+        defects: layout.defects.length,
+        unrepairedDefects: layout.defects.filter((d) => !d.repaired).length,
+        smallestBlockSideOverH: layout.smallestBlockSide / layout.h,
+      },
       options: resolved,
-      timingsMs: { triangulate: triangulateMs, mesh: coreMs, field: fieldMs, singularities: singularitiesMs, total: elapsed(started) },
+      timingsMs: { triangulate: triangulateMs, mesh: coreMs, field: fieldMs, singularities: singularitiesMs, separatrices: Math.round(layout.secondsSeparatrices * 1e5) / 100, layout: layoutMs, total: elapsed(started) },
       warnings,
     };
-    return { geometry, corners, triangulation, coreSummary, field, singularities, options: resolved, report };
+    return { geometry, corners, triangulation, coreSummary, field, singularities, layout, layoutSvg, options: resolved, report };
   }
 }
 

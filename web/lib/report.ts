@@ -56,6 +56,16 @@ export interface SingularitiesReport {
   boundaryResolved: boolean;
 }
 
+export interface LayoutReport {
+  blocks: number;
+  threeSided: number;
+  separatrices: number;
+  /** Added: problems the partition found (repaired or not), and the smallest block side over h. */
+  defects: number;
+  unrepairedDefects: number;
+  smallestBlockSideOverH: number;
+}
+
 export interface OptionsReport {
   size: number;
   backgroundSize: number;
@@ -78,6 +88,7 @@ export interface Report {
   triangulation: TriangulationReport;
   field?: FieldReport;
   singularities?: SingularitiesReport;
+  layout?: LayoutReport;
   options: OptionsReport;
   timingsMs: TimingsReport;
   /** Problems that did not stop the run but that a user should know about. */

@@ -3,6 +3,7 @@
 // memory freed by dispose() (Embind objects are not garbage collected).
 import type {
   CoreField,
+  CoreLayout,
   CoreMeshInput,
   CoreMeshSummary,
   CoreSession,
@@ -13,7 +14,7 @@ import type {
 } from '../../../build-wasm/crossquad.mjs';
 import { unwrapCoreResult } from './unwrap.js';
 
-export type { CoreField, CoreSingularities, FieldIterationInfo, FieldSolveOptions };
+export type { CoreField, CoreLayout, CoreSingularities, FieldIterationInfo, FieldSolveOptions };
 
 export class Session {
   private core: CoreSession | undefined;
@@ -42,6 +43,16 @@ export class Session {
   /** Paper section 3.1: singularities of the solved field, concave corners, winding checks. */
   findSingularities(): CoreSingularities {
     return unwrapCoreResult(this.live.findSingularities(), 'singularities');
+  }
+
+  /** Paper sections 3.2, 3.3: separatrices and the block layout. */
+  buildLayout(options: { mode?: 'joint' | 'separate' } = {}): CoreLayout {
+    return unwrapCoreResult(this.live.buildLayout(options), 'block layout');
+  }
+
+  /** The layout as an SVG picture (after buildLayout). */
+  layoutSvg(): string {
+    return unwrapCoreResult(this.live.layoutSvg(), 'layout picture').svg;
   }
 
   dispose(): void {

@@ -1,0 +1,560 @@
+#include "layout/layout_graph.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace crossquad {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double polylineLength(const std::vector<Eigen::Vector2d>& p) {
+  double s = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) s += (p[i] - p[i - 1]).norm();
+  return s;
+}
+
+/// Which node survives a merge: nodes on curves stay on them (corners where the
+/// geometry has them, then interface crossings, then line ends), so that no edge is
+/// pulled off a boundary or across an interface; off the curves a singularity stays
+/// where the field has it, a crossing moves. A singularity within the merge distance
+/// of a curve thus moves onto the curve (it is on the boundary at the scale of h).
+int priority(LayoutNodeKind k) {
+  switch (k) {
+    case LayoutNodeKind::BoundaryCorner: return 5;
+    case LayoutNodeKind::InterfaceCrossing: return 4;
+    case LayoutNodeKind::BoundaryEnd: return 3;
+    case LayoutNodeKind::FieldSingularity: return 2;
+    case LayoutNodeKind::Crossing: return 1;
+  }
+  return 0;
+}
+
+std::string pointText(const Eigen::Vector2d& p) {
+  std::ostringstream s;
+  s.precision(4);
+  s << "(" << p.x() << ", " << p.y() << ")";
+  return s.str();
+}
+
+bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d &a = poly[i], &b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (x > p.x()) in = !in;
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
+int LayoutGraph::addNode(const Eigen::Vector2d& p, LayoutNodeKind kind, int valence, int meshVertex) {
+  LayoutNode n;
+  n.point = p;
+  n.kind = kind;
+  n.valence = valence;
+  n.meshVertex = meshVertex;
+  nodes_.push_back(n);
+  parent_.push_back(static_cast<int>(parent_.size()));
+  return static_cast<int>(nodes_.size()) - 1;
+}
+
+void LayoutGraph::addEdge(int from, int to, std::vector<Eigen::Vector2d> polyline, int curve, int separatrix,
+                          int left, int right) {
+  if (polyline.size() < 2) return;
+  Edge e;
+  e.from = from;
+  e.to = to;
+  e.pts = std::move(polyline);
+  e.pts.front() = nodes_[from].point;
+  e.pts.back() = nodes_[to].point;
+  e.curve = curve;
+  e.separatrix = separatrix;
+  e.left = left;
+  e.right = right;
+  edges_.push_back(std::move(e));
+}
+
+int LayoutGraph::find(int n) const {
+  while (parent_[n] != n) {
+    parent_[n] = parent_[parent_[n]];
+    n = parent_[n];
+  }
+  return n;
+}
+
+void LayoutGraph::addLineCrossings(std::vector<Line>& lines) {
+  struct Seg {
+    int line, index;
+  };
+  std::vector<Seg> segs;
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (std::size_t l = 0; l < lines.size(); ++l)
+    for (std::size_t i = 0; i + 1 < lines[l].points.size(); ++i) {
+      segs.push_back({static_cast<int>(l), static_cast<int>(i)});
+      lo = lo.cwiseMin(lines[l].points[i]);
+      hi = hi.cwiseMax(lines[l].points[i]);
+    }
+  if (segs.empty()) return;
+  // Uniform grid of cells 2h: a segment is shorter than a triangle, so it touches few.
+  const double cell = 2 * h_;
+  const int nx = std::max(1, std::min(4096, static_cast<int>((hi.x() - lo.x()) / cell) + 1));
+  const int ny = std::max(1, std::min(4096, static_cast<int>((hi.y() - lo.y()) / cell) + 1));
+  std::unordered_map<long long, std::vector<int>> grid;
+  auto cellOf = [&](double v, double o, int n) { return std::clamp(static_cast<int>((v - o) / cell), 0, n - 1); };
+  for (std::size_t s = 0; s < segs.size(); ++s) {
+    const Eigen::Vector2d a = lines[segs[s].line].points[segs[s].index];
+    const Eigen::Vector2d b = lines[segs[s].line].points[segs[s].index + 1];
+    for (int i = cellOf(std::min(a.x(), b.x()), lo.x(), nx); i <= cellOf(std::max(a.x(), b.x()), lo.x(), nx); ++i)
+      for (int j = cellOf(std::min(a.y(), b.y()), lo.y(), ny); j <= cellOf(std::max(a.y(), b.y()), lo.y(), ny); ++j)
+        grid[static_cast<long long>(i) * ny + j].push_back(static_cast<int>(s));
+  }
+  const double same = 1e-7 * h_;  // points this close are the same point (rounding only)
+  std::set<std::pair<int, int>> tested;
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector2d>> found;  // line pair -> crossing points
+  auto isEnd = [&](const Line& l, const Eigen::Vector2d& x, int& node) {
+    if ((x - l.points.front()).norm() < same) {
+      node = l.startNode;
+      return true;
+    }
+    if ((x - l.points.back()).norm() < same) {
+      node = l.endNode;
+      return true;
+    }
+    return false;
+  };
+  for (const auto& [key, list] : grid) {
+    (void)key;
+    for (std::size_t p = 0; p < list.size(); ++p)
+      for (std::size_t q = p + 1; q < list.size(); ++q) {
+        int sa = list[p], sb = list[q];
+        if (sa > sb) std::swap(sa, sb);
+        const Seg A = segs[sa], B = segs[sb];
+        if (A.line == B.line && std::abs(A.index - B.index) <= 1) continue;
+        if (!tested.insert({sa, sb}).second) continue;
+        Line& LA = lines[A.line];
+        Line& LB = lines[B.line];
+        const Eigen::Vector2d a0 = LA.points[A.index], a1 = LA.points[A.index + 1];
+        const Eigen::Vector2d b0 = LB.points[B.index], b1 = LB.points[B.index + 1];
+        const Eigen::Vector2d r = a1 - a0, s = b1 - b0;
+        const double den = cross2(r, s);
+        // Parallel (or overlapping) pieces: no transversal crossing; nearly coincident
+        // lines are taken care of by the sliver clean-up.
+        if (std::abs(den) <= 1e-12 * r.norm() * s.norm()) continue;
+        const double t = cross2(b0 - a0, s) / den, u = cross2(b0 - a0, r) / den;
+        const double eps = 1e-9;
+        if (t < -eps || t > 1 + eps || u < -eps || u > 1 + eps) continue;
+        const double tc = std::clamp(t, 0.0, 1.0), uc = std::clamp(u, 0.0, 1.0);
+        const Eigen::Vector2d x = a0 + tc * r;
+        int nodeA = -1, nodeB = -1;
+        const bool endA = isEnd(LA, x, nodeA), endB = isEnd(LB, x, nodeB);
+        if (endA && endB) {
+          // Lines from or to the same point: nothing, or the same point twice (merged
+          // by the contraction, being 0 apart).
+          continue;
+        }
+        auto& pts = found[{std::min(A.line, B.line), std::max(A.line, B.line)}];
+        bool dup = false;
+        for (const auto& y : pts)
+          if ((y - x).norm() < same) dup = true;
+        if (dup) continue;
+        pts.push_back(x);
+        if (endA) {
+          LB.cuts.push_back({B.index + uc, nodeA});
+        } else if (endB) {
+          LA.cuts.push_back({A.index + tc, nodeB});
+        } else {
+          const int n = addNode(x, LayoutNodeKind::Crossing, 4, -1);
+          LA.cuts.push_back({A.index + tc, n});
+          LB.cuts.push_back({B.index + uc, n});
+        }
+      }
+  }
+}
+
+void LayoutGraph::addLine(const Line& line) {
+  std::vector<Cut> cuts = line.cuts;
+  std::sort(cuts.begin(), cuts.end(), [](const Cut& a, const Cut& b) { return a.param < b.param; });
+  const int nseg = static_cast<int>(line.points.size()) - 1;
+  std::vector<Eigen::Vector2d> cur{line.points.front()};
+  int from = line.startNode;
+  int nextVertex = 1;
+  int pieceSegment = 0;
+  for (const Cut& c : cuts) {
+    const int i = std::clamp(static_cast<int>(std::floor(c.param)), 0, nseg - 1);
+    const double t = c.param - i;
+    const int last = t > 0 ? i : i - 1;
+    for (; nextVertex <= last && nextVertex < nseg; ++nextVertex) cur.push_back(line.points[nextVertex]);
+    nextVertex = std::max(nextVertex, i + 1);
+    cur.push_back(nodes_[c.node].point);
+    const int d = line.segmentDomain[std::clamp(pieceSegment, 0, nseg - 1)];
+    if (c.node == from && polylineLength(cur) == 0) {
+      cur = {nodes_[c.node].point};
+      continue;
+    }
+    addEdge(from, c.node, cur, -1, line.separatrix, d, d);
+    from = c.node;
+    cur = {nodes_[c.node].point};
+    pieceSegment = t >= 1 ? i + 1 : i;
+  }
+  for (; nextVertex < nseg; ++nextVertex) cur.push_back(line.points[nextVertex]);
+  cur.push_back(line.points.back());
+  const int d = line.segmentDomain[std::clamp(pieceSegment, 0, nseg - 1)];
+  addEdge(from, line.endNode, cur, -1, line.separatrix, d, d);
+}
+
+void LayoutGraph::contract(double nodeMerge) {
+  for (std::size_t round = 0; round <= edges_.size(); ++round) {
+    int best = -1;
+    double bestLen = nodeMerge;
+    for (std::size_t k = 0; k < edges_.size(); ++k) {
+      const Edge& e = edges_[k];
+      if (!e.alive) continue;
+      const int a = find(e.from), b = find(e.to);
+      if (a == b) continue;
+      if (nodes_[a].kind == LayoutNodeKind::BoundaryCorner && nodes_[b].kind == LayoutNodeKind::BoundaryCorner) continue;
+      if (nodes_[a].kind == LayoutNodeKind::FieldSingularity && nodes_[b].kind == LayoutNodeKind::FieldSingularity) continue;
+      const double len = polylineLength(e.pts);
+      if (len < bestLen) {
+        bestLen = len;
+        best = static_cast<int>(k);
+      }
+    }
+    if (best < 0) break;
+    int a = find(edges_[best].from), b = find(edges_[best].to);
+    const int pa = priority(nodes_[a].kind), pb = priority(nodes_[b].kind);
+    if (pb > pa || (pb == pa && b < a)) std::swap(a, b);
+    if (pa == pb && nodes_[a].kind == LayoutNodeKind::Crossing)
+      nodes_[a].point = 0.5 * (nodes_[a].point + nodes_[b].point);
+    if (nodes_[b].kind == LayoutNodeKind::FieldSingularity) nodes_[a].valence = nodes_[b].valence;
+    parent_[b] = a;
+    edges_[best].alive = false;
+    for (Edge& e : edges_) {
+      if (!e.alive) continue;
+      e.from = find(e.from);
+      e.to = find(e.to);
+      e.pts.front() = nodes_[e.from].point;
+      e.pts.back() = nodes_[e.to].point;
+    }
+  }
+  // Tiny loops left by the contraction.
+  for (Edge& e : edges_) {
+    if (!e.alive) continue;
+    e.from = find(e.from);
+    e.to = find(e.to);
+    if (e.from != e.to) continue;
+    double extent = 0;
+    for (const auto& p : e.pts) extent = std::max(extent, (p - nodes_[e.from].point).norm());
+    if (extent < nodeMerge) e.alive = false;
+  }
+}
+
+void LayoutGraph::pruneDangling(std::vector<LayoutDefect>& defects) {
+  std::set<int> reported;
+  for (std::size_t round = 0; round <= edges_.size(); ++round) {
+    std::vector<int> degree(nodes_.size(), 0);
+    for (const Edge& e : edges_)
+      if (e.alive) {
+        ++degree[e.from];
+        ++degree[e.to];
+      }
+    bool changed = false;
+    for (Edge& e : edges_) {
+      if (!e.alive || e.separatrix < 0) continue;
+      const int end = degree[e.from] == 1 ? e.from : degree[e.to] == 1 ? e.to : -1;
+      if (end < 0) continue;
+      e.alive = false;
+      changed = true;
+      if (reported.insert(e.separatrix).second)
+        defects.push_back({"dangling end of separatrix " + std::to_string(e.separatrix) + " at " +
+                               pointText(nodes_[end].point) + " removed back to its last junction",
+                           nodes_[end].point, true});
+    }
+    if (!changed) break;
+  }
+}
+
+Eigen::Vector2d LayoutGraph::halfDirection(int half, double reach) const {
+  const Edge& e = edges_[half / 2];
+  const bool forward = half % 2 == 0;
+  const std::size_t n = e.pts.size();
+  auto at = [&](std::size_t i) -> const Eigen::Vector2d& { return forward ? e.pts[i] : e.pts[n - 1 - i]; };
+  const double r = std::min(reach, 0.5 * polylineLength(e.pts));
+  const Eigen::Vector2d o = at(0);
+  double s = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double len = (at(i) - at(i - 1)).norm();
+    if (s + len >= r && len > 0) {
+      const Eigen::Vector2d p = at(i - 1) + (r - s) / len * (at(i) - at(i - 1));
+      const Eigen::Vector2d d = p - o;
+      if (d.norm() > 0) return d.normalized();
+    }
+    s += len;
+  }
+  const Eigen::Vector2d d = at(n - 1) - o;
+  return d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0);
+}
+
+std::vector<LayoutGraph::Face> LayoutGraph::faces(double reach) const {
+  const int H = static_cast<int>(edges_.size()) * 2;
+  std::vector<std::vector<std::pair<double, int>>> out(nodes_.size());
+  std::vector<Eigen::Vector2d> dir(H);
+  for (int hh = 0; hh < H; ++hh) {
+    if (!edges_[hh / 2].alive) continue;
+    dir[hh] = halfDirection(hh, reach);
+    const int origin = hh % 2 == 0 ? edges_[hh / 2].from : edges_[hh / 2].to;
+    out[origin].push_back({std::atan2(dir[hh].y(), dir[hh].x()), hh});
+  }
+  std::vector<int> pos(H, -1);
+  for (auto& list : out) {
+    std::sort(list.begin(), list.end());
+    for (std::size_t i = 0; i < list.size(); ++i) pos[list[i].second] = static_cast<int>(i);
+  }
+  auto head = [&](int hh) { return hh % 2 == 0 ? edges_[hh / 2].to : edges_[hh / 2].from; };
+  auto next = [&](int hh) {
+    const int v = head(hh), twin = hh ^ 1;
+    const auto& list = out[v];
+    const int p = pos[twin];
+    return list[(p + static_cast<int>(list.size()) - 1) % list.size()].second;
+  };
+  std::vector<bool> seen(H, false);
+  std::vector<Face> result;
+  for (int start = 0; start < H; ++start) {
+    if (!edges_[start / 2].alive || seen[start]) continue;
+    Face f;
+    int hh = start;
+    for (int guard = 0; guard <= H && !seen[hh]; ++guard) {
+      seen[hh] = true;
+      f.half.push_back(hh);
+      hh = next(hh);
+    }
+    std::set<int> doms;
+    std::set<int> used;
+    for (int x : f.half) {
+      const Edge& e = edges_[x / 2];
+      const int dom = x % 2 == 0 ? e.left : e.right;
+      doms.insert(dom);
+      if (!used.insert(x / 2).second) f.usesBothSides = true;
+      const std::size_t n = e.pts.size();
+      for (std::size_t i = 0; i + 1 < n; ++i) f.polygon.push_back(x % 2 == 0 ? e.pts[i] : e.pts[n - 1 - i]);
+      f.perimeter += polylineLength(e.pts);
+    }
+    for (std::size_t i = 0, j = f.polygon.size() - 1; i < f.polygon.size(); j = i++)
+      f.area += 0.5 * cross2(f.polygon[j], f.polygon[i]);
+    f.exterior = doms.count(-1) > 0;
+    f.mixedDomains = doms.size() > 1;
+    f.domain = *doms.rbegin();
+    result.push_back(std::move(f));
+  }
+  return result;
+}
+
+BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect>& defects) {
+  contract(opt.nodeMerge);
+  pruneDangling(defects);
+
+  // Slivers between nearly coincident lines (or a line and a curve): remove the
+  // longest separatrix edge of the sliver, so the two lines become one there.
+  for (int round = 0; round < opt.maxRepairRounds; ++round) {
+    const std::vector<Face> fs = faces(opt.tangentReach);
+    int victim = -1;
+    Eigen::Vector2d where(0, 0);
+    for (const Face& f : fs) {
+      if (f.exterior || f.area <= 0) continue;
+      if (2 * f.area / f.perimeter >= opt.sliverWidth) continue;
+      double bestLen = -1;
+      for (int hh : f.half) {
+        const Edge& e = edges_[hh / 2];
+        if (e.separatrix < 0) continue;
+        const double len = polylineLength(e.pts);
+        if (len > bestLen + 1e-12 || (std::abs(len - bestLen) <= 1e-12 && victim >= 0 && e.separatrix > edges_[victim].separatrix)) {
+          bestLen = len;
+          victim = hh / 2;
+        }
+      }
+      if (victim >= 0) {
+        where = f.polygon.front();
+        break;
+      }
+    }
+    if (victim < 0) break;
+    edges_[victim].alive = false;
+    defects.push_back({"sliver face at " + pointText(where) + ": separatrix edge removed (nearly coincident lines merged)",
+                       where, true});
+    contract(opt.nodeMerge);
+    pruneDangling(defects);
+  }
+
+  // Final faces -> blocks.
+  const std::vector<Face> fs = faces(opt.tangentReach);
+  BlockLayout layout;
+  finalIndex_.assign(nodes_.size(), -1);
+  std::vector<int> edgeIndex(edges_.size(), -1);
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    Edge& e = edges_[k];
+    if (!e.alive) continue;
+    for (int n : {e.from, e.to})
+      if (finalIndex_[n] < 0) {
+        finalIndex_[n] = static_cast<int>(layout.nodes.size());
+        layout.nodes.push_back(nodes_[n]);
+      }
+    LayoutEdge le;
+    le.from = finalIndex_[e.from];
+    le.to = finalIndex_[e.to];
+    le.polyline = e.pts;
+    le.curve = e.curve;
+    le.separatrix = e.separatrix;
+    edgeIndex[k] = static_cast<int>(layout.edges.size());
+    layout.edges.push_back(std::move(le));
+  }
+  // Isolated nodes worth keeping (a singularity all of whose lines were removed).
+  for (std::size_t n = 0; n < nodes_.size(); ++n)
+    if (find(static_cast<int>(n)) == static_cast<int>(n) && finalIndex_[n] < 0 &&
+        nodes_[n].kind == LayoutNodeKind::FieldSingularity) {
+      defects.push_back({"singularity at " + pointText(nodes_[n].point) + " has no separatrix left", nodes_[n].point, false});
+    }
+
+  // Holes: cycles of a domain running clockwise. The face around one is not simply
+  // connected: refused.
+  std::vector<bool> refused(fs.size(), false);
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    const Face& f = fs[i];
+    if (f.exterior || f.area > 0 || f.polygon.empty()) continue;
+    int around = -1;
+    double aroundArea = 1e300;
+    for (std::size_t j = 0; j < fs.size(); ++j) {
+      const Face& g = fs[j];
+      if (g.exterior || g.area <= 0 || g.domain != f.domain) continue;
+      if (g.area < aroundArea && pointInPolygon(f.polygon.front(), g.polygon)) {
+        aroundArea = g.area;
+        around = static_cast<int>(j);
+      }
+    }
+    defects.push_back({"face of domain " + std::to_string(f.domain) + " around " + pointText(f.polygon.front()) +
+                           " is not simply connected (no separatrix reaches this curve), refused",
+                       f.polygon.front(), false});
+    if (around >= 0) refused[around] = true;
+  }
+
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    const Face& f = fs[i];
+    if (f.exterior || f.area <= 0) continue;
+    const Eigen::Vector2d where = f.polygon.front();
+    if (f.mixedDomains) {
+      defects.push_back({"face at " + pointText(where) + " spans several domains, refused", where, false});
+      continue;
+    }
+    if (f.usesBothSides) {
+      defects.push_back({"face at " + pointText(where) + " is not simply connected (a line runs into it and back), refused",
+                         where, false});
+      continue;
+    }
+    if (refused[i]) continue;
+    // Corners: where the interior angle differs from pi by more than the threshold.
+    const std::size_t m = f.half.size();
+    std::vector<bool> corner(m, false);
+    std::vector<double> angle(m, kPi);
+    for (std::size_t k = 0; k < m; ++k) {
+      const int hin = f.half[(k + m - 1) % m], hout = f.half[k];
+      const Eigen::Vector2d a = halfDirection(hout, opt.tangentReach);
+      const Eigen::Vector2d b = halfDirection(hin ^ 1, opt.tangentReach);
+      double th = std::atan2(cross2(a, b), a.dot(b));
+      if (th <= 0) th += 2 * kPi;
+      if (hin == (hout ^ 1)) th = 2 * kPi;
+      angle[k] = th;
+      corner[k] = std::abs(th - kPi) > opt.cornerAngle;
+    }
+    std::vector<std::size_t> cornerAt;
+    for (std::size_t k = 0; k < m; ++k)
+      if (corner[k]) cornerAt.push_back(k);
+    // Repair of a face with 5 or more corners when the extra ones are weak: the
+    // corners turning least are taken back as T-junctions (a slightly kinked side)
+    // while they turn by less than repairCornerAngle; reported as repaired.
+    if (cornerAt.size() > 4) {
+      std::vector<std::size_t> byTurn = cornerAt;
+      std::sort(byTurn.begin(), byTurn.end(), [&](std::size_t x, std::size_t y) {
+        return std::abs(angle[x] - kPi) < std::abs(angle[y] - kPi);
+      });
+      const std::size_t extra = cornerAt.size() - 4;
+      bool weak = true;
+      for (std::size_t k = 0; k < extra; ++k) weak &= std::abs(angle[byTurn[k]] - kPi) < opt.repairCornerAngle;
+      if (weak) {
+        std::ostringstream what;
+        what << "face of domain " << f.domain << " at " << pointText(where) << " had " << cornerAt.size()
+             << " corners; the " << extra << " turning least (";
+        for (std::size_t k = 0; k < extra; ++k) {
+          corner[byTurn[k]] = false;
+          what << (k ? ", " : "") << std::lround(angle[byTurn[k]] * 180 / kPi) << " deg";
+        }
+        what << ") taken as T-junctions";
+        defects.push_back({what.str(), where, true});
+        cornerAt.clear();
+        for (std::size_t k = 0; k < m; ++k)
+          if (corner[k]) cornerAt.push_back(k);
+      }
+    }
+    const int nc = static_cast<int>(cornerAt.size());
+    if (nc != 3 && nc != 4) {
+      if (std::getenv("CQ_DEBUG"))
+        for (std::size_t k = 0; k < m; ++k)
+          if (corner[k]) std::fprintf(stderr, "  corner %zu angle %.1f\n", k, angle[k] * 180 / kPi);
+      defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " has " +
+                             std::to_string(nc) + " corners, refused",
+                         where, false});
+      continue;
+    }
+    Block b;
+    b.domain = f.domain;
+    for (int c = 0; c < nc; ++c) {
+      const std::size_t k0 = cornerAt[c], k1 = cornerAt[(c + 1) % nc];
+      const int h0 = f.half[k0];
+      const int startNode = h0 % 2 == 0 ? edges_[h0 / 2].from : edges_[h0 / 2].to;
+      b.corners.push_back(finalIndex_[startNode]);
+      BlockSide side;
+      std::size_t k = k0;
+      do {
+        side.edges.push_back(edgeIndex[f.half[k] / 2]);
+        side.reversed.push_back(f.half[k] % 2 == 1);
+        k = (k + 1) % m;
+      } while (k != k1);
+      b.sides.push_back(std::move(side));
+    }
+    // Slivers are reported (the clean-up above should have left none): a side shorter
+    // than h/2 that is not itself an input feature between two boundary corners.
+    for (const BlockSide& side : b.sides) {
+      double len = 0;
+      bool feature = side.edges.size() == 1 && layout.edges[side.edges[0]].curve >= 0;
+      for (int e : side.edges) len += layout.edges[e].length();
+      if (len < 0.5 * h_ && !feature) {
+        defects.push_back({"block at " + pointText(where) + " has a side of length " + std::to_string(len / h_) +
+                               " h (sliver)",
+                           where, false});
+        break;
+      }
+    }
+    layout.blocks.push_back(std::move(b));
+  }
+  layout.defects = defects;
+  return layout;
+}
+
+int LayoutGraph::finalNode(int n) const {
+  if (n < 0 || finalIndex_.empty()) return -1;
+  return finalIndex_[find(n)];
+}
+
+}  // namespace crossquad

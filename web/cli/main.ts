@@ -91,8 +91,10 @@ function readGeometry(path: string): string {
 
 function writeOutput(file: string, result: MeshResult): void {
   const ext = extname(file).toLowerCase();
+  const lower = file.toLowerCase();
   if (ext === '.json') writeFileSync(file, JSON.stringify(resultJson(result)));
-  else if (ext === '.svg') writeFileSync(file, triangulationSvg(result.triangulation));
+  else if (lower.endsWith('.triangulation.svg')) writeFileSync(file, triangulationSvg(result.triangulation));
+  else if (ext === '.svg') writeFileSync(file, result.layoutSvg);
   else throw new UsageError(`--out ${file}: ${ext} output needs the quad mesh stage, which this version does not have yet`);
 }
 

@@ -162,6 +162,73 @@ export interface CoreLayout {
   secondsLayout: number;
 }
 
+
+export interface QualityStats {
+  min: number;
+  mean: number;
+  p5: number;
+}
+
+export interface CoreQuadQuality {
+  quads: number;
+  triangles: number;
+  vertices: number;
+  boundaryVertices: number;
+  irregularInterior: number;
+  inverted: number;
+  conforming: boolean;
+  nonConformingEdges: number;
+  minAngleDeg: QualityStats;
+  scaledJacobian: QualityStats;
+  domains: {
+    domain: number;
+    quads: number;
+    vertices: number;
+    irregularInterior: number;
+    inverted: number;
+    minAngleDeg: QualityStats;
+    scaledJacobian: QualityStats;
+  }[];
+}
+
+export interface CoreQuadMesh {
+  positions: Float64Array;
+  /** 4 vertex indices per quad, counter-clockwise. */
+  quads: Uint32Array;
+  quadBlock: Int32Array;
+  quadDomain: Int32Array;
+  /** Per vertex: its curve, -1 off curves and at corners of several curves. */
+  vertexCurve: Int32Array;
+  curveEdges: Uint32Array;
+  curveEdgeCurve: Int32Array;
+  scaledJacobian: Float64Array;
+  minAngleDeg: Float64Array;
+  valence: Int32Array;
+  /** Segments per layout edge (the interval assignment). */
+  edgeSegments: Int32Array;
+  quality: CoreQuadQuality;
+  blockGrids: {
+    block: number;
+    domain: number;
+    threeSided: boolean;
+    size0: number;
+    size1: number;
+    firstQuad: number;
+    quads: number;
+    minScaledJacobianInterpolated: number;
+    minScaledJacobian: number;
+    smoothed: boolean;
+  }[];
+  warnings: string[];
+  timingsMs: { intervals: number; discretise: number; interpolate: number; smooth: number; quality: number; total: number };
+}
+
+export interface QuadMeshCoreOptions {
+  size: number;
+  curveSizes?: Float64Array;
+  domainSizes?: Float64Array;
+}
+
 /** One background mesh and every stage's result on it. Call delete() when done. */
 export interface CoreSession {
   load(input: CoreMeshInput): CoreResult<{ summary: CoreMeshSummary }>;
@@ -169,6 +236,7 @@ export interface CoreSession {
   findSingularities(): CoreResult<CoreSingularities>;
   buildLayout(options: { mode?: 'joint' | 'separate' }): CoreResult<CoreLayout>;
   layoutSvg(): CoreResult<{ svg: string }>;
+  meshBlocks(options: QuadMeshCoreOptions, snapToCurves?: (curves: Int32Array, points: Float64Array) => Float64Array): CoreResult<CoreQuadMesh>;
   delete(): void;
 }
 

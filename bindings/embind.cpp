@@ -228,6 +228,102 @@ val layoutObject(const crossquad::BlockLayout& layout, const crossquad::BlockLay
   return out;
 }
 
+
+val statsObject(const crossquad::QualityStats& s) {
+  val out = val::object();
+  out.set("min", s.min);
+  out.set("mean", s.mean);
+  out.set("p5", s.p5);
+  return out;
+}
+
+val quadMeshObject(const crossquad::QuadMesh& q) {
+  val out = val::object();
+  out.set("ok", true);
+  std::vector<double> positions;
+  positions.reserve(2 * q.vertices.size());
+  for (const auto& v : q.vertices) {
+    positions.push_back(v.x());
+    positions.push_back(v.y());
+  }
+  std::vector<std::uint32_t> quads;
+  quads.reserve(4 * q.quads.size());
+  for (const auto& f : q.quads)
+    for (int v : f) quads.push_back(static_cast<std::uint32_t>(v));
+  std::vector<std::uint32_t> curveEdges;
+  std::vector<std::int32_t> curveEdgeCurve;
+  for (const auto& seg : q.curveSegments) {
+    curveEdges.push_back(static_cast<std::uint32_t>(seg.vertices[0]));
+    curveEdges.push_back(static_cast<std::uint32_t>(seg.vertices[1]));
+    curveEdgeCurve.push_back(seg.curve);
+  }
+  out.set("positions", typedArray("Float64Array", positions));
+  out.set("quads", typedArray("Uint32Array", quads));
+  out.set("quadBlock", typedArray("Int32Array", std::vector<std::int32_t>(q.quadBlock.begin(), q.quadBlock.end())));
+  out.set("quadDomain", typedArray("Int32Array", std::vector<std::int32_t>(q.quadDomain.begin(), q.quadDomain.end())));
+  out.set("vertexCurve", typedArray("Int32Array", std::vector<std::int32_t>(q.vertexCurve.begin(), q.vertexCurve.end())));
+  out.set("curveEdges", typedArray("Uint32Array", curveEdges));
+  out.set("curveEdgeCurve", typedArray("Int32Array", curveEdgeCurve));
+  out.set("scaledJacobian", typedArray("Float64Array", q.quality.quadScaledJacobian));
+  out.set("minAngleDeg", typedArray("Float64Array", q.quality.quadMinAngleDeg));
+  out.set("valence", typedArray("Int32Array", std::vector<std::int32_t>(q.quality.valence.begin(), q.quality.valence.end())));
+  out.set("edgeSegments", typedArray("Int32Array", std::vector<std::int32_t>(q.edgeSegments.begin(), q.edgeSegments.end())));
+  const auto& Q = q.quality;
+  val quality = val::object();
+  quality.set("quads", Q.quads);
+  quality.set("triangles", Q.triangles);
+  quality.set("vertices", Q.vertices);
+  quality.set("boundaryVertices", Q.boundaryVertices);
+  quality.set("irregularInterior", Q.irregularInterior);
+  quality.set("inverted", Q.inverted);
+  quality.set("conforming", Q.conforming);
+  quality.set("nonConformingEdges", Q.nonConformingEdges);
+  quality.set("minAngleDeg", statsObject(Q.minAngleDeg));
+  quality.set("scaledJacobian", statsObject(Q.scaledJacobian));
+  val domains = val::array();
+  for (const auto& d : Q.domains) {
+    val e = val::object();
+    e.set("domain", d.domain);
+    e.set("quads", d.quads);
+    e.set("vertices", d.vertices);
+    e.set("irregularInterior", d.irregularInterior);
+    e.set("inverted", d.inverted);
+    e.set("minAngleDeg", statsObject(d.minAngleDeg));
+    e.set("scaledJacobian", statsObject(d.scaledJacobian));
+    domains.call<void>("push", e);
+  }
+  quality.set("domains", domains);
+  out.set("quality", quality);
+  val blocks = val::array();
+  for (const auto& b : q.blockGrids) {
+    val e = val::object();
+    e.set("block", b.block);
+    e.set("domain", b.domain);
+    e.set("threeSided", b.threeSided);
+    e.set("size0", b.size[0]);
+    e.set("size1", b.size[1]);
+    e.set("firstQuad", b.firstQuad);
+    e.set("quads", b.quads);
+    e.set("minScaledJacobianInterpolated", b.minScaledJacobianInterpolated);
+    e.set("minScaledJacobian", b.minScaledJacobian);
+    e.set("smoothed", b.smoothed);
+    blocks.call<void>("push", e);
+  }
+  out.set("blockGrids", blocks);
+  val warnings = val::array();
+  for (const auto& w : q.warnings) warnings.call<void>("push", w);
+  out.set("warnings", warnings);
+  val t = val::object();
+  t.set("intervals", q.timingsMs.intervals);
+  t.set("discretise", q.timingsMs.discretise);
+  t.set("interpolate", q.timingsMs.interpolate);
+  t.set("smooth", q.timingsMs.smooth);
+  t.set("quality", q.timingsMs.quality);
+  t.set("total", q.timingsMs.total);
+  out.set("timingsMs", t);
+  return out;
+}
+
 /// One background mesh and the results of every stage run on it. Stage methods
 /// return {ok: true, ...} or {ok: false, errorKind, error}; JS must delete() it.
 class CoreSession {
@@ -346,6 +442,35 @@ class CoreSession {
     });
   }
 
+  /// options: {size, curveSizes?, domainSizes?}; snapToCurves(curves: Int32Array,
+  /// points: Float64Array) => Float64Array is called once with every point placed on
+  /// a boundary or interface curve and returns them moved onto the exact curves.
+  val meshBlocks(val options, val snapToCurves) {
+    return guarded([&] {
+      crossquad::QuadMeshOptions o;
+      o.size = optionOr<double>(options, "size", 0.0);
+      if (!(o.size > 0)) throw std::invalid_argument("quad mesh: size must be positive");
+      if (!options["curveSizes"].isUndefined()) o.curveSizes = arrayField<double>(options, "curveSizes");
+      if (!options["domainSizes"].isUndefined()) o.domainSizes = arrayField<double>(options, "domainSizes");
+      if (snapToCurves.typeOf().as<std::string>() == "function") {
+        o.snapToCurves = [&](const std::vector<int>& curveOfPoint, std::vector<Eigen::Vector2d>& points) {
+          std::vector<double> flat(2 * points.size());
+          for (std::size_t i = 0; i < points.size(); ++i) {
+            flat[2 * i] = points[i].x();
+            flat[2 * i + 1] = points[i].y();
+          }
+          const std::vector<std::int32_t> curves(curveOfPoint.begin(), curveOfPoint.end());
+          const val moved = snapToCurves(typedArray("Int32Array", curves), typedArray("Float64Array", flat));
+          const std::vector<double> back = emscripten::convertJSArrayToNumberVector<double>(moved);
+          if (back.size() != flat.size()) throw std::runtime_error("quad mesh: snapToCurves returned the wrong number of coordinates");
+          for (std::size_t i = 0; i < points.size(); ++i) points[i] = {back[2 * i], back[2 * i + 1]};
+        };
+      }
+      const crossquad::QuadMesh& q = session().meshBlocks(o);
+      return quadMeshObject(q);
+    });
+  }
+
   /// The layout as an SVG picture (boundary, separatrices, singularities, blocks).
   val layoutSvg() {
     return guarded([&] {
@@ -374,5 +499,6 @@ EMSCRIPTEN_BINDINGS(crossquad) {
       .function("solveField", &CoreSession::solveField)
       .function("findSingularities", &CoreSession::findSingularities)
       .function("buildLayout", &CoreSession::buildLayout)
-      .function("layoutSvg", &CoreSession::layoutSvg);
+      .function("layoutSvg", &CoreSession::layoutSvg)
+      .function("meshBlocks", &CoreSession::meshBlocks);
 }

@@ -1,5 +1,6 @@
 #include "pipeline.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace crossquad {
@@ -10,19 +11,42 @@ const CrossFieldResult& Pipeline::solveField(const CrossFieldOptions& options) {
   field_ = computeCrossField(mesh_, options);
   singularities_.reset();  // later stages belong to the previous field
   layout_.reset();
+  quads_.reset();
   return *field_;
 }
 
 const SingularityResult& Pipeline::findSingularities(const SingularityOptions& options) {
   singularities_ = computeSingularities(mesh_, field().field, options);
   layout_.reset();
+  quads_.reset();
   return *singularities_;
 }
 
 const BlockLayout& Pipeline::buildLayout(const LayoutOptions& options) {
   layoutDetails_ = {};
+  quads_.reset();
   layout_ = buildBlockLayout(mesh_, field(), singularities(), options, &layoutDetails_);
   return *layout_;
+}
+
+const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
+  const BlockLayout& l = layout();
+  std::ostringstream refused;
+  int unrepaired = 0;
+  for (const LayoutDefect& d : l.defects) {
+    if (d.repaired) continue;
+    if (unrepaired++ < 5) refused << (unrepaired > 1 ? "; " : "") << d.what << " near (" << d.where.x() << ", " << d.where.y() << ")";
+  }
+  if (unrepaired > 0)
+    throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
+                             " unrepaired defect(s), meshing it would leave holes: " + refused.str());
+  quads_ = crossquad::meshBlocks(l, options);
+  return *quads_;
+}
+
+const QuadMesh& Pipeline::quads() const {
+  if (!quads_) throw std::logic_error("pipeline: the blocks have not been meshed (call meshBlocks first)");
+  return *quads_;
 }
 
 const BlockLayout& Pipeline::layout() const {

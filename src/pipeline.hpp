@@ -13,6 +13,7 @@
 #include "layout/build_block_layout.hpp"
 #include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
+#include "quad/quad_mesh.hpp"
 
 namespace crossquad {
 
@@ -32,12 +33,18 @@ class Pipeline {
   /// Paper sections 3.2 and 3.3: separatrices, the planar graph, its blocks.
   const BlockLayout& buildLayout(const LayoutOptions& options = {});
 
+  /// Paper section 4: interval assignment, transfinite interpolation, smoothing,
+  /// quality. Refuses (std::runtime_error) a layout with unrepaired defects: a face
+  /// left out of the blocks would leave a hole in the mesh.
+  const QuadMesh& meshBlocks(const QuadMeshOptions& options);
+
   const CrossFieldResult& field() const;
   const SingularityResult& singularities() const;
   bool hasField() const { return field_.has_value(); }
   bool hasSingularities() const { return singularities_.has_value(); }
   const BlockLayout& layout() const;
   const BlockLayoutDetails& layoutDetails() const;
+  const QuadMesh& quads() const;
 
  private:
   TriangleMesh mesh_;
@@ -46,6 +53,7 @@ class Pipeline {
   std::optional<SingularityResult> singularities_;
   std::optional<BlockLayout> layout_;
   BlockLayoutDetails layoutDetails_;
+  std::optional<QuadMesh> quads_;
 };
 
 }  // namespace crossquad

@@ -5,9 +5,11 @@
 import { readFileSync, writeFileSync, statSync } from 'node:fs';
 import { extname } from 'node:path';
 
-import { isInputError } from '../lib/errors.js';
+import { InternalError, isInputError } from '../lib/errors.js';
 import { resultJson } from '../lib/io/result_json.js';
-import { triangulationSvg } from '../lib/io/svg.js';
+import { writeMsh } from '../lib/io/msh.js';
+import { quadMeshSvg, triangulationSvg } from '../lib/io/svg.js';
+import { writeVtk } from '../lib/io/vtk.js';
 import { createMesher, type MeshMode, type MeshOptions, type MeshResult } from '../lib/mesher.js';
 
 const USAGE = `usage: crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
@@ -92,15 +94,20 @@ function readGeometry(path: string): string {
 function writeOutput(file: string, result: MeshResult): void {
   const ext = extname(file).toLowerCase();
   const lower = file.toLowerCase();
+  const names = { domains: result.geometry.domains.map((d) => d.id), curves: result.geometry.curves.map((c) => c.id) };
   if (ext === '.json') writeFileSync(file, JSON.stringify(resultJson(result)));
   else if (lower.endsWith('.triangulation.svg')) writeFileSync(file, triangulationSvg(result.triangulation));
-  else if (ext === '.svg') writeFileSync(file, result.layoutSvg);
-  else throw new UsageError(`--out ${file}: ${ext} output needs the quad mesh stage, which this version does not have yet`);
+  else if (lower.endsWith('.layout.svg')) writeFileSync(file, result.layoutSvg);
+  else if (ext === '.svg') writeFileSync(file, quadMeshSvg(result.quads));
+  else if (ext === '.msh') writeFileSync(file, writeMsh(result.quads, names));
+  else writeFileSync(file, writeVtk(result.quads, `crossquad ${result.geometry.name}`));
 }
 
 export async function main(argv: readonly string[]): Promise<number> {
+  let reportTarget: string | undefined;
   try {
     const args = parseArguments(argv);
+    reportTarget = args.report;
     const text = readGeometry(args.geometryPath);
     const mesher = await createMesher();
     const result = mesher.mesh(text, args.options);
@@ -114,6 +121,13 @@ export async function main(argv: readonly string[]): Promise<number> {
     return 0;
   } catch (error) {
     const message = error instanceof Error ? error.message : String(error);
+    // A failed run still reports the stages that ran (with an `error` section).
+    const partial = (error as { partialReport?: unknown } | undefined)?.partialReport;
+    if (partial !== undefined && reportTarget !== undefined) {
+      const json = JSON.stringify(partial, null, 2) + '\n';
+      if (reportTarget === '-') process.stdout.write(json);
+      else writeFileSync(reportTarget, json);
+    }
     if (error instanceof UsageError) {
       process.stderr.write(`crossquad: ${message}\n${USAGE}\n`);
       return 2;
@@ -122,7 +136,9 @@ export async function main(argv: readonly string[]): Promise<number> {
       process.stderr.write(`crossquad: bad input: ${message}\n`);
       return 2;
     }
-    process.stderr.write(`crossquad: internal error: ${error instanceof Error && error.stack ? error.stack : message}\n`);
+    // An InternalError carries the core's own message; anything else is a bug here, so show its stack.
+    const detail = error instanceof InternalError || !(error instanceof Error) ? message : (error.stack ?? message);
+    process.stderr.write(`crossquad: internal error: ${detail}\n`);
     return 1;
   }
 }

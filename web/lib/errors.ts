@@ -1,11 +1,14 @@
 // The error classes a caller can tell apart: bad input (the geometry, the options or
 // the triangulation handed in) versus a failure inside crossquad.
 import { GeometryError } from './geometry/types.js';
+import type { Report } from './report.js';
 
 export { GeometryError };
 
 /** The input is wrong; the message says what and where. CLI exit status 2. */
 export class InputError extends Error {
+  /** The report of the stages that ran before the failure, when there were any. */
+  partialReport?: Report;
   constructor(message: string) {
     super(message);
     this.name = 'InputError';
@@ -14,6 +17,8 @@ export class InputError extends Error {
 
 /** crossquad itself failed (numerical trouble, a bug). CLI exit status 1. */
 export class InternalError extends Error {
+  /** The report of the stages that ran before the failure, when there were any. */
+  partialReport?: Report;
   constructor(message: string) {
     super(message);
     this.name = 'InternalError';

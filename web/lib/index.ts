@@ -1,6 +1,6 @@
 // crossquad: block-structured all-quad meshing of 2D domains (Kowalski, Ledoux,
 // Frey), in the browser and in Node. The package's main export.
-export { createMesher, Mesher, resolveMeshOptions, coreMeshInput } from './mesher.js';
+export { createMesher, Mesher, resolveMeshOptions, coreMeshInput, PipelineRun } from './mesher.js';
 export type { MeshOptions, MeshResult, MeshMode, ResolvedMeshOptions } from './mesher.js';
 export { parseGeometry } from './geometry/parse_geometry.js';
 export type * from './geometry/types.js';
@@ -13,3 +13,8 @@ export { InputError, InternalError, isInputError } from './errors.js';
 export type * from './report.js';
 export { triangulationSvg } from './io/svg.js';
 export type { LoadModuleOptions } from './core/load_module.js';
+export type { CoreField, CoreLayout, CoreQuadMesh, CoreSingularities, FieldIterationInfo, FieldSolveOptions } from './core/session.js';
+export { writeMsh, readMsh } from './io/msh.js';
+export { writeVtk, readVtk } from './io/vtk.js';
+export { quadMeshSvg } from './io/svg.js';
+export type { QuadMeshData } from './quad_mesh.js';

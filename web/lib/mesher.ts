@@ -1,18 +1,20 @@
 // The pipeline as a user calls it: geometry JSON in, every stage's result and the
-// report out. One short function per stage, called in order (DESIGN.md).
-import { findGeometricCorners, type GeometricCorner } from './analysis/corners.js';
+// report out. `mesh` runs the stages of PipelineRun in order (DESIGN.md); a failing
+// stage throws with the report of the stages that did run attached.
+import type { GeometricCorner } from './analysis/corners.js';
 import { loadCrossquadModule, type CrossquadModule, type LoadModuleOptions } from './core/load_module.js';
-import { Session, type CoreField, type CoreLayout, type CoreSingularities, type FieldIterationInfo, type FieldSolveOptions } from './core/session.js';
-import { unwrapCoreResult } from './core/unwrap.js';
-import { InputError } from './errors.js';
+import type { CoreField, CoreLayout, CoreQuadMesh, CoreSingularities, FieldIterationInfo, FieldSolveOptions } from './core/session.js';
+import { InputError, InternalError } from './errors.js';
 import { parseGeometry } from './geometry/parse_geometry.js';
-import type { Geometry, GeometryOptions } from './geometry/types.js';
+import { GeometryError, type Geometry, type GeometryOptions } from './geometry/types.js';
+import { PipelineRun, type MeshMode, type ResolvedMeshOptions } from './pipeline_run.js';
+import { buildReport } from './report_builder.js';
 import type { Report } from './report.js';
-import { triangulate } from './triangulation/triangulate.js';
 import type { Triangulation } from './triangulation/types.js';
-import type { CoreMeshInput, CoreMeshSummary } from '../../build-wasm/crossquad.mjs';
+import type { CoreMeshSummary } from '../../build-wasm/crossquad.mjs';
 
-export type MeshMode = 'joint' | 'separate';
+export { coreMeshInput, PipelineRun } from './pipeline_run.js';
+export type { MeshMode, ResolvedMeshOptions } from './pipeline_run.js';
 
 export interface MeshOptions extends GeometryOptions {
   /** Target quad edge length. Default: bounding box diagonal / 50. */
@@ -26,12 +28,6 @@ export interface MeshOptions extends GeometryOptions {
   onFieldIteration?: (info: FieldIterationInfo) => boolean | void;
 }
 
-export interface ResolvedMeshOptions {
-  size: number;
-  backgroundSize: number;
-  mode: MeshMode;
-}
-
 export interface MeshResult {
   geometry: Geometry;
   corners: GeometricCorner[];
@@ -43,6 +39,7 @@ export interface MeshResult {
   layout: CoreLayout;
   /** The layout drawn as SVG (boundary, separatrices, singularities, blocks). */
   layoutSvg: string;
+  quads: CoreQuadMesh;
   options: ResolvedMeshOptions;
   report: Report;
 }
@@ -64,28 +61,13 @@ export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): Re
   const finest = geometry.diagonal / 4000;
   if (backgroundSize < finest)
     throw new InputError(`backgroundSize ${backgroundSize} is finer than diagonal / 4000 = ${finest}; use a larger --background-size`);
+  // More than about 1e7 quads would exhaust the 2 GB WebAssembly heap.
+  if (size < geometry.diagonal / 5000) throw new InputError(`size ${size} is finer than diagonal / 5000 = ${geometry.diagonal / 5000}`);
   return { size, backgroundSize, mode };
 }
 
-/** The flat arrays the core takes (no call per element). */
-export function coreMeshInput(geometry: Geometry, t: Triangulation): CoreMeshInput {
-  return {
-    positions: t.positions,
-    triangles: t.triangles,
-    triangleDomain: t.triangleDomain,
-    constrainedEdges: t.constrainedEdges,
-    constrainedEdgeCurve: t.constrainedEdgeCurve,
-    tangentVertex: t.tangentVertex,
-    tangentCurve: t.tangentCurve,
-    tangentDirection: t.tangentDirection,
-    cornerVertices: t.cornerVertices,
-    domainCount: geometry.domains.length,
-    curveCount: geometry.curves.length,
-  };
-}
-
-function elapsed(start: number): number {
-  return Math.round((performance.now() - start) * 100) / 100;
+function isGeometry(value: unknown): value is Geometry {
+  return typeof value === 'object' && value !== null && 'diagonal' in value && 'vertices' in value && 'bbox' in value;
 }
 
 export class Mesher {
@@ -95,122 +77,49 @@ export class Mesher {
     this.module = module;
   }
 
-  /** Check a triangulation in the core: adjacency, orientation, tags, figures. */
-  analyzeTriangulation(geometry: Geometry, triangulation: Triangulation): CoreMeshSummary {
-    const result = this.module.analyzeTriangulation(coreMeshInput(geometry, triangulation));
-    return unwrapCoreResult(result, 'background triangulation').summary;
+  /** Parse and check the input and options; the stages then run one call at a time. */
+  start(input: unknown, options: MeshOptions = {}): PipelineRun {
+    const geometry = isGeometry(input) ? input : parseGeometry(input, options);
+    return new PipelineRun(this.module, geometry, resolveMeshOptions(geometry, options));
   }
 
-  /** Run every stage that exists on `input` (geometry JSON text, object or parsed Geometry). */
+  /** Run every stage on `input` (geometry JSON text, object or parsed Geometry). */
   mesh(input: unknown, options: MeshOptions = {}): MeshResult {
     const started = performance.now();
-    const geometry = isGeometry(input) ? input : parseGeometry(input, options);
-    const resolved = resolveMeshOptions(geometry, options);
-    const corners = findGeometricCorners(geometry);
-
-    const triangulateStart = performance.now();
-    const triangulation = triangulate(geometry, { size: resolved.backgroundSize });
-    const triangulateMs = elapsed(triangulateStart);
-
-    const coreStart = performance.now();
-    const session = new Session(this.module, coreMeshInput(geometry, triangulation));
-    let field: CoreField, singularities: CoreSingularities, layout: CoreLayout, layoutSvg: string;
-    let fieldMs: number, singularitiesMs: number, layoutMs: number;
+    const run = this.start(input, options);
     try {
-      const fieldStart = performance.now();
-      field = session.solveField(options.field ?? {}, options.onFieldIteration);
-      fieldMs = elapsed(fieldStart);
-      const singularitiesStart = performance.now();
-      singularities = session.findSingularities();
-      singularitiesMs = elapsed(singularitiesStart);
-      const layoutStart = performance.now();
-      layout = session.buildLayout({ mode: resolved.mode });
-      layoutMs = elapsed(layoutStart);
-      layoutSvg = session.layoutSvg();
+      run.triangulate();
+      run.solveField(options.field ?? {}, options.onFieldIteration);
+      run.findSingularities();
+      run.partition();
+      const layoutSvg = run.layoutSvg();
+      run.meshBlocks();
+      const report = buildReport(run, performance.now() - started);
+      return {
+        geometry: run.geometry,
+        corners: run.corners,
+        triangulation: run.triangulation!,
+        coreSummary: run.coreSummary!,
+        field: run.field!,
+        singularities: run.singularities!,
+        layout: run.layout!,
+        layoutSvg,
+        quads: run.quads!,
+        options: run.options,
+        report,
+      };
+    } catch (error) {
+      if (error instanceof GeometryError) throw error;
+      // Attach what did run, so a caller (the CLI's --report) can show it.
+      const partial = buildReport(run, performance.now() - started);
+      const message = error instanceof Error ? error.message : String(error);
+      const wrapped = error instanceof InputError || error instanceof InternalError ? error : new InternalError(message);
+      wrapped.partialReport = { ...partial, error: { message } };
+      throw wrapped;
     } finally {
-      session.dispose();
+      run.dispose();
     }
-    const coreSummary = session.summary;
-    const coreMs = elapsed(coreStart) - fieldMs - singularitiesMs - layoutMs;
-
-    const q = triangulation.quality;
-    const warnings: string[] = [];
-    if (!field.converged)
-      warnings.push(
-        field.cancelled
-          ? `field normalisation cancelled after ${field.iterations} iterations`
-          : `field normalisation did not converge in ${field.iterations} iterations (last change ${field.finalMaxChange.toExponential(2)})`,
-      );
-    for (const loop of singularities.loops)
-      if (!loop.resolved)
-        warnings.push(
-          `boundary loop ${loop.loop} of domain "${geometry.domains[loop.domain]?.id}" is under-resolved: the field winds ` +
-            `${loop.discreteWinding} times along it, the geometry says ${loop.geometricWinding}; use a smaller --background-size`,
-        );
-    for (const d of layout.defects)
-      warnings.push(`layout: ${d.what} near (${d.x.toPrecision(4)}, ${d.y.toPrecision(4)})${d.repaired ? ' (repaired)' : ''}`);
-    if (q.obtuseOppositeConstrained > 0)
-      warnings.push(`${q.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
-    const report: Report = {
-      input: {
-        domains: geometry.domains.length,
-        curves: geometry.curves.length,
-        corners: corners.length,
-        concaveCorners: corners.filter((c) => c.concave).length,
-      },
-      triangulation: {
-        vertices: coreSummary.vertices,
-        triangles: coreSummary.triangles,
-        minAngleDeg: coreSummary.minAngleDeg,
-        p1MinAngleDeg: q.p1MinAngleDeg,
-        maxAngleDeg: coreSummary.maxAngleDeg,
-        minEdgeOverH: coreSummary.minEdgeLength / resolved.backgroundSize,
-        maxEdgeOverH: coreSummary.maxEdgeLength / resolved.backgroundSize,
-        obtuseOppositeConstrained: coreSummary.obtuseOppositeConstrained,
-        boundaryVertices: coreSummary.constrainedVertices,
-        constrainedEdges: coreSummary.constrainedEdges,
-        interfaceEdges: coreSummary.interfaceEdges,
-        refinementRounds: q.refinementRounds,
-      },
-      field: {
-        iterations: field.iterations,
-        energyLinear: field.energyLinear,
-        energyFinal: field.energyFinal,
-        maxNormDeviation: field.maxNormDeviation,
-        linearSolves: field.linearSolves,
-        solver: field.solver,
-        converged: field.converged,
-      },
-      singularities: {
-        valence3: singularities.valence3,
-        valence5: singularities.valence5,
-        list: singularities.singularities.map((s) => ({
-          x: s.x,
-          y: s.y,
-          valence: s.valence,
-          domain: geometry.domains[s.domain]?.id ?? String(s.domain),
-        })),
-        concaveCorners: singularities.concaveCorners.length,
-        boundaryResolved: singularities.boundaryResolved,
-      },
-      layout: {
-        blocks: layout.blocks.length,
-        threeSided: layout.threeSided,
-        separatrices: layout.separatrices.length,
-        defects: layout.defects.length,
-        unrepairedDefects: layout.defects.filter((d) => !d.repaired).length,
-        smallestBlockSideOverH: layout.smallestBlockSide / layout.h,
-      },
-      options: resolved,
-      timingsMs: { triangulate: triangulateMs, mesh: coreMs, field: fieldMs, singularities: singularitiesMs, separatrices: Math.round(layout.secondsSeparatrices * 1e5) / 100, layout: layoutMs, total: elapsed(started) },
-      warnings,
-    };
-    return { geometry, corners, triangulation, coreSummary, field, singularities, layout, layoutSvg, options: resolved, report };
   }
-}
-
-function isGeometry(value: unknown): value is Geometry {
-  return typeof value === 'object' && value !== null && 'diagonal' in value && 'vertices' in value && 'bbox' in value;
 }
 
 /** Load the WebAssembly core and return a mesher bound to it. */

@@ -66,6 +66,20 @@ export interface LayoutReport {
   smallestBlockSideOverH: number;
 }
 
+export interface QuadReport {
+  quads: number;
+  triangles: number;
+  vertices: number;
+  irregularInterior: number;
+  inverted: number;
+  conforming: boolean;
+  minAngleDeg: MinMeanP5;
+  scaledJacobian: MinMeanP5;
+  /** Added: the same figures per domain (by id), and what the interval assignment could not honour. */
+  perDomain: Record<string, { quads: number; irregularInterior: number; inverted: number; minAngleDeg: MinMeanP5; scaledJacobian: MinMeanP5 }>;
+  smoothedBlocks: number;
+}
+
 export interface OptionsReport {
   size: number;
   backgroundSize: number;
@@ -73,7 +87,7 @@ export interface OptionsReport {
 }
 
 export interface TimingsReport {
-  triangulate: number;
+  triangulate?: number;
   field?: number;
   singularities?: number;
   separatrices?: number;
@@ -85,12 +99,15 @@ export interface TimingsReport {
 
 export interface Report {
   input: InputReport;
-  triangulation: TriangulationReport;
+  triangulation?: TriangulationReport;
   field?: FieldReport;
   singularities?: SingularitiesReport;
   layout?: LayoutReport;
+  quad?: QuadReport;
   options: OptionsReport;
   timingsMs: TimingsReport;
   /** Problems that did not stop the run but that a user should know about. */
   warnings: string[];
+  /** Present when a stage failed: the report then holds the stages before it. */
+  error?: { message: string };
 }

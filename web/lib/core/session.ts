@@ -4,6 +4,8 @@
 import type {
   CoreField,
   CoreLayout,
+  CoreQuadMesh,
+  QuadMeshCoreOptions,
   CoreMeshInput,
   CoreMeshSummary,
   CoreSession,
@@ -14,7 +16,7 @@ import type {
 } from '../../../build-wasm/crossquad.mjs';
 import { unwrapCoreResult } from './unwrap.js';
 
-export type { CoreField, CoreLayout, CoreSingularities, FieldIterationInfo, FieldSolveOptions };
+export type { CoreField, CoreLayout, CoreQuadMesh, QuadMeshCoreOptions, CoreSingularities, FieldIterationInfo, FieldSolveOptions };
 
 export class Session {
   private core: CoreSession | undefined;
@@ -48,6 +50,15 @@ export class Session {
   /** Paper sections 3.2, 3.3: separatrices and the block layout. */
   buildLayout(options: { mode?: 'joint' | 'separate' } = {}): CoreLayout {
     return unwrapCoreResult(this.live.buildLayout(options), 'block layout');
+  }
+
+  /**
+   * Paper section 4: the block-structured quad mesh. `snapToCurves` receives every
+   * point the core placed on a boundary or interface curve, once, and returns them
+   * moved onto the exact curves.
+   */
+  meshBlocks(options: QuadMeshCoreOptions, snapToCurves?: (curves: Int32Array, points: Float64Array) => Float64Array): CoreQuadMesh {
+    return unwrapCoreResult(this.live.meshBlocks(options, snapToCurves), 'quad mesh');
   }
 
   /** The layout as an SVG picture (after buildLayout). */

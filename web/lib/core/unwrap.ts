@@ -5,6 +5,7 @@ import { InputError, InternalError } from '../errors.js';
 
 export function unwrapCoreResult<T>(result: CoreResult<T>, stage: string): T {
   if (result.ok) return result;
-  const message = `${stage}: ${result.error}`;
+  // Core messages usually name their stage already ("quad mesh: ...").
+  const message = result.error.startsWith(`${stage}:`) ? result.error : `${stage}: ${result.error}`;
   throw result.errorKind === 'input' ? new InputError(message) : new InternalError(message);
 }

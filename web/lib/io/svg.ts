@@ -62,3 +62,61 @@ export function triangulationSvg(t: Triangulation, pixelWidth = 1000): string {
   parts.push('</g></svg>');
   return parts.join('\n');
 }
+
+/** Colour of a scaled Jacobian in [0, 1] (red = poor, green = square); inverted quads black. */
+export function qualityColour(sj: number): string {
+  if (!(sj > 0)) return '#000000';
+  const t = Math.max(0, Math.min(1, sj));
+  // Red (0) -> yellow (0.5) -> green (1), in a perceptually even enough ramp.
+  const r = t < 0.5 ? 230 : Math.round(230 - (t - 0.5) * 2 * 160);
+  const g = t < 0.5 ? Math.round(60 + t * 2 * 150) : 210;
+  return `#${r.toString(16).padStart(2, '0')}${g.toString(16).padStart(2, '0')}50`;
+}
+
+export interface QuadSvgInput {
+  positions: Float64Array;
+  quads: Uint32Array;
+  scaledJacobian: Float64Array;
+  curveEdges: Uint32Array;
+}
+
+/** The quad mesh, each quad filled by its scaled Jacobian (with a legend), curves in black. */
+export function quadMeshSvg(q: QuadSvgInput, pixelWidth = 1000): string {
+  const f = frameOf(q.positions);
+  const pixelHeight = Math.round((pixelWidth * f.height) / f.width);
+  const p = q.positions;
+  const byColour = new Map<string, string[]>();
+  for (let k = 0; k < q.quads.length / 4; ++k) {
+    const colour = qualityColour(q.scaledJacobian[k]!);
+    let d = '';
+    for (let j = 0; j < 4; ++j) {
+      const v = q.quads[4 * k + j]!;
+      d += `${j === 0 ? 'M' : 'L'}${num(p[2 * v]!)} ${num(p[2 * v + 1]!)}`;
+    }
+    if (!byColour.has(colour)) byColour.set(colour, []);
+    byColour.get(colour)!.push(d + 'Z');
+  }
+  const parts: string[] = [
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${pixelWidth}" height="${pixelHeight + 40}" ` +
+      `viewBox="${num(f.minX)} ${num(-f.minY - f.height)} ${num(f.width)} ${num(f.height * (1 + 40 / pixelHeight))}">`,
+    '<g transform="scale(1,-1)" stroke-linejoin="round">',
+  ];
+  for (const [colour, paths] of byColour)
+    parts.push(`<path fill="${colour}" stroke="#333" stroke-width="0.4" vector-effect="non-scaling-stroke" d="${paths.join('')}"/>`);
+  const edges: string[] = [];
+  for (let i = 0; i < q.curveEdges.length / 2; ++i) {
+    const a = q.curveEdges[2 * i]!, b = q.curveEdges[2 * i + 1]!;
+    edges.push(`M${num(p[2 * a]!)} ${num(p[2 * a + 1]!)}L${num(p[2 * b]!)} ${num(p[2 * b + 1]!)}`);
+  }
+  parts.push(`<path fill="none" stroke="#000" stroke-width="1.5" vector-effect="non-scaling-stroke" d="${edges.join('')}"/>`, '</g>');
+  // Legend under the mesh, in screen-proportional units of the frame.
+  const unit = f.width / pixelWidth;
+  const y0 = -f.minY + 8 * unit;
+  for (let i = 0; i < 10; ++i)
+    parts.push(`<rect x="${num(f.minX + (10 + 30 * i) * unit)}" y="${num(y0)}" width="${num(30 * unit)}" height="${num(12 * unit)}" fill="${qualityColour((i + 0.5) / 10)}"/>`);
+  parts.push(
+    `<text x="${num(f.minX + 320 * unit)}" y="${num(y0 + 11 * unit)}" font-size="${num(13 * unit)}" font-family="sans-serif">scaled Jacobian 0 … 1 (black: inverted)</text>`,
+    '</svg>',
+  );
+  return parts.join('\n');
+}

@@ -1,0 +1,50 @@
+#include "field/cross_field.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "field/cotangent_laplacian.hpp"
+
+namespace crossquad {
+
+CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  CrossFieldResult res;
+  const auto t0 = Clock::now();
+  const BoundaryConditions bc = boundaryConditions(mesh, options.boundary);
+  const Eigen::SparseMatrix<double> K = cotangentLaplacian(mesh);
+  const ReducedSystem sys = reduceToFreeVertices(K, bc);
+  const LinearFieldResult lin = linearField(sys, bc, options.linear);
+  const auto t1 = Clock::now();
+
+  res.linearField = lin.field;
+  res.energyLinear = dirichletEnergy(K, lin.field);
+  res.freeCorners = bc.freeCorners;
+  res.dirichletVertices = mesh.vertexCount() - static_cast<int>(sys.freeVertices.size());
+
+  NormalisationResult norm = normaliseField(K, sys, lin.field, options.normalisation);
+  const auto t2 = Clock::now();
+
+  res.field = std::move(norm.field);
+  res.energyFinal = dirichletEnergy(K, res.field);
+  res.iterations = norm.iterations;
+  res.linearSolves = 1 + norm.linearSolves;
+  res.converged = norm.converged;
+  res.cancelled = norm.cancelled;
+  res.finalMaxChange = norm.finalMaxChange;
+  res.newtonSteps = norm.newtonSteps;
+  res.shiftedSteps = norm.shiftedSteps;
+  res.paperSteps = norm.paperSteps;
+  res.energyHistory = std::move(norm.energyHistory);
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    res.maxNormDeviation = std::max(res.maxNormDeviation, std::abs(res.field.row(v).norm() - 1.0));
+  res.solver = std::string(normalisationName(options.normalisation.method)) + "+" +
+               linearSolverName(options.linear.solver);
+  if (options.normalisation.method == Normalisation::PaperLagrange)
+    res.solver += options.normalisation.saddleSolver == SaddleSolver::SparseLU ? "+SparseLU" : "+MINRES";
+  res.secondsLinear = std::chrono::duration<double>(t1 - t0).count();
+  res.secondsNormalisation = std::chrono::duration<double>(t2 - t1).count();
+  return res;
+}
+
+}  // namespace crossquad

@@ -1,0 +1,110 @@
+// The norm constraint (paper section 2.4): from the linear field, find the local
+// minimum of J(u) = u^T K u under |u(p)| = 1 at every free vertex (Dirichlet values
+// fixed) closest to it.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "field/linear_field.hpp"
+
+namespace crossquad {
+
+enum class Normalisation {
+  /// The paper's iteration exactly: minimise J under the linearised constraint
+  /// v_new(p) . v_old(p) = 1 (eq. 6) as the saddle-point system of eq. 7 (Lagrange
+  /// multipliers), then normalise. Reference mode.
+  PaperLagrange,
+  /// The same step in tangent form: v_new(p) = v_old(p) + s_p perp(v_old(p)), one
+  /// scalar per free vertex, from the SPD system T^T K T s = -T^T K v (T: the f
+  /// columns perp(v_old(p))); equal to PaperLagrange to rounding, smaller and SPD.
+  PaperTangent,
+  /// Newton's method on the product of circles (the default): rotate each free
+  /// vector by an angle d_p, with the reduced Hessian H = T^T K T - diag(lambda),
+  /// lambda_p = v_p . (K v)_p, made positive definite by adding back part of
+  /// diag(max(lambda, 0)) when its LDLT pivots say it is not, globalised by a bound on the largest rotation and an Armijo line
+  /// search on J; the paper's step is the fallback.
+  Newton,
+};
+
+/// How PaperLagrange solves its indefinite saddle-point system.
+enum class SaddleSolver {
+  SparseLU,  ///< direct (Eigen::SparseLU, COLAMD), pattern analysed once
+  Minres,    ///< MINRES (Eigen unsupported), warm-started from the previous field
+};
+
+const char* normalisationName(Normalisation n);
+
+/// What the per-iteration callback sees.
+struct IterationInfo {
+  int iteration = 0;        ///< 1-based
+  double energy = 0;        ///< J after this iteration
+  double maxChange = 0;     ///< max over vertices of |u_new(p) - u_old(p)|
+  int linearSolves = 0;     ///< so far, the linear step included
+  const char* step = "";    ///< "paper", "newton" or "shifted-newton"
+};
+
+struct NormalisationOptions {
+  Normalisation method = Normalisation::Newton;
+  /// Converged when the largest change of the field in one iteration is below this.
+  double tolerance = 1e-6;
+  int maxPaperIterations = 5000;   ///< bound for PaperLagrange / PaperTangent
+  int maxNewtonIterations = 200;   ///< bound for Newton
+  SaddleSolver saddleSolver = SaddleSolver::SparseLU;
+  double minresTolerance = 1e-14;  ///< relative residual of MINRES
+  /// Newton: the largest rotation of one representation vector in one step (radians;
+  /// the cross turns a quarter of it). Keeps a step inside the region where the
+  /// quadratic model of J means something.
+  double maxStepAngle = 1.0;
+  double armijo = 1e-4;       ///< sufficient decrease constant of the line search
+  int maxBacktracks = 20;
+  /// Newton: the first shift tried when H is not positive definite (fraction of
+  /// diag(max(lambda, 0)) added back; doubled up to 1 per failed factorisation).
+  double firstShift = 1.0 / 16;
+  /// Newton: paper steps taken first. The linear field's zeros sit in a cluster
+  /// that splits and annihilates in the first iterations; letting the paper's
+  /// iteration do that picks the same branch (hence the same positions on a disk,
+  /// whose continuous problem is rotation-invariant) as the reference mode.
+  int newtonWarmupPaperSteps = 5;
+  int maxShifts = 8;  ///< shift escalations before the paper step is used
+  /// A free vector shorter than this after the linear solve is a zero of the field at
+  /// a vertex: it is replaced by the normalised mean of its neighbours (or (1, 0)).
+  double zeroNorm = 1e-12;
+  /// Called after every iteration; returning false stops (cancelled = true).
+  std::function<bool(const IterationInfo&)> onIteration;
+};
+
+struct NormalisationResult {
+  Eigen::MatrixX2d field;          ///< n by 2, unit rows
+  int iterations = 0;
+  int linearSolves = 0;            ///< factorisations + solves, this stage only
+  int newtonSteps = 0;             ///< Newton: unshifted Newton steps taken
+  int shiftedSteps = 0;            ///< Newton: steps with a shifted Hessian
+  int paperSteps = 0;              ///< paper steps (all of them for the paper modes)
+  int zeroVectorsReplaced = 0;
+  bool converged = false;
+  bool cancelled = false;
+  double finalMaxChange = 0;
+  /// J after the first normalisation (index 0), then after every iteration.
+  std::vector<double> energyHistory;
+};
+
+/// Runs the chosen method from `linear` (the field of linearField). Throws
+/// std::runtime_error("cross field: ...") on a failed factorisation or NaN.
+NormalisationResult normaliseField(const Eigen::SparseMatrix<double>& K,
+                                   const ReducedSystem& system,
+                                   const Eigen::MatrixX2d& linear,
+                                   const NormalisationOptions& options = {});
+
+/// One step of the paper's iteration from the field v (unit at free vertices),
+/// before the final normalisation: the minimiser of J under v_new(p) . v(p) = 1, by
+/// `form` (PaperLagrange or PaperTangent). n by 2. For tests comparing the forms.
+Eigen::MatrixX2d paperStep(const Eigen::SparseMatrix<double>& K, const ReducedSystem& system,
+                           const Eigen::MatrixX2d& v, Normalisation form,
+                           const NormalisationOptions& options = {});
+
+}  // namespace crossquad

@@ -1,0 +1,143 @@
+#include "quad/edge_discretisation.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace crossquad {
+namespace {
+
+// n - 1 points strictly inside the polyline at arc lengths k L / n, k = 1..n-1.
+void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, std::vector<Eigen::Vector2d>& out) {
+  double total = 0;
+  for (std::size_t q = 1; q < poly.size(); ++q) total += (poly[q] - poly[q - 1]).norm();
+  std::size_t seg = 1;
+  double segStart = 0;
+  for (int k = 1; k < n; ++k) {
+    const double want = total * k / n;
+    while (seg + 1 < poly.size() && segStart + (poly[seg] - poly[seg - 1]).norm() < want) {
+      segStart += (poly[seg] - poly[seg - 1]).norm();
+      ++seg;
+    }
+    const double len = (poly[seg] - poly[seg - 1]).norm();
+    const double s = len > 0 ? std::min(1.0, std::max(0.0, (want - segStart) / len)) : 0.0;
+    out.push_back(poly[seg - 1] + s * (poly[seg] - poly[seg - 1]));
+  }
+}
+
+}  // namespace
+
+EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<int>& segments,
+                                   const SnapToCurves& snapToCurves) {
+  const int nNodes = static_cast<int>(layout.nodes.size());
+  const int nEdges = static_cast<int>(layout.edges.size());
+  if (static_cast<int>(segments.size()) != nEdges)
+    throw std::invalid_argument("edge discretisation: one segment count per layout edge expected");
+  EdgeDiscretisation d;
+  d.nodeVertex.assign(nNodes, -1);
+  d.edgeVertices.resize(nEdges);
+
+  // Nodes first; a node's curve is the one curve of its meshed incident curve edges
+  // (-1 for a corner between two curves, or a node on none).
+  std::vector<int> nodeCurve(nNodes, -1);
+  std::vector<char> nodeOnSeveral(nNodes, 0);
+  for (int e = 0; e < nEdges; ++e) {
+    if (segments[e] <= 0) continue;
+    const LayoutEdge& edge = layout.edges[e];
+    if (edge.from < 0 || edge.from >= nNodes || edge.to < 0 || edge.to >= nNodes || edge.polyline.size() < 2)
+      throw std::invalid_argument("edge discretisation: edge " + std::to_string(e) +
+                                  " has a bad node index or fewer than 2 polyline points");
+    for (int node : {edge.from, edge.to}) {
+      if (d.nodeVertex[node] < 0) {
+        d.nodeVertex[node] = static_cast<int>(d.points.size());
+        d.points.push_back(layout.nodes[node].point);
+      }
+      if (edge.curve < 0) continue;
+      if (nodeCurve[node] < 0) nodeCurve[node] = edge.curve;
+      else if (nodeCurve[node] != edge.curve) nodeOnSeveral[node] = 1;
+    }
+  }
+  d.pointCurve.assign(d.points.size(), -1);
+  for (int node = 0; node < nNodes; ++node)
+    if (d.nodeVertex[node] >= 0 && !nodeOnSeveral[node]) d.pointCurve[d.nodeVertex[node]] = nodeCurve[node];
+
+  std::vector<Eigen::Vector2d> inner;
+  for (int e = 0; e < nEdges; ++e) {
+    const int n = segments[e];
+    if (n <= 0) continue;
+    const LayoutEdge& edge = layout.edges[e];
+    inner.clear();
+    interiorPoints(edge.polyline, n, inner);
+    std::vector<int>& ids = d.edgeVertices[e];
+    ids.reserve(n + 1);
+    ids.push_back(d.nodeVertex[edge.from]);
+    for (const Eigen::Vector2d& p : inner) {
+      ids.push_back(static_cast<int>(d.points.size()));
+      d.points.push_back(p);
+      d.pointCurve.push_back(edge.curve);
+    }
+    ids.push_back(d.nodeVertex[edge.to]);
+  }
+
+  if (snapToCurves) {
+    std::vector<int> which, curveOfPoint;
+    std::vector<Eigen::Vector2d> pts;
+    for (std::size_t v = 0; v < d.points.size(); ++v) {
+      if (d.pointCurve[v] < 0) continue;
+      which.push_back(static_cast<int>(v));
+      curveOfPoint.push_back(d.pointCurve[v]);
+      pts.push_back(d.points[v]);
+    }
+    if (!pts.empty()) {
+      snapToCurves(curveOfPoint, pts);
+      if (pts.size() != which.size())
+        throw std::runtime_error("edge discretisation: snapToCurves changed the number of points");
+      for (std::size_t k = 0; k < which.size(); ++k) {
+        if (!std::isfinite(pts[k].x()) || !std::isfinite(pts[k].y()))
+          throw std::runtime_error("edge discretisation: snapToCurves returned a non-finite point on curve " +
+                                   std::to_string(curveOfPoint[k]));
+        d.points[which[k]] = pts[k];
+      }
+    }
+    d.snappedPoints = static_cast<int>(pts.size());
+  }
+  return d;
+}
+
+std::vector<int> blockSideVertices(const BlockLayout& layout, const EdgeDiscretisation& d, int block, int side) {
+  const Block& b = layout.blocks[block];
+  const BlockSide& s = b.sides[side];
+  const int nc = static_cast<int>(b.corners.size());
+  std::vector<int> ids;
+  int at = b.corners[side];
+  for (std::size_t k = 0; k < s.edges.size(); ++k) {
+    const int e = s.edges[k];
+    const LayoutEdge& edge = layout.edges[e];
+    const bool rev = k < s.reversed.size() && s.reversed[k];
+    const int start = rev ? edge.to : edge.from;
+    const int end = rev ? edge.from : edge.to;
+    if (start != at) {
+      std::ostringstream m;
+      m << "block " << block << " side " << side << ": edge " << e << " starts at node " << start
+        << " but the side is at node " << at << " (edges must chain from corner to corner)";
+      throw std::runtime_error(m.str());
+    }
+    const std::vector<int>& ev = d.edgeVertices[e];
+    if (ev.empty()) throw std::runtime_error("block " + std::to_string(block) + ": edge " + std::to_string(e) + " not discretised");
+    const std::size_t skip = ids.empty() ? 0 : 1;
+    if (rev)
+      for (std::size_t q = skip; q < ev.size(); ++q) ids.push_back(ev[ev.size() - 1 - q]);
+    else
+      for (std::size_t q = skip; q < ev.size(); ++q) ids.push_back(ev[q]);
+    at = end;
+  }
+  if (at != b.corners[(side + 1) % nc]) {
+    std::ostringstream m;
+    m << "block " << block << " side " << side << " ends at node " << at << ", not at corner node "
+      << b.corners[(side + 1) % nc];
+    throw std::runtime_error(m.str());
+  }
+  return ids;
+}
+
+}  // namespace crossquad

@@ -1,0 +1,206 @@
+#include "quad/quad_mesh.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include "quad/interval_assignment.hpp"
+#include "quad/three_sided_block.hpp"
+#include "quad/transfinite_interpolation.hpp"
+
+namespace crossquad {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+double quadSJ(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q) {
+  return quadScaledJacobian({x[q[0]], x[q[1]], x[q[2]], x[q[3]]});
+}
+
+double minOver(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads, int first,
+               int count) {
+  double m = 1;
+  for (int k = first; k < first + count; ++k) m = std::min(m, quadSJ(x, quads[k]));
+  return m;
+}
+
+int countInverted(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads, int first,
+                  int count) {
+  int n = 0;
+  for (int k = first; k < first + count; ++k) n += quadSJ(x, quads[k]) <= 0;
+  return n;
+}
+
+// Twice the signed area of the closed polygon through the block's side vertices.
+double signedArea2(const std::vector<Eigen::Vector2d>& x, const std::vector<std::vector<int>>& sides) {
+  double a = 0;
+  for (const auto& side : sides)
+    for (std::size_t k = 0; k + 1 < side.size(); ++k) {
+      const Eigen::Vector2d& p = x[side[k]];
+      const Eigen::Vector2d& q = x[side[k + 1]];
+      a += p.x() * q.y() - p.y() * q.x();
+    }
+  return a;
+}
+
+}  // namespace
+
+QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
+  const auto start = Clock::now();
+  QuadMesh mesh;
+
+  // 1. Interval assignment.
+  auto t = Clock::now();
+  IntervalAssignmentOptions io;
+  io.size = options.size;
+  io.curveSizes = options.curveSizes;
+  io.domainSizes = options.domainSizes;
+  io.sizeTolerance = options.sizeTolerance;
+  io.maxBranchNodes = options.maxBranchNodes;
+  const IntervalAssignment intervals = assignIntervals(layout, io);
+  mesh.edgeSegments = intervals.edgeSegments;
+  mesh.warnings = intervals.warnings;
+  mesh.timingsMs.intervals = msSince(t);
+
+  // 2. Points on the edges, once, snapped onto the curves.
+  t = Clock::now();
+  const EdgeDiscretisation disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves);
+  mesh.vertices = disc.points;
+  mesh.timingsMs.discretise = msSince(t);
+
+  // 3. Blocks: Coons patches.
+  t = Clock::now();
+  const int nBlocks = static_cast<int>(layout.blocks.size());
+  std::vector<QuadPatch> patches(nBlocks);
+  std::vector<int> firstNewVertex(nBlocks + 1, 0);
+  mesh.blockGrids.resize(nBlocks);
+  for (int b = 0; b < nBlocks; ++b) {
+    const Block& block = layout.blocks[b];
+    BlockGrid& grid = mesh.blockGrids[b];
+    grid.block = b;
+    grid.domain = block.domain;
+    grid.threeSided = block.threeSided();
+    std::vector<std::vector<int>> sides;
+    for (int s = 0; s < static_cast<int>(block.sides.size()); ++s) sides.push_back(blockSideVertices(layout, disc, b, s));
+    if (!(signedArea2(mesh.vertices, sides) > 0)) {
+      std::ostringstream m;
+      m << "quad mesh: block " << b << " (domain " << block.domain
+        << ") has its corners clockwise or zero area; blocks must be counter-clockwise";
+      throw std::invalid_argument(m.str());
+    }
+    firstNewVertex[b] = static_cast<int>(mesh.vertices.size());
+    grid.firstQuad = static_cast<int>(mesh.quads.size());
+    if (block.threeSided()) {
+      grid.spokes = intervals.spokeSegments[b];
+      meshThreeSidedBlock({sides[0], sides[1], sides[2]}, grid.spokes, mesh.vertices, mesh.quads);
+    } else {
+      patches[b] = meshQuadPatch({sides[0], sides[1], sides[2], sides[3]}, mesh.vertices, mesh.quads);
+      grid.size = {patches[b].M, patches[b].N};
+    }
+    grid.quads = static_cast<int>(mesh.quads.size()) - grid.firstQuad;
+    mesh.quadBlock.insert(mesh.quadBlock.end(), grid.quads, b);
+    mesh.quadDomain.insert(mesh.quadDomain.end(), grid.quads, block.domain);
+  }
+  firstNewVertex[nBlocks] = static_cast<int>(mesh.vertices.size());
+  mesh.timingsMs.interpolate = msSince(t);
+
+  // 4. Smoothing where the interpolation folds or is poor, then the inversion check.
+  t = Clock::now();
+  const SmoothingOptions& so = options.smoothing;
+  for (int b = 0; b < nBlocks; ++b) {
+    BlockGrid& grid = mesh.blockGrids[b];
+    double q = minOver(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+    grid.minScaledJacobianInterpolated = q;
+    if (so.enabled && q < so.smoothBelowScaledJacobian) {
+      grid.smoothed = true;
+      if (!grid.threeSided) {
+        const QuadPatch& p = patches[b];
+        std::vector<Eigen::Vector2d> pts(p.grid.size());
+        for (std::size_t k = 0; k < pts.size(); ++k) pts[k] = mesh.vertices[p.grid[k]];
+        const int invertedTfi = countInverted(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+        const int iterations = winslowSmooth(pts, p.M, p.N, so);
+        std::vector<Eigen::Vector2d> saved(pts.size());
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+          saved[k] = mesh.vertices[p.grid[k]];
+          mesh.vertices[p.grid[k]] = pts[k];
+        }
+        const double qw = minOver(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+        const int invertedW = countInverted(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+        // Keep Winslow (not monotone) when it improves the block's minimum or, for a
+        // folded block, leaves fewer inverted quads: the better start for untangling.
+        if (qw > q || (q <= 0 && invertedW < invertedTfi)) {
+          q = qw;
+          grid.winslowIterations = iterations;
+        } else {
+          for (std::size_t k = 0; k < pts.size(); ++k) mesh.vertices[p.grid[k]] = saved[k];
+        }
+      }
+      if (q < so.optimiseBelowScaledJacobian) {
+        std::vector<int> freeVertices;
+        for (int v = firstNewVertex[b]; v < firstNewVertex[b + 1]; ++v) freeVertices.push_back(v);
+        const std::vector<std::array<int, 4>> blockQuads(mesh.quads.begin() + grid.firstQuad,
+                                                         mesh.quads.begin() + grid.firstQuad + grid.quads);
+        const PatchOptimisation u = untangleAndSmooth(mesh.vertices, blockQuads, freeVertices, so);
+        q = u.minAfter;
+        grid.optimiserMoves = u.moves;
+        if (q < so.optimiseBelowScaledJacobian) {
+          const PatchOptimisation r = optimiseMinScaledJacobian(mesh.vertices, blockQuads, freeVertices, so);
+          grid.optimiserMoves += r.moves;
+          q = r.minAfter;
+        }
+      }
+    }
+    grid.minScaledJacobian = q;
+    if (q <= 0) {
+      int inverted = 0, worst = grid.firstQuad;
+      double worstQ = 1;
+      for (int k = grid.firstQuad; k < grid.firstQuad + grid.quads; ++k) {
+        const double s = quadSJ(mesh.vertices, mesh.quads[k]);
+        if (s <= 0) ++inverted;
+        if (s < worstQ) {
+          worstQ = s;
+          worst = k;
+        }
+      }
+      Eigen::Vector2d at(0, 0);
+      for (int v : mesh.quads[worst]) at += mesh.vertices[v] / 4.0;
+      std::ostringstream m;
+      m << "quad mesh: block " << b << " (domain " << layout.blocks[b].domain << ", "
+        << (grid.threeSided ? "three" : "four") << "-sided) has " << inverted
+        << " inverted quad(s) after smoothing; worst scaled Jacobian " << worstQ << " at (" << at.x() << ", "
+        << at.y() << ")" << (so.enabled ? "" : " (smoothing disabled)");
+      throw std::runtime_error(m.str());
+    }
+  }
+  mesh.timingsMs.smooth = msSince(t);
+
+  // 5. Curve tags, boundary edges expected by the layout, quality.
+  t = Clock::now();
+  mesh.vertexCurve.assign(mesh.vertices.size(), -1);
+  std::copy(disc.pointCurve.begin(), disc.pointCurve.end(), mesh.vertexCurve.begin());
+  std::vector<int> sideUses(layout.edges.size(), 0);
+  for (const Block& block : layout.blocks)
+    for (const BlockSide& side : block.sides)
+      for (int e : side.edges) ++sideUses[e];
+  std::vector<std::array<int, 2>> expectedBoundary;
+  for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+    const std::vector<int>& ev = disc.edgeVertices[e];
+    if (ev.empty()) continue;
+    if (sideUses[e] > 2)
+      mesh.warnings.push_back("quad mesh: layout edge " + std::to_string(e) + " bounds " +
+                              std::to_string(sideUses[e]) + " block sides (at most 2 expected)");
+    for (std::size_t k = 0; k + 1 < ev.size(); ++k) {
+      if (sideUses[e] == 1) expectedBoundary.push_back({ev[k], ev[k + 1]});
+      if (layout.edges[e].curve >= 0)
+        mesh.curveSegments.push_back({{ev[k], ev[k + 1]}, layout.edges[e].curve, static_cast<int>(e)});
+    }
+  }
+  mesh.quality = measureQuadQuality(mesh.vertices, mesh.quads, mesh.quadDomain, expectedBoundary);
+  mesh.timingsMs.quality = msSince(t);
+  mesh.timingsMs.total = msSince(start);
+  return mesh;
+}
+
+}  // namespace crossquad

@@ -1,0 +1,78 @@
+// The block-structured quad mesh of a block layout (paper section 4), in order:
+//   interval assignment (interval_assignment.hpp) -> points on every layout edge,
+//   once, snapped onto the exact curves (edge_discretisation.hpp) -> one Coons patch
+//   per four-sided block, three patches per three-sided block (transfinite_
+//   interpolation.hpp, three_sided_block.hpp) -> smoothing of the blocks that fold or
+//   are poor (smoothing.hpp) -> the no-inversion check -> quality (quad_quality.hpp).
+// One global vertex array: layout nodes, then edge interiors, then block interiors;
+// a vertex on a shared edge exists once because the edge is discretised once, so the
+// mesh conforms by construction (no merging by tolerance).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "layout/block_layout.hpp"
+#include "quad/edge_discretisation.hpp"
+#include "quad/quad_quality.hpp"
+#include "quad/smoothing.hpp"
+
+namespace crossquad {
+
+struct QuadMeshOptions {
+  double size = 0;                  ///< target quad edge length (> 0)
+  std::vector<double> curveSizes;   ///< by input curve index; 0 or absent = unset
+  std::vector<double> domainSizes;  ///< by domain index; 0 or absent = unset
+  double sizeTolerance = 0.3;       ///< see IntervalAssignmentOptions
+  int maxBranchNodes = 20000;
+  SnapToCurves snapToCurves;        ///< optional, called once with every point on a curve
+  SmoothingOptions smoothing;
+};
+
+/// What was done to one block.
+struct BlockGrid {
+  int block = -1, domain = -1;
+  bool threeSided = false;
+  std::array<int, 2> size{0, 0};      ///< four-sided: segments along side 0 (and 2), side 1 (and 3)
+  std::array<int, 3> spokes{0, 0, 0};  ///< three-sided: s_a, s_b, s_c
+  int firstQuad = 0, quads = 0;        ///< its quads are [firstQuad, firstQuad + quads)
+  double minScaledJacobianInterpolated = 0;  ///< after the interpolation
+  double minScaledJacobian = 0;              ///< final
+  bool smoothed = false;
+  int winslowIterations = 0;  ///< 0 when Winslow was not run or not kept
+  int optimiserMoves = 0;
+};
+
+/// A mesh edge along a boundary or interface curve (for the .msh 1D elements).
+struct CurveSegment {
+  std::array<int, 2> vertices{-1, -1};
+  int curve = -1;
+  int layoutEdge = -1;
+};
+
+struct QuadMeshTimings {
+  double intervals = 0, discretise = 0, interpolate = 0, smooth = 0, quality = 0, total = 0;  ///< milliseconds
+};
+
+struct QuadMesh {
+  std::vector<Eigen::Vector2d> vertices;
+  std::vector<std::array<int, 4>> quads;  ///< counter-clockwise vertex indices
+  std::vector<int> quadBlock, quadDomain;
+  std::vector<int> vertexCurve;  ///< per vertex: its curve, -1 off curves and at corners of several curves
+  std::vector<CurveSegment> curveSegments;
+  std::vector<int> edgeSegments;  ///< per layout edge (interval assignment)
+  std::vector<BlockGrid> blockGrids;  ///< per block
+  QuadQuality quality;
+  std::vector<std::string> warnings;
+  QuadMeshTimings timingsMs;
+};
+
+/// Throws std::invalid_argument for bad options or a malformed layout (the message
+/// names the block) and std::runtime_error when no balanced interval assignment
+/// exists or a quad is still inverted after smoothing (naming the block and where).
+QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options);
+
+}  // namespace crossquad

@@ -1,0 +1,297 @@
+#include "quad/smoothing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "quad/quad_quality.hpp"
+
+namespace crossquad {
+
+int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const SmoothingOptions& options) {
+  if (M < 2 || N < 2) return 0;
+  auto at = [&](int i, int j) -> Eigen::Vector2d& { return grid[static_cast<std::size_t>(j) * (M + 1) + i]; };
+  double spacing = 0;
+  for (int i = 0; i < M; ++i) spacing += (at(i + 1, 0) - at(i, 0)).norm() + (at(i + 1, N) - at(i, N)).norm();
+  for (int j = 0; j < N; ++j) spacing += (at(0, j + 1) - at(0, j)).norm() + (at(M, j + 1) - at(M, j)).norm();
+  spacing /= 2.0 * (M + N);
+  const double stop = options.winslowTolerance * spacing;
+  int it = 0;
+  for (; it < options.winslowIterations; ++it) {
+    double maxMove = 0;
+    for (int j = 1; j < N; ++j)
+      for (int i = 1; i < M; ++i) {
+        const Eigen::Vector2d xi = 0.5 * (at(i + 1, j) - at(i - 1, j));
+        const Eigen::Vector2d eta = 0.5 * (at(i, j + 1) - at(i, j - 1));
+        const double alpha = eta.squaredNorm(), beta = xi.dot(eta), gamma = xi.squaredNorm();
+        const double denom = 2.0 * (alpha + gamma);
+        if (!(denom > 0)) continue;
+        const Eigen::Vector2d cross =
+            0.25 * (at(i + 1, j + 1) - at(i + 1, j - 1) - at(i - 1, j + 1) + at(i - 1, j - 1));
+        const Eigen::Vector2d next =
+            (alpha * (at(i + 1, j) + at(i - 1, j)) + gamma * (at(i, j + 1) + at(i, j - 1)) - 2.0 * beta * cross) /
+            denom;
+        maxMove = std::max(maxMove, (next - at(i, j)).norm());
+        at(i, j) = next;
+      }
+    if (maxMove < stop) {
+      ++it;
+      break;
+    }
+  }
+  return it;
+}
+
+namespace {
+
+// Local structure shared by the vertex optimisers: for each free vertex, its quads,
+// its edge neighbours and the free vertices that share a quad with it.
+struct PatchAdjacency {
+  std::unordered_map<int, int> local;
+  std::vector<std::vector<int>> incident, neighbours, touching;
+  PatchAdjacency(const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices) {
+    const std::size_t nf = freeVertices.size();
+    for (std::size_t k = 0; k < nf; ++k) local[freeVertices[k]] = static_cast<int>(k);
+    incident.resize(nf);
+    neighbours.resize(nf);
+    touching.resize(nf);
+    for (std::size_t q = 0; q < quads.size(); ++q)
+      for (int c = 0; c < 4; ++c) {
+        auto it = local.find(quads[q][c]);
+        if (it == local.end()) continue;
+        incident[it->second].push_back(static_cast<int>(q));
+        neighbours[it->second].push_back(quads[q][(c + 1) % 4]);
+        neighbours[it->second].push_back(quads[q][(c + 3) % 4]);
+      }
+    for (std::size_t k = 0; k < nf; ++k) {
+      for (int q : incident[k])
+        for (int v : quads[q]) {
+          auto it = local.find(v);
+          if (it != local.end() && it->second != static_cast<int>(k)) touching[k].push_back(it->second);
+        }
+      for (auto* list : {&neighbours[k], &touching[k]}) {
+        std::sort(list->begin(), list->end());
+        list->erase(std::unique(list->begin(), list->end()), list->end());
+      }
+    }
+  }
+};
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+}  // namespace
+
+PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
+                                    const std::vector<std::array<int, 4>>& quads,
+                                    const std::vector<int>& freeVertices, const SmoothingOptions& options) {
+  PatchOptimisation result;
+  auto quadQuality = [&](int q) {
+    const auto& v = quads[q];
+    return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
+  };
+  double before = 1;
+  for (std::size_t q = 0; q < quads.size(); ++q) before = std::min(before, quadQuality(static_cast<int>(q)));
+  result.minBefore = result.minAfter = before;
+  if (freeVertices.empty() || quads.empty()) return result;
+  const PatchAdjacency adj(quads, freeVertices);
+  const std::size_t nf = freeVertices.size();
+
+  // Sum over the corners of the quads around vertex k of (|e1|^2 + |e2|^2) / (2 h(a)),
+  // a = cross(e1, e2), h(a) = (a + sqrt(a^2 + 4 delta^2)) / 2: the inverse mean ratio
+  // of the corner, a barrier at a = 0 when delta = 0 (+inf for a <= 0).
+  auto objective = [&](std::size_t k, double delta) {
+    double f = 0;
+    for (int q : adj.incident[k]) {
+      const auto& v = quads[q];
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector2d& p = positions[v[c]];
+        const Eigen::Vector2d e1 = positions[v[(c + 1) % 4]] - p, e2 = positions[v[(c + 3) % 4]] - p;
+        const double a = cross2(e1, e2);
+        const double h = 0.5 * (a + std::sqrt(a * a + 4 * delta * delta));
+        if (!(h > 0)) return std::numeric_limits<double>::infinity();
+        f += (e1.squaredNorm() + e2.squaredNorm()) / (2 * h);
+      }
+    }
+    return f;
+  };
+
+  std::vector<char> active(nf, 1), nextActive(nf, 0);
+  for (int sweep = 0; sweep < options.untangleSweeps; ++sweep) {
+    int moved = 0;
+    std::fill(nextActive.begin(), nextActive.end(), 0);
+    for (std::size_t k = 0; k < nf; ++k) {
+      if (!active[k] || adj.neighbours[k].empty()) continue;
+      const int v = freeVertices[k];
+      const Eigen::Vector2d x0 = positions[v];
+      double edge = 0, minCross = std::numeric_limits<double>::infinity();
+      for (int n : adj.neighbours[k]) edge += (positions[n] - x0).norm();
+      edge /= adj.neighbours[k].size();
+      if (!(edge > 0)) continue;
+      std::vector<char> wasValid(adj.incident[k].size());
+      for (std::size_t i = 0; i < adj.incident[k].size(); ++i) {
+        const auto& qv = quads[adj.incident[k][i]];
+        for (int c = 0; c < 4; ++c)
+          minCross = std::min(minCross, cross2(positions[qv[(c + 1) % 4]] - positions[qv[c]],
+                                               positions[qv[(c + 3) % 4]] - positions[qv[c]]));
+        wasValid[i] = quadQuality(adj.incident[k][i]) > 0;
+      }
+      // Regularise only where a corner is inverted or flat (Escobar et al. 2003).
+      const double eps = 1e-3 * edge * edge;
+      const double delta = minCross < eps ? std::sqrt(eps * (eps - minCross)) : 0.0;
+      const double f0 = objective(k, delta);
+      if (!std::isfinite(f0)) continue;
+
+      // Newton step on the 2 x 2 problem, derivatives by central differences.
+      const double hstep = 1e-4 * edge;
+      auto fAt = [&](double dx, double dy) {
+        positions[v] = x0 + Eigen::Vector2d(dx, dy);
+        return objective(k, delta);
+      };
+      const double fxp = fAt(hstep, 0), fxm = fAt(-hstep, 0), fyp = fAt(0, hstep), fym = fAt(0, -hstep);
+      const double fpp = fAt(hstep, hstep), fpm = fAt(hstep, -hstep), fmp = fAt(-hstep, hstep),
+                   fmm = fAt(-hstep, -hstep);
+      positions[v] = x0;
+      Eigen::Vector2d g((fxp - fxm) / (2 * hstep), (fyp - fym) / (2 * hstep));
+      if (!g.allFinite() || g.norm() == 0) continue;
+      const double hxx = (fxp - 2 * f0 + fxm) / (hstep * hstep), hyy = (fyp - 2 * f0 + fym) / (hstep * hstep);
+      const double hxy = (fpp - fpm - fmp + fmm) / (4 * hstep * hstep);
+      const double det = hxx * hyy - hxy * hxy;
+      Eigen::Vector2d step;
+      if (std::isfinite(det) && hxx > 0 && det > 0)
+        step = -Eigen::Vector2d(hyy * g.x() - hxy * g.y(), hxx * g.y() - hxy * g.x()) / det;
+      else
+        step = -g * (0.1 * edge / g.norm());
+      if (step.norm() > edge) step *= edge / step.norm();  // a trust region of one edge
+
+      bool accepted = false;
+      double t = 1;
+      for (int ls = 0; ls < options.lineSearchSteps; ++ls, t *= 0.5) {
+        positions[v] = x0 + t * step;
+        const double f = objective(k, delta);
+        if (!(f < f0)) continue;
+        // Guard: a quad that was valid must stay valid.
+        bool ok = true;
+        for (std::size_t i = 0; i < adj.incident[k].size() && ok; ++i)
+          if (wasValid[i] && !(quadQuality(adj.incident[k][i]) > 0)) ok = false;
+        if (ok) {
+          accepted = true;
+          break;
+        }
+      }
+      if (!accepted) {
+        positions[v] = x0;
+        continue;
+      }
+      ++result.moves;
+      if ((positions[v] - x0).norm() > options.untangleTolerance * edge) {
+        ++moved;
+        nextActive[k] = 1;
+        for (int n : adj.touching[k]) nextActive[n] = 1;
+      }
+    }
+    result.sweeps = sweep + 1;
+    active.swap(nextActive);
+    if (moved == 0) break;
+  }
+  double after = 1;
+  for (std::size_t q = 0; q < quads.size(); ++q) after = std::min(after, quadQuality(static_cast<int>(q)));
+  result.minAfter = after;
+  return result;
+}
+
+PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positions,
+                                            const std::vector<std::array<int, 4>>& quads,
+                                            const std::vector<int>& freeVertices, const SmoothingOptions& options) {
+  PatchOptimisation result;
+  auto quadQuality = [&](int q) {
+    const auto& v = quads[q];
+    return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
+  };
+  double before = 1;
+  for (std::size_t q = 0; q < quads.size(); ++q) before = std::min(before, quadQuality(static_cast<int>(q)));
+  result.minBefore = result.minAfter = before;
+  if (freeVertices.empty() || quads.empty()) return result;
+
+  const PatchAdjacency adj(quads, freeVertices);
+  const std::size_t nf = freeVertices.size();
+  const auto& neighbours = adj.neighbours;
+  const auto& touching = adj.touching;
+  auto localMin = [&](std::size_t k) {
+    double m = 1;
+    for (int q : adj.incident[k]) m = std::min(m, quadQuality(q));
+    return m;
+  };
+
+  std::vector<char> active(nf, 1), nextActive(nf, 0);
+  for (int sweep = 0; sweep < options.optimiserSweeps; ++sweep) {
+    int moved = 0;
+    std::fill(nextActive.begin(), nextActive.end(), 0);
+    for (std::size_t k = 0; k < nf; ++k) {
+      if (!active[k]) continue;
+      const int v = freeVertices[k];
+      const double q0 = localMin(k);
+      if (q0 >= options.optimiseBelowScaledJacobian || neighbours[k].empty()) continue;
+      const Eigen::Vector2d x0 = positions[v];
+      double edge = 0;
+      Eigen::Vector2d centroid(0, 0);
+      for (int n : neighbours[k]) {
+        edge += (positions[n] - x0).norm();
+        centroid += positions[n];
+      }
+      edge /= neighbours[k].size();
+      centroid /= static_cast<double>(neighbours[k].size());
+      if (!(edge > 0)) continue;
+
+      // Gradient of the active (worst) piece by central differences.
+      const double eps = 1e-6 * edge;
+      Eigen::Vector2d grad;
+      for (int d = 0; d < 2; ++d) {
+        positions[v] = x0;
+        positions[v][d] += eps;
+        const double plus = localMin(k);
+        positions[v][d] -= 2 * eps;
+        const double minus = localMin(k);
+        grad[d] = (plus - minus) / (2 * eps);
+      }
+      positions[v] = x0;
+
+      // A move must raise the local minimum by at least minImprovement.
+      double bestQ = q0 + options.minImprovement;
+      Eigen::Vector2d bestX = x0;
+      bool improved = false;
+      auto search = [&](const Eigen::Vector2d& step) {
+        double s = 1;
+        for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
+          positions[v] = x0 + s * step;
+          const double q = localMin(k);
+          if (q > bestQ) {
+            bestQ = q;
+            bestX = positions[v];
+            improved = true;
+            break;
+          }
+        }
+        positions[v] = x0;
+      };
+      search(centroid - x0);
+      if (grad.norm() > 0) search(0.5 * edge * grad.normalized());
+      if (improved) {
+        positions[v] = bestX;
+        ++moved;
+        ++result.moves;
+        nextActive[k] = 1;
+        for (int n : touching[k]) nextActive[n] = 1;
+      }
+    }
+    result.sweeps = sweep + 1;
+    active.swap(nextActive);
+    if (moved == 0) break;
+  }
+  double after = 1;
+  for (std::size_t q = 0; q < quads.size(); ++q) after = std::min(after, quadQuality(static_cast<int>(q)));
+  result.minAfter = after;
+  return result;
+}
+
+}  // namespace crossquad

@@ -1,0 +1,77 @@
+// Smoothing of a block whose transfinite interpolation folds or gives poor quads
+// (curved sides, concave blocks). Both smoothers keep the grid structure (they move
+// vertices, never change connectivity) and the block boundary (fixed).
+//
+// 1. Winslow (elliptic) smoothing of a structured grid: Gauss-Seidel on
+//      alpha x_ii - 2 beta x_ij + gamma x_jj = 0,
+//      alpha = |x_j|^2, beta = x_i . x_j, gamma = |x_i|^2
+//    (Thompson, Warsi, Mastin, "Numerical grid generation", eq. 6-10). Its
+//    continuous map is the inverse of a harmonic map onto the (convex) parameter
+//    square, one to one by the Rado-Kneser-Choquet theorem, which is why it unfolds
+//    concave blocks. Not monotone in the discrete quality: the caller keeps its
+//    result only when the block's minimum scaled Jacobian improves.
+// 2. Simultaneous untangling and smoothing (untangleAndSmooth below).
+// 3. A guarded optimisation of the minimum scaled Jacobian, vertex by vertex
+//    (Gauss-Seidel sweeps): for each free vertex the candidates are its Laplacian
+//    position and a step along the gradient of the worst incident corner, each with
+//    a backtracking line search; a move is taken only when it raises the minimum
+//    scaled Jacobian of the quads around the vertex. The block's minimum can
+//    therefore never decrease, and no valid quad ever becomes inverted. Works on any
+//    quad patch (three-sided blocks too) and untangles (it maximises the minimum
+//    also when it is negative).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace crossquad {
+
+struct SmoothingOptions {
+  bool enabled = true;
+  /// A block whose minimum scaled Jacobian after interpolation is below this is smoothed.
+  double smoothBelowScaledJacobian = 0.3;
+  int winslowIterations = 500;
+  /// Winslow stops when no vertex moves more than this times the mean grid spacing.
+  double winslowTolerance = 1e-6;
+  int untangleSweeps = 50;
+  /// A vertex stays active while it moves more than this times its mean edge length.
+  double untangleTolerance = 1e-3;
+  int optimiserSweeps = 200;
+  /// The optimiser moves the vertices that touch a quad whose scaled Jacobian is below this.
+  double optimiseBelowScaledJacobian = 0.5;
+  int lineSearchSteps = 12;  ///< backtracking halvings
+  /// A move must raise the minimum scaled Jacobian around its vertex by this much.
+  double minImprovement = 1e-4;
+};
+
+/// Structured grid, node (i, j) at j (M + 1) + i; the boundary nodes are not moved.
+/// Returns the number of iterations made.
+int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const SmoothingOptions& options);
+
+struct PatchOptimisation {
+  double minBefore = 0, minAfter = 0;  ///< minimum scaled Jacobian over the patch
+  int sweeps = 0, moves = 0;
+};
+
+/// Simultaneous untangling and smoothing (Escobar, Rodriguez, Montenegro, Montero,
+/// Gonzalez-Yuste 2003, for quads): each free vertex in turn takes a Newton step (with
+/// backtracking) on the sum over its quads' corners of (|e1|^2 + |e2|^2) / (2 h(a)),
+/// a = cross(e1, e2), h(a) = (a + sqrt(a^2 + 4 delta^2)) / 2, the inverse mean ratio of
+/// the corner. delta = 0 where every corner around the vertex is valid (then the
+/// objective is a barrier: no step can invert a corner) and > 0 around inverted
+/// corners, so that they can be moved out; a step that would make a valid quad
+/// inverted is refused in all cases.
+PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
+                                    const std::vector<std::array<int, 4>>& quads,
+                                    const std::vector<int>& freeVertices, const SmoothingOptions& options);
+
+/// Moves the `freeVertices` of `positions` (global vertex array) to raise the
+/// minimum scaled Jacobian of `quads` (counter-clockwise, global indices). Never
+/// lowers the minimum over the quads around any moved vertex.
+PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positions,
+                                            const std::vector<std::array<int, 4>>& quads,
+                                            const std::vector<int>& freeVertices, const SmoothingOptions& options);
+
+}  // namespace crossquad

@@ -1,0 +1,60 @@
+#include "quad/three_sided_block.hpp"
+
+#include <stdexcept>
+
+#include "quad/transfinite_interpolation.hpp"
+
+namespace crossquad {
+namespace {
+
+std::vector<int> slice(const std::vector<int>& v, int from, int to) {  // inclusive
+  return std::vector<int>(v.begin() + from, v.begin() + to + 1);
+}
+
+std::vector<int> reversed(std::vector<int> v) { return std::vector<int>(v.rbegin(), v.rend()); }
+
+}  // namespace
+
+ThreeSidedMesh meshThreeSidedBlock(const std::array<std::vector<int>, 3>& sides, const std::array<int, 3>& spokes,
+                                   std::vector<Eigen::Vector2d>& positions,
+                                   std::vector<std::array<int, 4>>& quads) {
+  for (int i = 0; i < 3; ++i) {
+    const int want = spokes[(i + 1) % 3] + spokes[(i + 2) % 3];
+    if (spokes[i] < 1 || static_cast<int>(sides[i].size()) != want + 1)
+      throw std::invalid_argument("meshThreeSidedBlock: side totals must be a = s_b + s_c, b = s_c + s_a, c = s_a + s_b");
+  }
+  const std::array<int, 3> splitAt{spokes[2], spokes[0], spokes[1]};  // Ma after s_c, Mb after s_a, Mc after s_b
+  std::array<int, 3> split;
+  for (int i = 0; i < 3; ++i) split[i] = sides[i][splitAt[i]];
+
+  ThreeSidedMesh out;
+  const Eigen::Vector2d centre = (positions[split[0]] + positions[split[1]] + positions[split[2]]) / 3.0;
+  out.centre = static_cast<int>(positions.size());
+  positions.push_back(centre);
+  for (int i = 0; i < 3; ++i) {
+    const int n = spokes[i];
+    std::vector<int>& s = out.spokes[i];
+    s.push_back(out.centre);
+    const Eigen::Vector2d end = positions[split[i]];
+    for (int k = 1; k < n; ++k) {
+      s.push_back(static_cast<int>(positions.size()));
+      positions.push_back(centre + (end - centre) * (static_cast<double>(k) / n));
+    }
+    s.push_back(split[i]);
+  }
+  // Patch at corner k: from corner k along side k to its split point, the spoke of
+  // side k back to O, the spoke of side k-1 out to its split point, and the rest of
+  // side k-1 to corner k.
+  for (int k = 0; k < 3; ++k) {
+    const int prev = (k + 2) % 3;
+    const std::array<std::vector<int>, 4> patchSides{
+        slice(sides[k], 0, splitAt[k]), reversed(out.spokes[k]), out.spokes[prev],
+        slice(sides[prev], splitAt[prev], static_cast<int>(sides[prev].size()) - 1)};
+    const std::size_t before = quads.size();
+    meshQuadPatch(patchSides, positions, quads);
+    out.patchQuads[k] = static_cast<int>(quads.size() - before);
+  }
+  return out;
+}
+
+}  // namespace crossquad

@@ -1,0 +1,139 @@
+// The pipeline stage by stage, for teaching views and for callers that want to look
+// at (or stop after) any step: each call runs one stage of the paper on the result of
+// the previous one and keeps it. `Mesher.mesh` is these calls in order.
+import { findGeometricCorners, type GeometricCorner } from './analysis/corners.js';
+import { projectPointsToCurves } from './analysis/project_to_curve.js';
+import type { CrossquadModule } from './core/load_module.js';
+import {
+  Session,
+  type CoreField,
+  type CoreLayout,
+  type CoreQuadMesh,
+  type CoreSingularities,
+  type FieldIterationInfo,
+  type FieldSolveOptions,
+} from './core/session.js';
+import { InputError } from './errors.js';
+import type { Geometry } from './geometry/types.js';
+import { triangulate } from './triangulation/triangulate.js';
+import type { Triangulation } from './triangulation/types.js';
+import type { CoreMeshInput, CoreMeshSummary } from '../../build-wasm/crossquad.mjs';
+
+export type MeshMode = 'joint' | 'separate';
+
+export interface ResolvedMeshOptions {
+  size: number;
+  backgroundSize: number;
+  mode: MeshMode;
+}
+
+/** The flat arrays the core takes (no call per element). */
+export function coreMeshInput(geometry: Geometry, t: Triangulation): CoreMeshInput {
+  return {
+    positions: t.positions,
+    triangles: t.triangles,
+    triangleDomain: t.triangleDomain,
+    constrainedEdges: t.constrainedEdges,
+    constrainedEdgeCurve: t.constrainedEdgeCurve,
+    tangentVertex: t.tangentVertex,
+    tangentCurve: t.tangentCurve,
+    tangentDirection: t.tangentDirection,
+    cornerVertices: t.cornerVertices,
+    domainCount: geometry.domains.length,
+    curveCount: geometry.curves.length,
+  };
+}
+
+function sizesOf(items: readonly { size: number | undefined }[]): Float64Array {
+  return Float64Array.from(items, (item) => item.size ?? 0);
+}
+
+/** Milliseconds each stage took. */
+export type StageTimings = Partial<Record<'triangulate' | 'mesh' | 'field' | 'singularities' | 'separatrices' | 'layout' | 'quads', number>>;
+
+export class PipelineRun {
+  readonly geometry: Geometry;
+  readonly options: ResolvedMeshOptions;
+  readonly corners: GeometricCorner[];
+  readonly timingsMs: StageTimings = {};
+  triangulation?: Triangulation;
+  coreSummary?: CoreMeshSummary;
+  field?: CoreField;
+  singularities?: CoreSingularities;
+  layout?: CoreLayout;
+  quads?: CoreQuadMesh;
+  private readonly module: CrossquadModule;
+  private session?: Session;
+
+  constructor(module: CrossquadModule, geometry: Geometry, options: ResolvedMeshOptions) {
+    this.module = module;
+    this.geometry = geometry;
+    this.options = options;
+    this.corners = findGeometricCorners(geometry);
+  }
+
+  private timed<T>(stage: keyof StageTimings, body: () => T): T {
+    const start = performance.now();
+    const result = body();
+    this.timingsMs[stage] = Math.round((performance.now() - start) * 100) / 100;
+    return result;
+  }
+
+  private get core(): Session {
+    if (!this.session) throw new InputError('triangulate() must run before the core stages');
+    return this.session;
+  }
+
+  /** The background triangulation T_h (paper 1.2), checked by the core. */
+  triangulate(): Triangulation {
+    this.dispose();
+    const t = this.timed('triangulate', () => triangulate(this.geometry, { size: this.options.backgroundSize }));
+    this.triangulation = t;
+    this.session = this.timed('mesh', () => new Session(this.module, coreMeshInput(this.geometry, t)));
+    this.coreSummary = this.session.summary;
+    return t;
+  }
+
+  /** Section 2: the unit representation field; `onIteration` sees every normalisation iteration. */
+  solveField(options: FieldSolveOptions = {}, onIteration?: (info: FieldIterationInfo) => boolean | void): CoreField {
+    this.field = this.timed('field', () => this.core.solveField(options, onIteration));
+    return this.field;
+  }
+
+  /** Section 3.1: singularities (valence 3 and 5), concave corners, boundary winding checks. */
+  findSingularities(): CoreSingularities {
+    this.singularities = this.timed('singularities', () => this.core.findSingularities());
+    return this.singularities;
+  }
+
+  /** Sections 3.2 and 3.3: separatrices traced from every singularity and concave corner, and the blocks. */
+  partition(): CoreLayout {
+    const layout = this.timed('layout', () => this.core.buildLayout({ mode: this.options.mode }));
+    this.timingsMs.separatrices = Math.round(layout.secondsSeparatrices * 1e5) / 100;
+    this.layout = layout;
+    return layout;
+  }
+
+  /** The layout drawn as SVG (after partition). */
+  layoutSvg(): string {
+    return this.core.layoutSvg();
+  }
+
+  /** Section 4: the conforming block-structured quad mesh, boundary points on the exact curves. */
+  meshBlocks(): CoreQuadMesh {
+    const curves = this.geometry.curves;
+    this.quads = this.timed('quads', () =>
+      this.core.meshBlocks(
+        { size: this.options.size, curveSizes: sizesOf(curves), domainSizes: sizesOf(this.geometry.domains) },
+        (curveOfPoint, points) => projectPointsToCurves(curves, curveOfPoint, points),
+      ),
+    );
+    return this.quads;
+  }
+
+  /** Frees the WebAssembly memory of the core session (results already returned stay valid). */
+  dispose(): void {
+    this.session?.dispose();
+    this.session = undefined;
+  }
+}

@@ -1,0 +1,110 @@
+// Builds the report (CONTRACT.md section 3) from whatever stages of a run exist, so
+// that a failed run still reports the stages before the failure.
+import type { PipelineRun } from './pipeline_run.js';
+import type { Report } from './report.js';
+
+const round = (ms: number): number => Math.round(ms * 100) / 100;
+
+function warningsOf(run: PipelineRun): string[] {
+  const warnings: string[] = [];
+  const { field, singularities, layout, quads, triangulation, geometry } = run;
+  if (triangulation && triangulation.quality.obtuseOppositeConstrained > 0)
+    warnings.push(`${triangulation.quality.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
+  if (field && !field.converged)
+    warnings.push(
+      field.cancelled
+        ? `field normalisation cancelled after ${field.iterations} iterations`
+        : `field normalisation did not converge in ${field.iterations} iterations (last change ${field.finalMaxChange.toExponential(2)})`,
+    );
+  for (const loop of singularities?.loops ?? [])
+    if (!loop.resolved)
+      warnings.push(
+        `boundary loop ${loop.loop} of domain "${geometry.domains[loop.domain]?.id}" is under-resolved: the field winds ` +
+          `${loop.discreteWinding} times along it, the geometry says ${loop.geometricWinding}; use a smaller --background-size`,
+      );
+  for (const d of layout?.defects ?? [])
+    warnings.push(`layout: ${d.what} near (${d.x.toPrecision(4)}, ${d.y.toPrecision(4)})${d.repaired ? ' (repaired)' : ''}`);
+  for (const w of quads?.warnings ?? []) warnings.push(`quads: ${w}`);
+  return warnings;
+}
+
+export function buildReport(run: PipelineRun, totalMs: number): Report {
+  const { geometry, corners, triangulation, coreSummary, field, singularities, layout, quads } = run;
+  const domainId = (d: number): string => geometry.domains[d]?.id ?? String(d);
+  const report: Report = {
+    input: {
+      domains: geometry.domains.length,
+      curves: geometry.curves.length,
+      corners: corners.length,
+      concaveCorners: corners.filter((c) => c.concave).length,
+    },
+    options: run.options,
+    timingsMs: { ...run.timingsMs, total: round(totalMs) },
+    warnings: warningsOf(run),
+  };
+  if (triangulation && coreSummary) {
+    const h = run.options.backgroundSize;
+    report.triangulation = {
+      vertices: coreSummary.vertices,
+      triangles: coreSummary.triangles,
+      minAngleDeg: coreSummary.minAngleDeg,
+      p1MinAngleDeg: triangulation.quality.p1MinAngleDeg,
+      maxAngleDeg: coreSummary.maxAngleDeg,
+      minEdgeOverH: coreSummary.minEdgeLength / h,
+      maxEdgeOverH: coreSummary.maxEdgeLength / h,
+      obtuseOppositeConstrained: coreSummary.obtuseOppositeConstrained,
+      boundaryVertices: coreSummary.constrainedVertices,
+      constrainedEdges: coreSummary.constrainedEdges,
+      interfaceEdges: coreSummary.interfaceEdges,
+      refinementRounds: triangulation.quality.refinementRounds,
+    };
+  }
+  if (field)
+    report.field = {
+      iterations: field.iterations,
+      energyLinear: field.energyLinear,
+      energyFinal: field.energyFinal,
+      maxNormDeviation: field.maxNormDeviation,
+      linearSolves: field.linearSolves,
+      solver: field.solver,
+      converged: field.converged,
+    };
+  if (singularities)
+    report.singularities = {
+      valence3: singularities.valence3,
+      valence5: singularities.valence5,
+      list: singularities.singularities.map((s) => ({ x: s.x, y: s.y, valence: s.valence, domain: domainId(s.domain) })),
+      concaveCorners: singularities.concaveCorners.length,
+      boundaryResolved: singularities.boundaryResolved,
+    };
+  if (layout)
+    report.layout = {
+      blocks: layout.blocks.length,
+      threeSided: layout.threeSided,
+      separatrices: layout.separatrices.length,
+      defects: layout.defects.length,
+      unrepairedDefects: layout.defects.filter((d) => !d.repaired).length,
+      smallestBlockSideOverH: layout.smallestBlockSide / layout.h,
+    };
+  if (quads) {
+    const q = quads.quality;
+    report.quad = {
+      quads: q.quads,
+      triangles: q.triangles,
+      vertices: q.vertices,
+      irregularInterior: q.irregularInterior,
+      inverted: q.inverted,
+      conforming: q.conforming,
+      minAngleDeg: q.minAngleDeg,
+      scaledJacobian: q.scaledJacobian,
+      perDomain: Object.fromEntries(
+        q.domains.map((d) => [
+          domainId(d.domain),
+          { quads: d.quads, irregularInterior: d.irregularInterior, inverted: d.inverted, minAngleDeg: d.minAngleDeg, scaledJacobian: d.scaledJacobian },
+        ]),
+      ),
+      smoothedBlocks: quads.blockGrids.filter((b) => b.smoothed).length,
+    };
+  }
+  return report;
+}

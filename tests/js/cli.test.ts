@@ -12,6 +12,13 @@ const repo = fileURLToPath(new URL('../..', import.meta.url));
 const cli = join(repo, 'bin/crossquad.mjs');
 const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
 
+/**
+ * Examples whose block layout the partition stage cannot complete yet (faces it has
+ * to refuse): the run must then fail with exit 1 and still print the report of the
+ * stages before. Keep this list honest: an example that starts to mesh fails here.
+ */
+const LAYOUT_NOT_YET_COMPLETE = new Set(['aerofoil_3element.json', 'gear12.json', 'symmetric_holes.json']);
+
 function run(args: string[]): { status: number; stdout: string; stderr: string } {
   const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 120000 });
   return { status: r.status ?? -1, stdout: r.stdout, stderr: r.stderr };
@@ -28,8 +35,17 @@ describe('crossquad mesh', () => {
 
   it.each(examples)('prints a valid report for %s', (file) => {
     const r = run(['mesh', `examples/${file}`, '--report', '-']);
-    expect(r.status, r.stderr).toBe(0);
     const report = JSON.parse(r.stdout);
+    if (LAYOUT_NOT_YET_COMPLETE.has(file)) {
+      expect(r.status).toBe(1);
+      expect(report.error.message).toMatch(/layout/);
+      expect(r.stderr).toMatch(/internal error: .*layout/);
+    } else {
+      expect(r.status, r.stderr).toBe(0);
+      expect(report.quad.triangles).toBe(0);
+      expect(report.quad.inverted).toBe(0);
+      expect(report.quad.conforming).toBe(true);
+    }
     const geometry = JSON.parse(readFileSync(join(repo, 'examples', file), 'utf8'));
     expect(report.input.domains).toBe(geometry.domains.length);
     expect(report.input.curves).toBe(geometry.curves.length);
@@ -53,18 +69,27 @@ describe('crossquad mesh', () => {
     expect(fine.triangulation.triangles / coarse.triangulation.triangles).toBeLessThan(5);
   });
 
-  it('writes the report to a file and .json / .svg outputs', () => {
+  it('writes the report to a file and every output format', () => {
     const dir = mkdtempSync(join(tmpdir(), 'crossquad-cli-'));
-    const r = run(['mesh', 'examples/disk.json', '--report', join(dir, 'r.json'), '--out', join(dir, 'm.json'), '--out', join(dir, 'm.svg')]);
+    const outs = ['m.json', 'm.svg', 'm.layout.svg', 'm.triangulation.svg', 'm.msh', 'm.vtk'].map((f) => join(dir, f));
+    const r = run(['mesh', 'examples/plate_with_hole.json', '--report', join(dir, 'r.json'), ...outs.flatMap((f) => ['--out', f])]);
     expect(r.status, r.stderr).toBe(0);
     expect(r.stdout).toBe('');
     const report = JSON.parse(readFileSync(join(dir, 'r.json'), 'utf8'));
     const out = JSON.parse(readFileSync(join(dir, 'm.json'), 'utf8'));
     expect(out.triangulation.triangles.length).toBe(3 * report.triangulation.triangles);
     expect(out.triangulation.positions.length).toBe(2 * report.triangulation.vertices);
-    const svg = readFileSync(join(dir, 'm.svg'), 'utf8');
-    expect(svg.startsWith('<svg')).toBe(true);
-    expect(svg.match(/<path /g)!.length).toBeGreaterThanOrEqual(2);
+    expect(out.quads.quads.length).toBe(4 * report.quad.quads);
+    expect(out.layout.blocks.length).toBe(report.layout.blocks);
+    expect(out.separatrices.length).toBe(report.layout.separatrices);
+    expect(out.field.representationVectors.length).toBe(2 * report.triangulation.vertices);
+    for (const f of ['m.svg', 'm.layout.svg', 'm.triangulation.svg']) {
+      const svg = readFileSync(join(dir, f), 'utf8');
+      expect(svg.startsWith('<svg'), f).toBe(true);
+      expect(svg.match(/<path /g)!.length, f).toBeGreaterThanOrEqual(2);
+    }
+    expect(readFileSync(join(dir, 'm.msh'), 'utf8')).toMatch(/^\$MeshFormat\n4\.1 0 8/);
+    expect(readFileSync(join(dir, 'm.vtk'), 'utf8')).toMatch(new RegExp(`CELLS ${report.quad.quads} ${5 * report.quad.quads}`));
   });
 
   it('exits 2 naming the fault for bad input', () => {

@@ -1,15 +1,22 @@
-// Browser tests: the demo page and a Web Worker, in Debian's Chromium driven by
-// playwright-core, against the Vite dev server on localhost. Prints a screenshot path
-// and a closing "N passed, N failed" line; exits non-zero on any failure.
-import { existsSync, mkdirSync } from 'node:fs';
+// Browser tests: the demo page and the Web Worker mesher, in Debian's Chromium driven
+// by playwright-core, against the Vite dev server on localhost, and the static build
+// (vite build) served by a plain static file server. Saves screenshots into
+// build-e2e/ (and docs/demo.png with --screenshots), prints a closing
+// "browser: N passed, N failed" line and exits non-zero on any failure.
+// Usage: node tests/e2e/run.mjs [--screenshots] [--only=substring]
+import { existsSync, mkdirSync, readFileSync, copyFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 import { chromium } from 'playwright-core';
-import { createServer } from 'vite';
+import { build, createServer } from 'vite';
+
+import { serveStatic } from './static_server.mjs';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const outDir = `${repo}build-e2e`;
 mkdirSync(outDir, { recursive: true });
+const updateDocs = process.argv.includes('--screenshots');
+const only = process.argv.find((a) => a.startsWith('--only='))?.slice(7);
 
 // Debian's binary directly avoids the wrapper's extra flags (TOOLCHAIN.md P10).
 const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => existsSync(p));
@@ -31,17 +38,22 @@ const browser = await chromium.launch({
 });
 
 const results = [];
-async function test(name, body) {
-  const page = await browser.newPage({ viewport: { width: 1100, height: 700 } });
+async function test(name, body, viewport = { width: 1280, height: 800 }) {
+  if (only && !name.includes(only)) return;
+  const page = await browser.newPage({ viewport, acceptDownloads: true });
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  const started = Date.now();
   try {
     await body(page, errors);
     results.push({ name, ok: true });
-    console.log(`  ok   ${name}`);
+    console.log(`  ok   ${name} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
   } catch (error) {
     results.push({ name, ok: false });
+    await page.screenshot({ path: `${outDir}/failed-${results.length}.png` }).catch(() => {});
     console.log(`  FAIL ${name}: ${error instanceof Error ? error.message : error}${errors.length ? `\n       page errors: ${errors.join(' | ')}` : ''}`);
   } finally {
     await page.close();
@@ -52,67 +64,342 @@ function assert(condition, message) {
   if (!condition) throw new Error(message);
 }
 
-await test('demo page meshes the default example and draws it with three.js', async (page, errors) => {
-  await page.goto(base);
-  await page.waitForFunction(() => window.crossquadDemo && window.crossquadDemo.state !== 'loading', null, { timeout: 60000 });
-  const demo = await page.evaluate(() => ({
-    state: window.crossquadDemo.state,
-    example: window.crossquadDemo.example,
-    error: window.crossquadDemo.error,
-    report: window.crossquadDemo.result?.report,
-  }));
-  assert(demo.state === 'ready', `demo state ${demo.state}: ${demo.error}`);
-  assert(demo.example === 'plate_with_hole', `default example is ${demo.example}`);
-  assert(demo.report.triangulation.triangles > 1000, `only ${demo.report.triangulation.triangles} triangles`);
-  assert(demo.report.triangulation.minAngleDeg >= 20, `min angle ${demo.report.triangulation.minAngleDeg}`);
-  await page.screenshot({ path: `${outDir}/demo.png` });
-  // Count pixels of the domain fill colour (#cfe2f3) and of near-black boundary in the canvas.
-  const pixels = await page.evaluate(() => {
+const READY_TIMEOUT = 90000;
+
+/** Waits until the demo has finished a run (not busy) and returns its state. */
+async function settled(page, predicate = 'true') {
+  await page.waitForFunction(
+    `window.crossquadDemo && window.crossquadDemo.state !== 'loading' && !window.crossquadDemo.busy && (${predicate})`,
+    null,
+    { timeout: READY_TIMEOUT },
+  );
+  return page.evaluate(() => {
+    const d = window.crossquadDemo;
+    return {
+      state: d.state,
+      example: d.example,
+      error: d.error,
+      report: d.result?.report,
+      runs: { ...d.runs },
+      workersStarted: d.workersStarted,
+      firstMeshMs: d.firstMeshMs,
+      domains: d.result?.geometry.domains.map((x) => ({ id: x.id, loops: x.loops.length })),
+    };
+  });
+}
+
+/** Counts canvas pixels by class: domain fill (#cfe2f3), near-black, white, and a given colour. */
+async function pixelCounts(page, extra = []) {
+  // Two frames so the batched render has happened.
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  return page.evaluate((extra) => {
     const canvas = document.querySelector('#view canvas');
     const gl = canvas.getContext('webgl2');
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     const data = new Uint8Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, data);
-    let fill = 0, dark = 0, white = 0;
+    const near = (i, [r, g, b], tol = 14) => Math.abs(data[i] - r) < tol && Math.abs(data[i + 1] - g) < tol && Math.abs(data[i + 2] - b) < tol;
+    const out = { fill: 0, dark: 0, white: 0, teal: 0, total: w * h, extra: extra.map(() => 0) };
     for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
-      if (Math.abs(r - 0xcf) < 12 && Math.abs(g - 0xe2) < 12 && Math.abs(b - 0xf3) < 12) fill++;
-      else if (r < 60 && g < 60 && b < 60) dark++;
-      else if (r > 250 && g > 250 && b > 250) white++;
+      if (data[i + 1] - data[i] > 40 && data[i + 2] - data[i] > 40 && data[i] < 150) out.teal++;
+      if (near(i, [0xcf, 0xe2, 0xf3], 12)) out.fill++;
+      else if (data[i] < 70 && data[i + 1] < 70 && data[i + 2] < 70) out.dark++;
+      else if (data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250) out.white++;
+      extra.forEach((c, k) => near(i, c, 40) && out.extra[k]++);
     }
-    return { fill, dark, white, total: w * h };
-  });
-  assert(pixels.fill > 0.1 * pixels.total, `domain fill covers only ${pixels.fill} of ${pixels.total} pixels`);
-  assert(pixels.dark > 500, `boundary lines: only ${pixels.dark} dark pixels`);
+    return out;
+  }, extra);
+}
+
+async function toggleLayer(page, name, on) {
+  await page.setChecked(`#layer-${name}`, on);
+}
+
+/** The background stage on its own: triangles, edges and the field, no quads on top. */
+async function showBackgroundStage(page) {
+  for (const [name, on] of Object.entries({ quads: false, quadEdges: false, triangles: true, triangleEdges: true, crosses: true, singularities: true }))
+    await toggleLayer(page, name, on);
+}
+
+// ---------------------------------------------------------------------------
+await test('demo page meshes the default example and draws it with three.js', async (page, errors) => {
+  await page.goto(base);
+  const demo = await settled(page);
+  assert(demo.state === 'ready', `demo state ${demo.state}: ${demo.error}`);
+  assert(demo.example === 'plate_with_hole', `default example is ${demo.example}`);
+  assert(demo.report.triangulation.triangles > 1000, `only ${demo.report.triangulation.triangles} triangles`);
+  assert(demo.report.triangulation.minAngleDeg >= 20, `min angle ${demo.report.triangulation.minAngleDeg}`);
+  assert(demo.report.singularities && demo.report.singularities.valence5 >= 1, 'no singularities found for the plate with a hole');
+  await page.screenshot({ path: `${outDir}/demo.png` });
+  const quads = await page.evaluate(() => !!window.crossquadDemo.result.quads);
+  if (quads) {
+    // Good quads (scaled Jacobian near 1) are blue-green in the colour map.
+    const q = await pixelCounts(page);
+    assert(q.teal > 0.05 * q.total, `quad layer: only ${q.teal} blue-green (good Jacobian) pixels of ${q.total}`);
+    assert(q.fill < 0.01 * q.total, `the quads do not cover the triangles: ${q.fill} fill pixels`);
+  }
+  await showBackgroundStage(page);
+  const pixels = await pixelCounts(page);
+  assert(pixels.fill > 0.08 * pixels.total, `domain fill covers only ${pixels.fill} of ${pixels.total} pixels`);
+  assert(pixels.dark > 2000, `boundary lines and crosses: only ${pixels.dark} dark pixels`);
   assert(pixels.white > 0.05 * pixels.total, `hole and margin: only ${pixels.white} white pixels`);
+  const legend = await page.textContent('#legend');
+  assert(/valence 3/.test(legend) && /valence 5/.test(legend), `legend: "${legend}"`);
+  const figures = await page.textContent('#figures');
+  assert(/triangles/.test(figures) && /valence 3 \/ 5/.test(figures), 'report figures panel is missing figures');
+  console.log(`       first mesh ${demo.firstMeshMs} ms after page start; ${demo.report.triangulation.triangles} triangles`);
   assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
 });
 
-await test('demo page shows a clear error for a bad size and recovers', async (page) => {
+await test('layers switch on and off (pixels change)', async (page) => {
+  await page.goto(base);
+  await settled(page, "window.crossquadDemo.state === 'ready'");
+  await showBackgroundStage(page);
+  const cross = [0x26, 0x32, 0x38];
+  const all = await pixelCounts(page, [cross]);
+  await toggleLayer(page, 'triangles', false);
+  const noFill = await pixelCounts(page);
+  assert(noFill.fill < 0.1 * all.fill, `fill pixels ${all.fill} -> ${noFill.fill} with the triangle layer off`);
+  await toggleLayer(page, 'triangles', true);
+  const back = await pixelCounts(page);
+  assert(Math.abs(back.fill - all.fill) < 0.02 * all.fill, `fill pixels not restored: ${all.fill} vs ${back.fill}`);
+  await toggleLayer(page, 'crosses', false);
+  await toggleLayer(page, 'triangleEdges', false);
+  const noCross = await pixelCounts(page, [cross]);
+  assert(noCross.dark < 0.6 * all.dark, `dark pixels ${all.dark} -> ${noCross.dark} without crosses and edges`);
+  await toggleLayer(page, 'singularities', false);
+  const blue = [0x1f, 0x5f, 0xd6];
+  const withSing = await (async () => { await toggleLayer(page, 'singularities', true); return pixelCounts(page, [blue]); })();
+  await toggleLayer(page, 'singularities', false);
+  const withoutSing = await pixelCounts(page, [blue]);
+  assert(withSing.extra[0] > withoutSing.extra[0] + 50, `valence-5 blue pixels ${withSing.extra[0]} vs ${withoutSing.extra[0]} without the layer`);
+});
+
+await test('a preset switch meshes the new geometry', async (page) => {
+  await page.goto(base);
+  const first = await settled(page, "window.crossquadDemo.state === 'ready'");
+  await page.selectOption('#example', 'l_shape');
+  const demo = await settled(page, "window.crossquadDemo.example === 'l_shape' && window.crossquadDemo.result && window.crossquadDemo.result.geometry.name === 'l_shape'");
+  assert(demo.state === 'ready', `state ${demo.state}: ${demo.error}`);
+  assert(demo.report.input.concaveCorners === 1, `l_shape has ${demo.report.input.concaveCorners} concave corners`);
+  assert(demo.report.triangulation.triangles !== first.report.triangulation.triangles, 'the triangulation did not change');
+  await showBackgroundStage(page);
+  const pixels = await pixelCounts(page);
+  assert(pixels.fill > 0.05 * pixels.total, `l_shape fill: ${pixels.fill} pixels`);
+});
+
+await test('a sketch drawn by clicking meshes, and a loop drawn inside it becomes a hole', async (page) => {
+  await page.goto(base);
+  await settled(page, "window.crossquadDemo.state === 'ready'");
+  await page.click('#new-sketch');
+  await page.waitForFunction(() => window.crossquadDemo.state === 'error' && /nothing to mesh/.test(window.crossquadDemo.error));
+  const at = (x, y) => page.evaluate(([x, y]) => window.crossquadDemo.clientOf(x, y), [x, y]);
+  for (const [x, y] of [[-0.8, -0.7], [0.8, -0.7], [0.9, 0.6], [-0.6, 0.8]]) {
+    const p = await at(x, y);
+    await page.mouse.click(p.clientX, p.clientY);
+  }
+  const p0 = await at(-0.8, -0.7);
+  await page.mouse.click(p0.clientX, p0.clientY); // clicking the first point closes the loop
+  let demo = await settled(page, "window.crossquadDemo.state === 'ready' && window.crossquadDemo.result.geometry.domains.length === 1");
+  assert(demo.report.triangulation.triangles > 200, `sketch mesh has ${demo.report.triangulation.triangles} triangles`);
+  await showBackgroundStage(page);
+  const pixels = await pixelCounts(page);
+  assert(pixels.fill > 0.05 * pixels.total, `sketch fill: ${pixels.fill} pixels`);
+  // A quadrilateral inside: a hole of the first domain (Enter closes).
+  for (const [x, y] of [[-0.25, -0.25], [0.25, -0.25], [0.25, 0.25], [-0.25, 0.25]]) {
+    const p = await at(x, y);
+    await page.mouse.click(p.clientX, p.clientY);
+  }
+  await page.keyboard.press('Enter');
+  demo = await settled(page, "window.crossquadDemo.result.geometry.domains[0].loops.length === 2");
+  assert(demo.state === 'ready', `with a hole: ${demo.state}: ${demo.error}`);
+  // Fill the hole: a second domain with an interface.
+  await page.click('#loops button:has-text("fill")');
+  demo = await settled(page, 'window.crossquadDemo.result.geometry.domains.length === 2');
+  assert(demo.state === 'ready', `filled hole: ${demo.state}: ${demo.error}`);
+  assert(demo.report.triangulation.interfaceEdges > 0, 'no interface edges after filling the hole');
+  await page.screenshot({ path: `${outDir}/demo-sketch.png` });
+});
+
+await test('dragging a vertex re-meshes (live, in the worker)', async (page) => {
+  await page.goto(`${base}?example=unit_square`);
+  const before = await settled(page, "window.crossquadDemo.state === 'ready'");
+  const corner = await page.evaluate(() => {
+    const g = window.crossquadDemo.geometry;
+    return g.curves.find((c) => c.points)?.points[0];
+  });
+  assert(Array.isArray(corner), 'no draggable vertex in unit_square');
+  const from = await page.evaluate(([x, y]) => window.crossquadDemo.clientOf(x, y), corner);
+  await page.mouse.move(from.clientX, from.clientY);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; ++k) {
+    await page.mouse.move(from.clientX - 6 * k, from.clientY + 4 * k);
+    await page.waitForTimeout(40);
+  }
+  await page.mouse.up();
+  const after = await settled(page, `window.crossquadDemo.runs.finished > ${before.runs.finished}`);
+  assert(after.state === 'ready', `after the drag: ${after.state}: ${after.error}`);
+  const moved = await page.evaluate(() => window.crossquadDemo.geometry.curves.find((c) => c.points).points[0]);
+  assert(Math.hypot(moved[0] - corner[0], moved[1] - corner[1]) > 1e-3, `vertex did not move: ${moved}`);
+  const bbox = await page.evaluate(() => {
+    const p = window.crossquadDemo.result.triangulation.positions;
+    let minX = Infinity, maxY = -Infinity;
+    for (let i = 0; i < p.length; i += 2) { minX = Math.min(minX, p[i]); maxY = Math.max(maxY, p[i + 1]); }
+    return { minX, maxY };
+  });
+  assert(Math.abs(bbox.minX - Math.min(moved[0], 0)) < 1e-6 || bbox.minX < 0 || moved[0] > 0, `mesh does not follow the vertex: ${JSON.stringify(bbox)} vs ${moved}`);
+  assert(after.report.triangulation.triangles !== before.report.triangulation.triangles || bbox.minX !== 0, 'the mesh did not change');
+  console.log(`       runs: ${JSON.stringify(after.runs)}`);
+});
+
+await test('a new request cancels a stale run (the worker is replaced)', async (page) => {
+  await page.goto(base);
+  const before = await settled(page, "window.crossquadDemo.state === 'ready'");
+  await page.fill('#size', '0.004'); // a fine background: seconds of work
+  await page.dispatchEvent('#size', 'change');
+  await page.waitForFunction(() => window.crossquadDemo.busy);
+  await page.waitForTimeout(200);
+  await page.fill('#size', '');
+  await page.selectOption('#example', 'disk'); // supersedes the slow run
+  const demo = await settled(page, "window.crossquadDemo.result && window.crossquadDemo.result.geometry.name === 'disk'");
+  assert(demo.state === 'ready', `state ${demo.state}: ${demo.error}`);
+  assert(demo.runs.cancelled >= 1, `runs: ${JSON.stringify(demo.runs)}`);
+  assert(demo.workersStarted > before.workersStarted, `workers started ${before.workersStarted} -> ${demo.workersStarted}`);
+});
+
+await test('bad input shows the error text and the page recovers', async (page) => {
   await page.goto(`${base}?example=disk`);
-  await page.waitForFunction(() => window.crossquadDemo && window.crossquadDemo.state === 'ready', null, { timeout: 60000 });
+  await settled(page, "window.crossquadDemo.state === 'ready'");
   await page.fill('#size', '1e-9');
   await page.dispatchEvent('#size', 'change');
-  await page.waitForFunction(() => window.crossquadDemo.state === 'error');
+  await page.waitForFunction(() => window.crossquadDemo.state === 'error' && !window.crossquadDemo.busy);
   const text = await page.textContent('#status');
   assert(/backgroundSize/.test(text), `status says "${text}"`);
   await page.fill('#size', '');
   await page.dispatchEvent('#size', 'change');
-  await page.waitForFunction(() => window.crossquadDemo.state === 'ready');
+  await settled(page, "window.crossquadDemo.state === 'ready'");
+  // An open loop pasted as JSON: the geometry reader's message is shown.
+  await page.fill('#paste', JSON.stringify({ curves: [{ id: 'a', type: 'line', points: [[0, 0], [1, 0]] }, { id: 'b', type: 'line', points: [[1, 0], [1, 1]] }], domains: [{ id: 'd', loops: [['a', 'b']] }] }));
+  await page.click('#load-paste');
+  await page.waitForFunction(() => window.crossquadDemo.state === 'error' && !window.crossquadDemo.busy);
+  const open = await page.textContent('#status');
+  assert(/loop|open|close/i.test(open) && /"d"|domain/.test(open), `open loop message: "${open}"`);
+  // An SVG path loads as a shape.
+  await page.fill('#paste', 'M 0 0 L 40 0 L 40 30 Q 20 50 0 30 Z');
+  await page.click('#load-paste');
+  const svg = await settled(page, "window.crossquadDemo.state === 'ready'");
+  assert(svg.report.input.curves === 1, `svg path gave ${svg.report.input.curves} curves`);
 });
 
-await test('the WebAssembly core runs the pipeline in a module Web Worker', async (page) => {
-  await page.goto(`${base}checks/worker.html`);
-  await page.waitForFunction(() => window.workerResult !== undefined, null, { timeout: 60000 });
-  const r = await page.evaluate(() => window.workerResult);
-  assert(r.ok, `worker failed: ${r.error}`);
-  assert(r.triangles > 1000, `worker triangulation has ${r.triangles} triangles`);
+await test('step-through shows the field after each normalisation iteration', async (page) => {
+  await page.goto(base);
+  await settled(page, "window.crossquadDemo.state === 'ready'");
+  await showBackgroundStage(page);
+  await page.click('#step-start');
+  await page.waitForFunction(() => window.crossquadDemo.stepThrough !== undefined, null, { timeout: READY_TIMEOUT });
+  const s0 = await page.evaluate(() => window.crossquadDemo.stepThrough);
+  assert(s0.snapshots > 2 && s0.iteration === 0, `step-through: ${JSON.stringify(s0)}`);
+  const crossesAt0 = await pixelCounts(page, [[0x26, 0x32, 0x38]]);
+  await page.click('#step-next');
+  const s1 = await page.evaluate(() => window.crossquadDemo.stepThrough);
+  assert(s1.index === 1 && s1.iteration > 0, `after next: ${JSON.stringify(s1)}`);
+  await page.fill('#step-slider', String(s0.snapshots - 1));
+  await page.dispatchEvent('#step-slider', 'input');
+  const last = await page.evaluate(() => window.crossquadDemo.stepThrough);
+  assert(last.index === s0.snapshots - 1, `slider: ${JSON.stringify(last)}`);
+  const label = await page.textContent('#step-label');
+  assert(/iteration \d+ of \d+: J = /.test(label), `label "${label}"`);
+  assert(crossesAt0.extra[0] > 0, 'no crosses drawn in step-through');
+  await page.screenshot({ path: `${outDir}/demo-step.png` });
 });
+
+await test('export buttons download files that parse (.json, .svg, .png, geometry)', async (page) => {
+  await page.goto(base);
+  const demo = await settled(page, "window.crossquadDemo.state === 'ready'");
+  const grab = async (selector) => {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+    const path = `${outDir}/${download.suggestedFilename()}`;
+    await download.saveAs(path);
+    return { name: download.suggestedFilename(), bytes: readFileSync(path) };
+  };
+  const json = await grab('#export-json');
+  assert(json.name.endsWith('.json'), json.name);
+  const parsed = JSON.parse(json.bytes.toString('utf8'));
+  assert(parsed.triangulation.triangles.length === 3 * demo.report.triangulation.triangles, 'exported JSON triangle count differs');
+  assert(parsed.report.triangulation.triangles === demo.report.triangulation.triangles, 'exported report differs');
+  const svg = await grab('#export-svg');
+  const svgText = svg.bytes.toString('utf8');
+  assert(/^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/.test(svgText) && svgText.trim().endsWith('</svg>'), 'SVG export is not an SVG document');
+  assert((svgText.match(/<circle/g) ?? []).length >= demo.report.singularities.valence3 + demo.report.singularities.valence5, 'SVG lacks the singularities');
+  const png = await grab('#export-png');
+  assert(png.bytes.subarray(0, 8).equals(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a])) && png.bytes.length > 5000, 'PNG export is not a PNG');
+  const geometry = await grab('#export-geometry');
+  const g = JSON.parse(geometry.bytes.toString('utf8'));
+  assert(g.curves.length === 5 && g.domains[0].id === 'plate', 'geometry export differs from plate_with_hole');
+  const quadsPresent = await page.evaluate(() => !!window.crossquadDemo.result.quads);
+  const mshDisabled = await page.isDisabled('#export-msh');
+  assert(mshDisabled === !quadsPresent, `.msh button disabled=${mshDisabled} with quads=${quadsPresent}`);
+  if (quadsPresent) {
+    const msh = await grab('#export-msh');
+    assert(msh.bytes.toString('utf8').startsWith('$MeshFormat'), '.msh export does not parse');
+  }
+});
+
+await test('createWorkerMesher: results, typed errors, cancellation, snapshots', async (page) => {
+  await page.goto(`${base}checks/worker.html`);
+  await page.waitForFunction(() => window.workerResult !== undefined && window.workerMesherChecks !== undefined, null, { timeout: 120000 });
+  const plain = await page.evaluate(() => window.workerResult);
+  assert(plain.ok && plain.triangles > 1000, `plain worker: ${JSON.stringify(plain)}`);
+  const c = await page.evaluate(() => window.workerMesherChecks);
+  assert(c.ok, `checks failed: ${c.error}`);
+  assert(c.mesh.triangles > 1000 && c.mesh.domains === 1 && c.mesh.fieldLength === 2 * c.mesh.vertices, `mesh: ${JSON.stringify(c.mesh)}`);
+  assert(c.mesh.iterations >= 1 && c.mesh.iterations === c.mesh.reportedIterations, `onFieldIteration called ${c.mesh.iterations} times, report says ${c.mesh.reportedIterations}`);
+  assert(c.geometryError.isGeometryError && c.geometryError.kind && /loop|open/i.test(c.geometryError.message), `geometry error: ${JSON.stringify(c.geometryError)}`);
+  assert(c.inputError.isInputError && /backgroundSize/.test(c.inputError.message), `input error: ${JSON.stringify(c.inputError)}`);
+  assert(c.cancel.slow === 'aborted' && c.cancel.queued === 'aborted', `cancel: ${JSON.stringify(c.cancel)}`);
+  assert(c.cancel.workersStartedAfter === c.cancel.workersStartedBefore + 1, `workers: ${JSON.stringify(c.cancel)}`);
+  assert(c.cancel.nextRunTriangles === c.mesh.triangles, 'the run after a cancel differs from the first');
+  assert(c.snapshots.count >= 3 && c.snapshots.first === 0 && c.snapshots.last === c.snapshots.total && c.snapshots.energyDecreases, `snapshots: ${JSON.stringify(c.snapshots)}`);
+  console.log(`       worker mesh ${c.mesh.ms} ms (${c.mesh.framesWhileMeshing} frames meanwhile); cancel -> next result ${c.cancel.msToNextResult} ms`);
+});
+
+// The static build, served by a plain static file server (no Vite).
+await test('the static build (vite build) works from a plain static server', async (page, errors) => {
+  const dist = `${outDir}/demo-dist`;
+  await build({ configFile: `${repo}web/demo/vite.config.ts`, logLevel: 'error', build: { outDir: dist, emptyOutDir: true } });
+  const files = (await import('node:fs')).readdirSync(`${dist}/assets`);
+  assert(files.some((f) => f.endsWith('.wasm')), `no .wasm in the build: ${files.join(', ')}`);
+  assert(files.some((f) => /worker/.test(f)), `no worker bundle in the build: ${files.join(', ')}`);
+  const staticServer = await serveStatic(dist);
+  try {
+    await page.goto(`${staticServer.url}index.html`);
+    const demo = await settled(page, "window.crossquadDemo.state === 'ready'");
+    assert(demo.report.triangulation.triangles > 1000, 'static build did not mesh');
+    await showBackgroundStage(page);
+    const pixels = await pixelCounts(page);
+    assert(pixels.fill > 0.08 * pixels.total, `static build draws ${pixels.fill} fill pixels`);
+    assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+    console.log(`       static build: first mesh ${demo.firstMeshMs} ms after page start`);
+  } finally {
+    await staticServer.close();
+  }
+});
+
+if (updateDocs) {
+  await test('screenshots for the README (docs/demo*.png)', async (page) => {
+    mkdirSync(`${repo}docs`, { recursive: true });
+    await page.goto(base);
+    await settled(page, "window.crossquadDemo.state === 'ready'");
+    await page.waitForTimeout(300);
+    await page.screenshot({ path: `${repo}docs/demo.png` });
+    for (const name of ['demo-sketch.png', 'demo-step.png']) if (existsSync(`${outDir}/${name}`)) copyFileSync(`${outDir}/${name}`, `${repo}docs/${name}`);
+  }, { width: 1400, height: 860 });
+}
 
 await browser.close();
 await server.close();
 const passed = results.filter((r) => r.ok).length;
 const failed = results.length - passed;
-console.log(`screenshot: ${outDir}/demo.png`);
+console.log(`screenshots: ${outDir}/demo.png, demo-sketch.png, demo-step.png`);
 console.log(`browser: ${passed} passed, ${failed} failed`);
 process.exitCode = failed === 0 ? 0 : 1;

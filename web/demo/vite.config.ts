@@ -11,5 +11,6 @@ export default defineConfig({
   base: './',
   server: { fs: { allow: [repo] } },
   worker: { format: 'es' },
-  build: { target: 'es2022', outDir: 'dist', emptyOutDir: true },
+  // three.js alone is ~560 KB minified (TOOLCHAIN.md 6): one chunk is fine for a demo.
+  build: { target: 'es2022', outDir: 'dist', emptyOutDir: true, chunkSizeWarningLimit: 1200 },
 });

@@ -3,12 +3,21 @@
 import { GeometryError } from './geometry/types.js';
 import type { Report } from './report.js';
 
+/** The results of the stages that ran before a failure (any may be absent). */
+export interface PartialResults {
+  triangulation?: unknown;
+  field?: unknown;
+  singularities?: unknown;
+  layout?: unknown;
+}
+
 export { GeometryError };
 
 /** The input is wrong; the message says what and where. CLI exit status 2. */
 export class InputError extends Error {
   /** The report of the stages that ran before the failure, when there were any. */
   partialReport?: Report;
+  partialResults?: PartialResults;
   constructor(message: string) {
     super(message);
     this.name = 'InputError';
@@ -19,6 +28,7 @@ export class InputError extends Error {
 export class InternalError extends Error {
   /** The report of the stages that ran before the failure, when there were any. */
   partialReport?: Report;
+  partialResults?: PartialResults;
   constructor(message: string) {
     super(message);
     this.name = 'InternalError';

@@ -18,3 +18,5 @@ export { writeMsh, readMsh } from './io/msh.js';
 export { writeVtk, readVtk } from './io/vtk.js';
 export { quadMeshSvg } from './io/svg.js';
 export type { QuadMeshData } from './quad_mesh.js';
+export { createWorkerMesher, WorkerMesher } from './worker/worker_mesher.js';
+export type { WorkerMesherOptions, WorkerRunOptions, FieldSnapshotOptions, FieldSnapshot, FieldSnapshots } from './worker/worker_mesher.js';

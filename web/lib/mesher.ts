@@ -9,7 +9,7 @@ import { parseGeometry } from './geometry/parse_geometry.js';
 import { GeometryError, type Geometry, type GeometryOptions } from './geometry/types.js';
 import { PipelineRun, type MeshMode, type ResolvedMeshOptions } from './pipeline_run.js';
 import { buildReport } from './report_builder.js';
-import type { Report } from './report.js';
+import type { CompleteReport } from './report.js';
 import type { Triangulation } from './triangulation/types.js';
 import type { CoreMeshSummary } from '../../build-wasm/crossquad.mjs';
 
@@ -41,7 +41,7 @@ export interface MeshResult {
   layoutSvg: string;
   quads: CoreQuadMesh;
   options: ResolvedMeshOptions;
-  report: Report;
+  report: CompleteReport;
 }
 
 function checkPositive(name: string, value: number | undefined): void {
@@ -94,7 +94,8 @@ export class Mesher {
       run.partition();
       const layoutSvg = run.layoutSvg();
       run.meshBlocks();
-      const report = buildReport(run, performance.now() - started);
+      // Every stage ran, so every section is there.
+      const report = buildReport(run, performance.now() - started) as CompleteReport;
       return {
         geometry: run.geometry,
         corners: run.corners,
@@ -115,6 +116,8 @@ export class Mesher {
       const message = error instanceof Error ? error.message : String(error);
       const wrapped = error instanceof InputError || error instanceof InternalError ? error : new InternalError(message);
       wrapped.partialReport = { ...partial, error: { message } };
+      // Typed arrays of the stages that ran, so a viewer can still draw them.
+      wrapped.partialResults = { triangulation: run.triangulation, field: run.field, singularities: run.singularities, layout: run.layout };
       throw wrapped;
     } finally {
       run.dispose();

@@ -111,3 +111,6 @@ export interface Report {
   /** Present when a stage failed: the report then holds the stages before it. */
   error?: { message: string };
 }
+
+/** The report of a run where every stage ran (what `Mesher.mesh` returns). */
+export type CompleteReport = Report & Required<Pick<Report, 'triangulation' | 'field' | 'singularities' | 'layout' | 'quad'>>;

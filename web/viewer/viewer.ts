@@ -1,33 +1,117 @@
-// A small three.js viewer for 2D stages: an orthographic camera fitted to the
-// content, pan (drag) and zoom (wheel) about the cursor, crisp 1 px lines.
+// A small three.js viewer for 2D stages (STYLE.md "The viewer"): an orthographic
+// camera with pan (drag) and zoom (wheel, about the cursor), named layers that are
+// replaced, shown and hidden independently, and pointer hooks for an editor on top.
+// Every layer is drawn without depth test in its fixed order, so a layer on top
+// (crosses, singularities) is never hidden by one below (the filled triangles).
 import * as THREE from 'three';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 
-import { DOMAIN_COLOURS } from '../lib/io/svg.js';
-import type { Triangulation } from '../lib/triangulation/types.js';
+/** Layers in drawing order, bottom first. */
+export const LAYER_ORDER = [
+  'triangles',
+  'blocks',
+  'quads',
+  'triangleEdges',
+  'quadEdges',
+  'boundary',
+  'blockEdges',
+  'separatrices',
+  'vectors',
+  'crosses',
+  'singularities',
+  'sketch',
+] as const;
+export type LayerName = (typeof LAYER_ORDER)[number];
+
+export interface WorldPoint {
+  x: number;
+  y: number;
+}
+
+/** What the editor does with a press: drag something (then the view does not pan) or nothing. */
+export interface PressHandler {
+  move(p: WorldPoint, event: PointerEvent): void;
+  end(p: WorldPoint, event: PointerEvent): void;
+}
+
+export interface PointerHooks {
+  /** A press at p; return a handler to take the drag, or undefined to pan the view. */
+  press?(p: WorldPoint, event: PointerEvent): PressHandler | undefined;
+  /** A press and release without movement (a click) that no handler took. */
+  click?(p: WorldPoint, event: PointerEvent): void;
+  /** The pointer moved with no button down. */
+  hover?(p: WorldPoint, event: PointerEvent): void;
+  dblclick?(p: WorldPoint, event: MouseEvent): void;
+}
+
+export interface Bounds {
+  minX: number;
+  minY: number;
+  maxX: number;
+  maxY: number;
+}
 
 export interface Viewer {
-  showTriangulation(t: Triangulation): void;
+  readonly renderer: THREE.WebGLRenderer;
+  readonly canvas: HTMLCanvasElement;
+  /** Replace a layer's content (the old one is disposed); undefined removes it. */
+  setLayer(name: LayerName, object: THREE.Object3D | undefined): void;
+  setLayerVisible(name: LayerName, visible: boolean): void;
+  hasLayer(name: LayerName): boolean;
+  /** Frame these bounds with a margin. */
+  fit(bounds: Bounds): void;
+  /** World units per screen pixel at the current zoom. */
+  worldPerPixel(): number;
+  worldFromClient(clientX: number, clientY: number): WorldPoint;
+  clientFromWorld(p: WorldPoint): { clientX: number; clientY: number };
+  setHooks(hooks: PointerHooks): void;
+  /** Render now (the viewer also renders after every change, batched to one frame). */
   render(): void;
   resize(): void;
+  /** The view as a PNG data URL. */
+  toPng(): string;
   dispose(): void;
-  readonly renderer: THREE.WebGLRenderer;
 }
+
+function disposeObject(object: THREE.Object3D): void {
+  object.traverse((child) => {
+    const mesh = child as THREE.Mesh;
+    mesh.geometry?.dispose();
+    const materials = mesh.material === undefined ? [] : Array.isArray(mesh.material) ? mesh.material : [mesh.material];
+    for (const material of materials) {
+      for (const value of Object.values(material)) if (value instanceof THREE.Texture) value.dispose();
+      material.dispose();
+    }
+  });
+}
+
+/** Tiny drags are clicks (pixels). */
+const CLICK_SLOP_PX = 4;
 
 export function createViewer(container: HTMLElement): Viewer {
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio);
   renderer.setClearColor(0xffffff);
-  container.appendChild(renderer.domElement);
+  const canvas = renderer.domElement;
+  canvas.style.display = 'block';
+  canvas.style.touchAction = 'none';
+  container.appendChild(canvas);
+
   const scene = new THREE.Scene();
   const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, -10, 10);
-  const content = new THREE.Group();
-  scene.add(content);
-  let bounds = new THREE.Box2(new THREE.Vector2(-1, -1), new THREE.Vector2(1, 1));
-  let centre = new THREE.Vector2();
+  const layers = new Map<LayerName, THREE.Object3D>();
+  const hidden = new Set<LayerName>();
+  const resolution = new THREE.Vector2(1, 1);
+  let centre = new THREE.Vector2(0, 0);
   let halfHeight = 1;
+  let hooks: PointerHooks = {};
+  let frameRequested = false;
+
+  const width = (): number => Math.max(1, container.clientWidth);
+  const height = (): number => Math.max(1, container.clientHeight);
 
   function updateCamera(): void {
-    const aspect = container.clientWidth / Math.max(1, container.clientHeight);
+    const aspect = width() / height();
     camera.left = centre.x - halfHeight * aspect;
     camera.right = centre.x + halfHeight * aspect;
     camera.top = centre.y + halfHeight;
@@ -35,127 +119,170 @@ export function createViewer(container: HTMLElement): Viewer {
     camera.updateProjectionMatrix();
   }
 
-  function fit(): void {
-    const size = bounds.getSize(new THREE.Vector2());
-    const aspect = container.clientWidth / Math.max(1, container.clientHeight);
-    centre = bounds.getCenter(new THREE.Vector2());
-    halfHeight = 0.55 * Math.max(size.y, size.x / aspect);
-    updateCamera();
-  }
-
-  function clear(): void {
-    for (const child of [...content.children]) {
-      content.remove(child);
-      const mesh = child as THREE.Mesh;
-      mesh.geometry?.dispose();
-      (mesh.material as THREE.Material | undefined)?.dispose();
-    }
-  }
-
-  function showTriangulation(t: Triangulation): void {
-    clear();
-    const m = t.triangleDomain.length;
-    const positions = new Float32Array(9 * m);
-    const colours = new Float32Array(9 * m);
-    const colour = new THREE.Color();
-    for (let i = 0; i < m; ++i) {
-      colour.set(DOMAIN_COLOURS[t.triangleDomain[i]! % DOMAIN_COLOURS.length]!);
-      for (let k = 0; k < 3; ++k) {
-        const v = t.triangles[3 * i + k]!;
-        positions.set([t.positions[2 * v]!, t.positions[2 * v + 1]!, 0], 9 * i + 3 * k);
-        colours.set([colour.r, colour.g, colour.b], 9 * i + 3 * k);
-      }
-    }
-    const fill = new THREE.BufferGeometry();
-    fill.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    fill.setAttribute('color', new THREE.BufferAttribute(colours, 3));
-    content.add(new THREE.Mesh(fill, new THREE.MeshBasicMaterial({ vertexColors: true })));
-
-    const edgePositions = new Float32Array(18 * m);
-    for (let i = 0; i < m; ++i)
-      for (let k = 0; k < 3; ++k) {
-        const a = t.triangles[3 * i + k]!, b = t.triangles[3 * i + ((k + 1) % 3)]!;
-        edgePositions.set([t.positions[2 * a]!, t.positions[2 * a + 1]!, 0.1, t.positions[2 * b]!, t.positions[2 * b + 1]!, 0.1], 18 * i + 6 * k);
-      }
-    const edges = new THREE.BufferGeometry();
-    edges.setAttribute('position', new THREE.BufferAttribute(edgePositions, 3));
-    content.add(new THREE.LineSegments(edges, new THREE.LineBasicMaterial({ color: 0x8a8a8a })));
-
-    const k = t.constrainedEdgeCurve.length;
-    const boundaryPositions = new Float32Array(6 * k);
-    for (let i = 0; i < k; ++i) {
-      const a = t.constrainedEdges[2 * i]!, b = t.constrainedEdges[2 * i + 1]!;
-      boundaryPositions.set([t.positions[2 * a]!, t.positions[2 * a + 1]!, 0.2, t.positions[2 * b]!, t.positions[2 * b + 1]!, 0.2], 6 * i);
-    }
-    const boundary = new THREE.BufferGeometry();
-    boundary.setAttribute('position', new THREE.BufferAttribute(boundaryPositions, 3));
-    content.add(new THREE.LineSegments(boundary, new THREE.LineBasicMaterial({ color: 0x000000 })));
-
-    fill.computeBoundingBox();
-    const box = fill.boundingBox!;
-    bounds = new THREE.Box2(new THREE.Vector2(box.min.x, box.min.y), new THREE.Vector2(box.max.x, box.max.y));
-    fit();
-    render();
-  }
-
   function render(): void {
+    frameRequested = false;
     renderer.render(scene, camera);
   }
 
+  function requestRender(): void {
+    if (frameRequested) return;
+    frameRequested = true;
+    requestAnimationFrame(render);
+  }
+
+  function prepare(name: LayerName, object: THREE.Object3D): void {
+    const order = LAYER_ORDER.indexOf(name);
+    object.traverse((child) => {
+      child.renderOrder = order;
+      child.frustumCulled = false;
+      const material = (child as THREE.Mesh).material;
+      for (const m of material === undefined ? [] : Array.isArray(material) ? material : [material]) {
+        m.depthTest = false;
+        m.depthWrite = false;
+        if (m instanceof LineMaterial) m.resolution.copy(resolution);
+      }
+    });
+    object.visible = !hidden.has(name);
+  }
+
+  function setLayer(name: LayerName, object: THREE.Object3D | undefined): void {
+    const old = layers.get(name);
+    if (old) {
+      scene.remove(old);
+      disposeObject(old);
+      layers.delete(name);
+    }
+    if (object) {
+      prepare(name, object);
+      layers.set(name, object);
+      scene.add(object);
+    }
+    requestRender();
+  }
+
+  function setLayerVisible(name: LayerName, visible: boolean): void {
+    if (visible) hidden.delete(name);
+    else hidden.add(name);
+    const object = layers.get(name);
+    if (object) object.visible = visible;
+    requestRender();
+  }
+
+  function fit(b: Bounds): void {
+    const w = Math.max(1e-12, b.maxX - b.minX), h = Math.max(1e-12, b.maxY - b.minY);
+    centre = new THREE.Vector2((b.minX + b.maxX) / 2, (b.minY + b.maxY) / 2);
+    halfHeight = 0.54 * Math.max(h, w / (width() / height()));
+    updateCamera();
+    requestRender();
+  }
+
+  const worldPerPixel = (): number => (2 * halfHeight) / height();
+
+  function worldFromClient(clientX: number, clientY: number): WorldPoint {
+    const rect = canvas.getBoundingClientRect();
+    const s = worldPerPixel();
+    return { x: centre.x + (clientX - rect.left - rect.width / 2) * s, y: centre.y - (clientY - rect.top - rect.height / 2) * s };
+  }
+
+  function clientFromWorld(p: WorldPoint): { clientX: number; clientY: number } {
+    const rect = canvas.getBoundingClientRect();
+    const s = worldPerPixel();
+    return { clientX: rect.left + rect.width / 2 + (p.x - centre.x) / s, clientY: rect.top + rect.height / 2 - (p.y - centre.y) / s };
+  }
+
   function resize(): void {
-    renderer.setSize(container.clientWidth, container.clientHeight);
+    renderer.setSize(width(), height());
+    resolution.set(width(), height());
+    scene.traverse((child) => {
+      const m = (child as THREE.Mesh).material;
+      if (m instanceof LineMaterial) m.resolution.copy(resolution);
+    });
     updateCamera();
     render();
   }
 
-  // Pan by dragging, zoom with the wheel about the point under the cursor.
-  let drag: { x: number; y: number } | undefined;
-  const el = renderer.domElement;
-  const worldPerPixel = (): number => (2 * halfHeight) / Math.max(1, container.clientHeight);
-  el.addEventListener('pointerdown', (e) => {
-    drag = { x: e.clientX, y: e.clientY };
-    el.setPointerCapture(e.pointerId);
+  // Pointer: a press goes to the editor first; if it does not take it, drag pans.
+  let press:
+    | { id: number; x: number; y: number; moved: boolean; handler: PressHandler | undefined; panFrom: { x: number; y: number } }
+    | undefined;
+  canvas.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0 && e.button !== 1) return;
+    const handler = e.button === 0 ? hooks.press?.(worldFromClient(e.clientX, e.clientY), e) : undefined;
+    press = { id: e.pointerId, x: e.clientX, y: e.clientY, moved: false, handler, panFrom: { x: e.clientX, y: e.clientY } };
+    canvas.setPointerCapture(e.pointerId);
   });
-  el.addEventListener('pointermove', (e) => {
-    if (!drag) return;
+  canvas.addEventListener('pointermove', (e) => {
+    if (!press || press.id !== e.pointerId) {
+      hooks.hover?.(worldFromClient(e.clientX, e.clientY), e);
+      return;
+    }
+    if (Math.hypot(e.clientX - press.x, e.clientY - press.y) > CLICK_SLOP_PX) press.moved = true;
+    if (press.handler) {
+      press.handler.move(worldFromClient(e.clientX, e.clientY), e);
+      return;
+    }
     const s = worldPerPixel();
-    centre.x -= (e.clientX - drag.x) * s;
-    centre.y += (e.clientY - drag.y) * s;
-    drag = { x: e.clientX, y: e.clientY };
+    centre.x -= (e.clientX - press.panFrom.x) * s;
+    centre.y += (e.clientY - press.panFrom.y) * s;
+    press.panFrom = { x: e.clientX, y: e.clientY };
+    canvas.style.cursor = 'grabbing';
     updateCamera();
-    render();
+    requestRender();
   });
-  el.addEventListener('pointerup', () => (drag = undefined));
-  el.addEventListener(
+  const release = (e: PointerEvent): void => {
+    if (!press || press.id !== e.pointerId) return;
+    const p = worldFromClient(e.clientX, e.clientY);
+    const { handler, moved } = press;
+    press = undefined;
+    canvas.style.cursor = '';
+    if (handler) handler.end(p, e);
+    else if (!moved && e.type === 'pointerup') hooks.click?.(p, e);
+  };
+  canvas.addEventListener('pointerup', release);
+  canvas.addEventListener('pointercancel', release);
+  canvas.addEventListener('dblclick', (e) => hooks.dblclick?.(worldFromClient(e.clientX, e.clientY), e));
+  canvas.addEventListener(
     'wheel',
     (e) => {
       e.preventDefault();
-      const rect = el.getBoundingClientRect();
-      const s = worldPerPixel();
-      const px = centre.x + (e.clientX - rect.left - rect.width / 2) * s;
-      const py = centre.y - (e.clientY - rect.top - rect.height / 2) * s;
-      const factor = Math.exp(e.deltaY * 0.001);
+      const p = worldFromClient(e.clientX, e.clientY);
+      const factor = Math.exp(Math.max(-1, Math.min(1, e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015))));
       halfHeight *= factor;
-      centre.set(px + (centre.x - px) * factor, py + (centre.y - py) * factor);
+      centre.set(p.x + (centre.x - p.x) * factor, p.y + (centre.y - p.y) * factor);
       updateCamera();
-      render();
+      requestRender();
     },
     { passive: false },
   );
+
   const observer = new ResizeObserver(() => resize());
   observer.observe(container);
   resize();
 
   return {
-    showTriangulation,
+    renderer,
+    canvas,
+    setLayer,
+    setLayerVisible,
+    hasLayer: (name) => layers.has(name),
+    fit,
+    worldPerPixel,
+    worldFromClient,
+    clientFromWorld,
+    setHooks(h) {
+      hooks = h;
+    },
     render,
     resize,
-    renderer,
+    toPng(): string {
+      render();
+      return canvas.toDataURL('image/png');
+    },
     dispose(): void {
       observer.disconnect();
-      clear();
+      for (const name of [...layers.keys()]) setLayer(name, undefined);
       renderer.dispose();
-      el.remove();
+      canvas.remove();
     },
   };
 }

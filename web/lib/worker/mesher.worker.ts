@@ -2,10 +2,7 @@
 // then runs one request at a time. A run is cancelled by the page terminating this
 // worker (a busy worker reads no messages), so nothing here checks for cancellation.
 import { loadCrossquadModule } from '../core/load_module.js';
-import { Session } from '../core/session.js';
-import { parseGeometry } from '../geometry/parse_geometry.js';
-import { coreMeshInput, Mesher, resolveMeshOptions } from '../mesher.js';
-import { triangulate } from '../triangulation/triangulate.js';
+import { Mesher } from '../mesher.js';
 import { snapshotIterations } from './snapshot_plan.js';
 import {
   serializeError,
@@ -27,30 +24,31 @@ function post(message: FromWorker, transfer: Transferable[] = []): void {
 
 async function fieldSnapshots(id: number, input: unknown, options: WorkerMeshOptions, maxSnapshots: number): Promise<FieldSnapshots> {
   const m = await mesher!;
-  // The same stages, in the same order and with the same options, as Mesher.mesh().
-  const geometry = parseGeometry(input, options);
-  const resolved = resolveMeshOptions(geometry, options);
-  const triangulation = triangulate(geometry, { size: resolved.backgroundSize });
-  const session = new Session(m.module, coreMeshInput(geometry, triangulation));
+  // The same stages with the same options as Mesher.mesh(), so the triangulation is the same.
+  const run = m.start(input, options);
   try {
-    const full = session.solveField(options.field ?? {});
+    const triangulation = run.triangulate();
+    const full = run.solveField(options.field ?? {});
     const total = full.iterations;
     const energyHistory = full.energyHistory.slice();
+    const finalField = full.field.slice();
     const picks = snapshotIterations(total, maxSnapshots);
     const snapshots: FieldSnapshot[] = [];
     for (const [done, k] of picks.entries()) {
-      const field = k === total ? full.field : session.solveField({ ...(options.field ?? {}), maxIterations: k }).field;
+      // Each snapshot is a solve stopped after k iterations (the callback does not carry the field).
+      const field = k === total ? finalField : run.solveField({ ...(options.field ?? {}), maxIterations: k }).field.slice();
+      if (k === total) run.solveField(options.field ?? {});
       snapshots.push({
         iteration: k,
         energy: energyHistory[Math.min(k, energyHistory.length - 1)] ?? Number.NaN,
-        field: field.slice(),
-        singularities: session.findSingularities(),
+        field,
+        singularities: run.findSingularities(),
       });
       post({ type: 'snapshot-progress', id, done: done + 1, total: picks.length });
     }
     return { totalIterations: total, energyHistory, snapshots, vertices: triangulation.positions.length / 2 };
   } finally {
-    session.dispose();
+    run.dispose();
   }
 }
 

@@ -6,6 +6,7 @@ import { InputError, InternalError } from '../errors.js';
 import { GeometryError, type GeometryErrorKind } from '../geometry/types.js';
 import type { MeshOptions, MeshResult } from '../mesher.js';
 import type { CoreSingularities, FieldIterationInfo } from '../core/session.js';
+import type { Report } from '../report.js';
 
 /** MeshOptions without the callback (a function cannot be posted to a worker). */
 export type WorkerMeshOptions = Omit<MeshOptions, 'onFieldIteration'>;
@@ -40,6 +41,8 @@ export interface SerializedError {
   message: string;
   kind?: string;
   stack?: string;
+  /** InputError / InternalError: the report of the stages that ran before the failure. */
+  partialReport?: unknown;
 }
 
 export type ToWorker =
@@ -60,6 +63,8 @@ export function serializeError(error: unknown): SerializedError {
   if (error instanceof Error) {
     const out: SerializedError = { name: error.name, message: error.message };
     if (error instanceof GeometryError) out.kind = error.kind;
+    const partial = (error as { partialReport?: unknown }).partialReport;
+    if (partial !== undefined) out.partialReport = partial;
     if (error.stack) out.stack = error.stack;
     return out;
   }
@@ -74,11 +79,12 @@ export function deserializeError(e: SerializedError): Error {
       error = new GeometryError((e.kind ?? 'syntax') as GeometryErrorKind, e.message);
       break;
     case 'InputError':
-      error = new InputError(e.message);
+    case 'InternalError': {
+      const typed = e.name === 'InputError' ? new InputError(e.message) : new InternalError(e.message);
+      if (e.partialReport !== undefined) typed.partialReport = e.partialReport as Report;
+      error = typed;
       break;
-    case 'InternalError':
-      error = new InternalError(e.message);
-      break;
+    }
     default:
       error = new Error(e.message);
       if (e.name) error.name = e.name;

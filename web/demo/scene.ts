@@ -1,0 +1,100 @@
+// Puts a MeshResult into the viewer's layers. The field layers can show a
+// step-through snapshot instead of the final field. Stages that have not run (or do
+// not exist yet: `layout`, `quads`) leave their layers empty.
+import type { CoreSingularities } from '../lib/core/session.js';
+import type { MeshResult } from '../lib/mesher.js';
+import { COLOURS } from '../viewer/colours.js';
+import { markers, quadFill, thickLines, thinLines, triangleFill, blockFill, segmentColours } from '../viewer/layers.js';
+import {
+  boundarySegments,
+  crossSegments,
+  glyphVertices,
+  layoutDrawing,
+  polylineSegments,
+  quadData,
+  quadEdgeSegments,
+  triangleEdgeSegments,
+  vectorSegments,
+  type LayoutDrawing,
+} from '../viewer/stage_data.js';
+import type { LayerName, Viewer } from '../viewer/viewer.js';
+import * as THREE from 'three';
+
+/** The result as the demo sees it: the later stages are optional until they land. */
+export type DemoResult = MeshResult & { layout?: unknown; quads?: unknown };
+
+export interface FieldView {
+  field: Float64Array;
+  singularities: CoreSingularities;
+}
+
+/** Field glyphs (crosses, vectors) every this many background sizes h. */
+export const GLYPH_SPACING_H = 2.5;
+
+export function glyphSpacing(result: MeshResult): number {
+  return GLYPH_SPACING_H * result.options.backgroundSize;
+}
+
+/** Which layers have something to draw for this result. */
+export function availableLayers(result: DemoResult | undefined): Set<LayerName> {
+  const out = new Set<LayerName>();
+  if (!result) return out;
+  out.add('triangles').add('triangleEdges').add('boundary');
+  if (result.field?.field?.length) out.add('vectors').add('crosses');
+  if (result.singularities) out.add('singularities');
+  const layout = layoutDrawing(result.layout);
+  if (layout?.separatrices.length) out.add('separatrices');
+  if (layout?.blockPolygons.length) out.add('blocks').add('blockEdges');
+  if (quadData(result.quads)) out.add('quads').add('quadEdges');
+  return out;
+}
+
+export function singularityXY(s: CoreSingularities, valence: number): number[] {
+  return s.singularities.filter((x) => x.valence === valence).flatMap((x) => [x.x, x.y]);
+}
+
+function singularityLayer(s: CoreSingularities): THREE.Group {
+  const group = new THREE.Group();
+  const corners = s.concaveCorners.flatMap((c) => [c.x, c.y]);
+  if (corners.length) group.add(markers(corners, COLOURS.concaveCorner, 9));
+  group.add(markers(singularityXY(s, 3), COLOURS.valence3, 13));
+  group.add(markers(singularityXY(s, 5), COLOURS.valence5, 13));
+  return group;
+}
+
+/** The field layers only (used by the step-through mode on every step). */
+export function showField(viewer: Viewer, result: MeshResult, view: FieldView): void {
+  const t = result.triangulation;
+  const spacing = glyphSpacing(result);
+  const glyphs = glyphVertices(t.positions, spacing);
+  viewer.setLayer('crosses', thickLines(crossSegments(t.positions, view.field, glyphs, 0.38 * spacing), COLOURS.cross, 1.4));
+  viewer.setLayer('vectors', thickLines(vectorSegments(t.positions, view.field, glyphs, 0.7 * spacing), COLOURS.vector, 1.4));
+  viewer.setLayer('singularities', singularityLayer(view.singularities));
+}
+
+export function showResult(viewer: Viewer, result: DemoResult, view?: FieldView): LayoutDrawing | undefined {
+  const t = result.triangulation;
+  viewer.setLayer('triangles', triangleFill(t));
+  viewer.setLayer('triangleEdges', thinLines(triangleEdgeSegments(t), COLOURS.triangleEdge, 0.9));
+  viewer.setLayer('boundary', thickLines(boundarySegments(t), COLOURS.boundary, 2.2));
+  if (result.field?.field?.length) showField(viewer, result, view ?? { field: result.field.field, singularities: result.singularities });
+  else for (const name of ['crosses', 'vectors', 'singularities'] as const) viewer.setLayer(name, undefined);
+
+  const layout = layoutDrawing(result.layout);
+  viewer.setLayer('separatrices', layout?.separatrices.length ? thickLines(polylineSegments(layout.separatrices), COLOURS.separatrix, 2.4) : undefined);
+  viewer.setLayer('blocks', layout?.blockPolygons.length ? blockFill(layout.blockPolygons) : undefined);
+  if (layout?.edges.length) {
+    const segments = polylineSegments(layout.edges);
+    viewer.setLayer('blockEdges', thickLines(segments, segmentColours(new Array<string>(segments.length / 4).fill(COLOURS.blockEdge)), 1.8));
+  } else viewer.setLayer('blockEdges', undefined);
+
+  const quads = quadData(result.quads);
+  viewer.setLayer('quads', quads ? quadFill(quads) : undefined);
+  viewer.setLayer('quadEdges', quads ? thinLines(quadEdgeSegments(quads), COLOURS.quadEdge) : undefined);
+  return layout;
+}
+
+export function clearResult(viewer: Viewer): void {
+  const names: LayerName[] = ['triangles', 'triangleEdges', 'boundary', 'crosses', 'vectors', 'singularities', 'separatrices', 'blocks', 'blockEdges', 'quads', 'quadEdges'];
+  for (const name of names) viewer.setLayer(name, undefined);
+}

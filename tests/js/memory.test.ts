@@ -1,0 +1,38 @@
+// WebAssembly memory is freed after every run: the whole pipeline on the disk, 200
+// times in one module, leaves the heap where the first runs left it (a leak of even
+// a few kB per run would grow it by pages: wasm memory grows and never shrinks).
+import { readFileSync } from 'node:fs';
+
+import { describe, expect, it } from 'vitest';
+
+import { createMesher } from '../../web/lib/index.js';
+
+const disk = JSON.parse(readFileSync(new URL('../../examples/disk.json', import.meta.url), 'utf8')) as unknown;
+
+describe('memory', () => {
+  it('does not grow the heap over 200 runs of the disk', async () => {
+    const mesher = await createMesher();
+    const heapBytes = (): number => mesher.module.HEAP8.buffer.byteLength;
+    // Coarse sizes keep the test quick; the allocation pattern is the same at any size.
+    const options = { size: 0.15, backgroundSize: 0.1 };
+    for (let i = 0; i < 10; ++i) mesher.mesh(disk, options);
+    const warm = heapBytes();
+    let quads = 0;
+    for (let i = 0; i < 200; ++i) quads = mesher.mesh(disk, options).report.quad.quads;
+    expect(quads).toBeGreaterThan(50);
+    expect(heapBytes()).toBe(warm);
+  }, 300000);
+
+  it('frees the session after a failed run too', async () => {
+    const mesher = await createMesher();
+    const heapBytes = (): number => mesher.module.HEAP8.buffer.byteLength;
+    const bad = { ...(disk as object), name: 'disk' };
+    for (let i = 0; i < 5; ++i) mesher.mesh(bad, { size: 0.15, backgroundSize: 0.1 });
+    const warm = heapBytes();
+    for (let i = 0; i < 100; ++i) {
+      // An unknown normalisation makes the core fail after the triangulation was loaded.
+      expect(() => mesher.mesh(bad, { size: 0.15, backgroundSize: 0.1, field: { method: 'nope' as 'newton' } })).toThrow(/normalisation/);
+    }
+    expect(heapBytes()).toBe(warm);
+  }, 300000);
+});

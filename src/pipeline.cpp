@@ -1,5 +1,7 @@
 #include "pipeline.hpp"
 
+#include "checks/quad_mesh_covers_domains.hpp"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -40,7 +42,14 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
   if (unrepaired > 0)
     throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
                              " unrepaired defect(s), meshing it would leave holes: " + refused.str());
-  quads_ = crossquad::meshBlocks(l, options);
+  QuadMesh mesh = crossquad::meshBlocks(l, options);
+  const std::vector<std::string> problems = checkQuadMeshCoversDomains(mesh_, mesh);
+  if (!problems.empty()) {
+    std::string all;
+    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
+    throw std::runtime_error("quad mesh: the mesh does not cover the domains exactly: " + all);
+  }
+  quads_ = std::move(mesh);
   return *quads_;
 }
 

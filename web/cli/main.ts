@@ -83,8 +83,11 @@ export function parseArguments(argv: readonly string[]): CliArguments {
 function readGeometry(path: string): string {
   let size: number;
   try {
-    size = statSync(path).size;
-  } catch {
+    const stat = statSync(path);
+    if (!stat.isFile()) throw new UsageError(`geometry file "${path}" is not a file`);
+    size = stat.size;
+  } catch (error) {
+    if (error instanceof UsageError) throw error;
     throw new UsageError(`cannot read geometry file "${path}"`);
   }
   if (size > MAX_INPUT_BYTES) throw new UsageError(`geometry file "${path}" is ${size} bytes, more than the limit of ${MAX_INPUT_BYTES}`);

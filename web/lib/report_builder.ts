@@ -22,8 +22,17 @@ function warningsOf(run: PipelineRun): string[] {
         `boundary loop ${loop.loop} of domain "${geometry.domains[loop.domain]?.id}" is under-resolved: the field winds ` +
           `${loop.discreteWinding} times along it, the geometry says ${loop.geometricWinding}; use a smaller --background-size`,
       );
-  for (const d of layout?.defects ?? [])
-    warnings.push(`layout: ${d.what} near (${d.x.toPrecision(4)}, ${d.y.toPrecision(4)})${d.repaired ? ' (repaired)' : ''}`);
+  // One line per kind of defect (a layout may repair dozens of slivers): the count
+  // and the first location; the full list is in the .json output.
+  const byKind = new Map<string, { count: number; x: number; y: number }>();
+  for (const d of layout?.defects ?? []) {
+    const kind = `${d.what.replace(/\(?-?\d[\d.e+-]*,\s*-?\d[\d.e+-]*\)?/g, '').replace(/\s+/g, ' ').trim()}${d.repaired ? ' (repaired)' : ''}`;
+    const entry = byKind.get(kind);
+    if (entry) entry.count++;
+    else byKind.set(kind, { count: 1, x: d.x, y: d.y });
+  }
+  for (const [kind, e] of byKind)
+    warnings.push(`layout: ${e.count > 1 ? `${e.count} x ` : ''}${kind}, ${e.count > 1 ? 'first ' : ''}near (${e.x.toPrecision(4)}, ${e.y.toPrecision(4)})`);
   for (const w of quads?.warnings ?? []) warnings.push(`quads: ${w}`);
   return warnings;
 }

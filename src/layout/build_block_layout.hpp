@@ -59,6 +59,11 @@ struct LayoutOptions {
   double stepFraction = 0.5;
   /// Rounds of sliver removal (each removes at least one edge or stops).
   int maxRepairRounds = 50;
+  /// Field lines the repairs may add (a curve no line reaches, a face a line runs
+  /// into and back, a face with 5+ corners with a reflex one); 0 disables them.
+  int maxRepairLines = 100;
+  /// Seed points tried along a curve that no line reaches (the shortest line wins).
+  int repairCandidates = 16;
   SeparatrixStartOptions starts;
 };
 

@@ -69,6 +69,7 @@ int LayoutGraph::addNode(const Eigen::Vector2d& p, LayoutNodeKind kind, int vale
   n.valence = valence;
   n.meshVertex = meshVertex;
   nodes_.push_back(n);
+  nodeSize_.push_back(-1);
   parent_.push_back(static_cast<int>(parent_.size()));
   return static_cast<int>(nodes_.size()) - 1;
 }
@@ -87,6 +88,11 @@ void LayoutGraph::addEdge(int from, int to, std::vector<Eigen::Vector2d> polylin
   e.left = left;
   e.right = right;
   edges_.push_back(std::move(e));
+}
+
+double LayoutGraph::size(int n) const {
+  if (nodeSize_[n] < 0) nodeSize_[n] = sizeAt(nodes_[n].point);
+  return nodeSize_[n];
 }
 
 int LayoutGraph::find(int n) const {
@@ -220,7 +226,7 @@ void LayoutGraph::addLine(const Line& line) {
 void LayoutGraph::contract(double nodeMerge) {
   for (std::size_t round = 0; round <= edges_.size(); ++round) {
     int best = -1;
-    double bestLen = nodeMerge;
+    double bestRatio = 1;
     for (std::size_t k = 0; k < edges_.size(); ++k) {
       const Edge& e = edges_[k];
       if (!e.alive) continue;
@@ -228,9 +234,10 @@ void LayoutGraph::contract(double nodeMerge) {
       if (a == b) continue;
       if (nodes_[a].kind == LayoutNodeKind::BoundaryCorner && nodes_[b].kind == LayoutNodeKind::BoundaryCorner) continue;
       if (nodes_[a].kind == LayoutNodeKind::FieldSingularity && nodes_[b].kind == LayoutNodeKind::FieldSingularity) continue;
-      const double len = polylineLength(e.pts);
-      if (len < bestLen) {
-        bestLen = len;
+      // Relative to the local size (the smaller of the two ends: a graded mesh).
+      const double len = polylineLength(e.pts) / (nodeMerge * std::min(size(a), size(b)));
+      if (len < bestRatio) {
+        bestRatio = len;
         best = static_cast<int>(k);
       }
     }
@@ -259,7 +266,7 @@ void LayoutGraph::contract(double nodeMerge) {
     if (e.from != e.to) continue;
     double extent = 0;
     for (const auto& p : e.pts) extent = std::max(extent, (p - nodes_[e.from].point).norm());
-    if (extent < nodeMerge) e.alive = false;
+    if (extent < nodeMerge * size(e.from)) e.alive = false;
   }
 }
 
@@ -288,7 +295,8 @@ void LayoutGraph::pruneDangling(std::vector<LayoutDefect>& defects) {
   }
 }
 
-Eigen::Vector2d LayoutGraph::halfDirection(int half, double reach) const {
+Eigen::Vector2d LayoutGraph::halfDirection(int half) const {
+  const double reach = opt_.tangentReach * size(halfOrigin(half));
   const Edge& e = edges_[half / 2];
   const bool forward = half % 2 == 0;
   const std::size_t n = e.pts.size();
@@ -309,13 +317,13 @@ Eigen::Vector2d LayoutGraph::halfDirection(int half, double reach) const {
   return d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0);
 }
 
-std::vector<LayoutGraph::Face> LayoutGraph::faces(double reach) const {
+std::vector<LayoutGraph::Face> LayoutGraph::faces() const {
   const int H = static_cast<int>(edges_.size()) * 2;
   std::vector<std::vector<std::pair<double, int>>> out(nodes_.size());
   std::vector<Eigen::Vector2d> dir(H);
   for (int hh = 0; hh < H; ++hh) {
     if (!edges_[hh / 2].alive) continue;
-    dir[hh] = halfDirection(hh, reach);
+    dir[hh] = halfDirection(hh);
     const int origin = hh % 2 == 0 ? edges_[hh / 2].from : edges_[hh / 2].to;
     out[origin].push_back({std::atan2(dir[hh].y(), dir[hh].x()), hh});
   }
@@ -363,19 +371,246 @@ std::vector<LayoutGraph::Face> LayoutGraph::faces(double reach) const {
   return result;
 }
 
-BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect>& defects) {
-  contract(opt.nodeMerge);
-  pruneDangling(defects);
+LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
+  Corners c;
+  const std::size_t m = f.half.size();
+  c.corner.assign(m, false);
+  c.angle.assign(m, kPi);
+  for (std::size_t k = 0; k < m; ++k) {
+    const int hin = f.half[(k + m - 1) % m], hout = f.half[k];
+    const Eigen::Vector2d a = halfDirection(hout);
+    const Eigen::Vector2d b = halfDirection(hin ^ 1);
+    double th = std::atan2(cross2(a, b), a.dot(b));
+    if (th <= 0) th += 2 * kPi;
+    if (hin == (hout ^ 1)) th = 2 * kPi;
+    c.angle[k] = th;
+    c.corner[k] = std::abs(th - kPi) > opt_.cornerAngle;
+  }
+  for (std::size_t k = 0; k < m; ++k)
+    if (c.corner[k]) c.at.push_back(k);
+  // Repair of a face with 5 or more corners when the extra ones are weak: the
+  // corners turning least are taken back as T-junctions (a slightly kinked side)
+  // while they turn by less than repairCornerAngle; reported as repaired.
+  if (c.at.size() > 4) {
+    std::vector<std::size_t> byTurn = c.at;
+    std::sort(byTurn.begin(), byTurn.end(), [&](std::size_t x, std::size_t y) {
+      return std::abs(c.angle[x] - kPi) < std::abs(c.angle[y] - kPi);
+    });
+    const std::size_t extra = c.at.size() - 4;
+    bool weak = true;
+    for (std::size_t k = 0; k < extra; ++k) weak &= std::abs(c.angle[byTurn[k]] - kPi) < opt_.repairCornerAngle;
+    if (weak) {
+      std::ostringstream what;
+      what << "had " << c.at.size() << " corners; the " << extra << " turning least (";
+      for (std::size_t k = 0; k < extra; ++k) {
+        c.corner[byTurn[k]] = false;
+        what << (k ? ", " : "") << std::lround(c.angle[byTurn[k]] * 180 / kPi) << " deg";
+      }
+      what << ") taken as T-junctions";
+      c.weakRepair = what.str();
+      c.at.clear();
+      for (std::size_t k = 0; k < m; ++k)
+        if (c.corner[k]) c.at.push_back(k);
+    }
+  }
+  return c;
+}
 
+std::vector<LayoutGraph::Seed> LayoutGraph::runSeeds(const std::vector<int>& run, int count) const {
+  // The run's points with where they come from (edge, polyline index), in walk order.
+  struct P {
+    Eigen::Vector2d p;
+    int edge, index;
+    double arc;
+  };
+  std::vector<P> pts;
+  double arc = 0;
+  for (int hh : run) {
+    const Edge& e = edges_[hh / 2];
+    const int n = static_cast<int>(e.pts.size());
+    for (int i = 0; i + 1 < n; ++i) {
+      const int idx = hh % 2 == 0 ? i : n - 1 - i;
+      if (!pts.empty()) arc += (e.pts[idx] - pts.back().p).norm();
+      pts.push_back({e.pts[idx], hh / 2, idx, arc});
+    }
+  }
+  std::vector<Seed> seeds;
+  if (pts.size() < 3) return seeds;
+  const double total = arc + (pts.front().p - pts.back().p).norm();
+  const int m = static_cast<int>(pts.size());
+  std::set<int> used;
+  for (int c = 0; c < count; ++c) {
+    const double target = total * (c + 0.5) / count;
+    int best = 0;
+    for (int i = 0; i < m; ++i)
+      if (std::abs(pts[i].arc - target) < std::abs(pts[best].arc - target)) best = i;
+    if (!used.insert(best).second) continue;
+    const Eigen::Vector2d t = pts[(best + 1) % m].p - pts[(best + m - 1) % m].p;
+    if (!(t.norm() > 0)) continue;
+    Seed s;
+    s.point = pts[best].p;
+    s.direction = Eigen::Vector2d(-t.y(), t.x()).normalized();  // the face is on the left
+    const Edge& e = edges_[pts[best].edge];
+    if (pts[best].index == 0) s.node = e.from;
+    else if (pts[best].index + 1 == static_cast<int>(e.pts.size())) s.node = e.to;
+    else {
+      s.edge = pts[best].edge;
+      s.edgeIndex = pts[best].index;
+    }
+    seeds.push_back(s);
+  }
+  return seeds;
+}
+
+LayoutGraph::Hit LayoutGraph::firstHit(const std::vector<Eigen::Vector2d>& line, const std::set<int>& ignoreNear,
+                                      double ignoreArc) const {
+  Hit hit;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> box(edges_.size());
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    if (!edges_[k].alive) continue;
+    Eigen::Vector2d lo = edges_[k].pts.front(), hi = lo;
+    for (const auto& p : edges_[k].pts) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    box[k] = {lo, hi};
+  }
+  const double startSkip = 1e-9 * h_;
+  double arc = 0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector2d a0 = line[i], a1 = line[i + 1], r = a1 - a0;
+    const double len = r.norm();
+    if (!(len > 0)) continue;
+    const Eigen::Vector2d lo = a0.cwiseMin(a1), hi = a0.cwiseMax(a1);
+    double bestT = 2;
+    for (std::size_t k = 0; k < edges_.size(); ++k) {
+      const Edge& e = edges_[k];
+      if (!e.alive) continue;
+      if ((box[k].first.array() > hi.array() + 1e-12).any() || (box[k].second.array() < lo.array() - 1e-12).any())
+        continue;
+      for (std::size_t j = 0; j + 1 < e.pts.size(); ++j) {
+        const Eigen::Vector2d b0 = e.pts[j], s = e.pts[j + 1] - b0;
+        const double den = cross2(r, s);
+        if (std::abs(den) <= 1e-12 * len * s.norm()) continue;
+        const double t = cross2(b0 - a0, s) / den, u = cross2(b0 - a0, r) / den;
+        const double eps = 1e-7;
+        if (t < -eps || t > 1 + eps || u < -eps || u > 1 + eps) continue;
+        const double tc = std::clamp(t, 0.0, 1.0);
+        const double at = arc + tc * len;
+        if (at <= startSkip) continue;
+        if (ignoreNear.count(static_cast<int>(k)) && at < ignoreArc) continue;
+        if (tc < bestT) {
+          bestT = tc;
+          hit.found = true;
+          hit.arc = at;
+          hit.segment = static_cast<int>(i);
+          hit.edge = static_cast<int>(k);
+          hit.edgeSegment = static_cast<int>(j);
+          hit.edgeParam = std::clamp(u, 0.0, 1.0);
+          hit.point = a0 + tc * r;
+        }
+      }
+    }
+    if (hit.found) return hit;
+    arc += len;
+  }
+  // No edge met: a line ending exactly at a node (a singularity) ends there.
+  for (std::size_t n = 0; n < nodes_.size(); ++n)
+    if (find(static_cast<int>(n)) == static_cast<int>(n) && (nodes_[n].point - line.back()).norm() < 1e-7 * h_) {
+      hit.found = true;
+      hit.arc = arc;
+      hit.segment = static_cast<int>(line.size()) - 2;
+      hit.node = static_cast<int>(n);
+      hit.point = nodes_[n].point;
+      return hit;
+    }
+  return hit;
+}
+
+int LayoutGraph::splitEdgeAtPoint(int e, int index) {
+  const int n = static_cast<int>(edges_[e].pts.size());
+  if (index <= 0) return edges_[e].from;
+  if (index >= n - 1) return edges_[e].to;
+  const int node = addNode(edges_[e].pts[index],
+                           edges_[e].curve >= 0 ? LayoutNodeKind::BoundaryEnd : LayoutNodeKind::Crossing, 4, -1);
+  Edge second = edges_[e];
+  second.from = node;
+  second.pts.assign(edges_[e].pts.begin() + index, edges_[e].pts.end());
+  edges_[e].pts.resize(index + 1);
+  edges_[e].to = node;
+  edges_.push_back(std::move(second));
+  return node;
+}
+
+int LayoutGraph::splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2d& p) {
+  if (t <= 1e-9) return splitEdgeAtPoint(e, k);
+  if (t >= 1 - 1e-9) return splitEdgeAtPoint(e, k + 1);
+  edges_[e].pts.insert(edges_[e].pts.begin() + k + 1, p);
+  return splitEdgeAtPoint(e, k + 1);
+}
+
+bool LayoutGraph::repairWith(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject,
+                             const std::string& what, std::vector<LayoutDefect>& defects, bool /*preferFar*/,
+                             const std::vector<Eigen::Vector2d>& /*farFrom*/) {
+  if (!streamline_) return false;
+  int bestSeed = -1;
+  Hit best;
+  std::vector<Eigen::Vector2d> bestLine;
+  for (std::size_t si = 0; si < seeds.size(); ++si) {
+    const Seed& seed = seeds[si];
+    std::vector<Eigen::Vector2d> line = streamline_(seed.point, seed.direction, domain);
+    if (line.size() < 2) continue;
+    line.front() = seed.point;
+    std::set<int> near;
+    if (seed.edge >= 0) near.insert(seed.edge);
+    for (std::size_t k = 0; k < edges_.size(); ++k)
+      if (edges_[k].alive && seed.node >= 0 && (edges_[k].from == seed.node || edges_[k].to == seed.node))
+        near.insert(static_cast<int>(k));
+    const Hit hit = firstHit(line, near, 0.5 * sizeAt(seed.point));
+    if (!hit.found) continue;
+    if (hit.edge >= 0 && (reject.count(hit.edge) || hit.edge == seed.edge)) continue;
+    if (hit.node >= 0 && hit.node == seed.node) continue;
+    if (bestSeed < 0 || hit.arc < best.arc) {
+      bestSeed = static_cast<int>(si);
+      best = hit;
+      bestLine = std::move(line);
+    }
+  }
+  if (bestSeed < 0) return false;
+  const Seed& seed = seeds[bestSeed];
+  const int start = seed.node >= 0 ? seed.node : splitEdgeAtPoint(seed.edge, seed.edgeIndex);
+  const int end = best.node >= 0 ? best.node : splitEdgeInSegment(best.edge, best.edgeSegment, best.edgeParam, best.point);
+  std::vector<Eigen::Vector2d> poly(bestLine.begin(), bestLine.begin() + best.segment + 1);
+  poly.push_back(best.point);
+  addEdge(start, end, poly, -1, nextSeparatrix_++, domain, domain);
+  Separatrix s;
+  s.polyline = poly;
+  s.endReason = "repair";
+  repairLines_.push_back(std::move(s));
+  repairEnds_.push_back({start, end});
+  defects.push_back({what + ": added a field line from " + pointText(poly.front()) + " to " + pointText(poly.back()) +
+                         " (length " + std::to_string(best.arc / sizeAt(seed.point)) + " h)",
+                     seed.point, true});
+  return true;
+}
+
+void LayoutGraph::removeSlivers(std::vector<LayoutDefect>& defects) {
   // Slivers between nearly coincident lines (or a line and a curve): remove the
   // longest separatrix edge of the sliver, so the two lines become one there.
-  for (int round = 0; round < opt.maxRepairRounds; ++round) {
-    const std::vector<Face> fs = faces(opt.tangentReach);
+  for (int round = 0; round < opt_.maxRepairRounds; ++round) {
+    const std::vector<Face> fs = faces();
     int victim = -1;
     Eigen::Vector2d where(0, 0);
     for (const Face& f : fs) {
       if (f.exterior || f.area <= 0) continue;
-      if (2 * f.area / f.perimeter >= opt.sliverWidth) continue;
+      // The local size along the face, weighted by edge length.
+      double weighted = 0;
+      for (int hh : f.half) {
+        const Edge& e = edges_[hh / 2];
+        weighted += polylineLength(e.pts) * 0.5 * (size(e.from) + size(e.to));
+      }
+      const double local = f.perimeter > 0 ? weighted / f.perimeter : h_;
+      if (2 * f.area / f.perimeter >= opt_.sliverWidth * local) continue;
       double bestLen = -1;
       for (int hh : f.half) {
         const Edge& e = edges_[hh / 2];
@@ -395,12 +630,129 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
     edges_[victim].alive = false;
     defects.push_back({"sliver face at " + pointText(where) + ": separatrix edge removed (nearly coincident lines merged)",
                        where, true});
+    contract(opt_.nodeMerge);
+    pruneDangling(defects);
+  }
+}
+
+BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect>& defects) {
+  opt_ = opt;
+  contract(opt.nodeMerge);
+  pruneDangling(defects);
+  removeSlivers(defects);
+
+  // Repairs that add a field line (setStreamline): a curve no line reaches (a face
+  // with a hole), a face that a line runs into and back (a cycle hanging by one
+  // bridge: the hole side is cut again), a face with 5+ (or 2) corners with a reflex
+  // corner (a line from there along the continuation of one of its sides).
+  std::set<std::pair<int, int>> hopeless;  // faces no seed repairs: (first half, size)
+  for (int added = 0; streamline_ && added < opt.maxRepairLines;) {
+    const std::vector<Face> fs = faces();
+    bool done = false;
+    for (int pass = 0; pass < 4 && !done; ++pass)
+      for (const Face& f : fs) {
+        if (f.exterior || f.polygon.empty() || f.mixedDomains) continue;
+        const std::pair<int, int> key{*std::min_element(f.half.begin(), f.half.end()), static_cast<int>(f.half.size())};
+        if (hopeless.count(key)) continue;
+        std::vector<Seed> seeds;
+        std::set<int> reject;
+        std::string what;
+        if (pass == 0 && f.area < 0) {
+          seeds = runSeeds(f.half, opt.repairCandidates);
+          for (int hh : f.half) reject.insert(hh / 2);
+          what = "face of domain " + std::to_string(f.domain) + " around " + pointText(f.polygon.front()) +
+                 " was not simply connected (no line reaches this curve)";
+        } else if (pass == 1 && f.area > 0 && f.usesBothSides) {
+          std::map<int, int> count;
+          for (int hh : f.half) ++count[hh / 2];
+          const std::size_t m = f.half.size();
+          std::size_t first = 0;
+          while (first < m && count[f.half[first] / 2] < 2) ++first;
+          std::vector<int> run;
+          auto flush = [&]() {
+            if (run.empty()) return;
+            double area = 0;
+            std::vector<Eigen::Vector2d> poly;
+            for (int hh : run) {
+              const Edge& e = edges_[hh / 2];
+              const std::size_t n = e.pts.size();
+              for (std::size_t i = 0; i + 1 < n; ++i) poly.push_back(hh % 2 == 0 ? e.pts[i] : e.pts[n - 1 - i]);
+            }
+            for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) area += 0.5 * cross2(poly[j], poly[i]);
+            if (area < 0 && seeds.empty()) {
+              seeds = runSeeds(run, opt.repairCandidates);
+              for (int hh : run) reject.insert(hh / 2);
+            }
+            run.clear();
+          };
+          for (std::size_t k = 0; k < m; ++k) {
+            const int hh = f.half[(first + 1 + k) % m];
+            if (count[hh / 2] >= 2) flush();
+            else run.push_back(hh);
+          }
+          flush();
+          for (const auto& [e, c] : count)
+            if (c >= 2) reject.insert(e);
+          what = "face at " + pointText(f.polygon.front()) + " was not simply connected (a line runs into it and back)";
+        } else if (pass == 2 && f.area > 0 && !f.usesBothSides) {
+          const Corners c = faceCorners(f);
+          const std::size_t nc = c.at.size();
+          if (nc == 3 || nc == 4) continue;
+          const std::size_t m = f.half.size();
+          for (std::size_t k : c.at) {
+            if (c.angle[k] < kPi + opt.cornerAngle) continue;
+            const int hin = f.half[(k + m - 1) % m], hout = f.half[k];
+            for (const Eigen::Vector2d& d : {Eigen::Vector2d(-halfDirection(hin ^ 1)), Eigen::Vector2d(-halfDirection(hout))}) {
+              Seed s;
+              s.node = halfOrigin(hout);
+              s.point = nodes_[s.node].point;
+              s.direction = d;
+              seeds.push_back(s);
+            }
+          }
+          what = "face of domain " + std::to_string(f.domain) + " at " + pointText(f.polygon.front()) + " had " +
+                 std::to_string(nc) + " corners";
+        }
+        if (pass == 3 && f.area > 0 && !f.usesBothSides) {
+          // A lens (2 corners, or fewer): two lines between the same two points, a
+          // separatrix traced from both ends that did not meet its twin. The longer
+          // separatrix edge goes (the two lines become one).
+          if (faceCorners(f).at.size() > 2) continue;
+          int victim = -1;
+          double bestLen = -1;
+          for (int hh : f.half) {
+            const Edge& e = edges_[hh / 2];
+            if (e.separatrix < 0) continue;
+            const double len = polylineLength(e.pts);
+            if (len > bestLen) {
+              bestLen = len;
+              victim = hh / 2;
+            }
+          }
+          if (victim < 0) continue;
+          edges_[victim].alive = false;
+          defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(f.polygon.front()) +
+                                 " had 2 corners (a lens between two lines): the longer separatrix edge removed",
+                             f.polygon.front(), true});
+          done = true;
+          break;
+        }
+        if (seeds.empty()) continue;
+        if (repairWith(seeds, f.domain, reject, what, defects, false, {})) {
+          done = true;
+          break;
+        }
+        hopeless.insert(key);
+      }
+    if (!done) break;
+    ++added;
     contract(opt.nodeMerge);
     pruneDangling(defects);
+    removeSlivers(defects);
   }
 
   // Final faces -> blocks.
-  const std::vector<Face> fs = faces(opt.tangentReach);
+  const std::vector<Face> fs = faces();
   BlockLayout layout;
   finalIndex_.assign(nodes_.size(), -1);
   std::vector<int> edgeIndex(edges_.size(), -1);
@@ -428,8 +780,8 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       defects.push_back({"singularity at " + pointText(nodes_[n].point) + " has no separatrix left", nodes_[n].point, false});
     }
 
-  // Holes: cycles of a domain running clockwise. The face around one is not simply
-  // connected: refused.
+  // Holes left: cycles of a domain running clockwise. The face around one is not
+  // simply connected: refused.
   std::vector<bool> refused(fs.size(), false);
   for (std::size_t i = 0; i < fs.size(); ++i) {
     const Face& f = fs[i];
@@ -464,66 +816,27 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       continue;
     }
     if (refused[i]) continue;
-    // Corners: where the interior angle differs from pi by more than the threshold.
+    const Corners c = faceCorners(f);
     const std::size_t m = f.half.size();
-    std::vector<bool> corner(m, false);
-    std::vector<double> angle(m, kPi);
-    for (std::size_t k = 0; k < m; ++k) {
-      const int hin = f.half[(k + m - 1) % m], hout = f.half[k];
-      const Eigen::Vector2d a = halfDirection(hout, opt.tangentReach);
-      const Eigen::Vector2d b = halfDirection(hin ^ 1, opt.tangentReach);
-      double th = std::atan2(cross2(a, b), a.dot(b));
-      if (th <= 0) th += 2 * kPi;
-      if (hin == (hout ^ 1)) th = 2 * kPi;
-      angle[k] = th;
-      corner[k] = std::abs(th - kPi) > opt.cornerAngle;
-    }
-    std::vector<std::size_t> cornerAt;
-    for (std::size_t k = 0; k < m; ++k)
-      if (corner[k]) cornerAt.push_back(k);
-    // Repair of a face with 5 or more corners when the extra ones are weak: the
-    // corners turning least are taken back as T-junctions (a slightly kinked side)
-    // while they turn by less than repairCornerAngle; reported as repaired.
-    if (cornerAt.size() > 4) {
-      std::vector<std::size_t> byTurn = cornerAt;
-      std::sort(byTurn.begin(), byTurn.end(), [&](std::size_t x, std::size_t y) {
-        return std::abs(angle[x] - kPi) < std::abs(angle[y] - kPi);
-      });
-      const std::size_t extra = cornerAt.size() - 4;
-      bool weak = true;
-      for (std::size_t k = 0; k < extra; ++k) weak &= std::abs(angle[byTurn[k]] - kPi) < opt.repairCornerAngle;
-      if (weak) {
-        std::ostringstream what;
-        what << "face of domain " << f.domain << " at " << pointText(where) << " had " << cornerAt.size()
-             << " corners; the " << extra << " turning least (";
-        for (std::size_t k = 0; k < extra; ++k) {
-          corner[byTurn[k]] = false;
-          what << (k ? ", " : "") << std::lround(angle[byTurn[k]] * 180 / kPi) << " deg";
-        }
-        what << ") taken as T-junctions";
-        defects.push_back({what.str(), where, true});
-        cornerAt.clear();
-        for (std::size_t k = 0; k < m; ++k)
-          if (corner[k]) cornerAt.push_back(k);
-      }
-    }
-    const int nc = static_cast<int>(cornerAt.size());
+    if (!c.weakRepair.empty())
+      defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " " + c.weakRepair, where, true});
+    const int nc = static_cast<int>(c.at.size());
     if (nc != 3 && nc != 4) {
       if (std::getenv("CQ_DEBUG"))
         for (std::size_t k = 0; k < m; ++k)
-          if (corner[k]) std::fprintf(stderr, "  corner %zu angle %.1f\n", k, angle[k] * 180 / kPi);
+          if (c.corner[k]) std::fprintf(stderr, "  corner %zu angle %.1f\n", k, c.angle[k] * 180 / kPi);
       defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " has " +
-                             std::to_string(nc) + " corners, refused",
+                             std::to_string(nc) + " corners (width " + std::to_string(2 * f.area / f.perimeter / size(halfOrigin(f.half[0]))) +
+                             " h, " + std::to_string(f.half.size()) + " edges), refused",
                          where, false});
       continue;
     }
     Block b;
     b.domain = f.domain;
-    for (int c = 0; c < nc; ++c) {
-      const std::size_t k0 = cornerAt[c], k1 = cornerAt[(c + 1) % nc];
+    for (int ci = 0; ci < nc; ++ci) {
+      const std::size_t k0 = c.at[ci], k1 = c.at[(ci + 1) % nc];
       const int h0 = f.half[k0];
-      const int startNode = h0 % 2 == 0 ? edges_[h0 / 2].from : edges_[h0 / 2].to;
-      b.corners.push_back(finalIndex_[startNode]);
+      b.corners.push_back(finalIndex_[halfOrigin(h0)]);
       BlockSide side;
       std::size_t k = k0;
       do {
@@ -534,14 +847,16 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       b.sides.push_back(std::move(side));
     }
     // Slivers are reported (the clean-up above should have left none): a side shorter
-    // than h/2 that is not itself an input feature between two boundary corners.
-    for (const BlockSide& side : b.sides) {
+    // than half the local size that is not itself an input feature (one curve edge).
+    for (std::size_t si = 0; si < b.sides.size(); ++si) {
+      const BlockSide& side = b.sides[si];
       double len = 0;
       bool feature = side.edges.size() == 1 && layout.edges[side.edges[0]].curve >= 0;
       for (int e : side.edges) len += layout.edges[e].length();
-      if (len < 0.5 * h_ && !feature) {
-        defects.push_back({"block at " + pointText(where) + " has a side of length " + std::to_string(len / h_) +
-                               " h (sliver)",
+      const double local = std::min(size(halfOrigin(f.half[c.at[si]])), size(halfOrigin(f.half[c.at[(si + 1) % nc]])));
+      if (len < 0.5 * local && !feature) {
+        defects.push_back({"block at " + pointText(where) + " has a side of length " + std::to_string(len / local) +
+                               " local h (sliver)",
                            where, false});
         break;
       }

@@ -4,6 +4,9 @@
 // Used by buildBlockLayout; separately testable on hand-made polylines.
 #pragma once
 
+#include <functional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,17 +31,38 @@ class LayoutGraph {
     std::vector<Cut> cuts;
     bool freeEnd = false;  ///< ends inside the domain (length bound)
   };
+  /// Lengths below are in units of the local size (setLocalSize; h without one).
   struct FaceOptions {
-    double nodeMerge = 0;     ///< absolute: contract edges shorter than this
-    double sliverWidth = 0;   ///< absolute: faces thinner than this lose a separatrix edge
+    double nodeMerge = 0;     ///< contract edges shorter than this
+    double sliverWidth = 0;   ///< faces thinner than this lose a separatrix edge
     double cornerAngle = 0;   ///< radians: |interior angle - pi| above this is a corner
-    double tangentReach = 0;  ///< absolute: where directions at a node are measured
+    double tangentReach = 0;  ///< where directions at a node are measured
     int maxRepairRounds = 50;
     double repairCornerAngle = 0;  ///< radians: see LayoutOptions::repairCornerAngleDeg
+    int maxRepairLines = 0;        ///< repair lines (setStreamline) at most
+    int repairCandidates = 16;     ///< seed points tried on a curve no line reaches
   };
+  /// The local background edge length at a point.
+  using LocalSize = std::function<double(const Eigen::Vector2d&)>;
+  /// A field line from `point` in `domain` along the cross branch closest to
+  /// `direction`, as traced through the background mesh (the repairs cut it where it
+  /// first meets the graph).
+  using Streamline = std::function<std::vector<Eigen::Vector2d>(const Eigen::Vector2d& point,
+                                                                const Eigen::Vector2d& direction, int domain)>;
 
   /// h: the background edge length (scale of the exactness tolerances).
   explicit LayoutGraph(double h) : h_(h) {}
+  void setLocalSize(LocalSize f) { localSize_ = std::move(f); }
+  /// Enables the repairs that add lines; their separatrix indices start at
+  /// `separatrixCount` (the traced ones come first).
+  void setStreamline(Streamline f, int separatrixCount) {
+    streamline_ = std::move(f);
+    nextSeparatrix_ = separatrixCount;
+  }
+  /// The lines the repairs added, in the order of their separatrix indices.
+  /// Their start and end nodes are graph node ids (finalNode maps them).
+  const std::vector<Separatrix>& repairLines() const { return repairLines_; }
+  const std::vector<std::pair<int, int>>& repairEnds() const { return repairEnds_; }
 
   int addNode(const Eigen::Vector2d& p, LayoutNodeKind kind, int valence, int meshVertex);
   const LayoutNode& node(int n) const { return nodes_[n]; }
@@ -77,13 +101,59 @@ class LayoutGraph {
     std::vector<Eigen::Vector2d> polygon;
   };
 
+  /// A face's corners as found (after the weak-corner repair).
+  struct Corners {
+    std::vector<bool> corner;
+    std::vector<double> angle;
+    std::vector<std::size_t> at;
+    std::string weakRepair;  ///< non-empty when weak corners were taken back
+  };
+  struct Hit {
+    bool found = false;
+    double arc = 0;
+    int segment = -1;  ///< of the line
+    int edge = -1, edgeSegment = -1;
+    double edgeParam = 0;
+    int node = -1;  ///< when it ends at a node instead (a singularity)
+    Eigen::Vector2d point{0, 0};
+  };
+  struct Seed {
+    Eigen::Vector2d point, direction;
+    int node = -1;                  ///< an existing node, or ...
+    int edge = -1, edgeIndex = -1;  ///< ... the polyline point edgeIndex of edge
+  };
+
   int find(int n) const;
+  double size(int n) const;
+  double sizeAt(const Eigen::Vector2d& p) const { return localSize_ ? localSize_(p) : h_; }
   void contract(double nodeMerge);
   void pruneDangling(std::vector<LayoutDefect>& defects);
-  std::vector<Face> faces(double reach) const;
-  Eigen::Vector2d halfDirection(int half, double reach) const;
+  std::vector<Face> faces() const;
+  Eigen::Vector2d halfDirection(int half) const;
+  int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
+  Corners faceCorners(const Face& f) const;
+  /// Seeds along a closed run of half-edges (a curve no line reaches), normals to the left.
+  std::vector<Seed> runSeeds(const std::vector<int>& run, int count) const;
+  Hit firstHit(const std::vector<Eigen::Vector2d>& line, const std::set<int>& ignoreNear, double ignoreArc) const;
+  /// Splits edge e at its polyline point / at a point inside segment k: the new node.
+  int splitEdgeAtPoint(int e, int index);
+  int splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2d& p);
+  /// Traces from the best seed and inserts the line up to where it meets the graph;
+  /// false when no seed gives a line that meets an edge outside `reject`.
+  bool repairWith(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject,
+                  const std::string& what, std::vector<LayoutDefect>& defects, bool preferFar,
+                  const std::vector<Eigen::Vector2d>& farFrom);
+
+  void removeSlivers(std::vector<LayoutDefect>& defects);
 
   double h_;
+  LocalSize localSize_;
+  std::vector<std::pair<int, int>> repairEnds_;  ///< graph nodes of each repair line
+  Streamline streamline_;
+  int nextSeparatrix_ = 0;
+  std::vector<Separatrix> repairLines_;
+  FaceOptions opt_;
+  mutable std::vector<double> nodeSize_;
   std::vector<LayoutNode> nodes_;
   mutable std::vector<int> parent_;
   std::vector<Edge> edges_;

@@ -32,6 +32,10 @@ std::string layoutSvg(const BlockLayout& layout, const LayoutSvgOptions& options
     lo = {0, 0};
     hi = {1, 1};
   }
+  if (options.viewLo.x() < options.viewHi.x() && options.viewLo.y() < options.viewHi.y()) {
+    lo = options.viewLo;
+    hi = options.viewHi;
+  }
   const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-12});
   const double margin = 0.04 * extent;
   lo -= Eigen::Vector2d(margin, margin);

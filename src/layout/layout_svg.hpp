@@ -14,6 +14,8 @@ struct LayoutSvgOptions {
   double widthPx = 800;  ///< picture width; height follows the aspect ratio
   bool drawSeparatrices = true;  ///< the traced lines as well as the graph edges
   bool drawCorners = true;
+  /// When viewLo < viewHi (both coordinates): draw only this window (a zoom).
+  Eigen::Vector2d viewLo{0, 0}, viewHi{0, 0};
 };
 
 /// The SVG document (UTF-8 text) of `layout`.

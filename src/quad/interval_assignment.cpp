@@ -12,59 +12,87 @@
 namespace crossquad {
 namespace {
 
-// A count variable n_k: a layout edge or a spoke of a three-sided block. Its cost
-// g(n) = w * (piecewise-linear interpolation of |n - t| at the integers) is encoded
-// over three LP columns, n = lo + u1 + u2 - d with
-//   d  in [0, lo - 1]  slope w            (below lo)
-//   u1 in [0, width1]  slope w (1 - 2 f)  (from lo to lo + 1, f = t - lo)
-//   u2 in [0, inf)     slope w            (above lo + width1)
-// lo = max(1, floor t); width1 = 1 when t >= 1, else 0 (then g has slope w from 1).
-// The slopes increase, so an optimal LP point fills the pieces in order and the LP
-// cost equals g(n); a bound on n maps to bounds on the pieces (branch()).
-struct CountVariable {
-  double target = 1, weight = 1;
-  int lo = 1;
-  double width1 = 1;
-  double cost(int n) const { return weight * std::abs(n - target); }
+// A class variable n_c: the common count of a set of counts (layout edges and spokes
+// of three-sided blocks) that the blocks tie together by plain equalities (opposite
+// block sides of one edge each: a chord of the structured mesh). Its cost is
+//   g(n) = sum over the members k of (n - t_k)^2,
+// the squared deviation of every member from its own target, unweighted, so that a
+// chord takes the mean of its edges' targets (length / h for the chord as a whole,
+// neither its shortest nor its longest edge). g is encoded exactly at the integers by
+// its piecewise-linear interpolation over unit pieces around base = max(1, floor t):
+//   n = base + sum(up pieces) - sum(down pieces),
+// up piece j covering [base + j, base + j + 1] with slope g(base+j+1) - g(base+j), the
+// last up piece unbounded; down pieces likewise towards 1, the last one taking the
+// rest of the way down to n = 1. Beyond the kPieces unit pieces each side the slope
+// is held (a convex under-estimate far from the target, exact near it). The slopes
+// increase, so an optimal LP point fills the pieces in order and a bound on n maps to
+// bounds on the pieces (branch()).
+constexpr int kPieces = 6;
+
+struct Piece {
+  int sign = 1;      // +1 up, -1 down
+  double width = 1;  // may be +inf (last up piece)
+  double offset = 0; // sum of the widths of the earlier pieces on the same side
+  double slope = 0;
+};
+
+struct ClassVariable {
+  std::vector<double> targets;  // of the members
+  int base = 1;
+  std::vector<Piece> pieces;    // up pieces in order, then down pieces in order
+  int column = 0;               // first LP column
+  double cost(int n) const {
+    double c = 0;
+    for (double t : targets) c += (n - t) * (n - t);
+    return c;
+  }
+  void build() {
+    double mean = 0;
+    for (double t : targets) mean += t;
+    mean /= std::max<std::size_t>(1, targets.size());
+    base = std::max(1, static_cast<int>(std::floor(mean)));
+    pieces.clear();
+    for (int j = 0; j <= kPieces; ++j) {
+      const double slope = cost(base + j + 1) - cost(base + j);
+      pieces.push_back({1, j < kPieces ? 1.0 : LinearProgram::infinity, static_cast<double>(j), slope});
+    }
+    const int room = base - 1;  // n >= 1
+    for (int j = 0; j < std::min(room, kPieces + 1); ++j) {
+      const double slope = cost(base - j - 1) - cost(base - j);
+      const double width = j < kPieces ? 1.0 : static_cast<double>(room - kPieces);
+      pieces.push_back({-1, width, static_cast<double>(j), slope});
+    }
+  }
 };
 
 struct Bounds {
   std::vector<double> lower, upper;
 };
 
-double countValue(const CountVariable& c, const std::vector<double>& x, int column) {
-  return c.lo + x[column + 1] + x[column + 2] - x[column];
+double classValue(const ClassVariable& c, const std::vector<double>& x) {
+  double n = c.base;
+  for (std::size_t j = 0; j < c.pieces.size(); ++j) n += c.pieces[j].sign * x[c.column + j];
+  return n;
 }
 
-// Restrict count `c` (columns column..column+2) to n <= k (upperSide) or n >= k.
-void branch(const CountVariable& c, int column, int k, bool upperSide, Bounds& b) {
-  double& dLo = b.lower[column];
-  double& dUp = b.upper[column];
-  double& u1Lo = b.lower[column + 1];
-  double& u1Up = b.upper[column + 1];
-  double& u2Lo = b.lower[column + 2];
-  double& u2Up = b.upper[column + 2];
-  if (upperSide) {
-    if (k >= c.lo + c.width1) {
-      u2Up = std::min(u2Up, k - c.lo - c.width1);
-    } else if (k >= c.lo) {
-      u1Up = std::min(u1Up, static_cast<double>(k - c.lo));
-      u2Up = 0;
+double clampTo(double v, double width) { return std::max(0.0, std::min(v, width)); }
+
+// Restrict class c to n <= k (upperSide) or n >= k, through the bounds of its pieces.
+void branch(const ClassVariable& c, int k, bool upperSide, Bounds& b) {
+  for (std::size_t j = 0; j < c.pieces.size(); ++j) {
+    const Piece& p = c.pieces[j];
+    double& lo = b.lower[c.column + j];
+    double& up = b.upper[c.column + j];
+    if (upperSide) {
+      if (p.sign > 0)
+        up = std::min(up, clampTo(k - c.base - p.offset, p.width));
+      else if (k < c.base)
+        lo = std::max(lo, clampTo(c.base - k - p.offset, p.width));
     } else {
-      u1Up = 0;
-      u2Up = 0;
-      dLo = std::max(dLo, static_cast<double>(c.lo - k));
-    }
-  } else {
-    if (k <= c.lo) {
-      dUp = std::min(dUp, static_cast<double>(c.lo - k));
-    } else if (k <= c.lo + c.width1) {
-      dUp = 0;
-      u1Lo = std::max(u1Lo, static_cast<double>(k - c.lo));
-    } else {
-      dUp = 0;
-      u1Lo = std::max(u1Lo, c.width1);
-      u2Lo = std::max(u2Lo, k - c.lo - c.width1);
+      if (p.sign < 0)
+        up = std::min(up, clampTo(c.base - k - p.offset, p.width));
+      else if (k > c.base)
+        lo = std::max(lo, clampTo(k - c.base - p.offset, p.width));
     }
   }
 }
@@ -109,7 +137,7 @@ std::string blockList(const BlockLayout& layout, const std::vector<int>& blocks)
 
 // The integer program of one connected component.
 struct ComponentProgram {
-  std::vector<int> counts;  // count variable indices, column of counts[i] = 3 i
+  std::vector<int> counts;  // class variable indices
   std::vector<int> blocks;
   LinearProgram lp;
   std::vector<int> rowBlock;  // block of each row
@@ -174,14 +202,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     }
   }
 
-  std::vector<CountVariable> counts(nCounts);
-  auto setTarget = [&](int k, double target) {
-    CountVariable& c = counts[k];
-    c.target = target;
-    c.weight = 1.0 / std::max(target, 1.0);
-    c.lo = std::max(1, static_cast<int>(std::floor(target)));
-    c.width1 = target >= 1 ? 1.0 : 0.0;
-  };
+  std::vector<double> target(nCounts, 1.0);
   for (int e = 0; e < nEdges; ++e) {
     if (!edgeUsed[e]) continue;
     const int curve = layout.edges[e].curve;
@@ -190,7 +211,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     if (h == 0) h = options.size;
     out.edgeSize[e] = h;
     out.edgeTarget[e] = layout.edges[e].length() / h;
-    setTarget(e, out.edgeTarget[e]);
+    target[e] = out.edgeTarget[e];
   }
   for (int b = 0; b < nBlocks; ++b) {
     if (spokeBase[b] < 0) continue;
@@ -200,84 +221,128 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     std::array<Eigen::Vector2d, 3> mid;
     for (int i = 0; i < 3; ++i) mid[i] = sidePoint(layout, block.sides[i], 0.5);
     const Eigen::Vector2d centre = (mid[0] + mid[1] + mid[2]) / 3.0;
-    for (int i = 0; i < 3; ++i) setTarget(spokeBase[b] + i, (centre - mid[i]).norm() / h);
+    for (int i = 0; i < 3; ++i) target[spokeBase[b] + i] = (centre - mid[i]).norm() / h;
   }
 
-  // Connected components of the constraint graph.
-  UnionFind uf(nCounts);
+  // Presolve: opposite sides of one edge each are plain equalities; their edges form
+  // the chords of the mesh and share one class variable.
+  UnionFind same(nCounts);
+  std::vector<std::pair<int, int>> presolved;  // (block, edge) of every equality merged
   for (int b = 0; b < nBlocks; ++b) {
     const Block& block = layout.blocks[b];
-    const int first = block.sides[0].edges[0];
-    for (const BlockSide& side : block.sides)
-      for (int e : side.edges) uf.unite(e, first);
-    if (spokeBase[b] >= 0)
-      for (int i = 0; i < 3; ++i) uf.unite(spokeBase[b] + i, first);
+    if (block.sides.size() != 4) continue;
+    for (int pair = 0; pair < 2; ++pair)
+      if (block.sides[pair].edges.size() == 1 && block.sides[pair + 2].edges.size() == 1) {
+        same.unite(block.sides[pair].edges[0], block.sides[pair + 2].edges[0]);
+        presolved.push_back({b, block.sides[pair].edges[0]});
+      }
   }
-  std::map<int, ComponentProgram> programs;
-  std::vector<int> columnOf(nCounts, -1);
-  for (int k = 0; k < nCounts; ++k) {
-    if (k < nEdges && !edgeUsed[k]) continue;
-    ComponentProgram& p = programs[uf.find(k)];
-    columnOf[k] = 3 * static_cast<int>(p.counts.size());
-    p.counts.push_back(k);
+  std::vector<int> classOf(nCounts, -1);
+  std::vector<ClassVariable> classes;
+  {
+    std::map<int, int> classOfRoot;
+    for (int k = 0; k < nCounts; ++k) {
+      if (k < nEdges && !edgeUsed[k]) continue;
+      auto [it, fresh] = classOfRoot.emplace(same.find(k), static_cast<int>(classes.size()));
+      if (fresh) classes.emplace_back();
+      classOf[k] = it->second;
+      classes[it->second].targets.push_back(target[k]);
+    }
   }
-  for (int b = 0; b < nBlocks; ++b) programs[uf.find(layout.blocks[b].sides[0].edges[0])].blocks.push_back(b);
+  for (ClassVariable& c : classes) c.build();
+  const int nClasses = static_cast<int>(classes.size());
 
+  // The remaining constraints, over the classes: sum_c a_c n_c = 0 per row.
+  struct Row {
+    int block;
+    std::map<int, int> a;  // class -> coefficient, zeros removed
+    std::vector<int> touched;  // every class of the row, cancelled ones too
+  };
+  std::vector<Row> rows;
+  auto addRow = [&](int b, const std::map<int, int>& countCoefficients) {
+    Row r{b, {}, {}};
+    for (auto [k, a] : countCoefficients) {
+      r.a[classOf[k]] += a;
+      r.touched.push_back(classOf[k]);
+    }
+    for (auto it = r.a.begin(); it != r.a.end();) it = it->second == 0 ? r.a.erase(it) : std::next(it);
+    if (!r.a.empty()) rows.push_back(std::move(r));
+  };
+  for (int b = 0; b < nBlocks; ++b) {
+    const Block& block = layout.blocks[b];
+    if (block.sides.size() == 4) {
+      for (int pair = 0; pair < 2; ++pair) {
+        std::map<int, int> a;
+        for (int e : block.sides[pair].edges) a[e] += 1;
+        for (int e : block.sides[pair + 2].edges) a[e] -= 1;
+        addRow(b, a);
+      }
+    } else {
+      for (int i = 0; i < 3; ++i) {  // side i = spoke (i+1) + spoke (i+2)
+        std::map<int, int> a;
+        for (int e : block.sides[i].edges) a[e] += 1;
+        a[spokeBase[b] + (i + 1) % 3] -= 1;
+        a[spokeBase[b] + (i + 2) % 3] -= 1;
+        addRow(b, a);
+      }
+    }
+  }
+
+  // Connected components of the classes through the rows: independent programs.
+  UnionFind uf(std::max(1, nClasses));
+  for (const Row& r : rows)
+    for (auto [c, a] : r.a) uf.unite(c, r.a.begin()->first);
+  std::map<int, ComponentProgram> programs;
+  for (int c = 0; c < nClasses; ++c) programs[uf.find(c)].counts.push_back(c);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    ComponentProgram& p = programs[uf.find(rows[r].a.begin()->first)];
+    p.rowBlock.push_back(rows[r].block);
+    if (std::find(p.blocks.begin(), p.blocks.end(), rows[r].block) == p.blocks.end()) p.blocks.push_back(rows[r].block);
+  }
   for (auto& entry : programs) {
-    // Not a structured binding: lambdas below capture p, which C++17 (clang) forbids.
     auto& p = entry.second;
     LinearProgram& lp = p.lp;
-    lp.columns = 3 * static_cast<int>(p.counts.size());
-    for (int k : p.counts) {
-      const CountVariable& c = counts[k];
-      lp.cost.insert(lp.cost.end(), {c.weight, c.weight * (1 - 2 * (c.target - c.lo)), c.weight});
-      lp.lower.insert(lp.lower.end(), {0.0, 0.0, 0.0});
-      lp.upper.insert(lp.upper.end(), {static_cast<double>(c.lo - 1), c.width1, LinearProgram::infinity});
-    }
-    // One equality row per constraint: sum_k a_k n_k = 0.
-    auto addRow = [&](int b, const std::map<int, int>& coefficients) {
-      std::vector<std::pair<int, double>> row;
-      double rhs = 0;
-      for (auto [k, a] : coefficients) {
-        if (a == 0) continue;
-        const int col = columnOf[k];
-        row.push_back({col, -static_cast<double>(a)});
-        row.push_back({col + 1, static_cast<double>(a)});
-        row.push_back({col + 2, static_cast<double>(a)});
-        rhs -= a * counts[k].lo;
+    for (int c : p.counts) {
+      ClassVariable& cv = classes[c];
+      cv.column = lp.columns;
+      for (const Piece& piece : cv.pieces) {
+        lp.cost.push_back(piece.slope);
+        lp.lower.push_back(0.0);
+        lp.upper.push_back(piece.width);
       }
-      if (row.empty()) return;
-      lp.rows.push_back(std::move(row));
-      lp.sense.push_back(RowSense::Equal);
-      lp.rhs.push_back(rhs);
-      p.rowBlock.push_back(b);
-    };
-    for (int b : p.blocks) {
-      const Block& block = layout.blocks[b];
-      if (block.sides.size() == 4) {
-        for (int pair = 0; pair < 2; ++pair) {
-          std::map<int, int> a;
-          for (int e : block.sides[pair].edges) a[e] += 1;
-          for (int e : block.sides[pair + 2].edges) a[e] -= 1;
-          addRow(b, a);
-        }
-      } else {
-        for (int i = 0; i < 3; ++i) {  // side i = spoke (i+1) + spoke (i+2)
-          std::map<int, int> a;
-          for (int e : block.sides[i].edges) a[e] += 1;
-          a[spokeBase[b] + (i + 1) % 3] -= 1;
-          a[spokeBase[b] + (i + 2) % 3] -= 1;
-          addRow(b, a);
-        }
-      }
+      lp.columns += static_cast<int>(cv.pieces.size());
     }
+  }
+  for (const Row& r : rows) {
+    ComponentProgram& p = programs[uf.find(r.a.begin()->first)];
+    std::vector<std::pair<int, double>> row;
+    double rhs = 0;
+    for (auto [c, a] : r.a) {
+      const ClassVariable& cv = classes[c];
+      for (std::size_t j = 0; j < cv.pieces.size(); ++j)
+        row.push_back({cv.column + static_cast<int>(j), static_cast<double>(a * cv.pieces[j].sign)});
+      rhs -= a * cv.base;
+    }
+    p.lp.rows.push_back(std::move(row));
+    p.lp.sense.push_back(RowSense::Equal);
+    p.lp.rhs.push_back(rhs);
   }
 
   out.components = static_cast<int>(programs.size());
-  std::vector<int> value(nCounts, 0);
+  std::vector<int> classValueOf(nClasses, 1);
   for (auto& [root, p] : programs) {
     (void)root;
     const int nc = static_cast<int>(p.counts.size());
+    if (p.lp.rows.empty()) {  // an unconstrained chord: the integer nearest its optimum
+      for (int c : p.counts) {
+        const ClassVariable& cv = classes[c];
+        int best = 1;
+        for (int n = std::max(1, cv.base - 1); n <= cv.base + 2; ++n)
+          if (cv.cost(n) < cv.cost(best)) best = n;
+        classValueOf[c] = best;
+      }
+      continue;
+    }
     Bounds rootBounds{p.lp.lower, p.lp.upper};
     std::vector<Bounds> stack{rootBounds};
     double incumbent = LinearProgram::infinity;
@@ -306,7 +371,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       int worst = -1;
       double worstFrac = 1e-6, worstValue = 0;
       for (int i = 0; i < nc; ++i) {
-        const double v = countValue(counts[p.counts[i]], r.x, 3 * i);
+        const double v = classValue(classes[p.counts[i]], r.x);
         const double frac = std::abs(v - std::round(v));
         if (frac > worstFrac) {
           worstFrac = frac;
@@ -317,15 +382,14 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       if (worst < 0) {
         incumbent = r.objective;
         best.resize(nc);
-        for (int i = 0; i < nc; ++i)
-          best[i] = static_cast<int>(std::lround(countValue(counts[p.counts[i]], r.x, 3 * i)));
+        for (int i = 0; i < nc; ++i) best[i] = static_cast<int>(std::lround(classValue(classes[p.counts[i]], r.x)));
         continue;
       }
-      const CountVariable& c = counts[p.counts[worst]];
+      const ClassVariable& c = classes[p.counts[worst]];
       const int fl = static_cast<int>(std::floor(worstValue));
       Bounds down = node, up = node;
-      branch(c, 3 * worst, fl, true, down);
-      branch(c, 3 * worst, fl + 1, false, up);
+      branch(c, fl, true, down);
+      branch(c, fl + 1, false, up);
       // Depth first, the nearer side explored first (pushed last).
       if (worstValue - fl < 0.5) {
         stack.push_back(std::move(up));
@@ -363,6 +427,15 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
             ++i;
         }
       }
+      // The blocks whose equalities the presolve merged into the classes involved.
+      std::vector<char> involved(nClasses, 0);
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        if (std::find(conflict.begin(), conflict.end(), rows[r].block) != conflict.end())
+          for (int c : rows[r].touched) involved[c] = 1;
+      for (auto [b, e] : presolved)
+        if (involved[classOf[e]] && std::find(conflict.begin(), conflict.end(), b) == conflict.end())
+          conflict.push_back(b);
+      std::sort(conflict.begin(), conflict.end());
       throw std::runtime_error(
           "interval assignment: infeasible: block" + std::string(conflict.size() > 1 ? "s " : " ") +
           blockList(layout, conflict) +
@@ -374,16 +447,19 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
                              std::to_string(options.maxBranchNodes) +
                              " nodes; the assignment is balanced but may not be optimal for blocks " +
                              blockList(layout, p.blocks));
-    for (int i = 0; i < nc; ++i) value[p.counts[i]] = best[i];
+    for (int i = 0; i < nc; ++i) classValueOf[p.counts[i]] = best[i];
   }
 
+  std::vector<int> value(nCounts, 0);
+  for (int k = 0; k < nCounts; ++k)
+    if (classOf[k] >= 0) value[k] = classValueOf[classOf[k]];
   for (int e = 0; e < nEdges; ++e) out.edgeSegments[e] = edgeUsed[e] ? value[e] : 0;
   for (int b = 0; b < nBlocks; ++b)
     if (spokeBase[b] >= 0)
       for (int i = 0; i < 3; ++i) out.spokeSegments[b][i] = value[spokeBase[b] + i];
   out.objective = 0;
   for (int k = 0; k < nCounts; ++k)
-    if (k >= nEdges || edgeUsed[k]) out.objective += counts[k].cost(value[k]);
+    if (classOf[k] >= 0) out.objective += (value[k] - target[k]) * (value[k] - target[k]);
 
   // Check the result (a guard on the solver, never an unbalanced block).
   for (int b = 0; b < nBlocks; ++b) {

@@ -12,17 +12,20 @@
 //   even, each side shorter than the two others together), written with integer
 //   spokes so that it stays linear.
 //
-// Objective: minimise sum_e w_e g_e(n_e) with g_e the piecewise-linear interpolation
-// at the integers of |n - t_e| (convex, exact at every integer) and w_e = 1 / max(t_e, 1)
-// (a relative deviation, so a short edge is not sacrificed to a long one). Spokes
-// count as edges with the estimated spoke length as target.
+// Objective: minimise sum_k (n_k - t_k)^2 over the counts (edges and spokes),
+// unweighted, so that a chord of the mesh (edges tied by opposite block sides) takes
+// a count close to length / h for the chord as a whole, the mean of its edges'
+// targets. (A relative L1 deviation, |n - t| / t, made every chord take the count of
+// its SHORTEST edge: coarser than asked.)
 //
-// Solved exactly: every connected component of the constraint graph is an integer
-// program, solved by branch and bound over its LP relaxation (bounded_simplex.hpp).
-// Each g_e is encoded by three bounded columns (see the .cpp), so a branch n_e <= k
-// or n_e >= k is only a change of bounds. When every block side is one edge the
-// constraint matrix is a network matrix and the first relaxation is already
-// integral; T-junctions (sides of several edges) may need a few branches.
+// Solved exactly: edges tied by plain equalities (opposite sides of one edge each)
+// are merged into one class variable first (presolve), then every connected
+// component of the remaining constraints is an integer program, solved by branch and
+// bound over its LP relaxation (bounded_simplex.hpp). Each class's cost, convex, is
+// encoded exactly at the integers by unit pieces around its target (see the .cpp),
+// so a branch n <= k or n >= k is only a change of bounds. When every block side is
+// one edge nothing remains after the presolve; T-junctions (sides of several edges)
+// and three-sided blocks may need a few branches.
 #pragma once
 
 #include <array>
@@ -50,7 +53,7 @@ struct IntervalAssignment {
   /// Per block: the spoke counts {s_a, s_b, s_c} of a three-sided block (spoke i
   /// runs from the centre to the split point of side i), {0, 0, 0} for four sides.
   std::vector<std::array<int, 3>> spokeSegments;
-  double objective = 0;  ///< sum of w_e g_e(n_e)
+  double objective = 0;  ///< sum of (n_k - t_k)^2 over edges and spokes
   int components = 0;    ///< independent integer programs solved
   int branchNodes = 0;   ///< LP relaxations solved, all components
   std::vector<std::string> warnings;

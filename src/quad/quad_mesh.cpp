@@ -174,6 +174,21 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       throw std::runtime_error(m.str());
     }
   }
+  // 4b. Final global smoothing across block sides (never lowers the minimum).
+  if (so.enabled && so.globalSweeps > 0) {
+    std::vector<char> fixed(mesh.vertices.size(), 0);
+    for (std::size_t e = 0; e < layout.edges.size(); ++e)
+      if (layout.edges[e].curve >= 0)
+        for (int v : disc.edgeVertices[e]) fixed[v] = 1;
+    // Layout nodes on curves (boundary corners, line ends) are in their edges' vertex lists.
+    std::vector<int> freeVertices;
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+      if (!fixed[v]) freeVertices.push_back(static_cast<int>(v));
+    const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so);
+    mesh.globalSmoothingMoves = g.moves;
+    mesh.globalSmoothingSweeps = g.sweeps;
+    for (BlockGrid& grid : mesh.blockGrids) grid.minScaledJacobian = minOver(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+  }
   mesh.timingsMs.smooth = msSince(t);
 
   // 5. Curve tags, boundary edges expected by the layout, quality.

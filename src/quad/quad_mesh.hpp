@@ -3,7 +3,9 @@
 //   once, snapped onto the exact curves (edge_discretisation.hpp) -> one Coons patch
 //   per four-sided block, three patches per three-sided block (transfinite_
 //   interpolation.hpp, three_sided_block.hpp) -> smoothing of the blocks that fold or
-//   are poor (smoothing.hpp) -> the no-inversion check -> quality (quad_quality.hpp).
+//   are poor (smoothing.hpp) -> the no-inversion check -> a final global smoothing
+//   across block sides that never lowers the minimum (smoothMeanScaledJacobian) ->
+//   quality (quad_quality.hpp).
 // One global vertex array: layout nodes, then edge interiors, then block interiors;
 // a vertex on a shared edge exists once because the edge is discretised once, so the
 // mesh conforms by construction (no merging by tolerance).
@@ -67,6 +69,7 @@ struct QuadMesh {
   std::vector<BlockGrid> blockGrids;  ///< per block
   QuadQuality quality;
   std::vector<std::string> warnings;
+  int globalSmoothingSweeps = 0, globalSmoothingMoves = 0;  ///< the final global smoothing
   QuadMeshTimings timingsMs;
 };
 

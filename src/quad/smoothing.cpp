@@ -294,4 +294,94 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
   return result;
 }
 
+PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positions,
+                                           const std::vector<std::array<int, 4>>& quads,
+                                           const std::vector<int>& freeVertices, const SmoothingOptions& options) {
+  PatchOptimisation result;
+  auto quadQuality = [&](int q) {
+    const auto& v = quads[q];
+    return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
+  };
+  double before = 1;
+  for (std::size_t q = 0; q < quads.size(); ++q) before = std::min(before, quadQuality(static_cast<int>(q)));
+  result.minBefore = result.minAfter = before;
+  if (freeVertices.empty() || quads.empty() || options.globalSweeps <= 0) return result;
+  const PatchAdjacency adj(quads, freeVertices);
+  const std::size_t nf = freeVertices.size();
+  // (min, sum) of the scaled Jacobians of the quads around free vertex k.
+  auto local = [&](std::size_t k) {
+    double m = 1, s = 0;
+    for (int q : adj.incident[k]) {
+      const double v = quadQuality(q);
+      m = std::min(m, v);
+      s += v;
+    }
+    return std::pair<double, double>(m, s);
+  };
+  std::vector<char> active(nf, 1), nextActive(nf, 0);
+  for (int sweep = 0; sweep < options.globalSweeps; ++sweep) {
+    int moved = 0;
+    std::fill(nextActive.begin(), nextActive.end(), 0);
+    for (std::size_t k = 0; k < nf; ++k) {
+      if (!active[k] || adj.neighbours[k].empty()) continue;
+      const int v = freeVertices[k];
+      const Eigen::Vector2d x0 = positions[v];
+      const std::pair<double, double> start = local(k);
+      const double m0 = start.first, s0 = start.second;
+      if (m0 >= options.globalBelowScaledJacobian) continue;
+      double edge = 0;
+      Eigen::Vector2d centroid(0, 0);
+      for (int n : adj.neighbours[k]) {
+        edge += (positions[n] - x0).norm();
+        centroid += positions[n];
+      }
+      edge /= adj.neighbours[k].size();
+      centroid /= static_cast<double>(adj.neighbours[k].size());
+      if (!(edge > 0)) continue;
+      const double eps = 1e-6 * edge;
+      Eigen::Vector2d grad;
+      for (int d = 0; d < 2; ++d) {
+        positions[v] = x0;
+        positions[v][d] += eps;
+        const double plus = local(k).second;
+        positions[v][d] -= 2 * eps;
+        const double minus = local(k).second;
+        grad[d] = (plus - minus) / (2 * eps);
+      }
+      positions[v] = x0;
+      double bestS = s0 + options.globalTolerance;
+      Eigen::Vector2d bestX = x0;
+      auto search = [&](const Eigen::Vector2d& step) {
+        double t = 1;
+        for (int ls = 0; ls < options.globalLineSearchSteps; ++ls, t *= 0.5) {
+          positions[v] = x0 + t * step;
+          const std::pair<double, double> ms = local(k);
+          if (ms.first >= m0 && ms.second > bestS) {
+            bestS = ms.second;
+            bestX = positions[v];
+            break;
+          }
+        }
+        positions[v] = x0;
+      };
+      search(centroid - x0);
+      if (grad.norm() > 0) search(0.25 * edge * grad.normalized());
+      if (bestX != x0) {
+        positions[v] = bestX;
+        ++moved;
+        ++result.moves;
+        nextActive[k] = 1;
+        for (int n : adj.touching[k]) nextActive[n] = 1;
+      }
+    }
+    result.sweeps = sweep + 1;
+    active.swap(nextActive);
+    if (moved == 0) break;
+  }
+  double after = 1;
+  for (std::size_t q = 0; q < quads.size(); ++q) after = std::min(after, quadQuality(static_cast<int>(q)));
+  result.minAfter = after;
+  return result;
+}
+
 }  // namespace crossquad

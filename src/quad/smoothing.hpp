@@ -44,6 +44,15 @@ struct SmoothingOptions {
   int lineSearchSteps = 12;  ///< backtracking halvings
   /// A move must raise the minimum scaled Jacobian around its vertex by this much.
   double minImprovement = 1e-4;
+  /// Sweeps of the final global smoothing (smoothMeanScaledJacobian) over every
+  /// vertex off the curves, across block sides; 0 disables it.
+  int globalSweeps = 20;
+  /// A vertex stays active in the global smoothing while its move raises the sum of
+  /// the scaled Jacobians around it by more than this.
+  double globalTolerance = 1e-4;
+  /// The global smoothing leaves alone a vertex whose quads are all better than this.
+  double globalBelowScaledJacobian = 0.995;
+  int globalLineSearchSteps = 5;
 };
 
 /// Structured grid, node (i, j) at j (M + 1) + i; the boundary nodes are not moved.
@@ -73,5 +82,18 @@ PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
 PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positions,
                                             const std::vector<std::array<int, 4>>& quads,
                                             const std::vector<int>& freeVertices, const SmoothingOptions& options);
+
+/// Final global smoothing of the whole mesh, keeping its structure (connectivity)
+/// and its curves (only `freeVertices` move: the vertices off every boundary and
+/// interface curve, block corners and separatrix vertices included, so that the
+/// grid lines need not kink where they cross a block side). Gauss-Seidel sweeps;
+/// each free vertex tries its Laplacian position (mean of its edge neighbours) and
+/// a step along the gradient of the sum of the scaled Jacobians of its quads, with
+/// backtracking, and takes a move only when the minimum scaled Jacobian of its quads
+/// does not decrease AND their sum increases. The mesh minimum therefore never
+/// decreases and the mean only rises; no quad is ever inverted by it.
+PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positions,
+                                           const std::vector<std::array<int, 4>>& quads,
+                                           const std::vector<int>& freeVertices, const SmoothingOptions& options);
 
 }  // namespace crossquad

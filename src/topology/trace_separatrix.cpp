@@ -127,6 +127,7 @@ struct Tracer {
   const SeparatrixStarts& starts;
   const TraceOptions& opt;
   std::vector<int> cornerVertices;
+  std::vector<double> triSize;
   double maxLength = 0;
   int maxSteps = 0;
 
@@ -141,6 +142,33 @@ struct Tracer {
     maxSteps = opt.maxSteps > 0 ? opt.maxSteps : 8 * mesh.triangleCount() + 1000;
     for (int v = 0; v < mesh.vertexCount(); ++v)
       if (mesh.isCornerVertex(v)) cornerVertices.push_back(v);
+    if (opt.singularitySnapLocal > 0 || opt.cornerSnapLocal > 0) triSize = triangleSizes(mesh);
+  }
+
+  double singularitySnapIn(int t) const {
+    return opt.singularitySnapLocal > 0 && t >= 0 ? opt.singularitySnapLocal * triSize[t] : opt.singularitySnap;
+  }
+  double cornerSnapAt(const Eigen::Vector2d& x, int e) const {
+    if (!(opt.cornerSnapLocal > 0) || e < 0) return opt.cornerSnap;
+    (void)x;
+    double s = 0;
+    int n = 0;
+    for (int t : mesh.edgeTriangles(e))
+      if (t >= 0) {
+        s += triSize[t];
+        ++n;
+      }
+    return n ? opt.cornerSnapLocal * s / n : opt.cornerSnap;
+  }
+  double cornerSnapAtVertex(int v) const {
+    if (!(opt.cornerSnapLocal > 0)) return opt.cornerSnap;
+    double s = 0;
+    int n = 0;
+    for (int t : mesh.vertexTriangles(v)) {
+      s += triSize[t];
+      ++n;
+    }
+    return n ? opt.cornerSnapLocal * s / n : opt.cornerSnap;
   }
 
   /// The triangle among `candidates` (filtered by domain when >= 0) that the ray from
@@ -194,7 +222,7 @@ struct Tracer {
 
   /// Ends the line on the constrained edge e (local edge of t) at x, or at a corner near x.
   void endOnEdge(TracedSeparatrix& line, int e, const Eigen::Vector2d& x, TraceEnd why) const {
-    const int c = nearestCorner(x, opt.cornerSnap);
+    const int c = nearestCorner(x, cornerSnapAt(x, e));
     if (c >= 0) return endAtCorner(line, c, (mesh.point(c) - x).norm() > 0);
     line.end = why;
     line.endEdge = e;
@@ -204,15 +232,16 @@ struct Tracer {
   }
 
   void endAtVertex(TracedSeparatrix& line, int v, TraceEnd why) const {
-    const int c = nearestCorner(mesh.point(v), opt.cornerSnap);
+    const int c = nearestCorner(mesh.point(v), cornerSnapAtVertex(v));
     if (c >= 0) return endAtCorner(line, c, c != v);
     line.end = why;
     line.endVertex = v;
     line.polyline.back() = mesh.point(v);
   }
 
-  TracedSeparatrix trace(int startIndex) const {
-    const SeparatrixStart& st = starts.starts.at(startIndex);
+  TracedSeparatrix trace(int startIndex) const { return trace(starts.starts.at(startIndex), startIndex); }
+
+  TracedSeparatrix trace(const SeparatrixStart& st, int startIndex) const {
     TracedSeparatrix line;
     line.start = startIndex;
     line.polyline.push_back(st.origin);
@@ -246,6 +275,22 @@ struct Tracer {
           }
         if (bestE >= 0) endOnEdge(line, bestE, x, TraceEnd::Boundary);
         else line.end = TraceEnd::Degenerate;
+        return line;
+      }
+    } else if (st.vertex < 0) {
+      // A free point (a repair line from a node of the layout): the triangle of the
+      // domain holding it, the one the ray enters when it lies on an edge.
+      std::vector<int> candidates;
+      for (int tt = 0; tt < mesh.triangleCount(); ++tt) {
+        if (mesh.triangleDomain(tt) != st.domain) continue;
+        const Tri tri(mesh, field, tt);
+        if (tri.bary(x).minCoeff() >= -1e-7) candidates.push_back(tt);
+      }
+      t = locate(candidates, x, d, st.domain);
+      if (t < 0) {
+        line.polyline.push_back(x);
+        line.segmentDomain.push_back(st.domain);
+        line.end = TraceEnd::Degenerate;
         return line;
       }
     } else {
@@ -308,7 +353,7 @@ struct Tracer {
           // is reached, in joint mode, by crossing the interface first).
           if (fs.domain != domain) continue;
           const Eigen::Vector2d sp(fs.x, fs.y);
-          if (segmentDistance(sp, x, next) < opt.singularitySnap) {
+          if (segmentDistance(sp, x, next) < singularitySnapIn(t)) {
             line.polyline.push_back(sp);
             line.segmentDomain.push_back(domain);
             line.length += (sp - x).norm();
@@ -328,7 +373,7 @@ struct Tracer {
           line.segmentDomain.push_back(domain);
         }
         entryLocal = -1;
-        if (!leftSource && (x - source).norm() > 2 * opt.singularitySnap) leftSource = true;
+        if (!leftSource && (x - source).norm() > 2 * singularitySnapIn(t)) leftSource = true;
         if (line.length > maxLength) {
           line.end = TraceEnd::LengthBound;
           line.steps = steps;
@@ -376,7 +421,7 @@ struct Tracer {
             endOnEdge(line, e, x, TraceEnd::Interface);
             return line;
           }
-          const int c = nearestCorner(x, opt.cornerSnap);
+          const int c = nearestCorner(x, cornerSnapAt(x, e));
           if (c >= 0) {
             endAtCorner(line, c, true);
             return line;
@@ -443,6 +488,33 @@ Eigen::Vector2d backDirection(const TracedSeparatrix& line, double reach) {
 
 }  // namespace
 
+std::vector<double> triangleSizes(const TriangleMesh& mesh) {
+  std::vector<double> out(mesh.triangleCount(), 0);
+  for (int t = 0; t < mesh.triangleCount(); ++t) {
+    const auto& v = mesh.triangle(t);
+    double s = 0;
+    for (int i = 0; i < 3; ++i) s += (mesh.point(v[i]) - mesh.point(v[(i + 1) % 3])).norm();
+    out[t] = s / 3;
+  }
+  return out;
+}
+
+TracedSeparatrix traceStreamline(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
+                                 const SingularityResult& singularities, const SeparatrixStarts& starts,
+                                 const Eigen::Vector2d& point, const Eigen::Vector2d& direction, int domain,
+                                 int vertex, const TraceOptions& options) {
+  if (field.rows() != mesh.vertexCount()) throw std::invalid_argument("trace streamline: field size != vertex count");
+  Tracer tracer(mesh, field, singularities, starts, options);
+  SeparatrixStart st;
+  st.source = SeparatrixSource::ConcaveCorner;  // no singular region to leave
+  st.origin = point;
+  st.point = point;
+  st.direction = direction.normalized();
+  st.domain = domain;
+  st.vertex = vertex;
+  return tracer.trace(st, -1);
+}
+
 TracedSeparatrix traceSeparatrix(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
                                  const SingularityResult& singularities, const SeparatrixStarts& starts,
                                  int start, const TraceOptions& options) {
@@ -462,7 +534,8 @@ TracedSeparatrices traceAllSeparatrices(const TriangleMesh& mesh, const Eigen::M
   std::vector<bool> done(n, false);
   // The way back is measured a little away from the end point, where the line is
   // not yet bent by the snap (about two snap radii, at least a tiny length).
-  const double reach = std::max(2 * options.singularitySnap, 1e-9);
+  const double reachAbs = std::max(2 * options.singularitySnap, 1e-9);
+  const std::vector<double> triSize = options.singularitySnapLocal > 0 ? triangleSizes(mesh) : std::vector<double>{};
   constexpr double kPi = 3.14159265358979323846;
   for (int i = 0; i < n; ++i) {
     if (done[i]) continue;
@@ -473,11 +546,24 @@ TracedSeparatrices traceAllSeparatrices(const TriangleMesh& mesh, const Eigen::M
     if (line.end == TraceEnd::Singularity && line.polyline.size() >= 2) {
       // Every start of that singularity is a candidate: the closest is the one this
       // line came in along (at most 60 degrees off for valence 3, 36 for valence 5).
+      const int st = singularities.singularities[line.endSingularity].triangle;
+      const double reach = triSize.empty() || st < 0 ? reachAbs : std::max(2 * options.singularitySnapLocal * triSize[st], 1e-9);
       mark = closestStart(starts, starts.singularityStarts[line.endSingularity], backDirection(line, reach), kPi);
     } else if (line.end == TraceEnd::Corner && line.endVertex >= 0) {
       for (std::size_t ci = 0; ci < singularities.concaveCorners.size(); ++ci)
-        if (singularities.concaveCorners[ci].vertex == line.endVertex)
+        if (singularities.concaveCorners[ci].vertex == line.endVertex) {
+          double reach = reachAbs;
+          if (!triSize.empty()) {
+            double sz = 0;
+            int n = 0;
+            for (int t : mesh.vertexTriangles(line.endVertex)) {
+              sz += triSize[t];
+              ++n;
+            }
+            if (n) reach = std::max(2 * options.singularitySnapLocal * sz / n, 1e-9);
+          }
           mark = closestStart(starts, starts.cornerStarts[ci], backDirection(line, reach), kPi / 4);
+        }
     }
     if (mark >= 0 && mark != i && !done[mark]) {
       done[mark] = true;

@@ -53,6 +53,11 @@ struct TraceOptions {
   /// Absolute radii (buildBlockLayout sets them relative to h).
   double singularitySnap = 0;
   double cornerSnap = 0;
+  /// When > 0, the radii in units of the local edge length instead (the mean edge
+  /// length of the triangle the line is in): on a graded background mesh (the
+  /// aerofoil: 0.0007 to 0.12) a radius of one mean h would swallow whole gaps.
+  double singularitySnapLocal = 0;
+  double cornerSnapLocal = 0;
 };
 
 /// Joint mode: where a line passes from one domain into another.
@@ -82,6 +87,17 @@ struct TracedSeparatrix {
 TracedSeparatrix traceSeparatrix(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
                                  const SingularityResult& singularities, const SeparatrixStarts& starts,
                                  int start, const TraceOptions& options);
+
+/// A field line that is no separatrix (the layout repairs, build_block_layout.hpp):
+/// from `point` in `domain` (a boundary vertex when `vertex` >= 0) along the cross
+/// branch closest to `direction`, with the same stops as a separatrix.
+TracedSeparatrix traceStreamline(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
+                                 const SingularityResult& singularities, const SeparatrixStarts& starts,
+                                 const Eigen::Vector2d& point, const Eigen::Vector2d& direction, int domain,
+                                 int vertex, const TraceOptions& options);
+
+/// The mean edge length of every triangle (the local h of the snap radii).
+std::vector<double> triangleSizes(const TriangleMesh& mesh);
 
 struct TracedSeparatrices {
   std::vector<TracedSeparatrix> lines;

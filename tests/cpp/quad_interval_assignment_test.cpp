@@ -84,7 +84,7 @@ TEST(QuadIntervals, SideOfSeveralEdgesNeedsBranching) {
   EXPECT_EQ(r.edgeSegments[e0], 3);
   EXPECT_EQ(r.edgeSegments[e1], 3);
   EXPECT_EQ(r.edgeSegments[e2], 6);
-  EXPECT_NEAR(r.objective, 0.4 + 0.8 / 5.2 + 0, 1e-9);
+  EXPECT_NEAR(r.objective, 0.25 + 0.25 + 0.64 + 0, 1e-9);
   EXPECT_GT(r.branchNodes, 1);
 }
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what a fresh machine lacks for building and testing crossquad, and does
 # nothing slow when everything is there. Called by `npm start` and `npm test`.
-#   Debian packages: emscripten, libeigen3-dev, libgtest-dev, cmake, g++, chromium
+#   Debian packages: emscripten, libeigen3-dev, libgtest-dev, cmake, g++, chromium, gmsh
 #   npm packages:    npm ci (when node_modules is missing or older than package-lock.json)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,6 +15,8 @@ command -v emcc >/dev/null 2>&1 || missing+=(emscripten)
 command -v cmake >/dev/null 2>&1 || missing+=(cmake)
 command -v g++ >/dev/null 2>&1 || missing+=(g++)
 command -v chromium >/dev/null 2>&1 || [ -x /usr/lib/chromium/chromium ] || missing+=(chromium)
+# Gmsh reads our .msh files in a test, and is the reference of `npm run compare`.
+command -v gmsh >/dev/null 2>&1 || missing+=(gmsh)
 
 if [ ${#missing[@]} -gt 0 ]; then
   if [ "$(id -u)" -ne 0 ] && ! command -v sudo >/dev/null 2>&1; then
@@ -27,7 +29,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
   say "installed ${missing[*]}"
 else
-  say "Debian packages present (emscripten, eigen, gtest, cmake, g++, chromium)"
+  say "Debian packages present (emscripten, eigen, gtest, cmake, g++, chromium, gmsh)"
 fi
 
 if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then

@@ -194,17 +194,10 @@ describe('quad mesh through the pipeline (issue 5)', () => {
     expect(check(r.quads.positions, r.quads.quads).irregularInterior).toBe(singularities(r));
   });
 
-  it('disk: irregular interior vertices = field singularities (when its field converges)', (ctx) => {
+  it('disk: irregular interior vertices = field singularities', () => {
     const r = mesh('disk.json');
-    const irregular = check(r.quads.positions, r.quads.quads).irregularInterior;
-    if (irregular !== singularities(r) && r.report.layout.threeSided > 0) {
-      console.log(
-        `[skip] disk: ${singularities(r)} singularities but ${irregular} irregular vertices; ` +
-          `${r.report.layout.threeSided} three-sided block(s): the field has not converged to the 4 valence-3 points yet`,
-      );
-      ctx.skip();
-    }
-    expect(irregular).toBe(singularities(r));
+    expect(r.field.converged).toBe(true);
+    expect(check(r.quads.positions, r.quads.quads).irregularInterior).toBe(singularities(r));
   });
 
   it.each(meshable.filter((f) => !singularityCases.includes(f) && f !== 'disk.json'))('%s: irregular vs singularities (reported)', (file) => {

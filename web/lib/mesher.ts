@@ -44,6 +44,20 @@ export interface MeshResult {
   report: CompleteReport;
 }
 
+/** The stages `mesh` runs, in order, as `onProgress` names them. */
+export type MeshStage = 'triangulate' | 'field' | 'singularities' | 'separatrices' | 'quads';
+
+export interface MeshRunControl {
+  /** Called after each stage with the stage just finished and how many of the 5 are done. */
+  onProgress?: (stage: MeshStage, done: number, total: number) => void;
+  /**
+   * Checked between stages and after every field iteration: once aborted, the run
+   * stops and throws `signal.reason` (the WebAssembly memory is freed). A run in a
+   * Web Worker (createWorkerMesher) is also stopped mid-stage.
+   */
+  signal?: AbortSignal;
+}
+
 function checkPositive(name: string, value: number | undefined): void {
   if (value !== undefined && !(Number.isFinite(value) && value > 0))
     throw new InputError(`option ${name} must be a positive finite number, got ${String(value)}`);
@@ -84,16 +98,34 @@ export class Mesher {
   }
 
   /** Run every stage on `input` (geometry JSON text, object or parsed Geometry). */
-  mesh(input: unknown, options: MeshOptions = {}): MeshResult {
+  mesh(input: unknown, options: MeshOptions = {}, control: MeshRunControl = {}): MeshResult {
     const started = performance.now();
+    const { signal, onProgress } = control;
+    const stopIfAborted = (): void => {
+      if (signal?.aborted) throw signal.reason ?? new DOMException('crossquad run aborted', 'AbortError');
+    };
+    stopIfAborted();
     const run = this.start(input, options);
+    let done = 0;
+    const finished = (stage: MeshStage): void => {
+      onProgress?.(stage, ++done, 5);
+      stopIfAborted();
+    };
     try {
       run.triangulate();
-      run.solveField(options.field ?? {}, options.onFieldIteration);
+      finished('triangulate');
+      run.solveField(options.field ?? {}, (info) => {
+        const goOn = options.onFieldIteration?.(info);
+        return goOn !== false && !signal?.aborted;
+      });
+      finished('field');
       run.findSingularities();
+      finished('singularities');
       run.partition();
       const layoutSvg = run.layoutSvg();
+      finished('separatrices');
       run.meshBlocks();
+      finished('quads');
       // Every stage ran, so every section is there.
       const report = buildReport(run, performance.now() - started) as CompleteReport;
       return {
@@ -110,7 +142,7 @@ export class Mesher {
         report,
       };
     } catch (error) {
-      if (error instanceof GeometryError) throw error;
+      if (error instanceof GeometryError || (signal?.aborted && error === (signal.reason ?? error))) throw error;
       // Attach what did run, so a caller (the CLI's --report) can show it.
       const partial = buildReport(run, performance.now() - started);
       const message = error instanceof Error ? error.message : String(error);

@@ -67,10 +67,14 @@ ctx.onmessage = async (event: MessageEvent<ToWorker>) => {
     if (!mesher) throw new Error('crossquad worker: request before init');
     if (message.type === 'mesh') {
       const m = await mesher;
-      const result = m.mesh(message.input, {
-        ...message.options,
-        ...(message.reportIterations ? { onFieldIteration: (info) => post({ type: 'iteration', id, info }) } : {}),
-      });
+      const result = m.mesh(
+        message.input,
+        {
+          ...message.options,
+          ...(message.reportIterations ? { onFieldIteration: (info) => post({ type: 'iteration', id, info }) } : {}),
+        },
+        { onProgress: (stage, done, total) => post({ type: 'progress', id, stage, done, total }) },
+      );
       // The Geometry holds curve functions, which cannot be cloned; the page parses the input again.
       const { geometry: _geometry, ...posted } = result;
       const payload: PostedMeshResult = posted;

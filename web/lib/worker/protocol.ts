@@ -54,6 +54,7 @@ export type FromWorker =
   | { type: 'ready' }
   | { type: 'init-error'; error: SerializedError }
   | { type: 'iteration'; id: number; info: FieldIterationInfo }
+  | { type: 'progress'; id: number; stage: string; done: number; total: number }
   | { type: 'snapshot-progress'; id: number; done: number; total: number }
   | { type: 'result'; id: number; result: PostedMeshResult }
   | { type: 'field-snapshots'; id: number; snapshots: FieldSnapshots }

@@ -29,9 +29,12 @@ export interface WorkerMesherOptions {
 export interface WorkerRunOptions {
   /** Aborting it rejects the promise with `signal.reason` (an "AbortError" DOMException by default). */
   signal?: AbortSignal;
+  /** After each stage of mesh(): the stage finished and how many of the 5 are done. */
+  onProgress?: (stage: string, done: number, total: number) => void;
 }
 
-export interface FieldSnapshotOptions extends WorkerRunOptions {
+export interface FieldSnapshotOptions {
+  signal?: AbortSignal;
   /** At most this many snapshots (iteration 0, the last one and a spread in between). Default 40. */
   maxSnapshots?: number;
   onProgress?: (done: number, total: number) => void;
@@ -99,6 +102,7 @@ export class WorkerMesher {
       (message) => {
         // Called after the fact, asynchronously: its return value cannot stop the run (use the signal).
         if (message.type === 'iteration') onIteration?.(message.info as FieldIterationInfo);
+        else if (message.type === 'progress') run.onProgress?.(message.stage, message.done, message.total);
       },
     );
     // The worker cannot post the Geometry (it holds curve functions): parse the same input here.

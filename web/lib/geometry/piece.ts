@@ -130,6 +130,9 @@ export function linePiece(a: Vec2, b: Vec2): PieceImpl {
  * where the joints are not corners (polyline vertices with a small turn, spline
  * segments, smooth svg joints): at a joint evaluate() gives the later sub-piece.
  */
+/** A joint turning less than this (radians, 0.5 degree) is smooth enough to cut by a chord. */
+export const KNOT_MIN_TURN = (0.5 * Math.PI) / 180;
+
 export function compoundPiece(parts: readonly PieceImpl[]): PieceImpl {
   if (parts.length === 1) return parts[0]!;
   const cum: number[] = [0];
@@ -156,12 +159,21 @@ export function compoundPiece(parts: readonly PieceImpl[]): PieceImpl {
     const local = part.length > 0 ? (s - cum[lo]!) / part.length : 0;
     return part.evaluate(local);
   };
+  // The joints of the parts that bend (and the knots inside a part), in this piece's
+  // parameter. Tangent-continuous joints (svg segments) need no sample of their own.
+  const knots: number[] = [];
+  for (let i = 0; i < parts.length; i++) {
+    if (length <= 0) break;
+    for (const k of parts[i]!.knots ?? []) knots.push((cum[i]! + k * parts[i]!.length) / length);
+    if (i + 1 < parts.length && Math.abs(jointTurn(parts[i]!, parts[i + 1]!)) > KNOT_MIN_TURN) knots.push(cum[i + 1]! / length);
+  }
   return {
     length,
     start: parts[0]!.start,
     end: parts[parts.length - 1]!.end,
     areaTerm: area,
     totalTurn: turn,
+    knots,
     evaluate,
     densePoints: (maxLen, maxTurn) => {
       const out: DensePoint[] = [{ p: parts[0]!.start, leaf: parts[0]!, u: 0 }];

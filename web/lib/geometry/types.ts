@@ -20,6 +20,12 @@ export interface CurveSample {
 export interface SmoothPiece {
   /** Arc length of the piece. */
   readonly length: number;
+  /**
+   * Parameters in (0, 1) where the piece bends without being a corner (a polyline
+   * vertex turning less than cornerAngleDeg, a joint of svg segments): the exact
+   * boundary passes through these points, so the sampler keeps them.
+   */
+  readonly knots?: readonly number[];
   evaluate(u: number): CurveSample;
 }
 

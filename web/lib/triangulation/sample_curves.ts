@@ -197,9 +197,33 @@ function samplePiece(
     if (worst <= limit) break;
     n = Math.max(n + 1, Math.ceil((n * worst) / limit));
   }
-  const us: number[] = [];
-  for (let q = 0; q < idx.length; q++) us.push(interp(u, idx[q]!));
+  const placed: number[] = [];
+  for (let q = 0; q < idx.length; q++) placed.push(interp(u, idx[q]!));
+  const us = includeKnots(placed, piece.knots ?? []);
   return { us, table: { u, s, length: s[m]! } };
+}
+
+/**
+ * Make every knot of the piece (a point where it bends without being a corner) a
+ * sample: the nearest sample moves onto it when it is within 10% of the gap (so no
+ * gap grows by more than 10%: samples are placed at 0.9 of the allowed tangent turn,
+ * and stay within it), else the knot is added. Without this a polyline vertex turning
+ * less than the corner angle would be cut off by a chord.
+ */
+export function includeKnots(us: readonly number[], knots: readonly number[]): number[] {
+  const all = [0, ...us, 1];
+  for (const k of knots) {
+    if (!(k > 0 && k < 1)) continue;
+    let i = 1;
+    while (i < all.length - 1 && all[i]! < k) i++;
+    const prev = all[i - 1]!, next = all[i]!;
+    if (next === k || prev === k) continue;
+    const gap = next - prev;
+    if (i < all.length - 1 && next - k < 0.1 * gap) all[i] = k;
+    else if (i - 1 > 0 && k - prev < 0.1 * gap) all[i - 1] = k;
+    else all.splice(i, 0, k);
+  }
+  return all.slice(1, -1);
 }
 
 export interface SamplingOptions {

@@ -55,6 +55,8 @@ export interface FieldIterationInfo {
   maxChange: number;
   linearSolves: number;
   step: string;
+  /** 0 on the background mesh, l > 0 on the l-th coarse level of the multilevel Newton. */
+  level: number;
 }
 
 export interface CoreField {
@@ -77,6 +79,11 @@ export interface CoreField {
   energyHistory: Float64Array;
   secondsLinear: number;
   secondsNormalisation: number;
+  /** Multilevel Newton: iterations on the background mesh and on the coarse levels, solves there, unknowns per level (finest first). */
+  fineIterations: number;
+  coarseIterations: number;
+  coarseLinearSolves: number;
+  levelUnknowns: Int32Array;
 }
 
 export interface CoreSingularity {

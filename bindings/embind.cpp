@@ -354,6 +354,7 @@ class CoreSession {
           i.set("maxChange", info.maxChange);
           i.set("linearSolves", info.linearSolves);
           i.set("step", std::string(info.step));
+          i.set("level", info.level);
           const val r = onIteration(i);
           return !(r.isFalse());
         };
@@ -377,6 +378,10 @@ class CoreSession {
       out.set("energyHistory", typedArray("Float64Array", r.energyHistory));
       out.set("secondsLinear", r.secondsLinear);
       out.set("secondsNormalisation", r.secondsNormalisation);
+      out.set("fineIterations", r.fineIterations);
+      out.set("coarseIterations", r.coarseIterations);
+      out.set("coarseLinearSolves", r.coarseLinearSolves);
+      out.set("levelUnknowns", typedArray("Int32Array", std::vector<std::int32_t>(r.levelUnknowns.begin(), r.levelUnknowns.end())));
       return out;
     });
   }

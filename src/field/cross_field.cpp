@@ -35,6 +35,10 @@ CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOpt
   res.newtonSteps = norm.newtonSteps;
   res.shiftedSteps = norm.shiftedSteps;
   res.paperSteps = norm.paperSteps;
+  res.fineIterations = norm.fineIterations;
+  res.coarseIterations = norm.coarseIterations;
+  res.coarseLinearSolves = norm.coarseLinearSolves;
+  res.levelUnknowns = norm.levelUnknowns;
   res.energyHistory = std::move(norm.energyHistory);
   for (int v = 0; v < mesh.vertexCount(); ++v)
     res.maxNormDeviation = std::max(res.maxNormDeviation, std::abs(res.field.row(v).norm() - 1.0));

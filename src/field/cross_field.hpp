@@ -34,6 +34,9 @@ struct CrossFieldResult {
   double maxNormDeviation = 0;   ///< max over vertices of | |u| - 1 |
   std::string solver;            ///< e.g. "newton+SimplicialLDLT"
   int newtonSteps = 0, shiftedSteps = 0, paperSteps = 0;
+  int fineIterations = 0, coarseIterations = 0;  ///< iterations = their sum
+  int coarseLinearSolves = 0;                    ///< part of linearSolves, on coarse levels
+  std::vector<int> levelUnknowns;                ///< Newton hierarchy, finest first
   int dirichletVertices = 0;
   std::vector<int> freeCorners;  ///< constrained vertices left free (no direction)
   std::vector<double> energyHistory;  ///< J after the first normalisation, then per iteration

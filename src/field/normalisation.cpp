@@ -84,12 +84,12 @@ class TangentSystem {
 /// v_old(p) = (alpha_p, beta_p).
 class SaddleSystem {
  public:
-  SaddleSystem(const ReducedSystem& sys, const NormalisationOptions& options)
-      : sys_(sys), options_(options) {}
+  SaddleSystem(const SpMat& A, const Eigen::MatrixX2d& b, const NormalisationOptions& options)
+      : A_(A), b_(b), options_(options) {}
 
   /// Returns the f by 2 minimiser.
   Eigen::MatrixX2d solve(const Eigen::MatrixX2d& vf) {
-    const SpMat& K = sys_.Kff;
+    const SpMat& K = A_;
     const Eigen::Index f = K.rows();
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(static_cast<std::size_t>(2 * K.nonZeros() + 4 * f));
@@ -108,7 +108,7 @@ class SaddleSystem {
     S.setFromTriplets(t.begin(), t.end());
     S.makeCompressed();
     Eigen::VectorXd b(3 * f);
-    b << sys_.rhs.col(0), sys_.rhs.col(1), Eigen::VectorXd::Ones(f);
+    b << b_.col(0), b_.col(1), Eigen::VectorXd::Ones(f);
     Eigen::VectorXd w;
     if (options_.saddleSolver == SaddleSolver::SparseLU) {
       if (!analysed_) {
@@ -135,7 +135,8 @@ class SaddleSystem {
   }
 
  private:
-  const ReducedSystem& sys_;
+  const SpMat& A_;
+  const Eigen::MatrixX2d& b_;
   const NormalisationOptions& options_;
   Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu_;
   bool analysed_ = false;
@@ -148,79 +149,289 @@ Eigen::MatrixX2d freeRows(const Eigen::MatrixX2d& u, const ReducedSystem& sys) {
   return vf;
 }
 
-/// r_p = perp(v_p) . (K v)_p (half the derivative of J along the rotation of v_p) and
-/// lambda_p = v_p . (K v)_p, for the free vertices.
-void gradientAndMultiplier(const SpMat& K, const ReducedSystem& sys, const Eigen::MatrixX2d& u,
+/// The problem on one level, in the free unknowns w (f by 2, unit rows):
+/// J(w) = w^T A w - 2 b . w + const, which on the finest level (A = K_FF, b = -K_FD u_D)
+/// is the Dirichlet energy u^T K u of the whole field up to a constant.
+double levelEnergy(const SpMat& A, const Eigen::MatrixX2d& b, const Eigen::MatrixX2d& w) {
+  const Eigen::MatrixX2d Aw = A * w;
+  return (w.array() * Aw.array()).sum() - 2.0 * (b.array() * w.array()).sum();
+}
+
+/// r_p = perp(w_p) . g_p (half the derivative of J along the rotation of w_p) and
+/// lambda_p = w_p . g_p, g = A w - b (half the gradient of J).
+void gradientAndMultiplier(const SpMat& A, const Eigen::MatrixX2d& b, const Eigen::MatrixX2d& w,
                            Eigen::VectorXd& r, Eigen::VectorXd& lambda) {
-  const Eigen::MatrixX2d Ku = K * u;
-  const Eigen::Index f = static_cast<Eigen::Index>(sys.freeVertices.size());
+  const Eigen::MatrixX2d g = A * w - b;
+  const Eigen::Index f = w.rows();
   r.resize(f);
   lambda.resize(f);
   for (Eigen::Index p = 0; p < f; ++p) {
-    const int v = sys.freeVertices[static_cast<std::size_t>(p)];
-    const Eigen::Vector2d a = u.row(v).transpose(), g = Ku.row(v).transpose();
-    r[p] = perp(a).dot(g);
-    lambda[p] = a.dot(g);
+    const Eigen::Vector2d a = w.row(p).transpose(), gp = g.row(p).transpose();
+    r[p] = perp(a).dot(gp);
+    lambda[p] = a.dot(gp);
   }
 }
 
-/// The paper's step in tangent form, unnormalised: v + s perp(v).
-Eigen::MatrixX2d tangentStep(TangentSystem& ts, const ReducedSystem& sys,
-                             const Eigen::MatrixX2d& u, const Eigen::VectorXd& r) {
-  const Eigen::MatrixX2d vf = freeRows(u, sys);
-  ts.setTangent(vf);
+/// The paper's step in tangent form, unnormalised: w + s perp(w).
+Eigen::MatrixX2d tangentStep(TangentSystem& ts, const Eigen::MatrixX2d& w, const Eigen::VectorXd& r) {
+  ts.setTangent(w);
   if (!ts.factorize()) throw std::runtime_error("cross field: T^T K T could not be factorised");
   const Eigen::VectorXd s = ts.solve(-r);
   checkFinite(s, "the paper step");
-  Eigen::MatrixX2d out = u;
-  for (std::size_t p = 0; p < sys.freeVertices.size(); ++p) {
-    const Eigen::Index i = static_cast<Eigen::Index>(p);
-    const Eigen::Vector2d a = vf.row(i).transpose();
-    out.row(sys.freeVertices[p]) = (a + s[i] * perp(a)).transpose();
+  Eigen::MatrixX2d out = w;
+  for (Eigen::Index i = 0; i < w.rows(); ++i) {
+    const Eigen::Vector2d a = w.row(i).transpose();
+    out.row(i) = (a + s[i] * perp(a)).transpose();
   }
   return out;
 }
 
-void normaliseFree(Eigen::MatrixX2d& u, const ReducedSystem& sys) {
-  for (int v : sys.freeVertices) u.row(v).normalize();
+void normaliseRows(Eigen::MatrixX2d& w) {
+  for (Eigen::Index i = 0; i < w.rows(); ++i) w.row(i).normalize();
 }
 
-double maxFreeChange(const Eigen::MatrixX2d& a, const Eigen::MatrixX2d& b,
-                     const ReducedSystem& sys) {
-  double m = 0;
-  for (int v : sys.freeVertices) m = std::max(m, (a.row(v) - b.row(v)).norm());
-  return m;
+double maxRowChange(const Eigen::MatrixX2d& a, const Eigen::MatrixX2d& b) {
+  return a.rows() == 0 ? 0.0 : (a - b).rowwise().norm().maxCoeff();
 }
 
-/// u with every free vector v_p rotated by t * delta_p.
-Eigen::MatrixX2d rotated(const Eigen::MatrixX2d& u, const ReducedSystem& sys,
-                         const Eigen::VectorXd& delta, double t) {
-  Eigen::MatrixX2d out = u;
-  for (std::size_t p = 0; p < sys.freeVertices.size(); ++p) {
-    const int v = sys.freeVertices[p];
-    const double a = t * delta[static_cast<Eigen::Index>(p)];
-    const Eigen::Vector2d x = u.row(v).transpose();
-    out.row(v) = (std::cos(a) * x + std::sin(a) * perp(x)).normalized().transpose();
+/// w with every vector w_p rotated by t * delta_p.
+Eigen::MatrixX2d rotated(const Eigen::MatrixX2d& w, const Eigen::VectorXd& delta, double t) {
+  Eigen::MatrixX2d out(w.rows(), 2);
+  for (Eigen::Index p = 0; p < w.rows(); ++p) {
+    const double a = t * delta[p];
+    const Eigen::Vector2d x = w.row(p).transpose();
+    out.row(p) = (std::cos(a) * x + std::sin(a) * perp(x)).normalized().transpose();
   }
   return out;
+}
+
+/// One level of the coarse-to-fine hierarchy: the Galerkin problem A_c = P^T A P,
+/// b_c = P^T b on a maximal independent set C of the graph of A (C/F splitting: the
+/// rows of P for C points are the identity, an F point interpolates its C neighbours
+/// with weights max(-A_ij, 0), normalised). In 2D a maximal independent set keeps
+/// about a quarter of the unknowns: one level doubles the mesh spacing.
+struct CoarseLevel {
+  SpMat P;                  ///< fine by coarse
+  SpMat A;                  ///< coarse by coarse
+  Eigen::MatrixX2d b;       ///< coarse by 2
+  std::vector<int> coarse;  ///< coarse index -> fine index
+};
+
+/// A with the off-diagonal entries smaller than `drop` times the smaller diagonal of
+/// their row and column removed and added to both diagonals (row sums kept: a
+/// constant field keeps its energy). Keeps the Galerkin operators of the hierarchy
+/// about as sparse as a mesh Laplacian, and their factorisations cheap.
+SpMat sparsified(const SpMat& A, double drop) {
+  const Eigen::VectorXd d = A.diagonal();
+  Eigen::VectorXd extra = Eigen::VectorXd::Zero(A.rows());
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(A.nonZeros()));
+  for (int col = 0; col < A.outerSize(); ++col)
+    for (SpMat::InnerIterator it(A, col); it; ++it) {
+      const Eigen::Index i = it.row(), j = it.col();
+      if (i == j) continue;
+      if (std::abs(it.value()) < drop * std::min(d[i], d[j])) extra[i] += it.value();
+      else t.emplace_back(static_cast<int>(i), static_cast<int>(j), it.value());
+    }
+  for (Eigen::Index i = 0; i < A.rows(); ++i) t.emplace_back(static_cast<int>(i), static_cast<int>(i), d[i] + extra[i]);
+  SpMat out(A.rows(), A.cols());
+  out.setFromTriplets(t.begin(), t.end());
+  out.makeCompressed();
+  return out;
+}
+
+CoarseLevel coarsen(const SpMat& A, const Eigen::MatrixX2d& b, double smoothing) {
+  const int f = static_cast<int>(A.rows());
+  CoarseLevel lvl;
+  std::vector<int> state(static_cast<std::size_t>(f), 0);  // 0 undecided, 1 C, 2 F
+  std::vector<int> coarseIndex(static_cast<std::size_t>(f), -1);
+  for (int i = 0; i < f; ++i) {
+    if (state[i] != 0) continue;
+    state[i] = 1;
+    coarseIndex[i] = static_cast<int>(lvl.coarse.size());
+    lvl.coarse.push_back(i);
+    // Strong connections only (classical AMG: -a_ij >= 0.25 max_k -a_ik), so that a
+    // Galerkin operator's long weak couplings do not over-coarsen the next level.
+    double strongest = 0;
+    for (SpMat::InnerIterator it(A, i); it; ++it)
+      if (it.row() != i) strongest = std::max(strongest, -it.value());
+    for (SpMat::InnerIterator it(A, i); it; ++it)
+      if (it.row() != i && state[it.row()] == 0 && -it.value() >= 0.25 * strongest) state[it.row()] = 2;
+  }
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(A.nonZeros()));
+  std::vector<std::pair<int, double>> weights;
+  for (int i = 0; i < f; ++i) {
+    if (state[i] == 1) {
+      t.emplace_back(i, coarseIndex[i], 1.0);
+      continue;
+    }
+    weights.clear();
+    double sum = 0;
+    for (SpMat::InnerIterator it(A, i); it; ++it) {
+      const int j = static_cast<int>(it.row());
+      if (j == i || state[j] != 1) continue;
+      const double w = std::max(-it.value(), 0.0);
+      weights.emplace_back(coarseIndex[j], w);
+      sum += w;
+    }
+    // Maximality: an F point has a C neighbour. Positive couplings only (A is an
+    // M-matrix but for non-Delaunay edges): equal weights if none is negative.
+    for (const auto& [j, w] : weights)
+      t.emplace_back(i, j, sum > 0 ? w / sum : 1.0 / static_cast<double>(weights.size()));
+  }
+  const int c = static_cast<int>(lvl.coarse.size());
+  lvl.P.resize(f, c);
+  lvl.P.setFromTriplets(t.begin(), t.end());
+  lvl.P.makeCompressed();
+  if (smoothing > 0) {
+    // Smoothed prolongation (one damped Jacobi sweep): P <- (I - w D^-1 A) P.
+    Eigen::VectorXd invD = A.diagonal().cwiseInverse();
+    SpMat DA = invD.asDiagonal() * A;
+    SpMat S = DA * lvl.P;
+    lvl.P = (lvl.P - smoothing * S).pruned(1e-12);
+    lvl.P.makeCompressed();
+  }
+  const SpMat Pt = lvl.P.transpose();
+  lvl.A = sparsified(SpMat(Pt * A * lvl.P), 0.02);
+  lvl.b = Pt * b;
+  return lvl;
+}
+
+struct LevelStats {
+  int iterations = 0, linearSolves = 0, newtonSteps = 0, shiftedSteps = 0, paperSteps = 0;
+  bool converged = false, cancelled = false;
+  double finalMaxChange = 0;
+};
+
+/// The normalisation iteration on one level from w (unit rows), to `tolerance` or
+/// `maxIterations`. energyOffset turns the level energy into J for the history and
+/// the callback (finest level); history may be null (coarse levels).
+void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, const NormalisationOptions& options,
+              Normalisation method, int warmupPaperSteps, double tolerance, int maxIterations, int level,
+              double energyOffset, int& iterationCounter, int& solveCounter, LevelStats& st,
+              std::vector<double>* history) {
+  const bool newton = method == Normalisation::Newton;
+  TangentSystem ts(A);
+  SaddleSystem saddle(A, b, options);
+  double nextShift = 0;  // Newton: the shift to try first (0 = plain Newton)
+  Eigen::VectorXd r, lambda;
+  double J = levelEnergy(A, b, w);
+
+  for (int it = 1; it <= maxIterations; ++it) {
+    gradientAndMultiplier(A, b, w, r, lambda);
+    Eigen::MatrixX2d next;
+    const char* kind = level == 0 ? "paper" : "coarse-paper";
+    bool stepFound = false;
+
+    if (newton && it > warmupPaperSteps) {
+      // Try H + mu diag(max(lambda, 0)), mu from nextShift upwards, until the LDLT
+      // pivots say positive definite; then bound the largest rotation and backtrack on
+      // J (Armijo). The shift puts back only the curvature the constraint removes
+      // where it makes H indefinite: lambda_p is the energy density at p, large only in
+      // the cores of singularities, so the far field (which carries the slow motion of
+      // the singularities) keeps its exact Newton step; mu = 1 leaves
+      // T^T A T + diag(min(lambda, 0)), positive definite.
+      double mu = nextShift;
+      const Eigen::VectorXd lambdaPlus = lambda.cwiseMax(0.0);
+      for (int attempt = 0; attempt <= options.maxShifts && !stepFound; ++attempt) {
+        ts.setTangent(w);
+        ts.addDiagonal(-lambda + mu * lambdaPlus);
+        ++st.linearSolves;
+        ++solveCounter;
+        if (!ts.factorize() || !ts.positiveDefinite()) {
+          if (mu >= 1) break;
+          mu = mu == 0 ? options.firstShift : std::min(1.0, 2 * mu);
+          continue;
+        }
+        Eigen::VectorXd delta = ts.solve(-r);
+        checkFinite(delta, "the Newton step");
+        const double largest = delta.cwiseAbs().maxCoeff();
+        if (largest > options.maxStepAngle) delta *= options.maxStepAngle / largest;
+        const double slope = 2.0 * r.dot(delta);  // dJ/dt at t = 0
+        if (!(slope < 0)) break;                  // no descent: take the paper step
+        double t = 1;
+        for (int k = 0; k <= options.maxBacktracks; ++k, t *= 0.5) {
+          Eigen::MatrixX2d trial = rotated(w, delta, t);
+          const double Jt = levelEnergy(A, b, trial);
+          if (Jt <= J + options.armijo * t * slope) {
+            next = std::move(trial);
+            stepFound = true;
+            break;
+          }
+        }
+        if (!stepFound) break;
+        if (mu == 0) {
+          kind = level == 0 ? "newton" : "coarse-newton";
+          ++st.newtonSteps;
+        } else {
+          kind = level == 0 ? "shifted-newton" : "coarse-shifted-newton";
+          ++st.shiftedSteps;
+        }
+        // A full step says the model is good: relax the shift; a shortened one keeps it.
+        nextShift = t == 1 ? (mu < options.firstShift ? 0 : mu / 2) : mu;
+      }
+      if (!stepFound) nextShift = options.firstShift;
+    }
+
+    if (!stepFound) {
+      // The paper's step (eq. 6-7), then normalisation.
+      next = method == Normalisation::PaperLagrange ? saddle.solve(w) : tangentStep(ts, w, r);
+      ++st.linearSolves;
+      ++solveCounter;
+      ++st.paperSteps;
+      normaliseRows(next);
+    }
+    checkFinite(next, "the normalised field");
+
+    const double change = maxRowChange(next, w);
+    w = std::move(next);
+    J = levelEnergy(A, b, w);
+    if (history) history->push_back(J + energyOffset);
+    st.iterations = it;
+    st.finalMaxChange = change;
+    ++iterationCounter;
+
+    if (options.onIteration) {
+      IterationInfo info;
+      info.iteration = iterationCounter;
+      info.energy = J + energyOffset;
+      info.maxChange = change;
+      info.linearSolves = solveCounter;
+      info.step = kind;
+      info.level = level;
+      if (!options.onIteration(info)) {
+        st.cancelled = true;
+        return;
+      }
+    }
+    if (change < tolerance) {
+      st.converged = true;
+      return;
+    }
+  }
 }
 
 }  // namespace
 
 Eigen::MatrixX2d paperStep(const SpMat& K, const ReducedSystem& sys, const Eigen::MatrixX2d& v,
                            Normalisation form, const NormalisationOptions& options) {
+  (void)K;
+  const Eigen::MatrixX2d vf = freeRows(v, sys);
+  Eigen::MatrixX2d wf;
   if (form == Normalisation::PaperLagrange) {
-    SaddleSystem saddle(sys, options);
-    const Eigen::MatrixX2d wf = saddle.solve(freeRows(v, sys));
-    Eigen::MatrixX2d out = v;
-    for (std::size_t p = 0; p < sys.freeVertices.size(); ++p)
-      out.row(sys.freeVertices[p]) = wf.row(static_cast<Eigen::Index>(p));
-    return out;
+    SaddleSystem saddle(sys.Kff, sys.rhs, options);
+    wf = saddle.solve(vf);
+  } else {
+    TangentSystem ts(sys.Kff);
+    Eigen::VectorXd r, lambda;
+    gradientAndMultiplier(sys.Kff, sys.rhs, vf, r, lambda);
+    wf = tangentStep(ts, vf, r);
   }
-  TangentSystem ts(sys.Kff);
-  Eigen::VectorXd r, lambda;
-  gradientAndMultiplier(K, sys, v, r, lambda);
-  return tangentStep(ts, sys, v, r);
+  Eigen::MatrixX2d out = v;
+  for (std::size_t p = 0; p < sys.freeVertices.size(); ++p)
+    out.row(sys.freeVertices[p]) = wf.row(static_cast<Eigen::Index>(p));
+  return out;
 }
 
 NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
@@ -239,121 +450,112 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
     u.row(v) = mean.norm() >= options.zeroNorm ? mean.normalized() : Eigen::RowVector2d(1, 0);
     ++res.zeroVectorsReplaced;
   }
-  normaliseFree(u, sys);
+  for (int v : sys.freeVertices) u.row(v).normalize();
   checkFinite(u, "the normalised linear field");
-  double J = dirichletEnergy(K, u);
-  res.energyHistory.push_back(J);
+  const double J0 = dirichletEnergy(K, u);
+  res.energyHistory.push_back(J0);
+  res.levelUnknowns.push_back(static_cast<int>(sys.freeVertices.size()));
 
-  const bool newton = options.method == Normalisation::Newton;
-  const int maxIterations = newton ? options.maxNewtonIterations : options.maxPaperIterations;
   if (sys.freeVertices.empty()) {
     res.field = u;
     res.converged = true;
     return res;
   }
 
-  TangentSystem ts(sys.Kff);
-  SaddleSystem saddle(sys, options);
-  double nextShift = 0;  // Newton: the shift to try first (0 = plain Newton)
-  Eigen::VectorXd r, lambda;
+  const SpMat& A = sys.Kff;
+  const Eigen::MatrixX2d& b = sys.rhs;
+  Eigen::MatrixX2d w = freeRows(u, sys);
+  const double offset = J0 - levelEnergy(A, b, w);
+  const bool newton = options.method == Normalisation::Newton;
+  int iterationCounter = 0, solveCounter = 0;
+  int fineWarmup = newton ? options.newtonWarmupPaperSteps : 0;
 
-  for (int it = 1; it <= maxIterations; ++it) {
-    gradientAndMultiplier(K, sys, u, r, lambda);
-    Eigen::MatrixX2d next;
-    const char* kind = "paper";
-    bool stepFound = false;
-
-    if (newton && it > options.newtonWarmupPaperSteps) {
-      // Try H + mu I, mu from nextShift upwards, until the LDLT pivots say positive
-      // definite; then bound the largest rotation and backtrack on J (Armijo).
-      // The shift H + mu diag(max(lambda, 0)), mu in [0, 1], puts back only the
-      // curvature the constraint removes where it makes H indefinite: lambda_p is the
-      // energy density at p, large only in the cores of singularities, so the far
-      // field (which carries the slow motion of the singularities) keeps its exact
-      // Newton step; mu = 1 leaves T^T K T + diag(min(lambda, 0)), positive definite.
-      double mu = nextShift;
-      const Eigen::MatrixX2d vf = freeRows(u, sys);
-      const Eigen::VectorXd lambdaPlus = lambda.cwiseMax(0.0);
-      for (int attempt = 0; attempt <= options.maxShifts && !stepFound; ++attempt) {
-        ts.setTangent(vf);
-        ts.addDiagonal(-lambda + mu * lambdaPlus);
-        ++res.linearSolves;
-        if (!ts.factorize() || !ts.positiveDefinite()) {
-          if (mu >= 1) break;
-          mu = mu == 0 ? options.firstShift : std::min(1.0, 2 * mu);
-          continue;
-        }
-        Eigen::VectorXd delta = ts.solve(-r);
-        checkFinite(delta, "the Newton step");
-        const double largest = delta.cwiseAbs().maxCoeff();
-        if (largest > options.maxStepAngle) delta *= options.maxStepAngle / largest;
-        const double slope = 2.0 * r.dot(delta);  // dJ/dt at t = 0
-        if (!(slope < 0)) break;                  // no descent: take the paper step
-        double t = 1;
-        for (int b = 0; b <= options.maxBacktracks; ++b, t *= 0.5) {
-          Eigen::MatrixX2d trial = rotated(u, sys, delta, t);
-          const double Jt = dirichletEnergy(K, trial);
-          if (Jt <= J + options.armijo * t * slope) {
-            next = std::move(trial);
-            stepFound = true;
-            break;
-          }
-        }
-        if (!stepFound) break;
-        if (mu == 0) {
-          kind = "newton";
-          ++res.newtonSteps;
-        } else {
-          kind = "shifted-newton";
-          ++res.shiftedSteps;
-        }
-        // A full step says the model is good: relax the shift; a shortened one keeps it.
-        nextShift = t == 1 ? (mu < options.firstShift ? 0 : mu / 2) : mu;
-      }
-      if (!stepFound) nextShift = options.firstShift;
+  // Newton, coarse to fine: the singularities of the linear field sit in a cluster and
+  // must travel across the domain (on a disk from the centre to 0.8 R). Each Newton
+  // step moves them by about one triangle (the quadratic model of a singular core
+  // holds over about one triangle), so on the finest level alone the number of steps
+  // grows like 1 / h. On the coarsest level of a Galerkin hierarchy they travel the
+  // same distance in few coarse triangles; each finer level starts from the
+  // interpolated coarse field, with its singularities within about a coarse triangle
+  // of their place, and needs a few steps.
+  if (newton && options.multilevel && static_cast<int>(w.rows()) > options.coarsestUnknowns) {
+    std::vector<CoarseLevel> levels;
+    const SpMat* fineA = &A;
+    const Eigen::MatrixX2d* fineB = &b;
+    while (static_cast<int>(levels.size()) < options.maxLevels) {
+      CoarseLevel lvl = coarsen(*fineA, *fineB, options.prolongationSmoothing);
+      if (lvl.A.rows() < 2 || lvl.A.rows() > 0.7 * static_cast<double>(fineA->rows())) break;
+      levels.push_back(std::move(lvl));
+      res.levelUnknowns.push_back(static_cast<int>(levels.back().A.rows()));
+      fineA = &levels.back().A;
+      fineB = &levels.back().b;
+      if (levels.back().A.rows() <= options.coarsestUnknowns) break;
     }
-
-    if (!stepFound) {
-      // The paper's step (eq. 6-7), then normalisation.
-      if (options.method == Normalisation::PaperLagrange) {
-        const Eigen::MatrixX2d wf = saddle.solve(freeRows(u, sys));
-        next = u;
-        for (std::size_t p = 0; p < sys.freeVertices.size(); ++p)
-          next.row(sys.freeVertices[p]) = wf.row(static_cast<Eigen::Index>(p));
-      } else {
-        next = tangentStep(ts, sys, u, r);
+    if (!levels.empty()) {
+      // Injection of the normalised linear field down to the coarsest level (a C point
+      // is a fine unknown, P is the identity on it).
+      std::vector<Eigen::MatrixX2d> start{w};
+      for (const CoarseLevel& lvl : levels) {
+        const Eigen::MatrixX2d& fine = start.back();
+        Eigen::MatrixX2d c(static_cast<Eigen::Index>(lvl.coarse.size()), 2);
+        for (std::size_t k = 0; k < lvl.coarse.size(); ++k) c.row(static_cast<Eigen::Index>(k)) = fine.row(lvl.coarse[k]);
+        start.push_back(std::move(c));
       }
-      ++res.linearSolves;
-      ++res.paperSteps;
-      normaliseFree(next, sys);
-      kind = "paper";
-    }
-    checkFinite(next, "the normalised field");
-
-    const double change = maxFreeChange(next, u, sys);
-    u = std::move(next);
-    J = dirichletEnergy(K, u);
-    res.energyHistory.push_back(J);
-    res.iterations = it;
-    res.finalMaxChange = change;
-
-    if (options.onIteration) {
-      IterationInfo info;
-      info.iteration = it;
-      info.energy = J;
-      info.maxChange = change;
-      info.linearSolves = res.linearSolves;
-      info.step = kind;
-      if (!options.onIteration(info)) {
-        res.cancelled = true;
-        break;
+      Eigen::MatrixX2d wc = start.back();
+      for (int l = static_cast<int>(levels.size()); l >= 1; --l) {
+        const CoarseLevel& lvl = levels[static_cast<std::size_t>(l - 1)];
+        LevelStats st;
+        runLevel(lvl.A, lvl.b, wc, options, Normalisation::Newton,
+                 l == static_cast<int>(levels.size()) ? options.newtonWarmupPaperSteps : 0,
+                 options.coarseTolerance, options.maxNewtonIterations, l, 0.0, iterationCounter, solveCounter,
+                 st, nullptr);
+        res.coarseIterations += st.iterations;
+        res.coarseLinearSolves += st.linearSolves;
+        res.paperSteps += st.paperSteps;
+        res.newtonSteps += st.newtonSteps;
+        res.shiftedSteps += st.shiftedSteps;
+        if (st.cancelled) {
+          res.cancelled = true;
+          break;
+        }
+        // Prolongation, then normalisation; a vector the interpolation cancels (a
+        // singular core) keeps its injected start.
+        Eigen::MatrixX2d up = lvl.P * wc;
+        const Eigen::MatrixX2d& fallback = start[static_cast<std::size_t>(l - 1)];
+        for (Eigen::Index i = 0; i < up.rows(); ++i) {
+          const double nrm = up.row(i).norm();
+          if (nrm > 1e-9) up.row(i) /= nrm;
+          else up.row(i) = fallback.row(i);
+        }
+        wc = std::move(up);
       }
-    }
-    if (change < options.tolerance) {
-      res.converged = true;
-      break;
+      // Keep the coarse start only if it is better than the normalised linear field
+      // (it always was where measured): J then never increases after J0.
+      if (!res.cancelled && levelEnergy(A, b, wc) < levelEnergy(A, b, w)) {
+        w = std::move(wc);
+        fineWarmup = 0;
+        res.energyHistory.push_back(levelEnergy(A, b, w) + offset);
+      }
     }
   }
+
+  if (!res.cancelled) {
+    LevelStats st;
+    const int maxIterations = newton ? options.maxNewtonIterations : options.maxPaperIterations;
+    runLevel(A, b, w, options, options.method, fineWarmup, options.tolerance, maxIterations, 0, offset,
+             iterationCounter, solveCounter, st, &res.energyHistory);
+    res.fineIterations = st.iterations;
+    res.paperSteps += st.paperSteps;
+    res.newtonSteps += st.newtonSteps;
+    res.shiftedSteps += st.shiftedSteps;
+    res.converged = st.converged;
+    res.cancelled = st.cancelled;
+    res.finalMaxChange = st.finalMaxChange;
+  }
+  res.iterations = iterationCounter;
+  res.linearSolves = solveCounter;
+  for (std::size_t p = 0; p < sys.freeVertices.size(); ++p)
+    u.row(sys.freeVertices[p]) = w.row(static_cast<Eigen::Index>(p));
   res.field = std::move(u);
   return res;
 }

@@ -27,7 +27,9 @@ enum class Normalisation {
   /// vector by an angle d_p, with the reduced Hessian H = T^T K T - diag(lambda),
   /// lambda_p = v_p . (K v)_p, made positive definite by adding back part of
   /// diag(max(lambda, 0)) when its LDLT pivots say it is not, globalised by a bound on the largest rotation and an Armijo line
-  /// search on J; the paper's step is the fallback.
+  /// search on J; the paper's step is the fallback. By default coarse to fine
+  /// (NormalisationOptions::multilevel): first on a Galerkin hierarchy of the reduced
+  /// system, then on the background mesh from the prolongated field.
   Newton,
 };
 
@@ -45,7 +47,10 @@ struct IterationInfo {
   double energy = 0;        ///< J after this iteration
   double maxChange = 0;     ///< max over vertices of |u_new(p) - u_old(p)|
   int linearSolves = 0;     ///< so far, the linear step included
-  const char* step = "";    ///< "paper", "newton" or "shifted-newton"
+  /// "paper", "newton" or "shifted-newton"; on a coarse level of the Newton
+  /// hierarchy "coarse-paper", "coarse-newton" or "coarse-shifted-newton".
+  const char* step = "";
+  int level = 0;            ///< 0 the background mesh, l > 0 the l-th coarse level
 };
 
 struct NormalisationOptions {
@@ -71,6 +76,22 @@ struct NormalisationOptions {
   /// whose continuous problem is rotation-invariant) as the reference mode.
   int newtonWarmupPaperSteps = 5;
   int maxShifts = 8;  ///< shift escalations before the paper step is used
+  /// Newton, coarse to fine: solve first on a Galerkin hierarchy of the reduced
+  /// system (maximal independent set coarsening, about 4 unknowns per coarse one),
+  /// prolongate, and finish on the background mesh. The paper steps of
+  /// newtonWarmupPaperSteps are then taken on the coarsest level. Without it the
+  /// singularities move about one triangle per Newton step and the step count grows
+  /// like 1 / h (measured: the disk at the default size, 4567 vertices, hits the bound
+  /// of 200 iterations).
+  bool multilevel = true;
+  /// Stop coarsening at or below this many unknowns (no hierarchy below it).
+  int coarsestUnknowns = 400;
+  int maxLevels = 12;
+  /// Damping of the Jacobi sweep smoothing the interpolation (0: plain interpolation).
+  double prolongationSmoothing = 2.0 / 3;
+  /// Coarse levels stop when the largest change is below this (the singularities are
+  /// in place to well within a coarse triangle; the finest level does the rest).
+  double coarseTolerance = 1e-4;
   /// A free vector shorter than this after the linear solve is a zero of the field at
   /// a vertex: it is replaced by the normalised mean of its neighbours (or (1, 0)).
   double zeroNorm = 1e-12;
@@ -80,8 +101,13 @@ struct NormalisationOptions {
 
 struct NormalisationResult {
   Eigen::MatrixX2d field;          ///< n by 2, unit rows
-  int iterations = 0;
-  int linearSolves = 0;            ///< factorisations + solves, this stage only
+  int iterations = 0;              ///< all levels
+  int fineIterations = 0;          ///< on the background mesh
+  int coarseIterations = 0;        ///< on the coarse levels (Newton, multilevel)
+  int linearSolves = 0;            ///< factorisations + solves, this stage only, all levels
+  int coarseLinearSolves = 0;      ///< of which on coarse levels (each cheaper)
+  /// Unknowns per level, finest (the free vertices) first; one entry without hierarchy.
+  std::vector<int> levelUnknowns;
   int newtonSteps = 0;             ///< Newton: unshifted Newton steps taken
   int shiftedSteps = 0;            ///< Newton: steps with a shifted Hessian
   int paperSteps = 0;              ///< paper steps (all of them for the paper modes)
@@ -89,7 +115,8 @@ struct NormalisationResult {
   bool converged = false;
   bool cancelled = false;
   double finalMaxChange = 0;
-  /// J after the first normalisation (index 0), then after every iteration.
+  /// J after the first normalisation (index 0), then (multilevel Newton) J of the
+  /// prolongated coarse solution, then J after every iteration on the background mesh.
   std::vector<double> energyHistory;
 };
 

@@ -28,13 +28,42 @@ double edgeTurn(const Eigen::MatrixX2d& u, int a, int b) {
 
 int windingNumber(double turn) { return static_cast<int>(std::lround(turn / (2 * kPi))); }
 
-double angleAt(const TriangleMesh& mesh, int t, int v) {
-  const auto& tri = mesh.triangle(t);
-  int i = 0;
-  while (tri[i] != v) ++i;
-  const Eigen::Vector2d a = mesh.point(tri[(i + 1) % 3]) - mesh.point(v);
-  const Eigen::Vector2d b = mesh.point(tri[(i + 2) % 3]) - mesh.point(v);
-  return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+
+/// The turn (left positive, in [-pi, pi]) of the boundary of a domain at loop vertex c,
+/// arriving from `prev` and leaving to `next` (the domain on the left), taken from the
+/// exact tangents of the curves meeting at c, not from the polyline. Returns false
+/// when c is a smooth point of the geometry: fewer than two tangents (a point inside
+/// one curve, or the start of a closed curve), or two tangents along the same line
+/// that continue each other. Tangents along the same line that fold back (a cusp, a
+/// zero-angle trailing edge) turn by +-pi; their sign is the one of the polyline.
+bool exactTurnAt(const TriangleMesh& mesh, int prev, int c, int next, double smoothTolerance, double& tau) {
+  const Eigen::Vector2d in = (mesh.point(c) - mesh.point(prev)).normalized();
+  const Eigen::Vector2d out = (mesh.point(next) - mesh.point(c)).normalized();
+  const auto& tangents = mesh.boundaryTangents(c);
+  if (tangents.size() < 2) {
+    if (!tangents.empty() || !mesh.isCornerVertex(c)) return false;
+    // A corner the front end gave no exact tangent: only the polyline is left.
+    tau = signedAngle(in, out);
+    return true;
+  }
+  // The exact tangents of the curves arriving and leaving (a T-junction has a third
+  // one, of the curve bounding the other domain).
+  std::size_t iin = 0;
+  for (std::size_t k = 1; k < tangents.size(); ++k)
+    if (std::abs(tangents[k].direction.dot(in)) > std::abs(tangents[iin].direction.dot(in))) iin = k;
+  std::size_t iout = iin == 0 ? 1 : 0;
+  for (std::size_t k = 0; k < tangents.size(); ++k)
+    if (k != iin && std::abs(tangents[k].direction.dot(out)) > std::abs(tangents[iout].direction.dot(out)))
+      iout = k;
+  const Eigen::Vector2d tin = tangents[iin].direction * (tangents[iin].direction.dot(in) < 0 ? -1.0 : 1.0);
+  const Eigen::Vector2d tout = tangents[iout].direction * (tangents[iout].direction.dot(out) < 0 ? -1.0 : 1.0);
+  tau = signedAngle(tin, tout);
+  if (std::abs(tau) <= smoothTolerance) return false;  // G1 joint of two curves
+  if (std::abs(tau) >= kPi - smoothTolerance) {
+    // A cusp: the exact tangents cannot tell +pi from -pi, the polyline can.
+    tau = signedAngle(in, out) >= 0 ? kPi : -kPi;
+  }
+  return true;
 }
 
 }  // namespace
@@ -114,18 +143,26 @@ SingularityResult computeSingularities(const TriangleMesh& mesh, const Eigen::Ma
     if (s.valence == 5) ++res.valence5;
   }
 
-  // Concave corners (geometric singularities, section 3.3).
-  for (int v = 0; v < n; ++v) {
-    if (!mesh.isCornerVertex(v) || !mesh.isConstrainedVertex(v)) continue;
-    std::vector<double> angle(mesh.domainCount(), 0.0);
-    for (int t : mesh.vertexTriangles(v)) angle[mesh.triangleDomain(t)] += angleAt(mesh, t, v);
-    for (int d = 0; d < mesh.domainCount(); ++d) {
-      const double deg = angle[d] * 180 / kPi;
-      if (deg > 180 + options.concaveToleranceDeg && deg < 360 - 1e-6) {
-        res.concaveCorners.push_back({v, mesh.point(v).x(), mesh.point(v).y(), deg, d});
+  // Concave corners (geometric singularities, section 3.3): true C0 corners of the
+  // geometry (exact tangents differing by more than the tolerance) whose interior angle
+  // in a domain, pi minus the turn of the domain's loop there, exceeds pi. The angle
+  // summed from triangles is not used to decide: at the start vertex of a closed
+  // smooth curve (a circular hole) it is 180 + 360 / N degrees and says nothing.
+  const double smoothTolerance = options.concaveToleranceDeg * kPi / 180;
+  for (int d = 0; d < mesh.domainCount(); ++d)
+    for (const BoundaryLoop& loop : mesh.domainLoops(d)) {
+      const std::vector<int>& L = loop.vertices;
+      const std::size_t m = L.size();
+      for (std::size_t i = 0; i < m; ++i) {
+        const int c = L[i];
+        if (!mesh.isCornerVertex(c)) continue;
+        double tau = 0;
+        if (!exactTurnAt(mesh, L[(i + m - 1) % m], c, L[(i + 1) % m], smoothTolerance, tau)) continue;
+        const double interior = kPi - tau;
+        if (interior > kPi + smoothTolerance)
+          res.concaveCorners.push_back({c, mesh.point(c).x(), mesh.point(c).y(), interior * 180 / kPi, d});
       }
     }
-  }
 
   // Per loop: discrete winding of the field against the geometric expectation.
   for (int d = 0; d < mesh.domainCount(); ++d) {
@@ -147,29 +184,10 @@ SingularityResult computeSingularities(const TriangleMesh& mesh, const Eigen::Ma
       int lo = 0, hi = 0;
       for (std::size_t i = 0; i < m; ++i) {
         const int c = L[i];
-        const Eigen::Vector2d in = mesh.point(c) - mesh.point(L[(i + m - 1) % m]);
-        const Eigen::Vector2d out = mesh.point(L[(i + 1) % m]) - mesh.point(c);
-        const auto& tangents = mesh.boundaryTangents(c);
-        Eigen::Vector2d tin = in, tout = out;
-        if (tangents.size() >= 2) {
-          // The exact tangents of the curves arriving and leaving (a T-junction has a
-          // third one, of the curve bounding the other domain).
-          std::size_t iin = 0;
-          for (std::size_t k = 1; k < tangents.size(); ++k)
-            if (std::abs(tangents[k].direction.dot(in.normalized())) >
-                std::abs(tangents[iin].direction.dot(in.normalized())))
-              iin = k;
-          std::size_t iout = iin == 0 ? 1 : 0;
-          for (std::size_t k = 0; k < tangents.size(); ++k)
-            if (k != iin && std::abs(tangents[k].direction.dot(out.normalized())) >
-                                std::abs(tangents[iout].direction.dot(out.normalized())))
-              iout = k;
-          tin = tangents[iin].direction * (tangents[iin].direction.dot(in) < 0 ? -1.0 : 1.0);
-          tout = tangents[iout].direction * (tangents[iout].direction.dot(out) < 0 ? -1.0 : 1.0);
-        } else if (!mesh.isCornerVertex(c)) {
-          continue;  // a smooth point: its turn is part of the smooth 4 x turning
-        }
-        const double tau = signedAngle(tin, tout);
+        if (!mesh.isCornerVertex(c) && mesh.boundaryTangents(c).size() < 2) continue;
+        // A smooth point (or a G1 joint): its turn is part of the smooth 4 x turning.
+        double tau = 0;
+        if (!exactTurnAt(mesh, L[(i + m - 1) % m], c, L[(i + 1) % m], smoothTolerance, tau)) continue;
         const double jump = reduceAngle(4 * tau);
         const int drop = static_cast<int>(std::lround((4 * tau - jump) / (2 * kPi)));
         expected -= drop;

@@ -15,8 +15,13 @@
 namespace crossquad {
 
 struct SingularityOptions {
-  /// A corner is concave when its interior angle in a domain exceeds 180 degrees by
-  /// more than this.
+  /// A corner vertex is a true C0 corner when the exact tangents of the curves meeting
+  /// there (TriangleMesh::boundaryTangents) turn by more than this (degrees); a
+  /// concave corner is a C0 corner whose interior angle in a domain exceeds 180
+  /// degrees by more than this. A corner vertex with a single tangent (the start of a
+  /// closed curve) or two tangents continuing each other within it is smooth, whatever
+  /// the angle summed from its triangles (180 + 360 / N at the start of a circle of N
+  /// samples). The same rule decides which vertices the winding check counts as corners.
   double concaveToleranceDeg = 2.0;
   /// As BoundaryConditionOptions::freeCornerThreshold: corners whose two tangents
   /// average to less than this were left free and may add or take one unit of
@@ -38,7 +43,7 @@ struct FieldSingularity {
 struct ConcaveCorner {
   int vertex = -1;
   double x = 0, y = 0;
-  double angleDeg = 0;  ///< interior angle in `domain`, summed from triangle angles
+  double angleDeg = 0;  ///< interior angle in `domain`, from the exact tangents
   int domain = 0;
 };
 

@@ -27,7 +27,10 @@ void expectDiskPattern(const SolvedField& s, Eigen::Vector2d centre, double R) {
   for (double r : radius) mean += r / 4;
   for (double r : radius) EXPECT_LT(std::abs(r - mean), 0.05 * mean) << r << " vs mean " << mean;
   EXPECT_GT(mean, 0.77 * R);
-  EXPECT_LT(mean, 0.85 * R);
+  // The Ginzburg-Landau optimum of the continuous problem is 0.85 R; the discrete
+  // problem has pinned local minima on both sides of it (measured 0.77 to 0.82 R for
+  // the paper iteration, 0.86 to 0.88 R for coarse-to-fine Newton, at lower J).
+  EXPECT_LT(mean, 0.9 * R);
   std::sort(angle.begin(), angle.end());
   for (int i = 0; i < 4; ++i) {
     const double gap = (i < 3 ? angle[i + 1] - angle[i] : angle[0] + 2 * kPi - angle[3]) * 180 / kPi;

@@ -74,6 +74,8 @@ TEST(FieldNormalisation, EnergyNeverIncreasesAfterTheFirstNormalisation) {
   }
 }
 
+// Newton on the full mesh and the paper's iteration minimise the same J from the same
+// start: they must end at the same singularities (within one edge length).
 TEST(FieldNormalisation, NewtonAndThePaperIterationFindTheSameSingularities) {
   struct Case {
     TriangleMeshInput in;
@@ -83,15 +85,33 @@ TEST(FieldNormalisation, NewtonAndThePaperIterationFindTheSameSingularities) {
                                    {plateWithHole(0.05), 0.05},
                                    {quarterCircleRectangle(0.032), 0.032}};
   for (const Case& c : cases) {
-    const SolvedField newton = solveField(c.in, Normalisation::Newton);
+    const SolvedField newton = solveField(c.in, Normalisation::Newton, /*multilevel=*/false);
     const SolvedField paper = solveField(c.in, Normalisation::PaperTangent);
     EXPECT_TRUE(newton.field.converged);
     EXPECT_TRUE(paper.field.converged);
     EXPECT_LT(newton.field.linearSolves, paper.field.linearSolves);
     EXPECT_EQ(newton.singularities.valence3, paper.singularities.valence3);
     EXPECT_EQ(newton.singularities.valence5, paper.singularities.valence5);
-    EXPECT_LT(hausdorffOneWay(singularPoints(newton.singularities), singularPoints(paper.singularities)), c.h);
+    EXPECT_LT(hausdorffOneWay(singularPoints(newton.singularities), singularPoints(paper.singularities)), c.h)
+        << "J newton " << newton.field.energyFinal << " paper " << paper.field.energyFinal;
     EXPECT_LT(hausdorffOneWay(singularPoints(paper.singularities), singularPoints(newton.singularities)), c.h);
+  }
+}
+
+// The default, coarse-to-fine Newton, starts the fine mesh from a prolongated coarse
+// minimum: on shapes whose singularities the mesh pins at many nearby minima (the disk
+// is rotation invariant) it may end at another one than the paper's iteration, but
+// never a worse one, and with the same singularities.
+TEST(FieldNormalisation, MultilevelNewtonReachesAnEnergyAtLeastAsLowAsThePaperIteration) {
+  const std::vector<TriangleMeshInput> cases = {disk({0, 0}, 1, 0, 0.045), plateWithHole(0.05), quarterCircleRectangle(0.032)};
+  for (const TriangleMeshInput& in : cases) {
+    const SolvedField multilevel = solveField(in, Normalisation::Newton);
+    const SolvedField paper = solveField(in, Normalisation::PaperTangent);
+    EXPECT_TRUE(multilevel.field.converged);
+    EXPECT_EQ(multilevel.singularities.valence3, paper.singularities.valence3);
+    EXPECT_EQ(multilevel.singularities.valence5, paper.singularities.valence5);
+    EXPECT_LE(multilevel.field.energyFinal, paper.field.energyFinal * (1 + 1e-9));
+    EXPECT_LT(multilevel.field.linearSolves, paper.field.linearSolves);
   }
 }
 

@@ -54,7 +54,9 @@ TEST(FieldShapes, EquilateralTriangleHasOneValence3AtTheCentroid) {
   ASSERT_EQ(s.singularities.singularities.size(), 1u);
   const auto& x = s.singularities.singularities[0];
   EXPECT_EQ(x.valence, 3);
-  EXPECT_LT(std::hypot(x.x - 0.5, x.y - std::sqrt(3.0) / 6), h);
+  // By symmetry the continuous singularity is at the centroid; the discrete one is
+  // pinned by the (unsymmetric) mesh within about an edge length of it.
+  EXPECT_LT(std::hypot(x.x - 0.5, x.y - std::sqrt(3.0) / 6), 1.5 * h);
   EXPECT_TRUE(s.singularities.boundaryResolved);
 }
 

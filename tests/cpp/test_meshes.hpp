@@ -75,10 +75,11 @@ struct SolvedField {
 };
 
 inline SolvedField solveField(const TriangleMeshInput& in,
-                              Normalisation method = Normalisation::Newton) {
+                              Normalisation method = Normalisation::Newton, bool multilevel = true) {
   TriangleMesh mesh(in);
   CrossFieldOptions options;
   options.normalisation.method = method;
+  options.normalisation.multilevel = multilevel;
   CrossFieldResult field = computeCrossField(mesh, options);
   SingularityResult sing = computeSingularities(mesh, field.field);
   return {std::move(mesh), std::move(field), std::move(sing)};

@@ -38,6 +38,7 @@ struct Piece {
 
 struct ClassVariable {
   std::vector<double> targets;  // of the members
+  int minimum = 1;              // the largest minimum count of the members
   int base = 1;
   std::vector<Piece> pieces;    // up pieces in order, then down pieces in order
   int column = 0;               // first LP column
@@ -50,13 +51,13 @@ struct ClassVariable {
     double mean = 0;
     for (double t : targets) mean += t;
     mean /= std::max<std::size_t>(1, targets.size());
-    base = std::max(1, static_cast<int>(std::floor(mean)));
+    base = std::max(minimum, static_cast<int>(std::floor(mean)));
     pieces.clear();
     for (int j = 0; j <= kPieces; ++j) {
       const double slope = cost(base + j + 1) - cost(base + j);
       pieces.push_back({1, j < kPieces ? 1.0 : LinearProgram::infinity, static_cast<double>(j), slope});
     }
-    const int room = base - 1;  // n >= 1
+    const int room = base - minimum;  // n >= minimum
     for (int j = 0; j < std::min(room, kPieces + 1); ++j) {
       const double slope = cost(base - j - 1) - cost(base - j);
       const double width = j < kPieces ? 1.0 : static_cast<double>(room - kPieces);
@@ -64,6 +65,23 @@ struct ClassVariable {
     }
   }
 };
+
+// Segments a layout edge needs so that no segment spans more than `maxTurnDeg` of
+// the edge's tangent turn: a circle of radius r cut into chords of turn a deviates
+// from it by r (1 - cos(a / 2)), so without this bound a small hole could come out as
+// a heptagon whatever the quad size.
+int minimumSegments(const LayoutEdge& edge, double maxTurnDeg) {
+  if (!(maxTurnDeg > 0) || edge.curve < 0 || edge.polyline.size() < 3) return 1;
+  double turn = 0;
+  for (std::size_t i = 2; i < edge.polyline.size(); ++i) {
+    const Eigen::Vector2d a = edge.polyline[i - 1] - edge.polyline[i - 2];
+    const Eigen::Vector2d b = edge.polyline[i] - edge.polyline[i - 1];
+    if (a.squaredNorm() == 0 || b.squaredNorm() == 0) continue;
+    turn += std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+  }
+  const double turnDeg = turn * 180.0 / 3.14159265358979323846;
+  return std::max(1, static_cast<int>(std::ceil(turnDeg / maxTurnDeg - 1e-9)));
+}
 
 struct Bounds {
   std::vector<double> lower, upper;
@@ -203,8 +221,10 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   }
 
   std::vector<double> target(nCounts, 1.0);
+  std::vector<int> minimum(nCounts, 1);
   for (int e = 0; e < nEdges; ++e) {
     if (!edgeUsed[e]) continue;
+    minimum[e] = minimumSegments(layout.edges[e], options.maxTurnPerSegmentDeg);
     const int curve = layout.edges[e].curve;
     double h = sizeOf(options.curveSizes, curve);
     if (h == 0) h = edgeDomainSize[e];
@@ -247,6 +267,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       if (fresh) classes.emplace_back();
       classOf[k] = it->second;
       classes[it->second].targets.push_back(target[k]);
+      classes[it->second].minimum = std::max(classes[it->second].minimum, minimum[k]);
     }
   }
   for (ClassVariable& c : classes) c.build();

@@ -44,6 +44,10 @@ struct IntervalAssignmentOptions {
   /// (and by more than one segment) is reported in the warnings.
   double sizeTolerance = 0.3;
   int maxBranchNodes = 20000;  ///< per component; past it, the best balanced solution + a warning
+  /// A boundary or interface edge gets at least as many segments as its tangent
+  /// turn divided by this (degrees), so curved boundaries stay resolved at coarse
+  /// sizes (30 degrees: a circle gets at least 12 segments). 0 disables it.
+  double maxTurnPerSegmentDeg = 30.0;
 };
 
 struct IntervalAssignment {

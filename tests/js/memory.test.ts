@@ -57,3 +57,24 @@ describe('run control', () => {
     expect(mesher.module.HEAP8.buffer.byteLength).toBe(heap);
   });
 });
+
+describe('stage by stage', () => {
+  it('runs every stage in turn and gives the separatrices on their own', async () => {
+    const mesher = await createMesher();
+    const run = mesher.start(JSON.parse(readFileSync(new URL('../../examples/l_shape.json', import.meta.url), 'utf8')));
+    try {
+      expect(run.triangulate().triangles.length).toBeGreaterThan(0);
+      expect(run.solveField().converged).toBe(true);
+      expect(run.findSingularities().concaveCorners.length).toBe(1);
+      const lines = run.traceSeparatrices();
+      // The L's concave corner starts two separatrices, each a polyline of at least two points.
+      expect(lines.separatrices.length).toBe(2);
+      expect(lines.offsets.length).toBe(3);
+      expect(lines.offsets[1]! - lines.offsets[0]!).toBeGreaterThanOrEqual(2);
+      expect(run.meshBlocks().quality.inverted).toBe(0);
+      expect(run.layout!.blocks.length).toBe(3);
+    } finally {
+      run.dispose();
+    }
+  });
+});

@@ -114,6 +114,16 @@ export class PipelineRun {
     return layout;
   }
 
+  /**
+   * Section 3.2: the separatrices from every singularity and concave corner, as
+   * polylines. The core traces them and builds the partition in one pass (the
+   * clean-up of nearly coincident lines needs both), so this runs partition().
+   */
+  traceSeparatrices(): { separatrices: CoreLayout['separatrices']; points: Float64Array; offsets: Uint32Array } {
+    const layout = this.layout ?? this.partition();
+    return { separatrices: layout.separatrices, points: layout.separatrixPoints, offsets: layout.separatrixPointOffsets };
+  }
+
   /** The layout drawn as SVG (after partition). */
   layoutSvg(): string {
     return this.core.layoutSvg();

@@ -60,7 +60,8 @@ struct LayoutOptions {
   /// Rounds of sliver removal (each removes at least one edge or stops).
   int maxRepairRounds = 50;
   /// Field lines the repairs may add (a curve no line reaches, a face a line runs
-  /// into and back, a face with 5+ corners with a reflex one); 0 disables them.
+  /// into and back, a face with 5+ corners with a reflex one: at most one line per
+  /// reflex corner, and none on a face bounded by such a line); 0 disables them.
   int maxRepairLines = 100;
   /// Seed points tried along a curve that no line reaches (the shortest line wins).
   int repairCandidates = 16;

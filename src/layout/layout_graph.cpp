@@ -154,6 +154,12 @@ void LayoutGraph::addLineCrossings(std::vector<Line>& lines) {
         if (!tested.insert({sa, sb}).second) continue;
         Line& LA = lines[A.line];
         Line& LB = lines[B.line];
+        // Pieces in different domains never cross: on a curved interface the chords of
+        // two lines on either side can overlap by a little (the polyline of the curve
+        // cuts the arc), and a crossing there would join two domains in one face.
+        if (A.index < static_cast<int>(LA.segmentDomain.size()) && B.index < static_cast<int>(LB.segmentDomain.size()) &&
+            LA.segmentDomain[A.index] != LB.segmentDomain[B.index])
+          continue;
         const Eigen::Vector2d a0 = LA.points[A.index], a1 = LA.points[A.index + 1];
         const Eigen::Vector2d b0 = LB.points[B.index], b1 = LB.points[B.index + 1];
         const Eigen::Vector2d r = a1 - a0, s = b1 - b0;
@@ -413,6 +419,40 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
         if (c.corner[k]) c.at.push_back(k);
     }
   }
+  // A face with 5 convex corners two of which are joined by a side shorter than the
+  // local size: a singularity (or crossing) lying within about h of a curve, its
+  // short line to the curve being the fifth side. No line can split such a face
+  // into quads (no reflex corner to start one from); the end of the short side that
+  // turns less is taken back as a T-junction when it is no right angle (turn below
+  // repairCornerAngle + 20 degrees), so the short side becomes part of a longer one.
+  if (c.at.size() == 5) {
+    bool reflex = false;
+    for (std::size_t k : c.at) reflex |= c.angle[k] > kPi + opt_.cornerAngle;
+    double shortest = 1e300;
+    std::size_t si = 0;
+    for (std::size_t i = 0; i < 5; ++i) {
+      double len = 0;
+      for (std::size_t k = c.at[i]; k != c.at[(i + 1) % 5]; k = (k + 1) % m) len += polylineLength(edges_[f.half[k] / 2].pts);
+      if (len < shortest) {
+        shortest = len;
+        si = i;
+      }
+    }
+    const std::size_t k0 = c.at[si], k1 = c.at[(si + 1) % 5];
+    const double local = std::min(size(halfOrigin(f.half[k0])), size(halfOrigin(f.half[k1])));
+    const std::size_t weaker = std::abs(c.angle[k0] - kPi) < std::abs(c.angle[k1] - kPi) ? k0 : k1;
+    const double turn = std::abs(c.angle[weaker] - kPi);
+    if (!reflex && shortest < local && turn < opt_.repairCornerAngle + 20 * kPi / 180) {
+      c.corner[weaker] = false;
+      std::ostringstream what;
+      what << "had 5 corners, two of them " << shortest / local << " h apart; the one turning less ("
+           << std::lround(c.angle[weaker] * 180 / kPi) << " deg) taken as a T-junction";
+      c.weakRepair = what.str();
+      c.at.clear();
+      for (std::size_t k = 0; k < m; ++k)
+        if (c.corner[k]) c.at.push_back(k);
+    }
+  }
   return c;
 }
 
@@ -610,7 +650,16 @@ void LayoutGraph::removeSlivers(std::vector<LayoutDefect>& defects) {
         weighted += polylineLength(e.pts) * 0.5 * (size(e.from) + size(e.to));
       }
       const double local = f.perimeter > 0 ? weighted / f.perimeter : h_;
-      if (2 * f.area / f.perimeter >= opt_.sliverWidth * local) continue;
+      // A tiny three-sided face (every side shorter than 1.5 local h: three lines
+      // crossing almost at one point near a singularity) is no block either: meshed,
+      // it is a corner of one or two quads that adds an irregular vertex and a bad
+      // quad. It goes like a sliver (its longest separatrix edge).
+      bool tiny = false;
+      if (f.perimeter < 4.5 * local && opt_.cornerAngle > 0) {
+        const Corners c = faceCorners(f);
+        tiny = c.at.size() == 3;
+      }
+      if (!tiny && 2 * f.area / f.perimeter >= opt_.sliverWidth * local) continue;
       double bestLen = -1;
       for (int hh : f.half) {
         const Edge& e = edges_[hh / 2];
@@ -646,6 +695,11 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
   // bridge: the hole side is cut again), a face with 5+ (or 2) corners with a reflex
   // corner (a line from there along the continuation of one of its sides).
   std::set<std::pair<int, int>> hopeless;  // faces no seed repairs: (first half, size)
+  // The extra-corner repair is bounded: one line per reflex corner at most, and never
+  // on a face bounded by one of its own lines (a line that leaves a face with 5+
+  // corners again would otherwise be answered by another line, without end).
+  std::set<int> cornerUsed;     // nodes (find()) that already got a corner line
+  std::set<int> cornerLineSeps;  // separatrix ids of the corner lines
   for (int added = 0; streamline_ && added < opt.maxRepairLines;) {
     const std::vector<Face> fs = faces();
     bool done = false;
@@ -695,6 +749,9 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
             if (c >= 2) reject.insert(e);
           what = "face at " + pointText(f.polygon.front()) + " was not simply connected (a line runs into it and back)";
         } else if (pass == 2 && f.area > 0 && !f.usesBothSides) {
+          bool own = false;
+          for (int hh : f.half) own |= cornerLineSeps.count(edges_[hh / 2].separatrix) > 0;
+          if (own) continue;
           const Corners c = faceCorners(f);
           const std::size_t nc = c.at.size();
           if (nc == 3 || nc == 4) continue;
@@ -702,6 +759,7 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
           for (std::size_t k : c.at) {
             if (c.angle[k] < kPi + opt.cornerAngle) continue;
             const int hin = f.half[(k + m - 1) % m], hout = f.half[k];
+            if (cornerUsed.count(find(halfOrigin(hout)))) continue;
             for (const Eigen::Vector2d& d : {Eigen::Vector2d(-halfDirection(hin ^ 1)), Eigen::Vector2d(-halfDirection(hout))}) {
               Seed s;
               s.node = halfOrigin(hout);
@@ -739,6 +797,10 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
         }
         if (seeds.empty()) continue;
         if (repairWith(seeds, f.domain, reject, what, defects, false, {})) {
+          if (pass == 2) {
+            cornerUsed.insert(find(repairEnds_.back().first));
+            cornerLineSeps.insert(nextSeparatrix_ - 1);
+          }
           done = true;
           break;
         }
@@ -824,7 +886,8 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
     if (nc != 3 && nc != 4) {
       if (std::getenv("CQ_DEBUG"))
         for (std::size_t k = 0; k < m; ++k)
-          if (c.corner[k]) std::fprintf(stderr, "  corner %zu angle %.1f\n", k, c.angle[k] * 180 / kPi);
+          std::fprintf(stderr, "  node %zu %s kind %d angle %.1f%s next edge len %.3f h\n", k, pointText(nodes_[halfOrigin(f.half[k])].point).c_str(),
+                       (int)nodes_[halfOrigin(f.half[k])].kind, c.angle[k] * 180 / kPi, c.corner[k] ? " CORNER" : "", polylineLength(edges_[f.half[k] / 2].pts) / h_);
       defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " has " +
                              std::to_string(nc) + " corners (width " + std::to_string(2 * f.area / f.perimeter / size(halfOrigin(f.half[0]))) +
                              " h, " + std::to_string(f.half.size()) + " edges), refused",

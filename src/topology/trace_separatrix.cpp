@@ -277,6 +277,39 @@ struct Tracer {
         else line.end = TraceEnd::Degenerate;
         return line;
       }
+      if (opt.joint && mesh.triangleDomain(t) != st.domain) {
+        // The exit point lies on an interface (the singular region touches it): the
+        // line crosses it right there, which is a passage like any other (without one
+        // the line would join two domains with no node on the interface).
+        int bestE = -1;
+        double bestDist = 1e300;
+        for (int rt : region)
+          for (int i = 0; i < 3; ++i) {
+            const int e = mesh.triangleEdge(rt, i);
+            if (!mesh.isConstrainedEdge(e)) continue;
+            const double dist = segmentDistance(x, mesh.point(mesh.edge(e)[0]), mesh.point(mesh.edge(e)[1]));
+            if (dist < bestDist) {
+              bestDist = dist;
+              bestE = e;
+            }
+          }
+        if (bestE >= 0) {
+          InterfacePassage ip;
+          ip.pointIndex = line.polyline.size() - 1;
+          ip.edge = bestE;
+          ip.param = edgeParam(bestE, x);
+          const Eigen::Vector2d a = mesh.point(mesh.edge(bestE)[0]), b = mesh.point(mesh.edge(bestE)[1]);
+          if (ip.param <= 1e-9 || ip.param >= 1 - 1e-9) {
+            ip.vertex = ip.param <= 1e-9 ? mesh.edge(bestE)[0] : mesh.edge(bestE)[1];
+            ip.edge = -1;
+            line.polyline.back() = mesh.point(ip.vertex);
+          } else {
+            line.polyline.back() = (1 - ip.param) * a + ip.param * b;
+          }
+          x = line.polyline.back();
+          line.interfaces.push_back(ip);
+        }
+      }
     } else if (st.vertex < 0) {
       // A free point (a repair line from a node of the layout): the triangle of the
       // domain holding it, the one the ray enters when it lies on an edge.

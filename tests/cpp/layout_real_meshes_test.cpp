@@ -17,7 +17,7 @@
 namespace crossquad {
 namespace {
 
-void checkExample(const std::string& name, LayoutMode mode = LayoutMode::Joint) {
+void checkExample(const std::string& name, LayoutMode mode = LayoutMode::Joint, int maxThreeSided = -1) {
   Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/" + name + ".cqmesh"));
   p.solveField();
   const SingularityResult& s = p.findSingularities();
@@ -44,6 +44,7 @@ void checkExample(const std::string& name, LayoutMode mode = LayoutMode::Joint) 
     }
   }
   EXPECT_GE(smallest, 0.5 * d.h) << name;
+  if (maxThreeSided >= 0) EXPECT_LE(d.threeSided, maxThreeSided) << name;
   if (smallest > 1e299) smallest = 0;  // every side an input feature
   QuadMeshOptions qo;
   qo.size = d.h;
@@ -61,15 +62,40 @@ void checkExample(const std::string& name, LayoutMode mode = LayoutMode::Joint) 
 TEST(LayoutRealMeshes, Gear12) { checkExample("gear12"); }
 TEST(LayoutRealMeshes, SymmetricHoles) { checkExample("symmetric_holes"); }
 TEST(LayoutRealMeshes, PlateWithHole) { checkExample("plate_with_hole"); }
-TEST(LayoutRealMeshes, QuarterCircleRectangle) { checkExample("rect_two_quarter_circles_sym"); }
+// Two valence-5 singularities and no three-sided block (a tiny three-sided face near
+// them once gave a third irregular vertex and a quad of SJ 0.5).
+TEST(LayoutRealMeshes, QuarterCircleRectangle) { checkExample("rect_two_quarter_circles_sym", LayoutMode::Joint, 0); }
 TEST(LayoutRealMeshes, TwoDomainsJoint) { checkExample("two_domains_shared_curve", LayoutMode::Joint); }
 TEST(LayoutRealMeshes, TwoDomainsSeparate) { checkExample("two_domains_shared_curve", LayoutMode::Separate); }
-// Not passing yet (see the issue note): the aerofoil keeps three element faces that a
-// line runs into and back (the repair lines from the element surfaces do not find a
-// second connection), the disk keeps two thin lenses (a separatrix traced from both
-// singularities) and the quad stage inverts one three-sided block there.
-TEST(LayoutRealMeshes, DISABLED_Aerofoil3Element) { checkExample("aerofoil_3element"); }
-TEST(LayoutRealMeshes, DISABLED_Disk) { checkExample("disk"); }
+TEST(LayoutRealMeshes, Disk) { checkExample("disk"); }
+// Known limitation: the aerofoil keeps faces that cannot be made blocks yet (the far-
+// field face with 7 corners, and element faces that a line runs into and back: the
+// repair lines from the element surfaces find no second connection), so the quad
+// stage refuses the layout, naming the unrepaired defects. This asserts that honest
+// refusal — when this starts to mesh, turn it into the full check,
+// checkExample("aerofoil_3element").
+TEST(LayoutRealMeshes, Aerofoil3ElementIsRefusedNamingItsDefects) {
+  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/aerofoil_3element.cqmesh"));
+  p.solveField();
+  p.findSingularities();
+  const BlockLayout& l = p.buildLayout();
+  std::ofstream("layout_real_aerofoil_3element.svg") << layoutSvg(l);
+  int unrepaired = 0;
+  for (const auto& x : l.defects) unrepaired += x.repaired ? 0 : 1;
+  EXPECT_GT(unrepaired, 0) << "the aerofoil now has no unrepaired defect: make this the full check";
+  EXPECT_FALSE(l.blocks.empty());
+  // The extra-corner repair stays bounded (one line per reflex corner, none on the
+  // faces its own lines make): far below the 100 lines it may add.
+  EXPECT_LT(static_cast<int>(l.separatrices.size()) - static_cast<int>(p.layoutDetails().traced.lines.size()), 20);
+  QuadMeshOptions qo;
+  qo.size = p.layoutDetails().h;
+  try {
+    p.meshBlocks(qo);
+    ADD_FAILURE() << "the aerofoil now meshes: make this the full check";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("unrepaired defect"), std::string::npos) << e.what();
+  }
+}
 
 }  // namespace
 }  // namespace crossquad

@@ -60,6 +60,18 @@ bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>
   return in;
 }
 
+/// The distance from p to the polyline q.
+double pointToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& q) {
+  double best = q.empty() ? 1e300 : (p - q.front()).norm();
+  for (std::size_t i = 0; i + 1 < q.size(); ++i) {
+    const Eigen::Vector2d ab = q[i + 1] - q[i];
+    const double l2 = ab.squaredNorm();
+    const double t = l2 > 0 ? std::clamp((p - q[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (q[i] + t * ab)).norm());
+  }
+  return best;
+}
+
 }  // namespace
 
 int LayoutGraph::addNode(const Eigen::Vector2d& p, LayoutNodeKind kind, int valence, int meshVertex) {
@@ -394,6 +406,53 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
   }
   for (std::size_t k = 0; k < m; ++k)
     if (c.corner[k]) c.at.push_back(k);
+  // A tiny step of a curve (a reflex corner next to a convex one, the side between
+  // them far shorter than the local size) is one convex corner at the scale of the
+  // mesh: as a block corner the reflex end would be a quad that no smoothing can
+  // unfold (its corner angle is the curve's), so it is taken back as a kink of a side.
+  if (c.at.size() > 3) {
+    const std::size_t na = c.at.size();
+    // The scale of the face: the local size weighted by edge length along it.
+    double weighted = 0, perimeter = 0;
+    for (int hh : f.half) {
+      const Edge& e = edges_[hh / 2];
+      const double l = polylineLength(e.pts);
+      weighted += l * 0.5 * (size(e.from) + size(e.to));
+      perimeter += l;
+    }
+    // At least the mean background edge length: around a step far below the mesh
+    // size the background mesh is refined to the step itself.
+    const double local = std::max(perimeter > 0 ? weighted / perimeter : h_, h_);
+    std::vector<bool> drop(na, false);
+    for (std::size_t i = 0; i < na; ++i) {
+      const std::size_t k = c.at[i];
+      if (c.angle[k] < kPi + opt_.cornerAngle) continue;
+      for (const std::size_t j : {(i + na - 1) % na, (i + 1) % na}) {
+        const std::size_t kj = c.at[j];
+        if (drop[j] || c.angle[kj] > kPi - opt_.cornerAngle) continue;
+        const std::size_t from = j == (i + 1) % na ? k : kj, to = j == (i + 1) % na ? kj : k;
+        double len = 0;
+        for (std::size_t q = from; q != to; q = (q + 1) % m) len += polylineLength(edges_[f.half[q] / 2].pts);
+        if (len < 0.25 * local && c.angle[k] + c.angle[kj] - kPi < kPi - opt_.cornerAngle) {
+          drop[i] = true;
+          break;
+        }
+      }
+    }
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < na; ++i) {
+      if (drop[i]) {
+        c.corner[c.at[i]] = false;
+        std::ostringstream what;
+        what << "had a reflex corner (" << std::lround(c.angle[c.at[i]] * 180 / kPi)
+             << " deg) at a step of a curve shorter than a quarter of the local size: taken as a kink of a side";
+        c.weakRepair = what.str();
+      } else {
+        kept.push_back(c.at[i]);
+      }
+    }
+    c.at = kept;
+  }
   // Repair of a face with 5 or more corners when the extra ones are weak: the
   // corners turning least are taken back as T-junctions (a slightly kinked side)
   // while they turn by less than repairCornerAngle; reported as repaired.
@@ -608,6 +667,21 @@ bool LayoutGraph::repairWith(const std::vector<Seed>& seeds, int domain, const s
         near.insert(static_cast<int>(k));
     const Hit hit = firstHit(line, near, 0.5 * sizeAt(seed.point));
     if (!hit.found) continue;
+    // A line along one already at the seed node (from a singularity: a separatrix
+    // that is there already) adds nothing but a lens: skipped.
+    {
+      std::vector<Eigen::Vector2d> run(line.begin(), line.begin() + hit.segment + 1);
+      run.push_back(hit.point);
+      const double tol = 0.25 * sizeAt(seed.point);
+      bool along = false;
+      for (int k : near) {
+        if (seed.node < 0 || k == seed.edge) continue;
+        double far = 0;
+        for (const auto& p : run) far = std::max(far, pointToPolyline(p, edges_[k].pts));
+        along |= far < tol;
+      }
+      if (along) continue;
+    }
     if (hit.edge >= 0 && (reject.count(hit.edge) || hit.edge == seed.edge)) continue;
     if (hit.node >= 0 && hit.node == seed.node) continue;
     if (bestSeed < 0 || hit.arc < best.arc) {
@@ -754,7 +828,12 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
           if (own) continue;
           const Corners c = faceCorners(f);
           const std::size_t nc = c.at.size();
-          if (nc == 3 || nc == 4) continue;
+          // A face with 3 or 4 corners is a block unless one of them is reflex: the
+          // grid cell at a block corner takes the whole corner angle, so a reflex
+          // block corner is an inverted quad whatever the smoothing does.
+          bool reflexCorner = false;
+          for (std::size_t k : c.at) reflexCorner |= c.angle[k] >= kPi + opt.cornerAngle;
+          if ((nc == 3 || nc == 4) && !reflexCorner) continue;
           const std::size_t m = f.half.size();
           for (std::size_t k : c.at) {
             if (c.angle[k] < kPi + opt.cornerAngle) continue;

@@ -457,11 +457,26 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
         if (involved[classOf[e]] && std::find(conflict.begin(), conflict.end(), b) == conflict.end())
           conflict.push_back(b);
       std::sort(conflict.begin(), conflict.end());
+      // Which kind of conflict it is: with a three-sided block its triangle
+      // inequalities may be part of it; four-sided blocks alone conflict only when a
+      // chain of opposite sides closes on itself with unequal ends (a ring of strips
+      // closed through a T-junction: an edge would need 0 segments), a layout defect.
+      bool threeSided = false;
+      for (int b : conflict) threeSided |= layout.blocks[b].threeSided();
+      const std::string why =
+          threeSided ? " (three-sided blocks also need each side shorter than the two others together)"
+                     : " (four-sided blocks only: a chain of opposite sides closes on itself with unequal ends, "
+                       "e.g. a ring of blocks closed through a T-junction, so some edge would need 0 segments: a layout defect)";
+      std::ostringstream near;
+      near.precision(4);
+      if (!conflict.empty() && !layout.blocks[conflict.front()].corners.empty()) {
+        const Eigen::Vector2d& c = layout.nodes[layout.blocks[conflict.front()].corners.front()].point;
+        near << ", near (" << c.x() << ", " << c.y() << ")";
+      }
       throw std::runtime_error(
           "interval assignment: infeasible: block" + std::string(conflict.size() > 1 ? "s " : " ") +
           blockList(layout, conflict) +
-          " cannot all have opposite sides of equal totals with every edge count >= 1"
-          " (three-sided blocks also need each side shorter than the two others together)");
+          " cannot all have opposite sides of equal totals with every edge count >= 1" + why + near.str());
     }
     if (truncated)
       out.warnings.push_back("interval assignment: branch and bound stopped after " +

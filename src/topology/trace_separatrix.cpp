@@ -538,6 +538,31 @@ TracedSeparatrix traceStreamline(const TriangleMesh& mesh, const Eigen::MatrixX2
                                  int vertex, const TraceOptions& options) {
   if (field.rows() != mesh.vertexCount()) throw std::invalid_argument("trace streamline: field size != vertex count");
   Tracer tracer(mesh, field, singularities, starts, options);
+  // From a field singularity the field gives no direction (and the line would snap
+  // back onto its own point at once): the line leaves as the singularity's
+  // separatrix closest to `direction`, out of its singular region like one.
+  const Eigen::Vector2d want = direction.normalized();
+  for (std::size_t si = 0; si < singularities.singularities.size() && si < starts.singularityStarts.size(); ++si) {
+    const FieldSingularity& fs = singularities.singularities[si];
+    const Eigen::Vector2d sp(fs.x, fs.y);
+    if ((sp - point).norm() > 1e-9 * std::max(1.0, sp.norm())) continue;
+    int best = -1;
+    double bestDot = -2;
+    for (int k : starts.singularityStarts[si]) {
+      const SeparatrixStart& c = starts.starts[k];
+      if (c.domain != domain) continue;
+      const double dot = c.direction.dot(want);
+      if (dot > bestDot) {
+        bestDot = dot;
+        best = k;
+      }
+    }
+    if (best >= 0) {
+      TracedSeparatrix line = tracer.trace(starts.starts[best], -1);
+      line.start = -1;
+      return line;
+    }
+  }
   SeparatrixStart st;
   st.source = SeparatrixSource::ConcaveCorner;  // no singular region to leave
   st.origin = point;

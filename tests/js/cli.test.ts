@@ -17,7 +17,7 @@ const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.
  * to refuse): the run must then fail with exit 1 and still print the report of the
  * stages before. Keep this list honest: an example that starts to mesh fails here.
  */
-const LAYOUT_NOT_YET_COMPLETE = new Set(['aerofoil_3element.json', 'gear12.json', 'symmetric_holes.json']);
+const LAYOUT_NOT_YET_COMPLETE = new Set(['aerofoil_3element.json']);
 
 function run(args: string[]): { status: number; stdout: string; stderr: string } {
   const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 120000 });

@@ -80,6 +80,14 @@ struct PatchAdjacency {
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// The smallest scaled Jacobian over `quads` (1 for none).
+double minScaledJacobian(const std::vector<Eigen::Vector2d>& positions, const std::vector<std::array<int, 4>>& quads) {
+  double worst = 1;
+  for (const auto& v : quads)
+    worst = std::min(worst, quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]}));
+  return worst;
+}
+
 }  // namespace
 
 PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
@@ -90,8 +98,7 @@ PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
     const auto& v = quads[q];
     return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
   };
-  double before = 1;
-  for (std::size_t q = 0; q < quads.size(); ++q) before = std::min(before, quadQuality(static_cast<int>(q)));
+  const double before = minScaledJacobian(positions, quads);
   result.minBefore = result.minAfter = before;
   if (freeVertices.empty() || quads.empty()) return result;
   const PatchAdjacency adj(quads, freeVertices);
@@ -194,9 +201,7 @@ PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
     active.swap(nextActive);
     if (moved == 0) break;
   }
-  double after = 1;
-  for (std::size_t q = 0; q < quads.size(); ++q) after = std::min(after, quadQuality(static_cast<int>(q)));
-  result.minAfter = after;
+  result.minAfter = minScaledJacobian(positions, quads);
   return result;
 }
 
@@ -208,8 +213,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     const auto& v = quads[q];
     return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
   };
-  double before = 1;
-  for (std::size_t q = 0; q < quads.size(); ++q) before = std::min(before, quadQuality(static_cast<int>(q)));
+  const double before = minScaledJacobian(positions, quads);
   result.minBefore = result.minAfter = before;
   if (freeVertices.empty() || quads.empty()) return result;
 
@@ -288,9 +292,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     active.swap(nextActive);
     if (moved == 0) break;
   }
-  double after = 1;
-  for (std::size_t q = 0; q < quads.size(); ++q) after = std::min(after, quadQuality(static_cast<int>(q)));
-  result.minAfter = after;
+  result.minAfter = minScaledJacobian(positions, quads);
   return result;
 }
 
@@ -302,8 +304,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
     const auto& v = quads[q];
     return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
   };
-  double before = 1;
-  for (std::size_t q = 0; q < quads.size(); ++q) before = std::min(before, quadQuality(static_cast<int>(q)));
+  const double before = minScaledJacobian(positions, quads);
   result.minBefore = result.minAfter = before;
   if (freeVertices.empty() || quads.empty() || options.globalSweeps <= 0) return result;
   const PatchAdjacency adj(quads, freeVertices);
@@ -378,9 +379,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
     active.swap(nextActive);
     if (moved == 0) break;
   }
-  double after = 1;
-  for (std::size_t q = 0; q < quads.size(); ++q) after = std::min(after, quadQuality(static_cast<int>(q)));
-  result.minAfter = after;
+  result.minAfter = minScaledJacobian(positions, quads);
   return result;
 }
 

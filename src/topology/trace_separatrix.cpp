@@ -116,6 +116,24 @@ Exit exitOf(const Tri& tri, const Eigen::Vector2d& x, const Eigen::Vector2d& d) 
   return e;
 }
 
+/// The constrained (boundary or interface) edge of the triangles `region` nearest to
+/// x, or -1 if they have none.
+int nearestConstrainedEdge(const TriangleMesh& mesh, const std::vector<int>& region, const Eigen::Vector2d& x) {
+  int bestE = -1;
+  double bestDist = 1e300;
+  for (int rt : region)
+    for (int i = 0; i < 3; ++i) {
+      const int e = mesh.triangleEdge(rt, i);
+      if (!mesh.isConstrainedEdge(e)) continue;
+      const double dist = segmentDistance(x, mesh.point(mesh.edge(e)[0]), mesh.point(mesh.edge(e)[1]));
+      if (dist < bestDist) {
+        bestDist = dist;
+        bestE = e;
+      }
+    }
+  return bestE;
+}
+
 }  // namespace
 
 namespace {
@@ -261,18 +279,7 @@ struct Tracer {
       t = locate(candidates, x, d, opt.joint ? -1 : st.domain, &region);
       if (t < 0) {
         // The exit point is on the domain boundary: the line ends there at once.
-        int bestE = -1;
-        double bestDist = 1e300;
-        for (int rt : region)
-          for (int i = 0; i < 3; ++i) {
-            const int e = mesh.triangleEdge(rt, i);
-            if (!mesh.isConstrainedEdge(e)) continue;
-            const double dist = segmentDistance(x, mesh.point(mesh.edge(e)[0]), mesh.point(mesh.edge(e)[1]));
-            if (dist < bestDist) {
-              bestDist = dist;
-              bestE = e;
-            }
-          }
+        const int bestE = nearestConstrainedEdge(mesh, region, x);
         if (bestE >= 0) endOnEdge(line, bestE, x, TraceEnd::Boundary);
         else line.end = TraceEnd::Degenerate;
         return line;
@@ -281,18 +288,7 @@ struct Tracer {
         // The exit point lies on an interface (the singular region touches it): the
         // line crosses it right there, which is a passage like any other (without one
         // the line would join two domains with no node on the interface).
-        int bestE = -1;
-        double bestDist = 1e300;
-        for (int rt : region)
-          for (int i = 0; i < 3; ++i) {
-            const int e = mesh.triangleEdge(rt, i);
-            if (!mesh.isConstrainedEdge(e)) continue;
-            const double dist = segmentDistance(x, mesh.point(mesh.edge(e)[0]), mesh.point(mesh.edge(e)[1]));
-            if (dist < bestDist) {
-              bestDist = dist;
-              bestE = e;
-            }
-          }
+        const int bestE = nearestConstrainedEdge(mesh, region, x);
         if (bestE >= 0) {
           InterfacePassage ip;
           ip.pointIndex = line.polyline.size() - 1;

@@ -3,7 +3,7 @@ project(crossquad LANGUAGES CXX)
 
 # One file, two targets (../shared/DESIGN.md):
 #   native      crossquad_core (static library), crossquad_tests (GoogleTest, CTest),
-#               crossquad_bench (native timing tool)
+#               crossquad_bench (native timing tool), crossquad_layout_picture (debugging)
 #   Emscripten  crossquad.mjs + crossquad.wasm (ES module, Embind), from the same core
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -62,4 +62,7 @@ else()
     add_executable(crossquad_bench ${CROSSQUAD_BENCH_SOURCES})
     target_link_libraries(crossquad_bench PRIVATE crossquad_core)
   endif()
+  # Debugging aid: the layout picture of a crossquad-mesh file (tools/layout_picture.cpp).
+  add_executable(crossquad_layout_picture tools/layout_picture.cpp)
+  target_link_libraries(crossquad_layout_picture PRIVATE crossquad_core)
 endif()

@@ -937,6 +937,10 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
         around = static_cast<int>(j);
       }
     }
+    if (std::getenv("CQ_DEBUG"))
+      for (int hh : f.half)
+        std::fprintf(stderr, "  hole-face half %d edge %d %d->%d sep %d curve %d len %.4f pts %zu area %.3g\n", hh, hh / 2, edges_[hh / 2].from,
+                     edges_[hh / 2].to, edges_[hh / 2].separatrix, edges_[hh / 2].curve, polylineLength(edges_[hh / 2].pts), edges_[hh / 2].pts.size(), f.area);
     defects.push_back({"face of domain " + std::to_string(f.domain) + " around " + pointText(f.polygon.front()) +
                            " is not simply connected (no separatrix reaches this curve), refused",
                        f.polygon.front(), false});

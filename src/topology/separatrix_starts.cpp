@@ -16,6 +16,66 @@ constexpr double kPi = 3.14159265358979323846;
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// The directions into the domain along which lines leave a concave corner: the
+/// angle alpha (from ray0, counter-clockwise) split into `parts` near-right angles,
+/// each direction then replaced by a branch of the cross at the corner when the field
+/// has one there. Each line gets its own branch: the tracer follows the branch
+/// nearest its direction, so two directions nearest the same branch (a corner near
+/// 225 degrees, where the cross sits half-way) would trace one line twice. A branch
+/// within 12 degrees of either side of the corner is no line into the domain.
+std::vector<Eigen::Vector2d> cornerDirections(const Eigen::Vector2d& ray0, double alpha, int parts,
+                                              const Eigen::Vector2d& uv) {
+  auto rotated = [&](double a) {
+    return Eigen::Vector2d(std::cos(a) * ray0.x() - std::sin(a) * ray0.y(), std::sin(a) * ray0.x() + std::cos(a) * ray0.y());
+  };
+  std::vector<double> wanted;  // angles from ray0
+  for (int k = 1; k < parts; ++k) wanted.push_back(k * alpha / parts);
+  std::vector<Eigen::Vector2d> out;
+  if (uv.norm() <= 0.5) {
+    for (double a : wanted) out.push_back(rotated(a));
+    return out;
+  }
+  const double margin = 12 * kPi / 180;
+  std::vector<std::pair<double, Eigen::Vector2d>> branches;  // inside the corner, by angle from ray0
+  for (const Eigen::Vector2d& b : crossDirections(uv)) {
+    double a = std::atan2(cross2(ray0, b), ray0.dot(b));
+    if (a < 0) a += 2 * kPi;
+    if (a > margin && a < alpha - margin) branches.push_back({a, b.normalized()});
+  }
+  std::sort(branches.begin(), branches.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  // Order-preserving assignment of the wanted directions to distinct branches with
+  // the least total deviation (at most 4 branches, at most 3 directions: brute force).
+  const std::size_t nb = branches.size(), nw = wanted.size();
+  if (nb == 0) {
+    for (double a : wanted) out.push_back(rotated(a));
+    return out;
+  }
+  const std::size_t take = std::min(nb, nw);
+  double best = 1e300;
+  std::vector<std::size_t> bestPick, bestWanted;
+  // Choose `take` of the wanted directions and `take` of the branches, both in order.
+  for (unsigned wm = 0; wm < (1u << nw); ++wm) {
+    if (static_cast<std::size_t>(__builtin_popcount(wm)) != take) continue;
+    for (unsigned bm = 0; bm < (1u << nb); ++bm) {
+      if (static_cast<std::size_t>(__builtin_popcount(bm)) != take) continue;
+      std::vector<std::size_t> w, b;
+      for (std::size_t i = 0; i < nw; ++i)
+        if (wm >> i & 1u) w.push_back(i);
+      for (std::size_t i = 0; i < nb; ++i)
+        if (bm >> i & 1u) b.push_back(i);
+      double cost = 0;
+      for (std::size_t i = 0; i < take; ++i) cost += std::abs(wanted[w[i]] - branches[b[i]].first);
+      if (cost < best) {
+        best = cost;
+        bestPick = b;
+        bestWanted = w;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < take; ++i) out.push_back(branches[bestPick[i]].second);
+  return out;
+}
+
 /// The singular region of a point p in triangle t: t, plus the neighbour across an
 /// edge p lies on, plus the star of a vertex p sits on.
 std::vector<int> singularRegion(const TriangleMesh& mesh, int t, const Eigen::Vector2d& p, int vertex,
@@ -189,16 +249,8 @@ SeparatrixStarts computeSeparatrixStarts(const TriangleMesh& mesh, const Eigen::
     const double alpha = c.angleDeg * kPi / 180;
     const int parts = static_cast<int>(std::lround(c.angleDeg / 90.0));
     const Eigen::Vector2d uv = field.row(v).transpose();
-    for (int k = 1; k < parts; ++k) {
-      const double a = k * alpha / parts;
-      Eigen::Vector2d d(std::cos(a) * ray0.x() - std::sin(a) * ray0.y(),
-                        std::sin(a) * ray0.x() + std::cos(a) * ray0.y());
-      // Align with the cross at the corner when it has a direction there and is
-      // close (it is the boundary's own cross at a 270 degree corner).
-      if (uv.norm() > 0.5) {
-        for (const Eigen::Vector2d& b : crossDirections(uv))
-          if (std::abs(signedAngle(d, b)) < 25 * kPi / 180) d = b;
-      }
+    const std::vector<Eigen::Vector2d> dirs = cornerDirections(ray0, alpha, parts, uv);
+    for (const Eigen::Vector2d& d : dirs) {
       SeparatrixStart st;
       st.source = SeparatrixSource::ConcaveCorner;
       st.sourceIndex = static_cast<int>(ci);

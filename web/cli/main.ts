@@ -5,7 +5,7 @@
 import { readFileSync, writeFileSync, statSync } from 'node:fs';
 import { extname } from 'node:path';
 
-import { InternalError, isInputError } from '../lib/errors.js';
+import { InternalError, isInputError, type PartialResults } from '../lib/errors.js';
 import { resultJson } from '../lib/io/result_json.js';
 import { writeMsh } from '../lib/io/msh.js';
 import { quadMeshSvg, triangulationSvg } from '../lib/io/svg.js';
@@ -108,9 +108,11 @@ function writeOutput(file: string, result: MeshResult): void {
 
 export async function main(argv: readonly string[]): Promise<number> {
   let reportTarget: string | undefined;
+  let outputs: readonly string[] = [];
   try {
     const args = parseArguments(argv);
     reportTarget = args.report;
+    outputs = args.outputs;
     const text = readGeometry(args.geometryPath);
     const mesher = await createMesher();
     const result = mesher.mesh(text, args.options);
@@ -130,6 +132,14 @@ export async function main(argv: readonly string[]): Promise<number> {
       const json = JSON.stringify(partial, null, 2) + '\n';
       if (reportTarget === '-') process.stdout.write(json);
       else writeFileSync(reportTarget, json);
+    }
+    // The pictures of the stages that ran still help: a `.layout.svg` shows the faulty face.
+    const partialResults = (error as { partialResults?: PartialResults } | undefined)?.partialResults;
+    for (const file of outputs) {
+      if (file.toLowerCase().endsWith('.layout.svg') && partialResults?.layoutSvg !== undefined) {
+        writeFileSync(file, partialResults.layoutSvg);
+        process.stderr.write(`crossquad: wrote the layout of the failed run to ${file}\n`);
+      }
     }
     if (error instanceof UsageError) {
       process.stderr.write(`crossquad: ${message}\n${USAGE}\n`);

@@ -9,6 +9,8 @@ export interface PartialResults {
   field?: unknown;
   singularities?: unknown;
   layout?: unknown;
+  /** The layout drawn as SVG, when the partition ran (a failed quad stage shows its defects here). */
+  layoutSvg?: string;
 }
 
 export { GeometryError };

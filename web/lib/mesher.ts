@@ -107,6 +107,7 @@ export class Mesher {
     stopIfAborted();
     const run = this.start(input, options);
     let done = 0;
+    let layoutSvg: string | undefined;
     const finished = (stage: MeshStage): void => {
       onProgress?.(stage, ++done, 5);
       stopIfAborted();
@@ -122,7 +123,7 @@ export class Mesher {
       run.findSingularities();
       finished('singularities');
       run.partition();
-      const layoutSvg = run.layoutSvg();
+      layoutSvg = run.layoutSvg();
       finished('separatrices');
       run.meshBlocks();
       finished('quads');
@@ -136,7 +137,7 @@ export class Mesher {
         field: run.field!,
         singularities: run.singularities!,
         layout: run.layout!,
-        layoutSvg,
+        layoutSvg: layoutSvg!,
         quads: run.quads!,
         options: run.options,
         report,
@@ -149,7 +150,7 @@ export class Mesher {
       const wrapped = error instanceof InputError || error instanceof InternalError ? error : new InternalError(message);
       wrapped.partialReport = { ...partial, error: { message } };
       // Typed arrays of the stages that ran, so a viewer can still draw them.
-      wrapped.partialResults = { triangulation: run.triangulation, field: run.field, singularities: run.singularities, layout: run.layout };
+      wrapped.partialResults = { triangulation: run.triangulation, field: run.field, singularities: run.singularities, layout: run.layout, layoutSvg };
       throw wrapped;
     } finally {
       run.dispose();

@@ -72,6 +72,22 @@ double pointToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector
   return best;
 }
 
+/// The largest distance from a point of `a` to the polyline `b` (one-sided Hausdorff).
+double polylineDistance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double worst = 0;
+  for (const Eigen::Vector2d& p : a) {
+    double best = b.empty() ? 0 : (p - b.front()).norm();
+    for (std::size_t i = 0; i + 1 < b.size(); ++i) {
+      const Eigen::Vector2d ab = b[i + 1] - b[i];
+      const double l2 = ab.squaredNorm();
+      const double t = l2 > 0 ? std::clamp((p - b[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+      best = std::min(best, (p - (b[i] + t * ab)).norm());
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
 }  // namespace
 
 int LayoutGraph::addNode(const Eigen::Vector2d& p, LayoutNodeKind kind, int valence, int meshVertex) {
@@ -285,6 +301,29 @@ void LayoutGraph::contract(double nodeMerge) {
     double extent = 0;
     for (const auto& p : e.pts) extent = std::max(extent, (p - nodes_[e.from].point).norm());
     if (extent < nodeMerge * size(e.from)) e.alive = false;
+  }
+  // Two edges between the same two nodes that run within nodeMerge of each other
+  // all along are one line traced twice (or a line on top of a curve): the pair
+  // would bound a face of no area, which the face walk cannot orient (it shows up
+  // as a refused hole or a face that runs into a line and back). Keep one, a curve
+  // edge before a separatrix edge.
+  std::map<std::pair<int, int>, std::vector<int>> between;
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    const Edge& e = edges_[k];
+    if (e.alive && e.from != e.to) between[{std::min(e.from, e.to), std::max(e.from, e.to)}].push_back(static_cast<int>(k));
+  }
+  for (const auto& [ends, list] : between) {
+    if (list.size() < 2) continue;
+    const double tol = nodeMerge * std::min(size(ends.first), size(ends.second));
+    for (std::size_t i = 0; i < list.size(); ++i)
+      for (std::size_t j = i + 1; j < list.size(); ++j) {
+        Edge& a = edges_[list[i]];
+        Edge& b = edges_[list[j]];
+        if (!a.alive || !b.alive || (a.separatrix < 0 && b.separatrix < 0)) continue;
+        if (polylineDistance(a.pts, b.pts) > tol || polylineDistance(b.pts, a.pts) > tol) continue;
+        Edge& victim = a.separatrix < 0 ? b : b.separatrix < 0 ? a : b;
+        victim.alive = false;
+      }
   }
 }
 
@@ -956,6 +995,14 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       continue;
     }
     if (f.usesBothSides) {
+      if (std::getenv("CQ_DEBUG")) {
+        std::map<int, int> count;
+        for (int hh : f.half) ++count[hh / 2];
+        for (const auto& [e, c] : count)
+          if (c > 1)
+            std::fprintf(stderr, "  bridge edge %d %s -> %s sep %d curve %d len %.3f h\n", e, pointText(nodes_[edges_[e].from].point).c_str(),
+                         pointText(nodes_[edges_[e].to].point).c_str(), edges_[e].separatrix, edges_[e].curve, polylineLength(edges_[e].pts) / h_);
+      }
       defects.push_back({"face at " + pointText(where) + " is not simply connected (a line runs into it and back), refused",
                          where, false});
       continue;

@@ -29,6 +29,12 @@ export interface CoreMeshSummary {
   minAngleDeg: number;
   maxAngleDeg: number;
   obtuseOppositeConstrained: number;
+  /** Free edges joining two boundary vertices far apart along the boundary: passages with no vertex across. */
+  narrowPassageEdges: number;
+  /** Length of the shortest such edge (0 when there is none) and its midpoint. */
+  narrowestPassage: number;
+  narrowestPassageX: number;
+  narrowestPassageY: number;
 }
 
 export interface CoreFailure {

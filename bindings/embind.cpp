@@ -85,6 +85,10 @@ val summaryObject(const crossquad::MeshSummary& s) {
   out.set("minAngleDeg", s.minAngleDeg);
   out.set("maxAngleDeg", s.maxAngleDeg);
   out.set("obtuseOppositeConstrained", s.obtuseOppositeConstrained);
+  out.set("narrowPassageEdges", s.narrowPassageEdges);
+  out.set("narrowestPassage", s.narrowestPassage);
+  out.set("narrowestPassageX", s.narrowestPassageAt.x());
+  out.set("narrowestPassageY", s.narrowestPassageAt.y());
   return out;
 }
 

@@ -39,6 +39,11 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
     if (d.repaired) continue;
     if (unrepaired++ < 5) refused << (unrepaired > 1 ? "; " : "") << d.what << " near (" << d.where.x() << ", " << d.where.y() << ")";
   }
+  if (unrepaired > 0 && summary_.narrowPassageEdges > 0)
+    refused << "; the background triangulation does not resolve " << summary_.narrowPassageEdges
+            << " narrow passage edge(s) (narrowest " << summary_.narrowestPassage << " near ("
+            << summary_.narrowestPassageAt.x() << ", " << summary_.narrowestPassageAt.y()
+            << ")): a background size below " << summary_.narrowestPassage / 2 << " resolves them";
   if (unrepaired > 0)
     throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
                              " unrepaired defect(s), meshing it would leave holes: " + refused.str());

@@ -1,30 +1,91 @@
-// Debugging aid for the layout stage: runs the native pipeline up to the block
-// layout on a crossquad-mesh file (scripts/dump_mesh.mjs writes one from a geometry)
-// and writes the layout picture, optionally zoomed on a window, plus one line per
-// defect. Much faster than the WebAssembly build on large background meshes.
+// Debugging aid for the layout and quad stages: runs the native pipeline on a
+// crossquad-mesh file (scripts/dump_mesh.mjs writes one from a geometry) and writes
+// the layout picture, or with --quads the quad mesh (inverted quads red, bad ones
+// orange), optionally zoomed on a window, plus one line per defect on stderr.
+// Much faster than the WebAssembly build on large background meshes. With
+// CQ_DEBUG=1 in the environment the layout stage prints its face walks too.
 //
-//   crossquad_layout_picture MESH.cqmesh OUT.svg [xlo ylo xhi yhi] [--separate]
+//   crossquad_layout_picture MESH.cqmesh OUT.svg [--window XLO YLO XHI YHI]
+//                            [--separate] [--quads [--size H]]
 #include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "io/mesh_input_file.hpp"
 #include "layout/layout_svg.hpp"
 #include "pipeline.hpp"
+#include "quad/quad_mesh.hpp"
+#include "quad/quad_quality.hpp"
+
+namespace {
+
+int usage() {
+  std::cerr << "usage: crossquad_layout_picture MESH.cqmesh OUT.svg [--window XLO YLO XHI YHI] [--separate]"
+               " [--quads [--size H]]\n";
+  return 2;
+}
+
+/// The quads inside the window as SVG polygons, y up.
+std::string quadSvg(const crossquad::QuadMesh& q, Eigen::Vector2d lo, Eigen::Vector2d hi) {
+  if (!(lo.x() < hi.x() && lo.y() < hi.y())) {
+    lo = Eigen::Vector2d::Constant(1e300);
+    hi = Eigen::Vector2d::Constant(-1e300);
+    for (const auto& v : q.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  }
+  const double w = 1200, scale = w / (hi.x() - lo.x()), hpx = (hi.y() - lo.y()) * scale;
+  std::ostringstream out;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << hpx << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (std::size_t k = 0; k < q.quads.size(); ++k) {
+    const auto& quad = q.quads[k];
+    const double sj = crossquad::quadScaledJacobian({q.vertices[quad[0]], q.vertices[quad[1]], q.vertices[quad[2]], q.vertices[quad[3]]});
+    bool inside = false;
+    for (int v : quad) inside |= (q.vertices[v].array() >= lo.array()).all() && (q.vertices[v].array() <= hi.array()).all();
+    if (!inside) continue;
+    out << "<polygon fill=\"" << (sj <= 0 ? "#e33" : sj < 0.3 ? "#f93" : "#cde") << "\" stroke=\"#333\" stroke-width=\"0.5\" points=\"";
+    for (int v : quad)
+      out << (q.vertices[v].x() - lo.x()) * scale << "," << (hi.y() - q.vertices[v].y()) * scale << " ";
+    out << "\"/>\n";
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 && argc != 4 && argc != 7 && argc != 8) {
-    std::cerr << "usage: crossquad_layout_picture MESH.cqmesh OUT.svg [xlo ylo xhi yhi] [--separate]\n";
-    return 2;
+  if (argc < 3) return usage();
+  crossquad::LayoutOptions layoutOptions;
+  crossquad::LayoutSvgOptions svg;
+  svg.widthPx = 1200;
+  bool quads = false;
+  double size = 0;
+  for (int i = 3; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--separate") {
+      layoutOptions.mode = crossquad::LayoutMode::Separate;
+    } else if (a == "--quads") {
+      quads = true;
+    } else if (a == "--size" && i + 1 < argc) {
+      size = std::atof(argv[++i]);
+    } else if (a == "--window" && i + 4 < argc) {
+      svg.viewLo = {std::atof(argv[i + 1]), std::atof(argv[i + 2])};
+      svg.viewHi = {std::atof(argv[i + 3]), std::atof(argv[i + 4])};
+      i += 4;
+    } else {
+      return usage();
+    }
   }
   try {
     crossquad::Pipeline pipeline(crossquad::readMeshInputFile(argv[1]));
     const auto& field = pipeline.solveField();
     const auto& singular = pipeline.findSingularities();
-    crossquad::LayoutOptions layoutOptions;
-    if (std::string(argv[argc - 1]) == "--separate") layoutOptions.mode = crossquad::LayoutMode::Separate;
     const auto& layout = pipeline.buildLayout(layoutOptions);
     std::cerr << "field: " << field.iterations << " iterations, converged " << field.converged
               << "; singularities " << singular.singularities.size() << "; blocks " << layout.blocks.size()
@@ -40,13 +101,24 @@ int main(int argc, char** argv) {
                   << sp.polyline.front().x() << ", " << sp.polyline.front().y() << ") to (" << sp.polyline.back().x()
                   << ", " << sp.polyline.back().y() << ")\n";
       }
-    crossquad::LayoutSvgOptions svg;
-    svg.widthPx = 1200;
-    if (argc >= 7) {
-      svg.viewLo = {std::atof(argv[3]), std::atof(argv[4])};
-      svg.viewHi = {std::atof(argv[5]), std::atof(argv[6])};
+    if (!quads) {
+      std::ofstream(argv[2]) << crossquad::layoutSvg(layout, svg);
+      return 0;
     }
-    std::ofstream(argv[2]) << crossquad::layoutSvg(layout, svg);
+    crossquad::QuadMeshOptions qo;
+    if (!(size > 0)) {  // the CLI's default: a fiftieth of the bounding box diagonal
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+      for (int v = 0; v < pipeline.mesh().vertexCount(); ++v) {
+        lo = lo.cwiseMin(pipeline.mesh().point(v));
+        hi = hi.cwiseMax(pipeline.mesh().point(v));
+      }
+      size = (hi - lo).norm() / 50;
+    }
+    qo.size = size;
+    qo.refuseInverted = false;
+    const crossquad::QuadMesh q = crossquad::meshBlocks(layout, qo);
+    for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
+    std::ofstream(argv[2]) << quadSvg(q, svg.viewLo, svg.viewHi);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "crossquad_layout_picture: " << e.what() << "\n";

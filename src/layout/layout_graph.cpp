@@ -551,6 +551,43 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
         if (c.corner[k]) c.at.push_back(k);
     }
   }
+  // Corners closer together than nodeMerge local h along the face (a cluster of
+  // crossings and singularities that the contraction kept apart: two singularities
+  // are never merged) are one corner at the scale of the mesh: while the face has
+  // more than 4 corners, the end turning less of the shortest such side is taken
+  // back as a T-junction. A block side that short would be a sliver anyway; sides
+  // between two boundary corners (input features) and reflex corners are kept.
+  for (int guard = 0; c.at.size() > 4 && guard < 64; ++guard) {
+    const std::size_t na = c.at.size();
+    double shortest = 1e300;
+    std::size_t drop = m;
+    for (std::size_t i = 0; i < na; ++i) {
+      const std::size_t k0 = c.at[i], k1 = c.at[(i + 1) % na];
+      const int n0 = halfOrigin(f.half[k0]), n1 = halfOrigin(f.half[k1]);
+      if (nodes_[n0].kind == LayoutNodeKind::BoundaryCorner && nodes_[n1].kind == LayoutNodeKind::BoundaryCorner) continue;
+      double len = 0;
+      for (std::size_t k = k0; k != k1; k = (k + 1) % m) len += polylineLength(edges_[f.half[k] / 2].pts);
+      // At least the mean background edge: the background mesh is refined around
+      // small features, far below the scale of the blocks.
+      const double local = opt_.nodeMerge * std::max(std::min(size(n0), size(n1)), h_);
+      if (len >= local || len >= shortest) continue;
+      const bool reflex0 = c.angle[k0] > kPi + opt_.cornerAngle, reflex1 = c.angle[k1] > kPi + opt_.cornerAngle;
+      std::size_t weaker = std::abs(c.angle[k0] - kPi) < std::abs(c.angle[k1] - kPi) ? k0 : k1;
+      if ((weaker == k0 && reflex0) || (weaker == k1 && reflex1)) weaker = weaker == k0 ? k1 : k0;
+      if ((weaker == k0 && reflex0) || (weaker == k1 && reflex1)) continue;
+      shortest = len;
+      drop = weaker;
+    }
+    if (drop == m) break;
+    c.corner[drop] = false;
+    std::ostringstream what;
+    what << "had " << c.at.size() << " corners, two of them " << shortest / h_
+         << " h apart; the one turning less (" << std::lround(c.angle[drop] * 180 / kPi) << " deg) taken as a T-junction";
+    c.weakRepair = what.str();
+    c.at.clear();
+    for (std::size_t k = 0; k < m; ++k)
+      if (c.corner[k]) c.at.push_back(k);
+  }
   return c;
 }
 

@@ -17,6 +17,48 @@ std::array<double, 3> triangleAngles(const TriangleMesh& mesh, int t) {
   return angles;
 }
 
+namespace {
+
+/// Fills the narrow-passage figures of `s`. Two boundary vertices are close along
+/// the boundary when they are at most kNear loop steps apart on one loop of one
+/// domain (the edge across a corner joins the corner's two neighbours, 2 steps).
+void countNarrowPassages(const TriangleMesh& mesh, MeshSummary& s) {
+  constexpr int kNear = 3;
+  // Every (loop, position) of each vertex: an interface vertex is on loops of two
+  // domains, a corner of a hole touching nothing else on one.
+  std::vector<std::vector<std::pair<int, int>>> where(mesh.vertexCount());
+  std::vector<int> loopSize;
+  for (int d = 0; d < mesh.domainCount(); ++d)
+    for (const BoundaryLoop& loop : mesh.domainLoops(d)) {
+      const int id = static_cast<int>(loopSize.size());
+      loopSize.push_back(static_cast<int>(loop.vertices.size()));
+      for (std::size_t i = 0; i < loop.vertices.size(); ++i) where[loop.vertices[i]].push_back({id, static_cast<int>(i)});
+    }
+  double narrowest = 1e300;
+  for (int e = 0; e < mesh.edgeCount(); ++e) {
+    if (mesh.isConstrainedEdge(e)) continue;
+    const int a = mesh.edge(e)[0], b = mesh.edge(e)[1];
+    if (where[a].empty() || where[b].empty()) continue;
+    bool near = false;
+    for (const auto& [la, ia] : where[a])
+      for (const auto& [lb, ib] : where[b])
+        if (la == lb) {
+          const int steps = std::abs(ia - ib);
+          near |= std::min(steps, loopSize[la] - steps) <= kNear;
+        }
+    if (near) continue;
+    ++s.narrowPassageEdges;
+    const double len = (mesh.point(a) - mesh.point(b)).norm();
+    if (len < narrowest) {
+      narrowest = len;
+      s.narrowestPassage = len;
+      s.narrowestPassageAt = 0.5 * (mesh.point(a) + mesh.point(b));
+    }
+  }
+}
+
+}  // namespace
+
 MeshSummary summarizeMesh(const TriangleMesh& mesh) {
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   MeshSummary s;
@@ -51,6 +93,7 @@ MeshSummary summarizeMesh(const TriangleMesh& mesh) {
   s.minAngleDeg = minAngle * kDeg;
   s.maxAngleDeg = maxAngle * kDeg;
   for (int d = 0; d < mesh.domainCount(); ++d) s.loopsPerDomain.push_back(static_cast<int>(mesh.domainLoops(d).size()));
+  countNarrowPassages(mesh, s);
   return s;
 }
 

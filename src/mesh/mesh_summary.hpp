@@ -25,6 +25,14 @@ struct MeshSummary {
   /// Triangles whose angle opposite a constrained edge exceeds 90 degrees: these
   /// give negative cotangent weights on the boundary (DESIGN.md, energy argument).
   int obtuseOppositeConstrained = 0;
+  /// Free edges joining two boundary (or interface) vertices that are not close
+  /// along the boundary: a passage of the domain (a gap between two loops, a thin
+  /// slot, a strip between a curve and an interface) with no vertex across it. The
+  /// field cannot turn inside such a passage, so separatrices and blocks there are
+  /// not resolved; the remedy is a finer background triangulation.
+  int narrowPassageEdges = 0;
+  double narrowestPassage = 0;           ///< length of the shortest such edge (0 if none)
+  Eigen::Vector2d narrowestPassageAt{0, 0};  ///< its midpoint
 };
 
 /// Counts, angles and per-domain loops/areas of `mesh`.

@@ -171,7 +171,8 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
         << (grid.threeSided ? "three" : "four") << "-sided) has " << inverted
         << " inverted quad(s) after smoothing; worst scaled Jacobian " << worstQ << " at (" << at.x() << ", "
         << at.y() << ")" << (so.enabled ? "" : " (smoothing disabled)");
-      throw std::runtime_error(m.str());
+      if (options.refuseInverted) throw std::runtime_error(m.str());
+      mesh.warnings.push_back(m.str());
     }
   }
   // 4b. Final global smoothing across block sides (never lowers the minimum).

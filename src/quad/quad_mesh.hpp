@@ -32,6 +32,9 @@ struct QuadMeshOptions {
   int maxBranchNodes = 20000;
   SnapToCurves snapToCurves;        ///< optional, called once with every point on a curve
   SmoothingOptions smoothing;
+  /// false only for debugging tools (tools/layout_picture): a block left with
+  /// inverted quads is then a warning, and the mesh is returned to be looked at.
+  bool refuseInverted = true;
 };
 
 /// What was done to one block.

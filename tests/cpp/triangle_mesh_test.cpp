@@ -198,5 +198,19 @@ TEST(MeshSummary, CountsObtuseAngleOppositeBoundary) {
   EXPECT_NEAR(s.maxAngleDeg, 120.0, 1e-6);
 }
 
+TEST(MeshSummary, FindsPassagesWithNoVertexAcross) {
+  // A strip one cell high: every free edge joins the two long sides, far apart
+  // along the boundary loop.
+  const MeshSummary strip = summarizeMesh(TriangleMesh(gridInput(6, 1)));
+  EXPECT_GT(strip.narrowPassageEdges, 0);
+  EXPECT_NEAR(strip.narrowestPassage, 1.0, 1e-12) << "the vertical edges";
+  EXPECT_GT(strip.narrowestPassageAt.x(), 0.0);
+  EXPECT_LT(strip.narrowestPassageAt.x(), 6.0);
+  // Three cells high: edges between boundary vertices only cut the corners.
+  const MeshSummary block = summarizeMesh(TriangleMesh(gridInput(6, 3)));
+  EXPECT_EQ(block.narrowPassageEdges, 0);
+  EXPECT_EQ(block.narrowestPassage, 0.0);
+}
+
 }  // namespace
 }  // namespace crossquad

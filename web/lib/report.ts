@@ -24,6 +24,10 @@ export interface TriangulationReport {
   minEdgeOverH: number;
   maxEdgeOverH: number;
   obtuseOppositeConstrained: number;
+  /** Added: free edges that span a passage of the domain (no vertex across it): the field is not resolved there. */
+  narrowPassageEdges: number;
+  /** Added: the shortest such edge over the background size (0 when there is none). */
+  narrowestPassageOverH: number;
   boundaryVertices: number;
   constrainedEdges: number;
   interfaceEdges: number;

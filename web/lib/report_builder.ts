@@ -10,6 +10,14 @@ function warningsOf(run: PipelineRun): string[] {
   const { field, singularities, layout, quads, triangulation, geometry } = run;
   if (triangulation && triangulation.quality.obtuseOppositeConstrained > 0)
     warnings.push(`${triangulation.quality.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
+  const summary = run.coreSummary;
+  if (summary && summary.narrowPassageEdges > 0)
+    warnings.push(
+      `${summary.narrowPassageEdges} background edges span a passage of the domain with no vertex across it ` +
+        `(narrowest ${summary.narrowestPassage.toPrecision(3)} near (${summary.narrowestPassageX.toPrecision(4)}, ` +
+        `${summary.narrowestPassageY.toPrecision(4)})): the field is not resolved there; a --background-size below ` +
+        `${(summary.narrowestPassage / 2).toPrecision(2)} resolves it`,
+    );
   if (field && !field.converged)
     warnings.push(
       field.cancelled
@@ -62,6 +70,8 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
       minEdgeOverH: coreSummary.minEdgeLength / h,
       maxEdgeOverH: coreSummary.maxEdgeLength / h,
       obtuseOppositeConstrained: coreSummary.obtuseOppositeConstrained,
+      narrowPassageEdges: coreSummary.narrowPassageEdges,
+      narrowestPassageOverH: coreSummary.narrowestPassage / h,
       boundaryVertices: coreSummary.constrainedVertices,
       constrainedEdges: coreSummary.constrainedEdges,
       interfaceEdges: coreSummary.interfaceEdges,

@@ -94,6 +94,13 @@ int main(int argc, char** argv) {
       std::cerr << (d.repaired ? "  repaired: " : "  UNREPAIRED: ") << d.what << " at (" << d.where.x() << ", "
                 << d.where.y() << ")\n";
     if (std::getenv("CQ_DEBUG"))
+      for (std::size_t b = 0; b < layout.blocks.size(); ++b) {
+        std::cerr << "  block " << b << " corners";
+        for (int c : layout.blocks[b].corners)
+          std::cerr << " (" << layout.nodes[c].point.x() << ", " << layout.nodes[c].point.y() << ")";
+        std::cerr << "\n";
+      }
+    if (std::getenv("CQ_DEBUG"))
       for (std::size_t i = 0; i < layout.separatrices.size(); ++i) {
         const auto& sp = layout.separatrices[i];
         if (sp.polyline.empty()) continue;
@@ -118,6 +125,11 @@ int main(int argc, char** argv) {
     qo.refuseInverted = false;
     const crossquad::QuadMesh q = crossquad::meshBlocks(layout, qo);
     for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
+    std::cerr << "quads: " << q.quads.size() << "; scaled Jacobian min " << q.quality.scaledJacobian.min << "\n";
+    for (std::size_t b = 0; b < q.blockGrids.size(); ++b)
+      if (q.blockGrids[b].minScaledJacobian < 0.3)
+        std::cerr << "  block " << b << (q.blockGrids[b].threeSided ? " (three-sided)" : "") << ": min scaled Jacobian "
+                  << q.blockGrids[b].minScaledJacobian << "\n";
     std::ofstream(argv[2]) << quadSvg(q, svg.viewLo, svg.viewHi);
     return 0;
   } catch (const std::exception& e) {

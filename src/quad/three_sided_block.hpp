@@ -17,9 +17,13 @@
 // scaled Jacobian sin 45), the split points are flat (two quads of ~90 degrees), and
 // the centre has three quads of ~120 degrees: no quad is collapsed, none has a
 // 180-degree corner. The price is one interior vertex of valence 3 per three-sided
-// block (the centre), which the quality report counts as irregular. The centre is the
-// mean of the three split points and the spokes are straight; the block smoother
-// (smoothing.hpp) moves both when the patches are poor.
+// block (the centre), which the quality report counts as irregular. The spokes are
+// straight; the centre is the mean of the three split points unless that folds or
+// flattens a patch (a block with a strongly curved side: a straight spoke then leaves
+// the block), when a few candidate centres (towards the corners, the split points and
+// the area centroid) are tried and the one with the best minimum scaled Jacobian of
+// the interpolated patches is kept. The block smoother (smoothing.hpp) then moves the
+// centre and spokes as it moves every other interior vertex.
 #pragma once
 
 #include <array>

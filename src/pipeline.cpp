@@ -44,6 +44,11 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
             << " narrow passage edge(s) (narrowest " << summary_.narrowestPassage << " near ("
             << summary_.narrowestPassageAt.x() << ", " << summary_.narrowestPassageAt.y()
             << ")): a background size below " << summary_.narrowestPassage / 2 << " resolves them";
+  if (unrepaired > 0 && summary_.narrowestGap > 0 && summary_.narrowestGap < summary_.meanEdgeLength)
+    refused << "; the domain has a gap of " << summary_.narrowestGap << " near (" << summary_.narrowestGapAt.x() << ", "
+            << summary_.narrowestGapAt.y() << "), narrower than the mean background edge " << summary_.meanEdgeLength
+            << ": the lines inside it merge; a background size of at most about " << 1.5 * summary_.narrowestGap
+            << " resolves it";
   if (unrepaired > 0)
     throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
                              " unrepaired defect(s), meshing it would leave holes: " + refused.str());

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace crossquad {
 
@@ -57,6 +59,52 @@ void countNarrowPassages(const TriangleMesh& mesh, MeshSummary& s) {
   }
 }
 
+/// Fills the narrowest-gap figures of `s` (a uniform grid of cells of twice the
+/// mean edge length over the boundary vertices: pairs closer than that only).
+void findNarrowestGap(const TriangleMesh& mesh, MeshSummary& s) {
+  double sum = 0;
+  for (int e = 0; e < mesh.edgeCount(); ++e) sum += (mesh.point(mesh.edge(e)[0]) - mesh.point(mesh.edge(e)[1])).norm();
+  s.meanEdgeLength = mesh.edgeCount() > 0 ? sum / mesh.edgeCount() : 0;
+  const double reach = 2 * s.meanEdgeLength;
+  if (!(reach > 0)) return;
+  struct Sample {
+    Eigen::Vector2d p;
+    int loop, domain;
+  };
+  std::vector<Sample> samples;
+  int loops = 0;
+  for (int d = 0; d < mesh.domainCount(); ++d)
+    for (const BoundaryLoop& loop : mesh.domainLoops(d)) {
+      const int id = loops++;
+      for (int v : loop.vertices) samples.push_back({mesh.point(v), id, d});
+    }
+  std::unordered_map<std::int64_t, std::vector<int>> cells;
+  auto cellOf = [&](const Eigen::Vector2d& p, int dx, int dy) {
+    const std::int64_t i = static_cast<std::int64_t>(std::floor(p.x() / reach)) + dx;
+    const std::int64_t j = static_cast<std::int64_t>(std::floor(p.y() / reach)) + dy;
+    return i * 73856093 ^ j * 19349663;
+  };
+  for (std::size_t k = 0; k < samples.size(); ++k) cells[cellOf(samples[k].p, 0, 0)].push_back(static_cast<int>(k));
+  double best = reach;
+  for (std::size_t a = 0; a < samples.size(); ++a)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(cellOf(samples[a].p, dx, dy));
+        if (it == cells.end()) continue;
+        for (int b : it->second) {
+          if (b <= static_cast<int>(a)) continue;
+          const Sample& x = samples[a];
+          const Sample& y = samples[b];
+          const double dist = (x.p - y.p).norm();
+          if (!(dist < best) || dist == 0) continue;
+          if (x.loop == y.loop || x.domain != y.domain) continue;
+          best = dist;
+          s.narrowestGap = dist;
+          s.narrowestGapAt = 0.5 * (x.p + y.p);
+        }
+      }
+}
+
 }  // namespace
 
 MeshSummary summarizeMesh(const TriangleMesh& mesh) {
@@ -94,6 +142,7 @@ MeshSummary summarizeMesh(const TriangleMesh& mesh) {
   s.maxAngleDeg = maxAngle * kDeg;
   for (int d = 0; d < mesh.domainCount(); ++d) s.loopsPerDomain.push_back(static_cast<int>(mesh.domainLoops(d).size()));
   countNarrowPassages(mesh, s);
+  findNarrowestGap(mesh, s);
   return s;
 }
 

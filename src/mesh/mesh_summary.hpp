@@ -33,6 +33,15 @@ struct MeshSummary {
   int narrowPassageEdges = 0;
   double narrowestPassage = 0;           ///< length of the shortest such edge (0 if none)
   Eigen::Vector2d narrowestPassageAt{0, 0};  ///< its midpoint
+  /// The narrowest gap of the domain below twice the mean edge length: the shortest
+  /// distance between two boundary vertices on different loops of one domain (a hole
+  /// near the outer boundary or near another hole). 0 if none. The layout merges lines closer
+  /// than about half the mean edge, so a gap narrower than the mean edge loses the
+  /// lines inside it. Thin parts of one loop (a slot, a sharp wedge) are not counted:
+  /// near a sharp corner every pair of sides is close.
+  double narrowestGap = 0;
+  Eigen::Vector2d narrowestGapAt{0, 0};  ///< the midpoint of the two vertices
+  double meanEdgeLength = 0;
 };
 
 /// Counts, angles and per-domain loops/areas of `mesh`.

@@ -40,6 +40,10 @@ describe('crossquad mesh', () => {
       expect(r.status).toBe(1);
       expect(report.error.message).toMatch(/layout/);
       expect(r.stderr).toMatch(/internal error: .*layout/);
+      // The aerofoil's slots (0.022 wide) are narrower than the background edges near
+      // them would be by default: the default background size follows the gap, and
+      // the refusal names what is wrong.
+      expect(report.options.backgroundSize).toBeLessThan(1.5 * 0.022 + 1e-9);
     } else {
       expect(r.status, r.stderr).toBe(0);
       expect(report.quad.triangles).toBe(0);

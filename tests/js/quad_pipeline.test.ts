@@ -19,7 +19,7 @@ import { readVtk } from '../../web/lib/io/vtk.js';
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
 /** Layouts another stage cannot complete yet (cli.test.ts keeps the same list honest). */
-const LAYOUT_NOT_YET_COMPLETE = new Set(['aerofoil_3element.json', 'gear12.json', 'symmetric_holes.json']);
+const LAYOUT_NOT_YET_COMPLETE = new Set(['aerofoil_3element.json']);
 const meshable = examples.filter((f) => !LAYOUT_NOT_YET_COMPLETE.has(f));
 
 function geometryText(name: string): string {

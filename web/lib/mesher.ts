@@ -2,6 +2,7 @@
 // report out. `mesh` runs the stages of PipelineRun in order (DESIGN.md); a failing
 // stage throws with the report of the stages that did run attached.
 import type { GeometricCorner } from './analysis/corners.js';
+import { narrowestLoopGap } from './analysis/loop_gap.js';
 import { loadCrossquadModule, type CrossquadModule, type LoadModuleOptions } from './core/load_module.js';
 import type { CoreField, CoreLayout, CoreQuadMesh, CoreSingularities, FieldIterationInfo, FieldSolveOptions } from './core/session.js';
 import { InputError, InternalError } from './errors.js';
@@ -63,6 +64,19 @@ function checkPositive(name: string, value: number | undefined): void {
     throw new InputError(`option ${name} must be a positive finite number, got ${String(value)}`);
 }
 
+/**
+ * The default background size: min(size, diagonal / 100), and below 1.5 times the
+ * narrowest gap between two loops of a domain (else the layout merges the lines in
+ * the gap: the aerofoil's slots), but never below diagonal / 400 (about 1e6
+ * triangles at most: a finer default would make the field alone slow; an explicit
+ * --background-size may go further).
+ */
+export function defaultBackgroundSize(geometry: Geometry, size: number): number {
+  const plain = Math.min(size, geometry.diagonal / 100);
+  const gap = narrowestLoopGap(geometry, plain / 1.5);
+  return gap === undefined ? plain : Math.max(geometry.diagonal / 400, Math.min(plain, 1.5 * gap.width));
+}
+
 /** The defaults of ../shared/CONTRACT.md section 2. */
 export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): ResolvedMeshOptions {
   checkPositive('size', options.size);
@@ -70,7 +84,7 @@ export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): Re
   const mode = options.mode ?? 'joint';
   if (mode !== 'joint' && mode !== 'separate') throw new InputError(`option mode must be "joint" or "separate", got "${String(mode)}"`);
   const size = options.size ?? geometry.diagonal / 50;
-  const backgroundSize = options.backgroundSize ?? Math.min(size, geometry.diagonal / 100);
+  const backgroundSize = options.backgroundSize ?? defaultBackgroundSize(geometry, size);
   // A background finer than this would take minutes for nothing (about 1e7 triangles).
   const finest = geometry.diagonal / 4000;
   if (backgroundSize < finest)

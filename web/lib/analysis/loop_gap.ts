@@ -1,0 +1,76 @@
+// The narrowest gap between two boundary loops of one domain (a hole near the outer
+// boundary or near another hole, the slot between two aerofoil elements), from the
+// exact curves. The layout merges separatrices closer than about half a background
+// edge, so a gap narrower than the background size loses the lines inside it: the
+// default background size is kept below it (mesher.ts).
+import type { Geometry, Vec2 } from '../geometry/types.js';
+import { evaluateAt } from '../triangulation/sample_curves.js';
+
+export interface LoopGap {
+  /** Shortest distance between two loops of one domain. */
+  width: number;
+  /** The midpoint of the two closest points. */
+  at: Vec2;
+  domain: number;
+}
+
+/** Polyline of a curve, `perPiece` points per smooth piece (ends included). */
+function curvePoints(geometry: Geometry, curve: number, perPiece: number): Vec2[] {
+  const c = geometry.curves[curve]!;
+  const pts: Vec2[] = [];
+  const n = c.pieces.length * perPiece;
+  for (let k = 0; k <= n; ++k) pts.push(evaluateAt(c, (k / n) * c.pieces.length).point);
+  return pts;
+}
+
+function pointSegment(p: Vec2, a: Vec2, b: Vec2): { d: number; q: Vec2 } {
+  const abx = b[0] - a[0], aby = b[1] - a[1];
+  const l2 = abx * abx + aby * aby;
+  const t = l2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * abx + (p[1] - a[1]) * aby) / l2)) : 0;
+  const q: Vec2 = [a[0] + t * abx, a[1] + t * aby];
+  return { d: Math.hypot(p[0] - q[0], p[1] - q[1]), q };
+}
+
+/**
+ * The narrowest loop-to-loop gap narrower than `reach`, or undefined. Curves are
+ * sampled at `perPiece` points per piece (polyline pieces are straight: exact; arcs
+ * and splines: a gap is overestimated by at most the chord sag).
+ */
+export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 64): LoopGap | undefined {
+  let best: LoopGap | undefined;
+  for (const [d, domain] of geometry.domains.entries()) {
+    if (domain.loops.length < 2) continue;
+    // At most about 200,000 points per domain (a huge polyline is sampled at its vertices).
+    let pieces = 0;
+    for (const loop of domain.loops) for (const lc of loop.curves) pieces += geometry.curves[lc.curve]!.pieces.length;
+    perPiece = Math.max(1, Math.min(perPiece, Math.floor(200000 / pieces)));
+    const loops = domain.loops.map((loop) => loop.curves.flatMap((lc) => curvePoints(geometry, lc.curve, perPiece)));
+    // Segments in a uniform grid of cells of size `reach`, tagged with their loop.
+    const cells = new Map<string, { a: Vec2; b: Vec2; loop: number }[]>();
+    const key = (x: number, y: number): string => `${Math.floor(x / reach)},${Math.floor(y / reach)}`;
+    for (const [li, pts] of loops.entries())
+      for (let i = 0; i + 1 < pts.length; ++i) {
+        const a = pts[i]!, b = pts[i + 1]!;
+        // Cells of both ends and the midpoint: segments are shorter than a cell here.
+        for (const p of [a, b, [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] as Vec2]) {
+          const k = key(p[0], p[1]);
+          const list = cells.get(k) ?? [];
+          if (!list.some((s) => s.a === a && s.b === b)) list.push({ a, b, loop: li });
+          cells.set(k, list);
+        }
+      }
+    for (const [li, pts] of loops.entries())
+      for (const p of pts) {
+        const cx = Math.floor(p[0] / reach), cy = Math.floor(p[1] / reach);
+        for (let dx = -1; dx <= 1; ++dx)
+          for (let dy = -1; dy <= 1; ++dy)
+            for (const s of cells.get(`${cx + dx},${cy + dy}`) ?? []) {
+              if (s.loop === li) continue;
+              const { d: dist, q } = pointSegment(p, s.a, s.b);
+              if (dist < reach && (best === undefined || dist < best.width))
+                best = { width: dist, at: [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2], domain: d };
+            }
+      }
+  }
+  return best;
+}

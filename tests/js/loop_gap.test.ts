@@ -42,12 +42,12 @@ describe('narrowest loop gap', () => {
     expect(gap!.width).toBeLessThan(0.011);
   });
 
-  it('keeps the default background size below 1.5 gaps, but not below diagonal / 400', () => {
+  it('keeps the default background size at diagonal / 100, below 1.5 gaps, but not below diagonal / 400', () => {
     const near = squareWithHole(0.005);
-    expect(defaultBackgroundSize(near, near.diagonal / 50)).toBeCloseTo(0.0075, 12);
+    expect(defaultBackgroundSize(near)).toBeCloseTo(0.0075, 12);
     const touching = squareWithHole(0.0005);
-    expect(defaultBackgroundSize(touching, touching.diagonal / 50)).toBeCloseTo(touching.diagonal / 400, 12);
+    expect(defaultBackgroundSize(touching)).toBeCloseTo(touching.diagonal / 400, 12);
     const far = squareWithHole(0.2);
-    expect(defaultBackgroundSize(far, far.diagonal / 50)).toBeCloseTo(far.diagonal / 100, 12);
+    expect(defaultBackgroundSize(far)).toBeCloseTo(far.diagonal / 100, 12);
   });
 });

@@ -20,7 +20,7 @@ export type { MeshMode, ResolvedMeshOptions } from './pipeline_run.js';
 export interface MeshOptions extends GeometryOptions {
   /** Target quad edge length. Default: bounding box diagonal / 50. */
   size?: number;
-  /** Background triangulation edge length. Default: min(size, diagonal / 100). */
+  /** Background triangulation edge length. Default: diagonal / 100, below 1.5 x the narrowest gap between loops (defaultBackgroundSize). */
   backgroundSize?: number;
   mode?: MeshMode;
   /** Normalisation method and tolerance of the field solve (section 2.4). */
@@ -65,14 +65,17 @@ function checkPositive(name: string, value: number | undefined): void {
 }
 
 /**
- * The default background size: min(size, diagonal / 100), and below 1.5 times the
+ * The default background size: diagonal / 100 whatever the quad size (the paper's
+ * point: the partition is made once, and refining the quads must not refine the
+ * field solve; at the paper's 9000-quad case this is 7,000 instead of 19,000
+ * triangles, the same blocks, 2.5 times less field time), and below 1.5 times the
  * narrowest gap between two loops of a domain (else the layout merges the lines in
  * the gap: the aerofoil's slots), but never below diagonal / 400 (about 1e6
  * triangles at most: a finer default would make the field alone slow; an explicit
  * --background-size may go further).
  */
-export function defaultBackgroundSize(geometry: Geometry, size: number): number {
-  const plain = Math.min(size, geometry.diagonal / 100);
+export function defaultBackgroundSize(geometry: Geometry): number {
+  const plain = geometry.diagonal / 100;
   const gap = narrowestLoopGap(geometry, plain / 1.5);
   return gap === undefined ? plain : Math.max(geometry.diagonal / 400, Math.min(plain, 1.5 * gap.width));
 }
@@ -84,7 +87,7 @@ export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): Re
   const mode = options.mode ?? 'joint';
   if (mode !== 'joint' && mode !== 'separate') throw new InputError(`option mode must be "joint" or "separate", got "${String(mode)}"`);
   const size = options.size ?? geometry.diagonal / 50;
-  const backgroundSize = options.backgroundSize ?? defaultBackgroundSize(geometry, size);
+  const backgroundSize = options.backgroundSize ?? defaultBackgroundSize(geometry);
   // A background finer than this would take minutes for nothing (about 1e7 triangles).
   const finest = geometry.diagonal / 4000;
   if (backgroundSize < finest)

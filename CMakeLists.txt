@@ -34,10 +34,13 @@ if(EMSCRIPTEN)
   target_link_libraries(crossquad_wasm PRIVATE crossquad_core)
   set_target_properties(crossquad_wasm PROPERTIES OUTPUT_NAME crossquad SUFFIX ".mjs")
   # ENVIRONMENT=web,worker plus the pre-js is what loads in Node 20 too (P4, P5).
+  # DYNAMIC_EXECUTION=0: Embind's glue without new Function / eval, so the library runs
+  # under a Content-Security-Policy without 'unsafe-eval' (tests/e2e checks that).
   target_link_options(crossquad_wasm PRIVATE --bind -fexceptions
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createCrossquadModule
     -sENVIRONMENT=web,worker
     -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB
+    -sDYNAMIC_EXECUTION=0
     --pre-js ${CMAKE_CURRENT_SOURCE_DIR}/bindings/node-wasm-binary.pre.js)
   set_property(TARGET crossquad_wasm APPEND PROPERTY LINK_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/bindings/node-wasm-binary.pre.js)

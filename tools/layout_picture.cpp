@@ -4,9 +4,11 @@
 // orange), optionally zoomed on a window, plus one line per defect on stderr.
 // Much faster than the WebAssembly build on large background meshes. With
 // CQ_DEBUG=1 in the environment the layout stage prints its face walks too.
+// --summary prints the layout as one JSON line on stdout (singularities, block
+// corners), which tests/js/determinism.test.ts compares with the WebAssembly build.
 //
 //   crossquad_layout_picture MESH.cqmesh OUT.svg [--window XLO YLO XHI YHI]
-//                            [--separate] [--quads [--size H]]
+//                            [--separate] [--quads [--size H]] [--summary]
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -64,12 +66,14 @@ int main(int argc, char** argv) {
   crossquad::LayoutOptions layoutOptions;
   crossquad::LayoutSvgOptions svg;
   svg.widthPx = 1200;
-  bool quads = false;
+  bool quads = false, summary = false;
   double size = 0;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--separate") {
       layoutOptions.mode = crossquad::LayoutMode::Separate;
+    } else if (a == "--summary") {
+      summary = true;
     } else if (a == "--quads") {
       quads = true;
     } else if (a == "--size" && i + 1 < argc) {
@@ -108,6 +112,24 @@ int main(int argc, char** argv) {
                   << sp.polyline.front().x() << ", " << sp.polyline.front().y() << ") to (" << sp.polyline.back().x()
                   << ", " << sp.polyline.back().y() << ")\n";
       }
+    if (summary) {
+      std::cout.precision(17);
+      std::cout << "{\"singularities\":[";
+      for (std::size_t i = 0; i < singular.singularities.size(); ++i) {
+        const auto& s = singular.singularities[i];
+        std::cout << (i ? "," : "") << "[" << s.x << "," << s.y << "," << s.valence << "]";
+      }
+      std::cout << "],\"blocks\":[";
+      for (std::size_t b = 0; b < layout.blocks.size(); ++b) {
+        std::cout << (b ? "," : "") << "[";
+        for (std::size_t k = 0; k < layout.blocks[b].corners.size(); ++k) {
+          const auto& p = layout.nodes[layout.blocks[b].corners[k]].point;
+          std::cout << (k ? "," : "") << "[" << p.x() << "," << p.y() << "]";
+        }
+        std::cout << "]";
+      }
+      std::cout << "]}\n";
+    }
     if (!quads) {
       std::ofstream(argv[2]) << crossquad::layoutSvg(layout, svg);
       return 0;

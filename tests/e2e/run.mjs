@@ -385,6 +385,48 @@ await test('the static build (vite build) works from a plain static server', asy
   }
 });
 
+// Safety (issue 8): under a Content-Security-Policy that allows no eval ('unsafe-eval'
+// absent; WebAssembly compiles under 'wasm-unsafe-eval') and no connection but to its
+// own origin, the static build meshes, draws, and no request leaves the origin.
+await test('the static build runs under a strict CSP: no eval, no request off its origin', async (page, errors) => {
+  const dist = `${outDir}/demo-dist`;
+  assert(existsSync(`${dist}/index.html`), 'the static build test must run first');
+  const csp = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; worker-src 'self' blob:; " +
+    "connect-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'; object-src 'none'; base-uri 'none'";
+  const staticServer = await serveStatic(dist, 0, { 'content-security-policy': csp });
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  await page.addInitScript(() => {
+    window.__cspViolations = [];
+    document.addEventListener('securitypolicyviolation', (e) => window.__cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  try {
+    await page.goto(`${staticServer.url}index.html`);
+    // Polled with a function, not settled(): a string predicate is compiled in the
+    // page, which this very CSP forbids.
+    let demo;
+    for (const started = Date.now(); Date.now() - started < READY_TIMEOUT; await page.waitForTimeout(200)) {
+      demo = await page.evaluate(() => {
+        const d = window.crossquadDemo;
+        return d && d.state !== 'loading' && !d.busy
+          ? { state: d.state, quads: d.result?.report?.quad?.quads ?? 0 }
+          : undefined;
+      });
+      if (demo) break;
+    }
+    assert(demo && demo.quads > 100, `no quad mesh under the CSP (${JSON.stringify(demo)})`);
+    const violations = await page.evaluate(() => window.__cspViolations);
+    assert(violations.length === 0, `CSP violations: ${violations.join(' | ')}`);
+    const origin = new URL(staticServer.url).origin;
+    const foreign = requests.filter((u) => !u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:'));
+    assert(foreign.length === 0, `requests off the origin: ${foreign.join(', ')}`);
+    assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+    console.log(`       ${requests.length} requests, all to ${origin}; no CSP violation`);
+  } finally {
+    await staticServer.close();
+  }
+});
+
 if (updateDocs) {
   await test('screenshots for the README (docs/demo*.png)', async (page) => {
     mkdirSync(`${repo}docs`, { recursive: true });

@@ -15,7 +15,8 @@ const TYPES = {
   '.png': 'image/png',
 };
 
-export function serveStatic(root, port = 0) {
+/** `headers`: extra response headers for every file (e.g. a Content-Security-Policy). */
+export function serveStatic(root, port = 0, headers = {}) {
   const server = createServer((req, res) => {
     const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
     let file = join(root, path);
@@ -26,7 +27,7 @@ export function serveStatic(root, port = 0) {
       res.writeHead(404).end('not found');
       return;
     }
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...headers });
     createReadStream(file).pipe(res);
   });
   return new Promise((resolve) => {

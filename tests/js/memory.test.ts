@@ -1,4 +1,4 @@
-// WebAssembly memory is freed after every run: the whole pipeline on the disk, 200
+// WebAssembly memory is freed after every run: the whole pipeline on the disk, 1000
 // times in one module, leaves the heap where the first runs left it (a leak of even
 // a few kB per run would grow it by pages: wasm memory grows and never shrinks).
 import { readFileSync } from 'node:fs';
@@ -10,7 +10,7 @@ import { createMesher } from '../../web/lib/index.js';
 const disk = JSON.parse(readFileSync(new URL('../../examples/disk.json', import.meta.url), 'utf8')) as unknown;
 
 describe('memory', () => {
-  it('does not grow the heap over 200 runs of the disk', async () => {
+  it('does not grow the heap over 1000 runs of the disk', async () => {
     const mesher = await createMesher();
     const heapBytes = (): number => mesher.module.HEAP8.buffer.byteLength;
     // Coarse sizes keep the test quick; the allocation pattern is the same at any size.
@@ -18,7 +18,7 @@ describe('memory', () => {
     for (let i = 0; i < 10; ++i) mesher.mesh(disk, options);
     const warm = heapBytes();
     let quads = 0;
-    for (let i = 0; i < 200; ++i) quads = mesher.mesh(disk, options).report.quad.quads;
+    for (let i = 0; i < 1000; ++i) quads = mesher.mesh(disk, options).report.quad.quads;
     expect(quads).toBeGreaterThan(50);
     expect(heapBytes()).toBe(warm);
   }, 300000);

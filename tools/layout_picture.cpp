@@ -9,6 +9,7 @@
 //
 //   crossquad_layout_picture MESH.cqmesh OUT.svg [--window XLO YLO XHI YHI]
 //                            [--separate] [--quads [--size H]] [--summary]
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -148,10 +149,20 @@ int main(int argc, char** argv) {
     const crossquad::QuadMesh q = crossquad::meshBlocks(layout, qo);
     for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
     std::cerr << "quads: " << q.quads.size() << "; scaled Jacobian min " << q.quality.scaledJacobian.min << "\n";
-    for (std::size_t b = 0; b < q.blockGrids.size(); ++b)
-      if (q.blockGrids[b].minScaledJacobian < 0.3)
-        std::cerr << "  block " << b << (q.blockGrids[b].threeSided ? " (three-sided)" : "") << ": min scaled Jacobian "
-                  << q.blockGrids[b].minScaledJacobian << "\n";
+    // The worst quads, where they are.
+    std::vector<std::pair<double, std::size_t>> worst;
+    for (std::size_t k = 0; k < q.quads.size(); ++k) {
+      const auto& v = q.quads[k];
+      worst.push_back({crossquad::quadScaledJacobian({q.vertices[v[0]], q.vertices[v[1]], q.vertices[v[2]], q.vertices[v[3]]}), k});
+    }
+    std::sort(worst.begin(), worst.end());
+    for (std::size_t i = 0; i < std::min<std::size_t>(5, worst.size()); ++i) {
+      const auto& v = q.quads[worst[i].second];
+      const Eigen::Vector2d c = (q.vertices[v[0]] + q.vertices[v[1]] + q.vertices[v[2]] + q.vertices[v[3]]) / 4;
+      const int b = q.quadBlock[worst[i].second];
+      std::cerr << "  quad at (" << c.x() << ", " << c.y() << "): scaled Jacobian " << worst[i].first << ", block " << b
+                << (q.blockGrids[b].threeSided ? " (three-sided)" : "") << "\n";
+    }
     std::ofstream(argv[2]) << quadSvg(q, svg.viewLo, svg.viewHi);
     return 0;
   } catch (const std::exception& e) {

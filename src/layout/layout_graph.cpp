@@ -302,26 +302,32 @@ void LayoutGraph::contract(double nodeMerge) {
     for (const auto& p : e.pts) extent = std::max(extent, (p - nodes_[e.from].point).norm());
     if (extent < nodeMerge * size(e.from)) e.alive = false;
   }
-  // Two edges between the same two nodes that run within nodeMerge of each other
-  // all along are one line traced twice (or a line on top of a curve): the pair
-  // would bound a face of no area, which the face walk cannot orient (it shows up
-  // as a refused hole or a face that runs into a line and back). Keep one, a curve
-  // edge before a separatrix edge.
-  std::map<std::pair<int, int>, std::vector<int>> between;
+  // Two edges from one node whose other ends are within nodeMerge of each other (the
+  // same node, or two singularities that are never merged) and that run within
+  // nodeMerge of each other all along are one line traced twice (or a line on top of
+  // a curve): the pair would bound a face of no area, which the face walk cannot
+  // orient (it shows up as a refused hole or a face that runs into a line and back).
+  // Keep one, a curve edge before a separatrix edge, else the earlier separatrix.
+  std::vector<std::vector<int>> incident(nodes_.size());
   for (std::size_t k = 0; k < edges_.size(); ++k) {
     const Edge& e = edges_[k];
-    if (e.alive && e.from != e.to) between[{std::min(e.from, e.to), std::max(e.from, e.to)}].push_back(static_cast<int>(k));
+    if (!e.alive || e.from == e.to) continue;
+    incident[e.from].push_back(static_cast<int>(k));
+    incident[e.to].push_back(static_cast<int>(k));
   }
-  for (const auto& [ends, list] : between) {
-    if (list.size() < 2) continue;
-    const double tol = nodeMerge * std::min(size(ends.first), size(ends.second));
+  for (std::size_t n = 0; n < nodes_.size(); ++n) {
+    const std::vector<int>& list = incident[n];
     for (std::size_t i = 0; i < list.size(); ++i)
       for (std::size_t j = i + 1; j < list.size(); ++j) {
         Edge& a = edges_[list[i]];
         Edge& b = edges_[list[j]];
         if (!a.alive || !b.alive || (a.separatrix < 0 && b.separatrix < 0)) continue;
+        const int fa = a.from == static_cast<int>(n) ? a.to : a.from;
+        const int fb = b.from == static_cast<int>(n) ? b.to : b.from;
+        const double tol = nodeMerge * std::min({size(static_cast<int>(n)), size(fa), size(fb)});
+        if ((nodes_[fa].point - nodes_[fb].point).norm() > tol) continue;
         if (polylineDistance(a.pts, b.pts) > tol || polylineDistance(b.pts, a.pts) > tol) continue;
-        Edge& victim = a.separatrix < 0 ? b : b.separatrix < 0 ? a : b;
+        Edge& victim = a.separatrix < 0 ? b : b.separatrix < 0 ? a : a.separatrix < b.separatrix ? b : a;
         victim.alive = false;
       }
   }

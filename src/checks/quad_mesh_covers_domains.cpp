@@ -1,6 +1,7 @@
 #include "checks/quad_mesh_covers_domains.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -22,6 +23,33 @@ std::string at(const Eigen::Vector2d& p) {
 }
 
 constexpr std::size_t kMaxReported = 5;
+
+/// Sum over segments of the area between the segment and the curve it stands for,
+/// L^2 theta / 12 (a circular arc of chord L turning by theta: sagitta L theta / 8,
+/// area 2/3 L sagitta), theta the larger turn to the neighbouring segment of the
+/// same curve at either end (0 at curve ends: corners are not curvature).
+double chordBound(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 3>>& segments) {
+  // segments: (a, b, curve). Neighbours per (vertex, curve).
+  std::unordered_map<std::uint64_t, std::vector<int>> at;
+  auto vk = [](int v, int c) { return (static_cast<std::uint64_t>(v) << 32) | static_cast<std::uint32_t>(c); };
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    for (int e = 0; e < 2; ++e) at[vk(segments[s][e], segments[s][2])].push_back(static_cast<int>(s));
+  auto turnAt = [&](int v, int c) {
+    const auto it = at.find(vk(v, c));
+    if (it == at.end() || it->second.size() != 2) return 0.0;
+    const auto& s0 = segments[it->second[0]];
+    const auto& s1 = segments[it->second[1]];
+    const int a = s0[0] == v ? s0[1] : s0[0], b = s1[0] == v ? s1[1] : s1[0];
+    const Eigen::Vector2d d0 = x[v] - x[a], d1 = x[b] - x[v];
+    return std::abs(std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1)));
+  };
+  double sum = 0;
+  for (const auto& s : segments) {
+    const double theta = std::max(turnAt(s[0], s[2]), turnAt(s[1], s[2]));
+    sum += (x[s[0]] - x[s[1]]).squaredNorm() * theta / 12;
+  }
+  return sum;
+}
 
 }  // namespace
 
@@ -76,11 +104,22 @@ std::vector<std::string> checkQuadMeshCoversDomains(const TriangleMesh& backgrou
     const int d = q.quadDomain.empty() ? 0 : q.quadDomain[k];
     if (d >= 0 && d < background.domainCount()) quadArea[d] += 0.5 * a;
   }
+  // One chord bound for all domains (an interface counts for both: generous).
+  std::vector<std::array<int, 3>> quadSegments, triangleSegments;
+  for (const auto& s : q.curveSegments) quadSegments.push_back({s.vertices[0], s.vertices[1], s.curve});
+  for (int e = 0; e < background.edgeCount(); ++e)
+    if (background.isConstrainedEdge(e))
+      triangleSegments.push_back({background.edge(e)[0], background.edge(e)[1], background.edgeCurve(e)});
+  const double bound = chordBound(q.vertices, quadSegments) + chordBound(background.points(), triangleSegments);
   for (int d = 0; d < background.domainCount(); ++d) {
     const double expected = triangleArea[d];
-    if (std::abs(quadArea[d] - expected) > options.relativeAreaTolerance * std::abs(expected)) {
+    const double tolerance = std::min(options.relativeAreaTolerance * std::abs(expected),
+                                      options.chordBoundFactor * bound + 1e-9 * std::abs(expected));
+    if (std::abs(quadArea[d] - expected) > tolerance) {
       std::ostringstream s;
-      s << "the quads of domain " << d << " cover an area of " << quadArea[d] << ", the domain has " << expected;
+      s << "the quads of domain " << d << " cover an area of " << quadArea[d] << ", the domain has " << expected
+        << " (more apart than " << options.chordBoundFactor << " x the chord bound " << bound
+        << " of the two boundaries: a block reaches over a boundary or leaves a gap)";
       report(s.str());
     }
   }

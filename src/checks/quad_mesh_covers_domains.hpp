@@ -13,18 +13,24 @@
 namespace crossquad {
 
 struct QuadCoverOptions {
-  /// Allowed relative difference between the quad area and the triangulation area
-  /// of a domain. Both put their boundary points on the exact curves, so they differ
-  /// only by chord (sagitta) errors, far below 1% at any size the mesher accepts;
-  /// a missing or doubled block is a few percent or more.
+  /// Largest allowed relative difference between the quad area and the
+  /// triangulation area of a domain. Both put their boundary points on the exact
+  /// curves, so they differ only by chord (sagitta) errors; a missing or doubled
+  /// block is a few percent or more.
   double relativeAreaTolerance = 0.01;
+  /// The difference must also stay below this many times the chord bound of the two
+  /// boundaries (the area between a chord and its arc, L^2 theta / 12 per segment
+  /// turning by theta, summed over both meshes' curve segments): a block reaching
+  /// over a hole by less than 1% of the area is caught too (fuzz thin-s1-i1418).
+  double chordBoundFactor = 3.0;
 };
 
 /// Problems found (empty when the mesh is valid):
 ///  - a mesh edge used by more than two quads, or twice in the same direction;
 ///  - a mesh edge used by one quad that is not on a boundary or interface curve
 ///    (a hole or hanging node inside the domain);
-///  - a domain whose quad area differs from its triangulation area.
+///  - a domain whose quad area differs from its triangulation area by more than
+///    the chord bound (or 1%).
 std::vector<std::string> checkQuadMeshCoversDomains(const TriangleMesh& background, const QuadMesh& quads,
                                                     const QuadCoverOptions& options = {});
 

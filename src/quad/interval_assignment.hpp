@@ -46,8 +46,11 @@ struct IntervalAssignmentOptions {
   int maxBranchNodes = 20000;  ///< per component; past it, the best balanced solution + a warning
   /// A boundary or interface edge gets at least as many segments as its tangent
   /// turn divided by this (degrees), so curved boundaries stay resolved at coarse
-  /// sizes (30 degrees: a circle gets at least 12 segments). 0 disables it.
-  double maxTurnPerSegmentDeg = 30.0;
+  /// sizes (20 degrees: a circle gets at least 18 segments; the limit the background
+  /// triangulation samples curves with, so the quad mesh's area error stays within
+  /// the same chord bound; 30 let balancing coarsen a hole below it, fuzz thin-s1-i5036).
+  /// 0 disables it.
+  double maxTurnPerSegmentDeg = 20.0;
 };
 
 struct IntervalAssignment {

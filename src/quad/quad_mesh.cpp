@@ -45,6 +45,49 @@ double signedArea2(const std::vector<Eigen::Vector2d>& x, const std::vector<std:
   return a;
 }
 
+/// When a curve edge cut into `segments` equal pieces has a piece whose chord is
+/// farther from the edge's polyline than a chord turning by 27 degrees would be
+/// (0.06 of its length; the background samples curves every 20 degrees), the mesh
+/// boundary leaves the curve there: a message saying where, else empty. The interval
+/// balancing can force such a count (a short opposite side in a thin wall).
+std::string chordDeviation(const LayoutEdge& edge, int segments) {
+  if (edge.curve < 0 || segments <= 0 || edge.polyline.size() < 3) return {};
+  const auto& p = edge.polyline;
+  std::vector<double> arc(p.size(), 0.0);
+  for (std::size_t i = 1; i < p.size(); ++i) arc[i] = arc[i - 1] + (p[i] - p[i - 1]).norm();
+  const double L = arc.back();
+  auto at = [&](double s) {
+    const std::size_t i = std::min<std::size_t>(
+        p.size() - 1, std::max<std::size_t>(1, std::lower_bound(arc.begin(), arc.end(), s) - arc.begin()));
+    const double len = arc[i] - arc[i - 1];
+    return len > 0 ? Eigen::Vector2d(p[i - 1] + (s - arc[i - 1]) / len * (p[i] - p[i - 1])) : Eigen::Vector2d(p[i]);
+  };
+  double worst = 0;
+  Eigen::Vector2d where(0, 0);
+  double chord = 0;
+  for (int k = 0; k < segments; ++k) {
+    const double s0 = L * k / segments, s1 = L * (k + 1) / segments;
+    const Eigen::Vector2d a = at(s0), b = at(s1), ab = b - a;
+    const double len = ab.norm();
+    if (!(len > 0)) continue;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (arc[i] <= s0 || arc[i] >= s1) continue;
+      const double d = std::abs(ab.x() * (p[i] - a).y() - ab.y() * (p[i] - a).x()) / len;
+      if (d / len > worst) {
+        worst = d / len;
+        where = p[i];
+        chord = len;
+      }
+    }
+  }
+  if (worst <= 0.06) return {};
+  std::ostringstream m;
+  m << "(curve " << edge.curve << ") is cut into " << segments << " segment(s): a chord of length " << chord
+    << " passes " << worst * chord << " from the curve near (" << where.x() << ", " << where.y()
+    << "); the mesh boundary leaves the curve there (the blocks it bounds forced the count)";
+  return m.str();
+}
+
 }  // namespace
 
 QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
@@ -69,6 +112,10 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   const EdgeDiscretisation disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves);
   mesh.vertices = disc.points;
   mesh.timingsMs.discretise = msSince(t);
+  for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+    const std::string w = chordDeviation(layout.edges[e], intervals.edgeSegments[e]);
+    if (!w.empty()) mesh.warnings.push_back("layout edge " + std::to_string(e) + " " + w);
+  }
 
   // 3. Blocks: Coons patches.
   t = Clock::now();

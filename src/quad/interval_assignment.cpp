@@ -357,8 +357,10 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     if (p.lp.rows.empty()) {  // an unconstrained chord: the integer nearest its optimum
       for (int c : p.counts) {
         const ClassVariable& cv = classes[c];
-        int best = 1;
-        for (int n = std::max(1, cv.base - 1); n <= cv.base + 2; ++n)
+        // Never below the class minimum (the turn bound): base >= minimum, and the
+        // candidates start there (this once started from 1 and kept it).
+        int best = cv.base;
+        for (int n = std::max(cv.minimum, cv.base - 1); n <= cv.base + 2; ++n)
           if (cv.cost(n) < cv.cost(best)) best = n;
         classValueOf[c] = best;
       }

@@ -12,6 +12,7 @@
 #include <unordered_set>
 
 #include "layout/layout_graph.hpp"
+#include "layout/polyline_distance.hpp"
 
 namespace crossquad {
 
@@ -213,16 +214,6 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
   // connections, round a hole, are much farther apart).
   std::vector<bool> twin(details.traced.lines.size(), false);
   {
-    auto pointToPolyline = [](const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& q) {
-      double best = 1e300;
-      for (std::size_t i = 0; i + 1 < q.size(); ++i) {
-        const Eigen::Vector2d ab = q[i + 1] - q[i];
-        const double l2 = ab.squaredNorm();
-        const double t = l2 > 0 ? std::clamp((p - q[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
-        best = std::min(best, (p - (q[i] + t * ab)).norm());
-      }
-      return best;
-    };
     for (std::size_t li = 0; li < details.traced.lines.size(); ++li) {
       const TracedSeparatrix& a = details.traced.lines[li];
       const SeparatrixStart& sa = details.starts.starts[a.start];
@@ -234,8 +225,7 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
         const bool same = (sb.sourceIndex == a.endSingularity && b.endSingularity == sa.sourceIndex) ||
                           (sb.sourceIndex == sa.sourceIndex && b.endSingularity == a.endSingularity);
         if (!same || a.endSingularity == sa.sourceIndex) continue;
-        double far = 0;
-        for (const auto& p : a.polyline) far = std::max(far, pointToPolyline(p, b.polyline));
+        const double far = polylineDistance(a.polyline, b.polyline);
         if (far < 0.25 * a.length) {
           twin[li] = true;
           defects.push_back({"separatrix from " + pointText(sa.origin) + " to " + pointText(a.polyline.back()) +

@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "layout/polyline_distance.hpp"
+
 namespace crossquad {
 
 namespace {
@@ -60,33 +62,6 @@ bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>
   return in;
 }
 
-/// The distance from p to the polyline q.
-double pointToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& q) {
-  double best = q.empty() ? 1e300 : (p - q.front()).norm();
-  for (std::size_t i = 0; i + 1 < q.size(); ++i) {
-    const Eigen::Vector2d ab = q[i + 1] - q[i];
-    const double l2 = ab.squaredNorm();
-    const double t = l2 > 0 ? std::clamp((p - q[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (q[i] + t * ab)).norm());
-  }
-  return best;
-}
-
-/// The largest distance from a point of `a` to the polyline `b` (one-sided Hausdorff).
-double polylineDistance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
-  double worst = 0;
-  for (const Eigen::Vector2d& p : a) {
-    double best = b.empty() ? 0 : (p - b.front()).norm();
-    for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-      const Eigen::Vector2d ab = b[i + 1] - b[i];
-      const double l2 = ab.squaredNorm();
-      const double t = l2 > 0 ? std::clamp((p - b[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
-      best = std::min(best, (p - (b[i] + t * ab)).norm());
-    }
-    worst = std::max(worst, best);
-  }
-  return worst;
-}
 
 }  // namespace
 
@@ -758,9 +733,7 @@ bool LayoutGraph::repairWith(const std::vector<Seed>& seeds, int domain, const s
       bool along = false;
       for (int k : near) {
         if (seed.node < 0 || k == seed.edge) continue;
-        double far = 0;
-        for (const auto& p : run) far = std::max(far, pointToPolyline(p, edges_[k].pts));
-        along |= far < tol;
+        along |= polylineDistance(run, edges_[k].pts) < tol;
       }
       if (along) continue;
     }

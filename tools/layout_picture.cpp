@@ -47,7 +47,7 @@ std::string quadSvg(const crossquad::QuadMesh& q, Eigen::Vector2d lo, Eigen::Vec
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (std::size_t k = 0; k < q.quads.size(); ++k) {
     const auto& quad = q.quads[k];
-    const double sj = crossquad::quadScaledJacobian({q.vertices[quad[0]], q.vertices[quad[1]], q.vertices[quad[2]], q.vertices[quad[3]]});
+    const double sj = crossquad::quadScaledJacobian(q.vertices, quad);
     bool inside = false;
     for (int v : quad) inside |= (q.vertices[v].array() >= lo.array()).all() && (q.vertices[v].array() <= hi.array()).all();
     if (!inside) continue;
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
     std::vector<std::pair<double, std::size_t>> worst;
     for (std::size_t k = 0; k < q.quads.size(); ++k) {
       const auto& v = q.quads[k];
-      worst.push_back({crossquad::quadScaledJacobian({q.vertices[v[0]], q.vertices[v[1]], q.vertices[v[2]], q.vertices[v[3]]}), k});
+      worst.push_back({crossquad::quadScaledJacobian(q.vertices, v), k});
     }
     std::sort(worst.begin(), worst.end());
     for (std::size_t i = 0; i < std::min<std::size_t>(5, worst.size()); ++i) {

@@ -15,21 +15,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-double quadSJ(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q) {
-  return quadScaledJacobian({x[q[0]], x[q[1]], x[q[2]], x[q[3]]});
-}
-
-double minOver(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads, int first,
-               int count) {
-  double m = 1;
-  for (int k = first; k < first + count; ++k) m = std::min(m, quadSJ(x, quads[k]));
-  return m;
-}
-
 int countInverted(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads, int first,
                   int count) {
   int n = 0;
-  for (int k = first; k < first + count; ++k) n += quadSJ(x, quads[k]) <= 0;
+  for (int k = first; k < first + count; ++k) n += quadScaledJacobian(x, quads[k]) <= 0;
   return n;
 }
 
@@ -158,7 +147,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   const SmoothingOptions& so = options.smoothing;
   for (int b = 0; b < nBlocks; ++b) {
     BlockGrid& grid = mesh.blockGrids[b];
-    double q = minOver(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+    double q = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
     grid.minScaledJacobianInterpolated = q;
     if (so.enabled && q < so.smoothBelowScaledJacobian) {
       grid.smoothed = true;
@@ -173,7 +162,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
           saved[k] = mesh.vertices[p.grid[k]];
           mesh.vertices[p.grid[k]] = pts[k];
         }
-        const double qw = minOver(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+        const double qw = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
         const int invertedW = countInverted(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
         // Keep Winslow (not monotone) when it improves the block's minimum or, for a
         // folded block, leaves fewer inverted quads: the better start for untangling.
@@ -204,7 +193,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       int inverted = 0, worst = grid.firstQuad;
       double worstQ = 1;
       for (int k = grid.firstQuad; k < grid.firstQuad + grid.quads; ++k) {
-        const double s = quadSJ(mesh.vertices, mesh.quads[k]);
+        const double s = quadScaledJacobian(mesh.vertices, mesh.quads[k]);
         if (s <= 0) ++inverted;
         if (s < worstQ) {
           worstQ = s;
@@ -235,7 +224,8 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
     const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so);
     mesh.globalSmoothingMoves = g.moves;
     mesh.globalSmoothingSweeps = g.sweeps;
-    for (BlockGrid& grid : mesh.blockGrids) grid.minScaledJacobian = minOver(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+    for (BlockGrid& grid : mesh.blockGrids)
+      grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
   }
   mesh.timingsMs.smooth = msSince(t);
 

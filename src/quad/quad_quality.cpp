@@ -95,6 +95,17 @@ double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p) {
   return sj;
 }
 
+double quadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q) {
+  return quadScaledJacobian({x[q[0]], x[q[1]], x[q[2]], x[q[3]]});
+}
+
+double minQuadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
+                             std::size_t first, std::size_t count) {
+  double m = 1;
+  for (std::size_t k = first; k < first + count; ++k) m = std::min(m, quadScaledJacobian(x, quads[k]));
+  return m;
+}
+
 double quadMinAngleDeg(const std::array<Eigen::Vector2d, 4>& p) {
   double angle = 180;
   for (int k = 0; k < 4; ++k) {

@@ -30,6 +30,11 @@ namespace crossquad {
 double cornerScaledJacobian(const Eigen::Vector2d& prev, const Eigen::Vector2d& at, const Eigen::Vector2d& next);
 /// Corners counter-clockwise.
 double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p);
+/// Quad `q` given as vertex indices into `x`.
+double quadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q);
+/// The smallest scaled Jacobian of quads[first, first + count) (1 for none).
+double minQuadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
+                             std::size_t first, std::size_t count);
 double quadMinAngleDeg(const std::array<Eigen::Vector2d, 4>& p);
 
 struct QualityStats {

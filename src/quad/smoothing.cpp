@@ -82,10 +82,7 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 
 /// The smallest scaled Jacobian over `quads` (1 for none).
 double minScaledJacobian(const std::vector<Eigen::Vector2d>& positions, const std::vector<std::array<int, 4>>& quads) {
-  double worst = 1;
-  for (const auto& v : quads)
-    worst = std::min(worst, quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]}));
-  return worst;
+  return minQuadScaledJacobian(positions, quads, 0, quads.size());
 }
 
 }  // namespace
@@ -94,10 +91,7 @@ PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
                                     const std::vector<std::array<int, 4>>& quads,
                                     const std::vector<int>& freeVertices, const SmoothingOptions& options) {
   PatchOptimisation result;
-  auto quadQuality = [&](int q) {
-    const auto& v = quads[q];
-    return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
-  };
+  auto quadQuality = [&](int q) { return quadScaledJacobian(positions, quads[q]); };
   const double before = minScaledJacobian(positions, quads);
   result.minBefore = result.minAfter = before;
   if (freeVertices.empty() || quads.empty()) return result;
@@ -209,10 +203,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
                                             const std::vector<std::array<int, 4>>& quads,
                                             const std::vector<int>& freeVertices, const SmoothingOptions& options) {
   PatchOptimisation result;
-  auto quadQuality = [&](int q) {
-    const auto& v = quads[q];
-    return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
-  };
+  auto quadQuality = [&](int q) { return quadScaledJacobian(positions, quads[q]); };
   const double before = minScaledJacobian(positions, quads);
   result.minBefore = result.minAfter = before;
   if (freeVertices.empty() || quads.empty()) return result;
@@ -300,10 +291,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
                                            const std::vector<std::array<int, 4>>& quads,
                                            const std::vector<int>& freeVertices, const SmoothingOptions& options) {
   PatchOptimisation result;
-  auto quadQuality = [&](int q) {
-    const auto& v = quads[q];
-    return quadScaledJacobian({positions[v[0]], positions[v[1]], positions[v[2]], positions[v[3]]});
-  };
+  auto quadQuality = [&](int q) { return quadScaledJacobian(positions, quads[q]); };
   const double before = minScaledJacobian(positions, quads);
   result.minBefore = result.minAfter = before;
   if (freeVertices.empty() || quads.empty() || options.globalSweeps <= 0) return result;

@@ -17,14 +17,10 @@ std::vector<int> reversed(std::vector<int> v) { return std::vector<int>(v.rbegin
 /// Below this minimum scaled Jacobian of the interpolated patches the centre is searched.
 constexpr double kSearchCentreBelow = 0.3;
 
-double minScaledJacobianOf(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
-                           std::size_t first) {
-  double q = 1;
-  for (std::size_t k = first; k < quads.size(); ++k) {
-    const auto& v = quads[k];
-    q = std::min(q, quadScaledJacobian({x[v[0]], x[v[1]], x[v[2]], x[v[3]]}));
-  }
-  return q;
+/// The smallest scaled Jacobian of the quads from `first` on.
+double minScaledJacobianFrom(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
+                             std::size_t first) {
+  return minQuadScaledJacobian(x, quads, first, quads.size() - first);
 }
 
 /// The three patches around `centre`, appended to positions and quads.
@@ -78,7 +74,7 @@ ThreeSidedMesh meshThreeSidedBlock(const std::array<std::vector<int>, 3>& sides,
   const Eigen::Vector2d mean = (positions[split[0]] + positions[split[1]] + positions[split[2]]) / 3.0;
   const std::size_t firstVertex = positions.size(), firstQuad = quads.size();
   ThreeSidedMesh out = buildAround(mean, sides, spokes, splitAt, split, positions, quads);
-  if (minScaledJacobianOf(positions, quads, firstQuad) >= kSearchCentreBelow) return out;
+  if (minScaledJacobianFrom(positions, quads, firstQuad) >= kSearchCentreBelow) return out;
 
   // Candidates: towards each corner and each split point from the mean, and the
   // area centroid of the block polygon.
@@ -98,13 +94,13 @@ ThreeSidedMesh meshThreeSidedBlock(const std::array<std::vector<int>, 3>& sides,
     for (double t : {0.2, 0.4, 0.6})
       for (const Eigen::Vector2d& towards : {positions[sides[i].front()], positions[split[i]]})
         candidates.push_back(mean + t * (towards - mean));
-  double best = minScaledJacobianOf(positions, quads, firstQuad);
+  double best = minScaledJacobianFrom(positions, quads, firstQuad);
   Eigen::Vector2d bestCentre = mean;
   for (const Eigen::Vector2d& c : candidates) {
     positions.resize(firstVertex);
     quads.resize(firstQuad);
     buildAround(c, sides, spokes, splitAt, split, positions, quads);
-    const double q = minScaledJacobianOf(positions, quads, firstQuad);
+    const double q = minScaledJacobianFrom(positions, quads, firstQuad);
     if (q > best) {
       best = q;
       bestCentre = c;

@@ -11,23 +11,21 @@
 namespace crossquad {
 namespace {
 
-// short_edges-s1-i7: polylines with steps of 1e-3 of the diagonal. A step (a spike
-// of 21 deg next to a reflex corner of 225 deg, 0.1 h apart) was a block corner
-// pair, and the quad at the reflex corner was inverted whatever the smoothing did
-// (scaled Jacobian -0.71). The reflex end of the step is now a kink of a side.
-TEST(LayoutRegressions, ShortEdgesStepIsNoReflexBlockCorner) {
-  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/short_edges-s1-i7.cqmesh"));
+// Meshes `file` (tests/data) at `size`: every layout defect repaired, one of them
+// the repair named by `repair`, and a valid all-quad mesh.
+void expectRepairedLayoutMeshes(const std::string& file, const std::string& repair, double size) {
+  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/" + file));
   p.solveField();
   p.findSingularities();
   const BlockLayout& l = p.buildLayout();
-  bool stepRepair = false;
+  bool found = false;
   for (const auto& x : l.defects) {
     EXPECT_TRUE(x.repaired) << x.what;
-    stepRepair |= x.what.find("at a step of a curve") != std::string::npos;
+    found |= x.what.find(repair) != std::string::npos;
   }
-  EXPECT_TRUE(stepRepair);
+  EXPECT_TRUE(found) << "no repair \"" << repair << "\"";
   QuadMeshOptions qo;
-  qo.size = 0.015444784995833858;  // the command line's default size for this geometry
+  qo.size = size;
   const QuadMesh& q = p.meshBlocks(qo);
   EXPECT_GT(q.quality.quads, 0);
   EXPECT_EQ(q.quality.inverted, 0);
@@ -35,28 +33,21 @@ TEST(LayoutRegressions, ShortEdgesStepIsNoReflexBlockCorner) {
   EXPECT_GT(q.quality.scaledJacobian.min, 0);
 }
 
+// short_edges-s1-i7: polylines with steps of 1e-3 of the diagonal. A step (a spike
+// of 21 deg next to a reflex corner of 225 deg, 0.1 h apart) was a block corner
+// pair, and the quad at the reflex corner was inverted whatever the smoothing did
+// (scaled Jacobian -0.71). The reflex end of the step is now a kink of a side.
+TEST(LayoutRegressions, ShortEdgesStepIsNoReflexBlockCorner) {
+  // The size is the command line's default for this geometry.
+  expectRepairedLayoutMeshes("short_edges-s1-i7.cqmesh", "at a step of a curve", 0.015444784995833858);
+}
+
 // arcs_splines-s1-i12: a four-sided face with a reflex corner (a line ending near a
 // curved boundary) was taken as a block; the quad at that corner was inverted
 // (scaled Jacobian -0.99). A face with 3 or 4 corners one of which is reflex now gets
 // the repair line from that corner, like a face with 5.
 TEST(LayoutRegressions, FourCornerFaceWithReflexCornerGetsALine) {
-  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/arcs_splines-s1-i12.cqmesh"));
-  p.solveField();
-  p.findSingularities();
-  const BlockLayout& l = p.buildLayout();
-  bool lineAdded = false;
-  for (const auto& x : l.defects) {
-    EXPECT_TRUE(x.repaired) << x.what;
-    lineAdded |= x.what.find("had 4 corners: added a field line") != std::string::npos;
-  }
-  EXPECT_TRUE(lineAdded);
-  QuadMeshOptions qo;
-  qo.size = 0.06705162340775936;  // the command line's default size for this geometry
-  const QuadMesh& q = p.meshBlocks(qo);
-  EXPECT_GT(q.quality.quads, 0);
-  EXPECT_EQ(q.quality.inverted, 0);
-  EXPECT_TRUE(q.quality.conforming);
-  EXPECT_GT(q.quality.scaledJacobian.min, 0);
+  expectRepairedLayoutMeshes("arcs_splines-s1-i12.cqmesh", "had 4 corners: added a field line", 0.06705162340775936);
 }
 
 }  // namespace

@@ -16,12 +16,6 @@
 
 namespace crossquad {
 
-double meanEdgeLength(const TriangleMesh& mesh) {
-  double sum = 0;
-  for (int e = 0; e < mesh.edgeCount(); ++e) sum += (mesh.point(mesh.edge(e)[0]) - mesh.point(mesh.edge(e)[1])).norm();
-  return mesh.edgeCount() > 0 ? sum / mesh.edgeCount() : 1.0;
-}
-
 namespace {
 
 std::string pointText(const Eigen::Vector2d& p) {
@@ -178,7 +172,7 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
   if (field.rows() != mesh.vertexCount()) throw std::invalid_argument("block layout: field size != vertex count");
   if (!field.allFinite()) throw std::invalid_argument("block layout: the field has NaN");
   BlockLayoutDetails details;
-  const double h = meanEdgeLength(mesh);
+  const double h = mesh.edgeCount() > 0 ? mesh.meanEdgeLength() : 1.0;
   details.h = h;
 
   // 1. Separatrices (sections 3.2, 3.3).

@@ -88,7 +88,4 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
                              const SingularityResult& singularities, const LayoutOptions& options = {},
                              BlockLayoutDetails* details = nullptr);
 
-/// The mean edge length of the background triangulation (the h of the tolerances).
-double meanEdgeLength(const TriangleMesh& mesh);
-
 }  // namespace crossquad

@@ -62,9 +62,7 @@ void countNarrowPassages(const TriangleMesh& mesh, MeshSummary& s) {
 /// Fills the narrowest-gap figures of `s` (a uniform grid of cells of twice the
 /// mean edge length over the boundary vertices: pairs closer than that only).
 void findNarrowestGap(const TriangleMesh& mesh, MeshSummary& s) {
-  double sum = 0;
-  for (int e = 0; e < mesh.edgeCount(); ++e) sum += (mesh.point(mesh.edge(e)[0]) - mesh.point(mesh.edge(e)[1])).norm();
-  s.meanEdgeLength = mesh.edgeCount() > 0 ? sum / mesh.edgeCount() : 0;
+  s.meanEdgeLength = mesh.meanEdgeLength();
   const double reach = 2 * s.meanEdgeLength;
   if (!(reach > 0)) return;
   struct Sample {

@@ -221,6 +221,12 @@ double TriangleMesh::minEdgeLength() const {
   return best;
 }
 
+double TriangleMesh::meanEdgeLength() const {
+  double sum = 0.0;
+  for (const auto& e : edges_) sum += (points_[e[0]] - points_[e[1]]).norm();
+  return edges_.empty() ? 0.0 : sum / static_cast<double>(edges_.size());
+}
+
 double TriangleMesh::maxEdgeLength() const {
   double best = 0.0;
   for (const auto& e : edges_) best = std::max(best, (points_[e[0]] - points_[e[1]]).norm());

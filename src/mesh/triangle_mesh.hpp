@@ -94,6 +94,8 @@ class TriangleMesh {
   /// Shortest and longest edge length.
   double minEdgeLength() const;
   double maxEdgeLength() const;
+  /// Mean edge length (0 without edges): the background size h the layout works in.
+  double meanEdgeLength() const;
 
  private:
   void buildDomainLoops();

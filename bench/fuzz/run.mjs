@@ -5,8 +5,12 @@
 //
 //   node bench/fuzz/run.mjs [--count N] [--seed S] [--jobs J] [--timeout SEC]
 //                           [--family a,b] [--case I] [--out DIR] [--json FILE|-]
-//                           [--coarse] [--quiet]
+//                           [--coarse] [--retries N] [--quiet]
 //   node bench/fuzz/run.mjs --replay FILE.json...      (failure files, regressions)
+//
+// --retries N: how many other background sizes the mesher may try when a run fails
+// (MeshOptions.retries; default the mesher's own). The table's "retried" column counts
+// the cases that meshed only after a retry; --retries 0 measures the first attempt.
 //
 // Outcomes: valid (quads present and checked), valid-so-far (every stage that exists
 // passed the independent checks, no quad stage yet), input-error (typed, with message),
@@ -28,7 +32,7 @@ export const OUTCOMES = ['valid', 'valid-so-far', 'input-error', 'internal-error
 const FAILING = new Set(['input-error', 'internal-error', 'crash', 'hang', 'invalid', 'flagged']);
 
 function parseArgs(argv) {
-  const a = { count: 90, seed: 1, jobs: Math.max(1, availableParallelism()), timeout: 60, family: [], cases: [], out: join(here, 'failures'), json: undefined, coarse: false, quiet: false, replay: [] };
+  const a = { count: 90, seed: 1, jobs: Math.max(1, availableParallelism()), timeout: 60, family: [], cases: [], out: join(here, 'failures'), json: undefined, coarse: false, quiet: false, replay: [], retries: undefined };
   for (let i = 0; i < argv.length; i++) {
     const k = argv[i];
     const v = () => {
@@ -45,6 +49,7 @@ function parseArgs(argv) {
     else if (k === '--out') a.out = v();
     else if (k === '--json') a.json = v();
     else if (k === '--coarse') a.coarse = true;
+    else if (k === '--retries') a.retries = Number(v());
     else if (k === '--quiet') a.quiet = true;
     else if (k === '--replay') {
       while (argv[i + 1] !== undefined && !argv[i + 1].startsWith('--')) a.replay.push(argv[++i]);
@@ -56,6 +61,7 @@ function parseArgs(argv) {
   for (const f of a.family) if (!FAMILIES.includes(f)) throw new Error(`unknown family ${f}; families: ${FAMILIES.join(', ')}`);
   if (!(Number.isInteger(a.count) && a.count >= 0)) throw new Error('--count must be a non-negative integer');
   if (!(Number.isInteger(a.seed) && a.seed >= 0)) throw new Error('--seed must be a non-negative integer');
+  if (a.retries !== undefined && !(Number.isInteger(a.retries) && a.retries >= 0)) throw new Error('--retries must be a non-negative integer');
   return a;
 }
 
@@ -164,13 +170,13 @@ export function formatTable(rows, key, title) {
     g.push(r);
     groups.set(r[key], g);
   }
-  const cols = ['cases', ...OUTCOMES, 'warned', 'p50 ms', 'max ms'];
+  const cols = ['cases', ...OUTCOMES, 'retried', 'warned', 'p50 ms', 'max ms'];
   const w = Math.max(title.length, ...[...groups.keys()].map((k) => k.length), 5) + 1;
   const lines = [pad(title, w, true) + cols.map((c) => pad(c, c.length < 6 ? 7 : c.length + 1)).join('')];
   const add = (name, g) => {
     const count = (o) => g.filter((r) => r.outcome === o).length;
     const ms = g.map((r) => r.ms);
-    const cells = [g.length, ...OUTCOMES.map(count), g.filter((r) => r.warnings > 0).length, Math.round(quantile(ms, 0.5)), Math.round(Math.max(0, ...ms))];
+    const cells = [g.length, ...OUTCOMES.map(count), g.filter((r) => r.retried > 0).length, g.filter((r) => r.warnings > 0).length, Math.round(quantile(ms, 0.5)), Math.round(Math.max(0, ...ms))];
     lines.push(pad(name, w, true) + cells.map((v, i) => pad(v, cols[i].length < 6 ? 7 : cols[i].length + 1)).join(''));
   };
   for (const [k, g] of [...groups].sort()) add(k, g);
@@ -212,9 +218,10 @@ export async function main(argv) {
     cases = indices.map((i) => makeCase(args.seed, i, args.family));
     if (args.coarse) for (const c of cases) if (c.geometry) c.options = coarseOptions(c);
   }
+  if (args.retries !== undefined) for (const c of cases) c.options = { ...c.options, retries: args.retries };
   const rows = [];
   await runAll(cases, args.jobs, args.timeout * 1000, (c, r) => {
-    const row = { id: c.id, family: c.family, variant: c.variant, outcome: r.outcome, message: r.message ?? '', ms: r.ms ?? 0, warnings: r.warnings ?? 0, stages: r.stages, stats: r.stats, options: c.options };
+    const row = { id: c.id, family: c.family, variant: c.variant, outcome: r.outcome, message: r.message ?? '', ms: r.ms ?? 0, warnings: r.warnings ?? 0, retried: r.retried ?? 0, stages: r.stages, stats: r.stats, options: c.options };
     if (FAILING.has(r.outcome) && !c.file) row.file = relative(repo, writeFailure(args.out, c, r));
     if (c.file) row.file = c.file;
     rows.push(row);

@@ -38,6 +38,7 @@ function runCase(msg) {
     message: check.failures.slice(0, 4).join('; '),
     stages: check.stages,
     warnings: check.warnings,
+    retried: result.report.retries?.length ?? 0,
     ms,
     stats: { triangles: result.triangulation?.triangles.length / 3, blocks: result.layout?.blocks?.length, quads: result.quads ? result.quads.quads.length / 4 : undefined },
   };

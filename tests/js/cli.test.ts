@@ -13,11 +13,13 @@ const cli = join(repo, 'bin/crossquad.mjs');
 const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
 
 /**
- * Examples whose block layout the partition stage cannot complete yet (faces it has
- * to refuse): the run must then fail with exit 1 and still print the report of the
- * stages before. Keep this list honest: an example that starts to mesh fails here.
+ * Examples whose block layout the partition stage cannot complete at the default
+ * background size (a face it has to refuse): the default run meshes after a retry on
+ * another background size (background_retry.ts) and says so; with --retries 0 it
+ * fails with exit 1 and still prints the report of the stages before. Keep this list
+ * honest: an example that meshes at the first attempt fails here.
  */
-const LAYOUT_NOT_YET_COMPLETE = new Set(['aerofoil_3element.json']);
+const FIRST_ATTEMPT_REFUSED = new Set(['aerofoil_3element.json']);
 
 function run(args: string[]): { status: number; stdout: string; stderr: string } {
   const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 120000 });
@@ -36,19 +38,28 @@ describe('crossquad mesh', () => {
   it.each(examples)('prints a valid report for %s', (file) => {
     const r = run(['mesh', `examples/${file}`, '--report', '-']);
     const report = JSON.parse(r.stdout);
-    if (LAYOUT_NOT_YET_COMPLETE.has(file)) {
-      expect(r.status).toBe(1);
-      expect(report.error.message).toMatch(/layout/);
-      expect(r.stderr).toMatch(/internal error: .*layout/);
+    expect(r.status, r.stderr).toBe(0);
+    expect(report.quad.triangles).toBe(0);
+    expect(report.quad.inverted).toBe(0);
+    expect(report.quad.conforming).toBe(true);
+    if (FIRST_ATTEMPT_REFUSED.has(file)) {
+      expect(report.retries.length).toBeGreaterThan(0);
+      expect(report.retries[0].stage).toBe('quads');
+      expect(report.retries[0].error).toMatch(/layout/);
+      expect(report.warnings[0]).toMatch(/^meshed with background size .* after \d+ failed attempt/);
+      expect(r.stderr).toMatch(/warning: meshed with background size/);
       // The aerofoil's slots (0.022 wide) are narrower than the background edges near
-      // them would be by default: the default background size follows the gap, and
-      // the refusal names what is wrong.
-      expect(report.options.backgroundSize).toBeLessThan(1.5 * 0.022 + 1e-9);
+      // them would be by default: the default background size follows the gap.
+      expect(report.retries[0].backgroundSize).toBeLessThan(1.5 * 0.022 + 1e-9);
+      const first = run(['mesh', `examples/${file}`, '--retries', '0', '--report', '-']);
+      expect(first.status).toBe(1);
+      const refused = JSON.parse(first.stdout);
+      expect(refused.error.message).toMatch(/layout/);
+      expect(refused.error.message).not.toMatch(/also failed/);
+      expect(refused.retries).toEqual([]);
+      expect(first.stderr).toMatch(/internal error: .*layout/);
     } else {
-      expect(r.status, r.stderr).toBe(0);
-      expect(report.quad.triangles).toBe(0);
-      expect(report.quad.inverted).toBe(0);
-      expect(report.quad.conforming).toBe(true);
+      expect(report.retries, 'meshes at the first attempt').toEqual([]);
     }
     const geometry = JSON.parse(readFileSync(join(repo, 'examples', file), 'utf8'));
     expect(report.input.domains).toBe(geometry.domains.length);

@@ -18,9 +18,8 @@ import { readVtk } from '../../web/lib/io/vtk.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
-/** Layouts another stage cannot complete yet (cli.test.ts keeps the same list honest). */
-const LAYOUT_NOT_YET_COMPLETE = new Set(['aerofoil_3element.json']);
-const meshable = examples.filter((f) => !LAYOUT_NOT_YET_COMPLETE.has(f));
+/** Every example meshes (the aerofoil after a retry on another background size: cli.test.ts). */
+const meshable = examples;
 
 function geometryText(name: string): string {
   return readFileSync(join(repo, 'examples', name), 'utf8');

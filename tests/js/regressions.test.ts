@@ -1,6 +1,10 @@
 // Every failing input the fuzz harness ever found, once fixed, stays here
 // (tests/regressions/*.json, geometry JSON with a "fuzz" note of where it came from).
-// Each is replayed through the fuzz runner's classifier and must be a valid mesh.
+// Each is replayed through the fuzz runner's classifier and must be a valid mesh at
+// the first attempt (--retries 0: a fix of the core must not hide behind a retry).
+// tests/regressions/retried/*.json failed at the first attempt when found and must be
+// valid meshes with the mesher's default retries (background_retry.ts); one that
+// starts to mesh at the first attempt may move up.
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
 
@@ -8,20 +12,25 @@ import { beforeAll, describe, expect, it } from 'vitest';
 
 import { describeCases, repo, runFuzz, type FuzzSummary } from './fuzz_helpers.js';
 
-const dir = join(repo, 'tests/regressions');
-const files = readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
+const jsonIn = (dir: string): string[] => readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
 
-describe('fuzz regressions', () => {
-  let summary: FuzzSummary;
-  beforeAll(async () => {
-    ({ summary } = await runFuzz(['--timeout', '60', '--replay', ...files.map((f) => join(dir, f))], 600_000));
-  }, 600_000);
+for (const [title, dir, retries] of [
+  ['fuzz regressions (first attempt)', join(repo, 'tests/regressions'), ['--retries', '0']],
+  ['fuzz regressions (with retries)', join(repo, 'tests/regressions/retried'), []],
+] as const) {
+  const files = jsonIn(dir);
+  describe(title, () => {
+    let summary: FuzzSummary;
+    beforeAll(async () => {
+      ({ summary } = await runFuzz(['--timeout', '60', ...retries, '--replay', ...files.map((f) => join(dir, f))], 600_000));
+    }, 600_000);
 
-  it('has regression inputs', () => expect(files.length).toBeGreaterThan(0));
+    it('has regression inputs', () => expect(files.length).toBeGreaterThan(0));
 
-  it.each(files)('%s meshes and passes every check', (file) => {
-    const c = summary.cases.find((x) => x.id === file.replace(/\.json$/, ''));
-    expect(c, `no result for ${file}`).toBeDefined();
-    expect(['valid', 'valid-so-far'], describeCases([c!])).toContain(c!.outcome);
+    it.each(files)('%s meshes and passes every check', (file) => {
+      const c = summary.cases.find((x) => x.id === file.replace(/\.json$/, ''));
+      expect(c, `no result for ${file}`).toBeDefined();
+      expect(['valid', 'valid-so-far'], describeCases([c!])).toContain(c!.outcome);
+    });
   });
-});
+}

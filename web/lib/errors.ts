@@ -31,6 +31,10 @@ export class InternalError extends Error {
   /** The report of the stages that ran before the failure, when there were any. */
   partialReport?: Report;
   partialResults?: PartialResults;
+  /** The stage that failed ('triangulate', 'field', ..., 'quads'), when known. */
+  stage?: string;
+  /** False when the run must not be retried (a WebAssembly trap: the module's state is unknown). */
+  retriable?: boolean;
   constructor(message: string) {
     super(message);
     this.name = 'InternalError';

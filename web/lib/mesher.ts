@@ -3,6 +3,7 @@
 // stage throws with the report of the stages that did run attached.
 import type { GeometricCorner } from './analysis/corners.js';
 import { narrowestLoopGap } from './analysis/loop_gap.js';
+import { backgroundSizeLadder, isRetriable, resolveRetries, retryWarning, type RetryAttempt } from './background_retry.js';
 import { loadCrossquadModule, type CrossquadModule, type LoadModuleOptions } from './core/load_module.js';
 import type { CoreField, CoreLayout, CoreQuadMesh, CoreSingularities, FieldIterationInfo, FieldSolveOptions } from './core/session.js';
 import { InputError, InternalError } from './errors.js';
@@ -27,6 +28,12 @@ export interface MeshOptions extends GeometryOptions {
   field?: FieldSolveOptions;
   /** Called after every normalisation iteration; return false to stop. */
   onFieldIteration?: (info: FieldIterationInfo) => boolean | void;
+  /**
+   * How many other background sizes to try when a run fails after the input checks
+   * (background_retry.ts; default: all 12 of the ladder; 0: fail at once). Every
+   * retry is listed in report.retries and in a warning.
+   */
+  retries?: number;
 }
 
 export interface MeshResult {
@@ -114,36 +121,69 @@ export class Mesher {
     return new PipelineRun(this.module, geometry, resolveMeshOptions(geometry, options));
   }
 
-  /** Run every stage on `input` (geometry JSON text, object or parsed Geometry). */
+  /**
+   * Run every stage on `input` (geometry JSON text, object or parsed Geometry). When a
+   * stage fails for a reason that may be an accident of the background triangulation,
+   * the run is repeated on other background sizes (options.retries); the error thrown
+   * when all fail is the first attempt's, with its partial report and results.
+   */
   mesh(input: unknown, options: MeshOptions = {}, control: MeshRunControl = {}): MeshResult {
     const started = performance.now();
+    const { signal } = control;
+    if (signal?.aborted) throw signal.reason ?? new DOMException('crossquad run aborted', 'AbortError');
+    const geometry = isGeometry(input) ? input : parseGeometry(input, options);
+    const resolved = resolveMeshOptions(geometry, options);
+    const sizes = backgroundSizeLadder(resolved.backgroundSize, resolveRetries(options.retries), geometry.diagonal / 4000);
+    const attempts: RetryAttempt[] = [];
+    let firstError: unknown;
+    for (const backgroundSize of sizes) {
+      try {
+        const result = this.meshOnce(new PipelineRun(this.module, geometry, { ...resolved, backgroundSize }), options, control, started);
+        if (attempts.length > 0) {
+          result.report.retries = attempts;
+          result.report.warnings.unshift(retryWarning(attempts, backgroundSize));
+        }
+        return result;
+      } catch (error) {
+        firstError ??= error;
+        const aborted = signal?.aborted && error === (signal.reason ?? error);
+        if (aborted || !isRetriable(error)) throw attempts.length === 0 ? error : withRetries(error, attempts);
+        attempts.push({ backgroundSize, stage: (error as InternalError).stage ?? 'unknown', error: error instanceof Error ? error.message : String(error) });
+      }
+    }
+    throw withRetries(firstError, attempts.slice(1));
+  }
+
+  /** One attempt: every stage on `run`, which is disposed of on return. */
+  private meshOnce(run: PipelineRun, options: MeshOptions, control: MeshRunControl, started: number): MeshResult {
     const { signal, onProgress } = control;
     const stopIfAborted = (): void => {
       if (signal?.aborted) throw signal.reason ?? new DOMException('crossquad run aborted', 'AbortError');
     };
-    stopIfAborted();
-    const run = this.start(input, options);
     let done = 0;
+    let stage: MeshStage = 'triangulate';
     let layoutSvg: string | undefined;
-    const finished = (stage: MeshStage): void => {
+    const finished = (next: MeshStage): void => {
       onProgress?.(stage, ++done, 5);
+      stage = next;
       stopIfAborted();
     };
     try {
       run.triangulate();
-      finished('triangulate');
+      finished('field');
       run.solveField(options.field ?? {}, (info) => {
         const goOn = options.onFieldIteration?.(info);
         return goOn !== false && !signal?.aborted;
       });
-      finished('field');
-      run.findSingularities();
       finished('singularities');
+      run.findSingularities();
+      finished('separatrices');
       run.partition();
       layoutSvg = run.layoutSvg();
-      finished('separatrices');
-      run.meshBlocks();
       finished('quads');
+      run.meshBlocks();
+      onProgress?.('quads', ++done, 5);
+      stopIfAborted();
       // Every stage ran, so every section is there.
       const report = buildReport(run, performance.now() - started) as CompleteReport;
       return {
@@ -165,6 +205,9 @@ export class Mesher {
       const partial = buildReport(run, performance.now() - started);
       const message = error instanceof Error ? error.message : String(error);
       const wrapped = error instanceof InputError || error instanceof InternalError ? error : new InternalError(message);
+      if (wrapped instanceof InternalError) wrapped.stage = stage;
+      // Not retried (background_retry.ts): the module may be in a bad state.
+      if (wrapped instanceof InternalError && !isRetriable(error)) wrapped.retriable = false;
       wrapped.partialReport = { ...partial, error: { message } };
       // Typed arrays of the stages that ran, so a viewer can still draw them.
       wrapped.partialResults = { triangulation: run.triangulation, field: run.field, singularities: run.singularities, layout: run.layout, layoutSvg };
@@ -173,6 +216,17 @@ export class Mesher {
       run.dispose();
     }
   }
+}
+
+/** `error` (the first attempt's) with the later failed attempts in its message and report. */
+function withRetries(error: unknown, later: RetryAttempt[]): unknown {
+  if (later.length === 0 || !(error instanceof InternalError)) return error;
+  const sizes = later.map((a) => a.backgroundSize.toPrecision(3)).join(', ');
+  const wrapped = new InternalError(`${error.message} (also failed on ${later.length} other background size(s): ${sizes})`);
+  wrapped.stage = error.stage;
+  wrapped.partialResults = error.partialResults;
+  if (error.partialReport) wrapped.partialReport = { ...error.partialReport, error: { message: wrapped.message }, retries: later };
+  return wrapped;
 }
 
 /** Load the WebAssembly core and return a mesher bound to it. */

@@ -114,6 +114,12 @@ export interface Report {
   warnings: string[];
   /** Present when a stage failed: the report then holds the stages before it. */
   error?: { message: string };
+  /**
+   * Added: the attempts that failed before this one, each on another background
+   * triangulation (background_retry.ts); empty when the first attempt meshed. The
+   * sections above are those of the last attempt (of the first one when all failed).
+   */
+  retries: { backgroundSize: number; stage: string; error: string }[];
 }
 
 /** The report of a run where every stage ran (what `Mesher.mesh` returns). */

@@ -58,6 +58,7 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
     options: run.options,
     timingsMs: { ...run.timingsMs, total: round(totalMs) },
     warnings: warningsOf(run),
+    retries: [],
   };
   if (triangulation && coreSummary) {
     const h = run.options.backgroundSize;

@@ -1,0 +1,117 @@
+// Retrying a failed run on other background triangulations (web/lib/background_retry.ts):
+// the ladder, which errors are retried, and the report of a retried run and of one
+// where every attempt failed.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { beforeAll, describe, expect, it } from 'vitest';
+
+import {
+  BACKGROUND_RETRY_FACTORS,
+  backgroundSizeLadder,
+  isRetriable,
+  resolveRetries,
+} from '../../web/lib/background_retry.js';
+import { createMesher, GeometryError, InputError, InternalError, type Mesher } from '../../web/lib/index.js';
+import { defaultBackgroundSize } from '../../web/lib/mesher.js';
+import { parseGeometry } from '../../web/lib/geometry/parse_geometry.js';
+
+const repo = fileURLToPath(new URL('../..', import.meta.url));
+const text = (path: string): string => readFileSync(join(repo, path), 'utf8');
+
+describe('the background size ladder', () => {
+  it('starts with the requested size and follows the factors', () => {
+    const sizes = backgroundSizeLadder(0.1, 3, 0);
+    expect(sizes).toEqual([0.1, 0.1 * BACKGROUND_RETRY_FACTORS[0]!, 0.1 * BACKGROUND_RETRY_FACTORS[1]!, 0.1 * BACKGROUND_RETRY_FACTORS[2]!]);
+    expect(backgroundSizeLadder(0.1, 0, 0)).toEqual([0.1]);
+    expect(backgroundSizeLadder(0.1, 100, 0)).toHaveLength(BACKGROUND_RETRY_FACTORS.length + 1);
+  });
+
+  it('leaves out sizes below the floor', () => {
+    const sizes = backgroundSizeLadder(0.1, BACKGROUND_RETRY_FACTORS.length, 0.09);
+    expect(sizes[0]).toBe(0.1);
+    for (const s of sizes) expect(s).toBeGreaterThanOrEqual(0.09);
+    expect(sizes.length).toBe(1 + BACKGROUND_RETRY_FACTORS.filter((k) => k >= 0.9).length);
+  });
+
+  it('has distinct factors, none equal to 1', () => {
+    expect(new Set(BACKGROUND_RETRY_FACTORS).size).toBe(BACKGROUND_RETRY_FACTORS.length);
+    for (const k of BACKGROUND_RETRY_FACTORS) expect(Math.abs(k - 1)).toBeGreaterThan(0.01);
+  });
+
+  it('checks the retries option', () => {
+    expect(resolveRetries(undefined)).toBe(BACKGROUND_RETRY_FACTORS.length);
+    expect(resolveRetries(2)).toBe(2);
+    for (const bad of [-1, 1.5, Number.NaN]) expect(() => resolveRetries(bad)).toThrow(/retries must be a non-negative integer/);
+  });
+
+  it('retries internal failures only', () => {
+    expect(isRetriable(new InternalError('quad mesh: face refused'))).toBe(true);
+    expect(isRetriable(new Error('cross field: NaN'))).toBe(true);
+    expect(isRetriable(new InputError('option size'))).toBe(false);
+    expect(isRetriable(new GeometryError('syntax', 'bad'))).toBe(false);
+    expect(isRetriable(new WebAssembly.RuntimeError('unreachable'))).toBe(false);
+    const trapped = new InternalError('unreachable');
+    trapped.retriable = false;
+    expect(isRetriable(trapped)).toBe(false);
+  });
+});
+
+describe('retried runs', () => {
+  let mesher: Mesher;
+  beforeAll(async () => {
+    mesher = await createMesher();
+  });
+
+  it('the aerofoil: refused at the default size, meshed at the next sizes, and reported', () => {
+    const input = text('examples/aerofoil_3element.json');
+    const first = defaultBackgroundSize(parseGeometry(input));
+    const ladder = backgroundSizeLadder(first, BACKGROUND_RETRY_FACTORS.length, 0);
+    let refused: unknown;
+    try {
+      mesher.mesh(input, { retries: 0 });
+    } catch (e) {
+      refused = e;
+    }
+    expect(refused).toBeInstanceOf(InternalError);
+    expect((refused as InternalError).stage).toBe('quads');
+    expect((refused as InternalError).message).toMatch(/layout .* unrepaired defect/);
+    expect((refused as InternalError).partialReport?.retries).toEqual([]);
+
+    const r = mesher.mesh(input);
+    const n = r.report.retries.length;
+    expect(n).toBeGreaterThan(0);
+    r.report.retries.forEach((a, i) => expect(a.backgroundSize).toBeCloseTo(ladder[i]!, 12));
+    expect(r.report.retries[0]!.error).toBe((refused as InternalError).message);
+    expect(r.options.backgroundSize).toBeCloseTo(ladder[n]!, 12);
+    expect(r.report.options.backgroundSize).toBe(r.options.backgroundSize);
+    expect(r.report.warnings[0]).toMatch(new RegExp(`^meshed with background size .* after ${n} failed attempt`));
+    expect(r.report.quad.triangles).toBe(0);
+    expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
+  });
+
+  it("a run that fails at every size throws the first attempt's error and lists the others", () => {
+    const input = text('tests/data/unmeshable_multi_domain-s7-i346.json');
+    let error: unknown;
+    try {
+      mesher.mesh(input);
+    } catch (e) {
+      error = e;
+    }
+    expect(error).toBeInstanceOf(InternalError);
+    const e = error as InternalError;
+    expect(e.message).toMatch(/^quad mesh: .* \(also failed on 12 other background size\(s\): /);
+    expect(e.stage).toBe('quads');
+    expect(e.partialReport?.retries).toHaveLength(12);
+    expect(e.partialReport?.error?.message).toBe(e.message);
+    // The partial results are the first attempt's (the requested background size).
+    expect(e.partialReport?.options.backgroundSize).toBe(defaultBackgroundSize(parseGeometry(input)));
+  });
+
+  it('input errors are not retried', () => {
+    expect(() => mesher.mesh(text('examples/disk.json'), { size: -1 })).toThrow(InputError);
+    expect(() => mesher.mesh(text('examples/disk.json'), { retries: -2 })).toThrow(/retries/);
+  });
+});

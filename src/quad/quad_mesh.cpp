@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,6 +78,17 @@ std::string chordDeviation(const LayoutEdge& edge, int segments) {
   return m.str();
 }
 
+/// The total turn of a polyline's tangent (degrees, absolute turns summed).
+double polylineTurnDeg(const std::vector<Eigen::Vector2d>& p) {
+  double turn = 0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Eigen::Vector2d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+    if (a.squaredNorm() > 0 && b.squaredNorm() > 0)
+      turn += std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+  }
+  return turn * 180.0 / 3.14159265358979323846;
+}
+
 }  // namespace
 
 QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
@@ -95,6 +107,21 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   mesh.edgeSegments = intervals.edgeSegments;
   mesh.warnings = intervals.warnings;
   mesh.timingsMs.intervals = msSince(t);
+  if (options.maxCoarsening > 0)
+    for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+      const int n = intervals.edgeSegments[e];
+      const double target = intervals.edgeTarget[e];
+      if (n <= 0 || target < options.maxCoarsening || n * options.maxCoarsening >= target) continue;
+      const auto& p = layout.edges[e].polyline;
+      if (layout.edges[e].curve < 0 || polylineTurnDeg(p) <= 20.0) continue;
+      const Eigen::Vector2d mid = p[p.size() / 2];
+      std::ostringstream m;
+      m << "interval assignment: layout edge " << e << " near (" << mid.x() << ", " << mid.y() << ") gets " << n
+        << " segment(s) for " << target << " at the target size: the blocks it bounds cannot balance without quads "
+        << target / n << " times the size (more than " << options.maxCoarsening
+        << "), and its chords would cut across curve " << layout.edges[e].curve << "; the layout is refused";
+      throw std::runtime_error(m.str());
+    }
 
   // 2. Points on the edges, once, snapped onto the curves.
   t = Clock::now();

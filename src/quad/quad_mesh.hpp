@@ -29,6 +29,15 @@ struct QuadMeshOptions {
   std::vector<double> curveSizes;   ///< by input curve index; 0 or absent = unset
   std::vector<double> domainSizes;  ///< by domain index; 0 or absent = unset
   double sizeTolerance = 0.3;       ///< see IntervalAssignmentOptions
+  /// Refuse the layout (throw) when balancing makes the segments of a curved layout
+  /// edge (on a curve, turning by more than 20 degrees along it) more than this many
+  /// times longer than its target size: the mesh boundary then cuts across the curve
+  /// (fuzz arcs_splines-s7-i39: an arc of 29 target segments cut into 5, 0.5% of the
+  /// area lost). A caller can try another layout (the front end retries on another
+  /// background triangulation). A straight edge so coarsened is only a warning (the
+  /// quads along it are long, the mesh is still exact). Edges of fewer than this many
+  /// target segments are never refused. 0 disables the check.
+  double maxCoarsening = 4.0;
   int maxBranchNodes = 20000;
   SnapToCurves snapToCurves;        ///< optional, called once with every point on a curve
   SmoothingOptions smoothing;

@@ -110,6 +110,17 @@ describe('retried runs', () => {
     expect(e.partialReport?.options.backgroundSize).toBe(defaultBackgroundSize(parseGeometry(input)));
   });
 
+  it('a curved layout edge balanced to quads 5.8 times the size is refused, then retried', () => {
+    // Fuzz arcs_splines-s7-i39: before QuadMeshOptions::maxCoarsening it meshed with an
+    // arc of 29 target segments cut into 5 (0.5% of the area lost, flagged by the harness).
+    const input = text('tests/regressions/retried/arcs_splines-s7-i39.json');
+    expect(() => mesher.mesh(input, { retries: 0 })).toThrow(/gets 5 segment\(s\) for 29\.2.* chords would cut across curve/);
+    const r = mesher.mesh(input);
+    expect(r.report.retries.length).toBeGreaterThan(0);
+    expect(r.report.retries[0]!.error).toMatch(/cannot balance/);
+    expect(r.report.quad.inverted).toBe(0);
+  });
+
   it('input errors are not retried', () => {
     expect(() => mesher.mesh(text('examples/disk.json'), { size: -1 })).toThrow(InputError);
     expect(() => mesher.mesh(text('examples/disk.json'), { retries: -2 })).toThrow(/retries/);

@@ -302,6 +302,9 @@ struct LevelStats {
   int iterations = 0, linearSolves = 0, newtonSteps = 0, shiftedSteps = 0, paperSteps = 0;
   bool converged = false, cancelled = false;
   double finalMaxChange = 0;
+  /// In: the shift the level's first Newton step tries first. Out: the shift its
+  /// first successful Newton step took (unchanged when there was none).
+  double firstShift = 0;
 };
 
 /// The normalisation iteration on one level from w (unit rows), to `tolerance` or
@@ -314,7 +317,13 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
   const bool newton = method == Normalisation::Newton;
   TangentSystem ts(A);
   SaddleSystem saddle(A, b, options);
-  double nextShift = 0;  // Newton: the shift to try first (0 = plain Newton)
+  // Newton: the shift to try first (0 = plain Newton). A level started from a
+  // prolongated field is indefinite where the singular cores are not yet in place, and
+  // each failed attempt is a whole factorisation: a level starts at the shift the
+  // previous (coarser) level's start needed (measured on the quarter-circle rectangle:
+  // 3 failed factorisations at every level start, 0.25 worked on all three levels).
+  double nextShift = st.firstShift;
+  bool firstNewtonStep = true;
   Eigen::VectorXd r, lambda;
   double J = levelEnergy(A, b, w);
 
@@ -361,6 +370,10 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
           }
         }
         if (!stepFound) break;
+        if (firstNewtonStep) {
+          st.firstShift = mu;
+          firstNewtonStep = false;
+        }
         if (mu == 0) {
           kind = level == 0 ? "newton" : "coarse-newton";
           ++st.newtonSteps;
@@ -478,6 +491,7 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
   // same distance in few coarse triangles; each finer level starts from the
   // interpolated coarse field, with its singularities within about a coarse triangle
   // of their place, and needs a few steps.
+  double levelShift = 0;  // carried from one level's start to the next (LevelStats::firstShift)
   if (newton && options.multilevel && static_cast<int>(w.rows()) > options.coarsestUnknowns) {
     std::vector<CoarseLevel> levels;
     const SpMat* fineA = &A;
@@ -505,10 +519,12 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
       for (int l = static_cast<int>(levels.size()); l >= 1; --l) {
         const CoarseLevel& lvl = levels[static_cast<std::size_t>(l - 1)];
         LevelStats st;
+        st.firstShift = levelShift;
         runLevel(lvl.A, lvl.b, wc, options, Normalisation::Newton,
                  l == static_cast<int>(levels.size()) ? options.newtonWarmupPaperSteps : 0,
                  options.coarseTolerance, options.maxNewtonIterations, l, 0.0, iterationCounter, solveCounter,
                  st, nullptr);
+        levelShift = st.firstShift;
         res.coarseIterations += st.iterations;
         res.coarseLinearSolves += st.linearSolves;
         res.paperSteps += st.paperSteps;
@@ -541,6 +557,7 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
 
   if (!res.cancelled) {
     LevelStats st;
+    st.firstShift = levelShift;
     const int maxIterations = newton ? options.maxNewtonIterations : options.maxPaperIterations;
     runLevel(A, b, w, options, options.method, fineWarmup, options.tolerance, maxIterations, 0, offset,
              iterationCounter, solveCounter, st, &res.energyHistory);

@@ -90,8 +90,22 @@ double cornerScaledJacobian(const Eigen::Vector2d& prev, const Eigen::Vector2d& 
 }
 
 double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p) {
+  // The four edges and their lengths once (each edge is shared by two corners: four
+  // square roots instead of eight; the smoothers call this in their inner loops).
+  // Corner k between e_k = p[k+1] - p[k] and -e_{k-1}: cross(e_k, -e_{k-1}) =
+  // cross(e_{k-1}, e_k), the same value as cornerScaledJacobian.
+  std::array<Eigen::Vector2d, 4> e;
+  std::array<double, 4> len;
+  for (int k = 0; k < 4; ++k) {
+    e[k] = p[(k + 1) % 4] - p[k];
+    len[k] = e[k].norm();
+  }
   double sj = 1;
-  for (int k = 0; k < 4; ++k) sj = std::min(sj, cornerScaledJacobian(p[(k + 3) % 4], p[k], p[(k + 1) % 4]));
+  for (int k = 0; k < 4; ++k) {
+    const int prev = (k + 3) % 4;
+    const double l = len[k] * len[prev];
+    sj = std::min(sj, l > 0 ? cross(e[prev], e[k]) / l : 0.0);
+  }
   return sj;
 }
 

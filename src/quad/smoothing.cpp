@@ -307,17 +307,24 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
     }
     return std::pair<double, double>(m, s);
   };
+  // The scaled Jacobian of every quad, kept up to date as vertices move: a vertex's
+  // starting (min, sum) is then read, not recomputed (the trial positions are).
+  std::vector<double> cached(quads.size());
+  for (std::size_t q = 0; q < quads.size(); ++q) cached[q] = quadQuality(static_cast<int>(q));
   std::vector<char> active(nf, 1), nextActive(nf, 0);
   for (int sweep = 0; sweep < options.globalSweeps; ++sweep) {
     int moved = 0;
     std::fill(nextActive.begin(), nextActive.end(), 0);
     for (std::size_t k = 0; k < nf; ++k) {
       if (!active[k] || adj.neighbours[k].empty()) continue;
+      double m0 = 1, s0 = 0;
+      for (int q : adj.incident[k]) {
+        m0 = std::min(m0, cached[q]);
+        s0 += cached[q];
+      }
+      if (m0 >= options.globalBelowScaledJacobian) continue;
       const int v = freeVertices[k];
       const Eigen::Vector2d x0 = positions[v];
-      const std::pair<double, double> start = local(k);
-      const double m0 = start.first, s0 = start.second;
-      if (m0 >= options.globalBelowScaledJacobian) continue;
       double edge = 0;
       Eigen::Vector2d centroid(0, 0);
       for (int n : adj.neighbours[k]) {
@@ -327,36 +334,45 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
       edge /= adj.neighbours[k].size();
       centroid /= static_cast<double>(adj.neighbours[k].size());
       if (!(edge > 0)) continue;
-      const double eps = 1e-6 * edge;
-      Eigen::Vector2d grad;
-      for (int d = 0; d < 2; ++d) {
-        positions[v] = x0;
-        positions[v][d] += eps;
-        const double plus = local(k).second;
-        positions[v][d] -= 2 * eps;
-        const double minus = local(k).second;
-        grad[d] = (plus - minus) / (2 * eps);
-      }
-      positions[v] = x0;
       double bestS = s0 + options.globalTolerance;
       Eigen::Vector2d bestX = x0;
+      // Returns true when a step along `step` (halved up to globalLineSearchSteps times)
+      // keeps the minimum and raises the sum past the best so far.
       auto search = [&](const Eigen::Vector2d& step) {
         double t = 1;
+        bool found = false;
         for (int ls = 0; ls < options.globalLineSearchSteps; ++ls, t *= 0.5) {
           positions[v] = x0 + t * step;
           const std::pair<double, double> ms = local(k);
           if (ms.first >= m0 && ms.second > bestS) {
             bestS = ms.second;
             bestX = positions[v];
+            found = true;
             break;
           }
         }
         positions[v] = x0;
+        return found;
       };
-      search(centroid - x0);
-      if (grad.norm() > 0) search(0.25 * edge * grad.normalized());
+      // The centroid of the neighbours first (a Laplacian step: cheap, and where the
+      // grid is smooth all it takes); the gradient of the sum only where it fails.
+      if (!search(centroid - x0)) {
+        const double eps = 1e-6 * edge;
+        Eigen::Vector2d grad;
+        for (int d = 0; d < 2; ++d) {
+          positions[v] = x0;
+          positions[v][d] += eps;
+          const double plus = local(k).second;
+          positions[v][d] -= 2 * eps;
+          const double minus = local(k).second;
+          grad[d] = (plus - minus) / (2 * eps);
+        }
+        positions[v] = x0;
+        if (grad.norm() > 0) search(0.25 * edge * grad.normalized());
+      }
       if (bestX != x0) {
         positions[v] = bestX;
+        for (int q : adj.incident[k]) cached[q] = quadQuality(q);
         ++moved;
         ++result.moves;
         nextActive[k] = 1;

@@ -14,7 +14,13 @@ CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOpt
   const BoundaryConditions bc = boundaryConditions(mesh, options.boundary);
   const Eigen::SparseMatrix<double> K = cotangentLaplacian(mesh);
   const ReducedSystem sys = reduceToFreeVertices(K, bc);
-  const LinearFieldResult lin = linearField(sys, bc, options.linear);
+  // One algebraic hierarchy for the linear step's multigrid (large meshes) and the
+  // normalisation (coarse-to-fine Newton, multigrid on large levels).
+  const bool linearMultigrid = chosenLinearSolver(options.linear, sys.Kff) == LinearSolver::Multigrid;
+  std::vector<CoarseLevel> hierarchy;
+  if (linearMultigrid || needsHierarchy(options.normalisation, sys.Kff))
+    hierarchy = coarseHierarchy(sys.Kff, coarseningOptions(options.normalisation));
+  const LinearFieldResult lin = linearField(sys, bc, options.linear, &hierarchy);
   const auto t1 = Clock::now();
 
   res.linearField = lin.field;
@@ -22,7 +28,7 @@ CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOpt
   res.freeCorners = bc.freeCorners;
   res.dirichletVertices = mesh.vertexCount() - static_cast<int>(sys.freeVertices.size());
 
-  NormalisationResult norm = normaliseField(K, sys, lin.field, options.normalisation);
+  NormalisationResult norm = normaliseField(K, sys, lin.field, options.normalisation, &hierarchy);
   const auto t2 = Clock::now();
 
   res.field = std::move(norm.field);
@@ -42,8 +48,9 @@ CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOpt
   res.energyHistory = std::move(norm.energyHistory);
   for (int v = 0; v < mesh.vertexCount(); ++v)
     res.maxNormDeviation = std::max(res.maxNormDeviation, std::abs(res.field.row(v).norm() - 1.0));
-  res.solver = std::string(normalisationName(options.normalisation.method)) + "+" +
-               linearSolverName(options.linear.solver);
+  res.solver = std::string(normalisationName(options.normalisation.method)) + "+" + linearSolverName(lin.solver);
+  if (norm.iterativeFineLevel && lin.solver != LinearSolver::Multigrid) res.solver += "+CG+multigrid";
+  res.cgIterations = lin.cgIterations + norm.cgIterations;
   if (options.normalisation.method == Normalisation::PaperLagrange)
     res.solver += options.normalisation.saddleSolver == SaddleSolver::SparseLU ? "+SparseLU" : "+MINRES";
   res.secondsLinear = std::chrono::duration<double>(t1 - t0).count();

@@ -36,6 +36,7 @@ struct CrossFieldResult {
   int newtonSteps = 0, shiftedSteps = 0, paperSteps = 0;
   int fineIterations = 0, coarseIterations = 0;  ///< iterations = their sum
   int coarseLinearSolves = 0;                    ///< part of linearSolves, on coarse levels
+  int cgIterations = 0;  ///< conjugate gradient iterations, linear step and normalisation (large meshes)
   std::vector<int> levelUnknowns;                ///< Newton hierarchy, finest first
   int dirichletVertices = 0;
   std::vector<int> freeCorners;  ///< constrained vertices left free (no direction)

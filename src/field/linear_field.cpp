@@ -6,12 +6,16 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
+#include "field/conjugate_gradient.hpp"
+
 namespace crossquad {
 
 const char* linearSolverName(LinearSolver s) {
   switch (s) {
+    case LinearSolver::Auto: return "auto";
     case LinearSolver::SimplicialLDLT: return "SimplicialLDLT";
     case LinearSolver::ConjugateGradient: return "ConjugateGradient+IncompleteCholesky";
+    case LinearSolver::Multigrid: return "CG+multigrid";
   }
   return "?";
 }
@@ -45,13 +49,35 @@ ReducedSystem reduceToFreeVertices(const Eigen::SparseMatrix<double>& K,
   return sys;
 }
 
+LinearSolver chosenLinearSolver(const LinearFieldOptions& options, const Eigen::SparseMatrix<double>& Kff) {
+  if (options.solver != LinearSolver::Auto) return options.solver;
+  return Kff.nonZeros() > options.iterativeAboveNonZeros ? LinearSolver::Multigrid : LinearSolver::SimplicialLDLT;
+}
+
 LinearFieldResult linearField(const ReducedSystem& sys, const BoundaryConditions& bc,
-                              const LinearFieldOptions& options) {
+                              const LinearFieldOptions& options, const std::vector<CoarseLevel>* hierarchy) {
   LinearFieldResult out;
+  out.solver = chosenLinearSolver(options, sys.Kff);
   Eigen::MatrixX2d x;
   if (sys.freeVertices.empty()) {
     x.resize(0, 2);
-  } else if (options.solver == LinearSolver::SimplicialLDLT) {
+  } else if (out.solver == LinearSolver::Multigrid) {
+    std::vector<CoarseLevel> own;
+    if (!hierarchy) own = coarseHierarchy(sys.Kff);
+    const MultigridPreconditioner mg(sys.Kff, hierarchy ? *hierarchy : own);
+    x = Eigen::MatrixX2d::Zero(sys.rhs.rows(), 2);
+    for (int c = 0; c < 2; ++c) {
+      Eigen::VectorXd xc = Eigen::VectorXd::Zero(sys.rhs.rows());
+      const ConjugateGradientResult r = conjugateGradient(
+          [&](const Eigen::VectorXd& v) { return Eigen::VectorXd(sys.Kff * v); },
+          [&](const Eigen::VectorXd& v) { return mg.apply(v); }, sys.rhs.col(c), xc, options.cgTolerance,
+          options.cgMaxIterations);
+      out.cgIterations += r.iterations;
+      if (!r.converged)
+        throw std::runtime_error("cross field: conjugate gradients (multigrid) did not converge in the linear step");
+      x.col(c) = xc;
+    }
+  } else if (out.solver == LinearSolver::SimplicialLDLT) {
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(sys.Kff);
     if (ldlt.info() != Eigen::Success)
       throw std::runtime_error("cross field: the Laplace matrix could not be factorised");

@@ -10,19 +10,28 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "field/algebraic_coarsening.hpp"
 #include "field/boundary_conditions.hpp"
+#include "field/multigrid_preconditioner.hpp"
 
 namespace crossquad {
 
 /// How the SPD reduced system K_FF x = b is solved.
 enum class LinearSolver {
-  /// Sparse Cholesky (Eigen::SimplicialLDLT, AMD ordering). The default: measured
-  /// faster than IC-preconditioned CG for the two right-hand sides at every size in
-  /// bench/native/field_bench.cpp, and the normalisation reuses its pattern.
+  /// The default: SimplicialLDLT up to LinearFieldOptions::iterativeAboveNonZeros
+  /// non-zeros of K_FF, Multigrid above.
+  Auto,
+  /// Sparse Cholesky (Eigen::SimplicialLDLT, AMD ordering). Measured faster than
+  /// IC-preconditioned CG for the two right-hand sides at every size, and faster than
+  /// CG + multigrid below about 40,000 unknowns (bench/native/field_bench.cpp).
   SimplicialLDLT,
   /// Conjugate gradients with an incomplete Cholesky preconditioner (the paper's
   /// choice, section 2.3).
   ConjugateGradient,
+  /// Conjugate gradients preconditioned by an algebraic multigrid V-cycle
+  /// (multigrid_preconditioner.hpp): about 13 iterations per component whatever the
+  /// size, where the factorisation grows like n^1.4-1.8.
+  Multigrid,
 };
 
 const char* linearSolverName(LinearSolver s);
@@ -39,19 +48,26 @@ ReducedSystem reduceToFreeVertices(const Eigen::SparseMatrix<double>& K,
                                    const BoundaryConditions& bc);
 
 struct LinearFieldOptions {
-  LinearSolver solver = LinearSolver::SimplicialLDLT;
-  double cgTolerance = 1e-12;  ///< relative residual, ConjugateGradient only
+  LinearSolver solver = LinearSolver::Auto;
+  long iterativeAboveNonZeros = kIterativeAboveNonZeros;  ///< Auto's switch
+  double cgTolerance = 1e-12;  ///< relative residual, ConjugateGradient and Multigrid
   int cgMaxIterations = 10000;
 };
 
 struct LinearFieldResult {
   Eigen::MatrixX2d field;  ///< n by 2, Dirichlet values on constrained vertices
   int cgIterations = 0;    ///< summed over both components (CG only)
+  LinearSolver solver = LinearSolver::SimplicialLDLT;  ///< the one used (Auto resolved)
 };
 
+/// The solver `options` ask for on K_FF (Auto resolved).
+LinearSolver chosenLinearSolver(const LinearFieldOptions& options, const Eigen::SparseMatrix<double>& Kff);
+
 /// Throws std::runtime_error("cross field: ...") if the solve fails or gives NaN.
+/// `hierarchy`: the levels below system.Kff for Multigrid (built here when null).
 LinearFieldResult linearField(const ReducedSystem& system, const BoundaryConditions& bc,
-                              const LinearFieldOptions& options = {});
+                              const LinearFieldOptions& options = {},
+                              const std::vector<CoarseLevel>* hierarchy = nullptr);
 
 /// u^T K u summed over both components: the P1 Dirichlet energy J.
 double dirichletEnergy(const Eigen::SparseMatrix<double>& K, const Eigen::MatrixX2d& u);

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <unsupported/Eigen/IterativeSolvers>
 
+#include "field/algebraic_coarsening.hpp"
+#include "field/conjugate_gradient.hpp"
+#include "field/multigrid_preconditioner.hpp"
 #include "field/representation_vector.hpp"
 
 namespace crossquad {
@@ -30,11 +34,17 @@ void checkFinite(const Eigen::MatrixXd& m, const char* what) {
 }
 
 /// M = T^T K_FF T, i.e. M_pq = K_pq (v_p . v_q), on the fixed pattern of K_FF, with
-/// an optional diagonal added; one symbolic analysis, one numeric factorisation per
-/// call of factorize().
+/// an optional diagonal added, and its solves: direct (one symbolic analysis, one LDLT
+/// per solve; the pivots say whether M is positive definite) or, given a multigrid
+/// preconditioner of K_FF, conjugate gradients (a direction of non-positive curvature
+/// says it is not). Where the field is smooth v_p . v_q is close to 1 and M close to
+/// K_FF, so K_FF's V-cycle preconditions M well.
 class TangentSystem {
  public:
-  explicit TangentSystem(const SpMat& Kff) : Kff_(Kff), M_(Kff) {
+  enum class Outcome { Solved, NotPositiveDefinite };
+
+  TangentSystem(const SpMat& Kff, const MultigridPreconditioner* multigrid, const NormalisationOptions& options)
+      : Kff_(Kff), M_(Kff), multigrid_(multigrid), options_(options) {
     M_.makeCompressed();
     diagonalPosition_.assign(static_cast<std::size_t>(M_.cols()), -1);
     for (int col = 0; col < M_.outerSize(); ++col)
@@ -42,7 +52,7 @@ class TangentSystem {
         if (M_.innerIndexPtr()[k] == col) diagonalPosition_[col] = k;
     for (Eigen::Index p : diagonalPosition_)
       if (p < 0) throw std::runtime_error("cross field: a free vertex has no stiffness");
-    ldlt_.analyzePattern(M_);
+    if (!multigrid_) ldlt_.analyzePattern(M_);
   }
 
   /// vf: f by 2, the free vectors.
@@ -59,23 +69,41 @@ class TangentSystem {
     for (std::size_t p = 0; p < diagonalPosition_.size(); ++p)
       M_.valuePtr()[diagonalPosition_[p]] += d[static_cast<Eigen::Index>(p)];
   }
-  /// False when the factorisation broke down (zero pivot).
-  bool factorize() {
-    ldlt_.factorize(M_);
-    return ldlt_.info() == Eigen::Success;
+
+  /// x = M^-1 b when M is positive definite. Direct: NotPositiveDefinite when an LDLT
+  /// pivot is not positive (relative to the largest; Sylvester: the pivots have the
+  /// inertia of M) or the factorisation breaks down. Iterative: when CG meets a
+  /// direction of non-positive curvature, or does not converge (an ill-conditioned
+  /// shift; the caller shifts further).
+  /// checkPivots false: M is known to be positive definite (the paper step's T^T K T),
+  /// only a breakdown counts.
+  Outcome solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, bool checkPivots = true) {
+    if (!multigrid_) {
+      ldlt_.factorize(M_);
+      if (ldlt_.info() != Eigen::Success) return Outcome::NotPositiveDefinite;
+      const Eigen::VectorXd& D = ldlt_.vectorD();
+      if (checkPivots && D.size() > 0 && !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff()))
+        return Outcome::NotPositiveDefinite;
+      x = ldlt_.solve(b);
+      return Outcome::Solved;
+    }
+    x = Eigen::VectorXd::Zero(b.size());
+    const ConjugateGradientResult r = conjugateGradient(
+        [this](const Eigen::VectorXd& v) { return Eigen::VectorXd(M_ * v); },
+        [this](const Eigen::VectorXd& v) { return multigrid_->apply(v); }, b, x, options_.iterativeTolerance,
+        options_.iterativeMaxIterations);
+    cgIterations += r.iterations;
+    return r.converged && !r.negativeCurvature ? Outcome::Solved : Outcome::NotPositiveDefinite;
   }
-  /// All LDLT pivots positive (relative to the largest): the matrix is positive
-  /// definite. (Sylvester: the pivots of a symmetric LDLT have the inertia of M.)
-  bool positiveDefinite() const {
-    const Eigen::VectorXd& D = ldlt_.vectorD();
-    return D.size() == 0 || D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff();
-  }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return ldlt_.solve(b); }
+
+  int cgIterations = 0;  ///< summed over the iterative solves
 
  private:
   const SpMat& Kff_;
   SpMat M_;
   std::vector<Eigen::Index> diagonalPosition_;
+  const MultigridPreconditioner* multigrid_;
+  const NormalisationOptions& options_;
   Eigen::SimplicialLDLT<SpMat> ldlt_;
 };
 
@@ -175,8 +203,9 @@ void gradientAndMultiplier(const SpMat& A, const Eigen::MatrixX2d& b, const Eige
 /// The paper's step in tangent form, unnormalised: w + s perp(w).
 Eigen::MatrixX2d tangentStep(TangentSystem& ts, const Eigen::MatrixX2d& w, const Eigen::VectorXd& r) {
   ts.setTangent(w);
-  if (!ts.factorize()) throw std::runtime_error("cross field: T^T K T could not be factorised");
-  const Eigen::VectorXd s = ts.solve(-r);
+  Eigen::VectorXd s;
+  if (ts.solve(-r, s, false) != TangentSystem::Outcome::Solved)
+    throw std::runtime_error("cross field: T^T K T could not be solved (factorisation or CG failed)");
   checkFinite(s, "the paper step");
   Eigen::MatrixX2d out = w;
   for (Eigen::Index i = 0; i < w.rows(); ++i) {
@@ -205,101 +234,8 @@ Eigen::MatrixX2d rotated(const Eigen::MatrixX2d& w, const Eigen::VectorXd& delta
   return out;
 }
 
-/// One level of the coarse-to-fine hierarchy: the Galerkin problem A_c = P^T A P,
-/// b_c = P^T b on a maximal independent set C of the graph of A (C/F splitting: the
-/// rows of P for C points are the identity, an F point interpolates its C neighbours
-/// with weights max(-A_ij, 0), normalised). In 2D a maximal independent set keeps
-/// about a quarter of the unknowns: one level doubles the mesh spacing.
-struct CoarseLevel {
-  SpMat P;                  ///< fine by coarse
-  SpMat A;                  ///< coarse by coarse
-  Eigen::MatrixX2d b;       ///< coarse by 2
-  std::vector<int> coarse;  ///< coarse index -> fine index
-};
-
-/// A with the off-diagonal entries smaller than `drop` times the smaller diagonal of
-/// their row and column removed and added to both diagonals (row sums kept: a
-/// constant field keeps its energy). Keeps the Galerkin operators of the hierarchy
-/// about as sparse as a mesh Laplacian, and their factorisations cheap.
-SpMat sparsified(const SpMat& A, double drop) {
-  const Eigen::VectorXd d = A.diagonal();
-  Eigen::VectorXd extra = Eigen::VectorXd::Zero(A.rows());
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<std::size_t>(A.nonZeros()));
-  for (int col = 0; col < A.outerSize(); ++col)
-    for (SpMat::InnerIterator it(A, col); it; ++it) {
-      const Eigen::Index i = it.row(), j = it.col();
-      if (i == j) continue;
-      if (std::abs(it.value()) < drop * std::min(d[i], d[j])) extra[i] += it.value();
-      else t.emplace_back(static_cast<int>(i), static_cast<int>(j), it.value());
-    }
-  for (Eigen::Index i = 0; i < A.rows(); ++i) t.emplace_back(static_cast<int>(i), static_cast<int>(i), d[i] + extra[i]);
-  SpMat out(A.rows(), A.cols());
-  out.setFromTriplets(t.begin(), t.end());
-  out.makeCompressed();
-  return out;
-}
-
-CoarseLevel coarsen(const SpMat& A, const Eigen::MatrixX2d& b, double smoothing) {
-  const int f = static_cast<int>(A.rows());
-  CoarseLevel lvl;
-  std::vector<int> state(static_cast<std::size_t>(f), 0);  // 0 undecided, 1 C, 2 F
-  std::vector<int> coarseIndex(static_cast<std::size_t>(f), -1);
-  for (int i = 0; i < f; ++i) {
-    if (state[i] != 0) continue;
-    state[i] = 1;
-    coarseIndex[i] = static_cast<int>(lvl.coarse.size());
-    lvl.coarse.push_back(i);
-    // Strong connections only (classical AMG: -a_ij >= 0.25 max_k -a_ik), so that a
-    // Galerkin operator's long weak couplings do not over-coarsen the next level.
-    double strongest = 0;
-    for (SpMat::InnerIterator it(A, i); it; ++it)
-      if (it.row() != i) strongest = std::max(strongest, -it.value());
-    for (SpMat::InnerIterator it(A, i); it; ++it)
-      if (it.row() != i && state[it.row()] == 0 && -it.value() >= 0.25 * strongest) state[it.row()] = 2;
-  }
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<std::size_t>(A.nonZeros()));
-  std::vector<std::pair<int, double>> weights;
-  for (int i = 0; i < f; ++i) {
-    if (state[i] == 1) {
-      t.emplace_back(i, coarseIndex[i], 1.0);
-      continue;
-    }
-    weights.clear();
-    double sum = 0;
-    for (SpMat::InnerIterator it(A, i); it; ++it) {
-      const int j = static_cast<int>(it.row());
-      if (j == i || state[j] != 1) continue;
-      const double w = std::max(-it.value(), 0.0);
-      weights.emplace_back(coarseIndex[j], w);
-      sum += w;
-    }
-    // Maximality: an F point has a C neighbour. Positive couplings only (A is an
-    // M-matrix but for non-Delaunay edges): equal weights if none is negative.
-    for (const auto& [j, w] : weights)
-      t.emplace_back(i, j, sum > 0 ? w / sum : 1.0 / static_cast<double>(weights.size()));
-  }
-  const int c = static_cast<int>(lvl.coarse.size());
-  lvl.P.resize(f, c);
-  lvl.P.setFromTriplets(t.begin(), t.end());
-  lvl.P.makeCompressed();
-  if (smoothing > 0) {
-    // Smoothed prolongation (one damped Jacobi sweep): P <- (I - w D^-1 A) P.
-    Eigen::VectorXd invD = A.diagonal().cwiseInverse();
-    SpMat DA = invD.asDiagonal() * A;
-    SpMat S = DA * lvl.P;
-    lvl.P = (lvl.P - smoothing * S).pruned(1e-12);
-    lvl.P.makeCompressed();
-  }
-  const SpMat Pt = lvl.P.transpose();
-  lvl.A = sparsified(SpMat(Pt * A * lvl.P), 0.02);
-  lvl.b = Pt * b;
-  return lvl;
-}
-
 struct LevelStats {
-  int iterations = 0, linearSolves = 0, newtonSteps = 0, shiftedSteps = 0, paperSteps = 0;
+  int iterations = 0, linearSolves = 0, newtonSteps = 0, shiftedSteps = 0, paperSteps = 0, cgIterations = 0;
   bool converged = false, cancelled = false;
   double finalMaxChange = 0;
   /// In: the shift the level's first Newton step tries first. Out: the shift its
@@ -313,9 +249,14 @@ struct LevelStats {
 void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, const NormalisationOptions& options,
               Normalisation method, int warmupPaperSteps, double tolerance, int maxIterations, int level,
               double energyOffset, int& iterationCounter, int& solveCounter, LevelStats& st,
-              std::vector<double>* history) {
+              std::vector<double>* history, const MultigridPreconditioner* multigrid) {
   const bool newton = method == Normalisation::Newton;
-  TangentSystem ts(A);
+  TangentSystem ts(A, multigrid, options);
+  struct CountCg {  // the CG iterations of this level, however it returns
+    LevelStats& st;
+    const TangentSystem& ts;
+    ~CountCg() { st.cgIterations = ts.cgIterations; }
+  } countCg{st, ts};
   SaddleSystem saddle(A, b, options);
   // Newton: the shift to try first (0 = plain Newton). A level started from a
   // prolongated field is indefinite where the singular cores are not yet in place, and
@@ -348,12 +289,12 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
         ts.addDiagonal(-lambda + mu * lambdaPlus);
         ++st.linearSolves;
         ++solveCounter;
-        if (!ts.factorize() || !ts.positiveDefinite()) {
+        Eigen::VectorXd delta;
+        if (ts.solve(-r, delta) != TangentSystem::Outcome::Solved) {
           if (mu >= 1) break;
           mu = mu == 0 ? options.firstShift : std::min(1.0, 2 * mu);
           continue;
         }
-        Eigen::VectorXd delta = ts.solve(-r);
         checkFinite(delta, "the Newton step");
         const double largest = delta.cwiseAbs().maxCoeff();
         if (largest > options.maxStepAngle) delta *= options.maxStepAngle / largest;
@@ -436,7 +377,7 @@ Eigen::MatrixX2d paperStep(const SpMat& K, const ReducedSystem& sys, const Eigen
     SaddleSystem saddle(sys.Kff, sys.rhs, options);
     wf = saddle.solve(vf);
   } else {
-    TangentSystem ts(sys.Kff);
+    TangentSystem ts(sys.Kff, nullptr, options);
     Eigen::VectorXd r, lambda;
     gradientAndMultiplier(sys.Kff, sys.rhs, vf, r, lambda);
     wf = tangentStep(ts, vf, r);
@@ -447,9 +388,26 @@ Eigen::MatrixX2d paperStep(const SpMat& K, const ReducedSystem& sys, const Eigen
   return out;
 }
 
+CoarseningOptions coarseningOptions(const NormalisationOptions& options) {
+  CoarseningOptions co;
+  co.coarsestUnknowns = options.coarsestUnknowns;
+  co.maxLevels = options.maxLevels;
+  co.prolongationSmoothing = options.prolongationSmoothing;
+  co.dropCoupling = options.dropCoupling;
+  return co;
+}
+
+bool needsHierarchy(const NormalisationOptions& options, const SpMat& Kff) {
+  if (Kff.rows() <= options.coarsestUnknowns) return false;
+  const bool multilevel = options.method == Normalisation::Newton && options.multilevel;
+  const bool iterative = options.method != Normalisation::PaperLagrange && Kff.nonZeros() > options.iterativeAboveNonZeros;
+  return multilevel || iterative;
+}
+
 NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
                                    const Eigen::MatrixX2d& linear,
-                                   const NormalisationOptions& options) {
+                                   const NormalisationOptions& options,
+                                   const std::vector<CoarseLevel>* hierarchy) {
   NormalisationResult res;
   Eigen::MatrixX2d u = linear;
 
@@ -491,19 +449,31 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
   // same distance in few coarse triangles; each finer level starts from the
   // interpolated coarse field, with its singularities within about a coarse triangle
   // of their place, and needs a few steps.
+  // The levels below the background mesh: for the coarse-to-fine Newton and for the
+  // multigrid preconditioners of the levels solved iteratively (more than
+  // iterativeAboveNonZeros non-zeros).
+  std::vector<CoarseLevel> ownLevels;
+  if (!hierarchy && needsHierarchy(options, A)) ownLevels = coarseHierarchy(A, coarseningOptions(options));
+  const std::vector<CoarseLevel>& levels = hierarchy ? *hierarchy : ownLevels;
+  // multigrid(l): the V-cycle of level l (0 = the background mesh), or null for a
+  // direct solve there.
+  std::vector<std::unique_ptr<MultigridPreconditioner>> multigrids(levels.size() + 1);
+  const bool iterativeMethod = options.method != Normalisation::PaperLagrange;
+  auto multigrid = [&](std::size_t l) -> const MultigridPreconditioner* {
+    const SpMat& M = l == 0 ? A : levels[l - 1].A;
+    if (!iterativeMethod || l >= levels.size() || M.nonZeros() <= options.iterativeAboveNonZeros) return nullptr;
+    if (!multigrids[l]) multigrids[l] = std::make_unique<MultigridPreconditioner>(M, levels, l);
+    return multigrids[l].get();
+  };
+
   double levelShift = 0;  // carried from one level's start to the next (LevelStats::firstShift)
   if (newton && options.multilevel && static_cast<int>(w.rows()) > options.coarsestUnknowns) {
-    std::vector<CoarseLevel> levels;
-    const SpMat* fineA = &A;
-    const Eigen::MatrixX2d* fineB = &b;
-    while (static_cast<int>(levels.size()) < options.maxLevels) {
-      CoarseLevel lvl = coarsen(*fineA, *fineB, options.prolongationSmoothing);
-      if (lvl.A.rows() < 2 || lvl.A.rows() > 0.7 * static_cast<double>(fineA->rows())) break;
-      levels.push_back(std::move(lvl));
-      res.levelUnknowns.push_back(static_cast<int>(levels.back().A.rows()));
-      fineA = &levels.back().A;
-      fineB = &levels.back().b;
-      if (levels.back().A.rows() <= options.coarsestUnknowns) break;
+    // b_l = P_l^T b_{l-1}: the Galerkin right-hand sides.
+    std::vector<Eigen::MatrixX2d> levelB;
+    for (const CoarseLevel& lvl : levels) {
+      Eigen::MatrixX2d coarseB = lvl.P.transpose() * (levelB.empty() ? b : levelB.back());
+      levelB.push_back(std::move(coarseB));
+      res.levelUnknowns.push_back(static_cast<int>(lvl.A.rows()));
     }
     if (!levels.empty()) {
       // Injection of the normalised linear field down to the coarsest level (a C point
@@ -520,10 +490,11 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
         const CoarseLevel& lvl = levels[static_cast<std::size_t>(l - 1)];
         LevelStats st;
         st.firstShift = levelShift;
-        runLevel(lvl.A, lvl.b, wc, options, Normalisation::Newton,
+        runLevel(lvl.A, levelB[static_cast<std::size_t>(l - 1)], wc, options, Normalisation::Newton,
                  l == static_cast<int>(levels.size()) ? options.newtonWarmupPaperSteps : 0,
                  options.coarseTolerance, options.maxNewtonIterations, l, 0.0, iterationCounter, solveCounter,
-                 st, nullptr);
+                 st, nullptr, multigrid(static_cast<std::size_t>(l)));
+        res.cgIterations += st.cgIterations;
         levelShift = st.firstShift;
         res.coarseIterations += st.iterations;
         res.coarseLinearSolves += st.linearSolves;
@@ -560,7 +531,9 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
     st.firstShift = levelShift;
     const int maxIterations = newton ? options.maxNewtonIterations : options.maxPaperIterations;
     runLevel(A, b, w, options, options.method, fineWarmup, options.tolerance, maxIterations, 0, offset,
-             iterationCounter, solveCounter, st, &res.energyHistory);
+             iterationCounter, solveCounter, st, &res.energyHistory, multigrid(0));
+    res.cgIterations += st.cgIterations;
+    res.iterativeFineLevel = multigrid(0) != nullptr;
     res.fineIterations = st.iterations;
     res.paperSteps += st.paperSteps;
     res.newtonSteps += st.newtonSteps;

@@ -10,7 +10,9 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "field/algebraic_coarsening.hpp"
 #include "field/linear_field.hpp"
+#include "field/multigrid_preconditioner.hpp"
 
 namespace crossquad {
 
@@ -84,11 +86,21 @@ struct NormalisationOptions {
   /// like 1 / h (measured: the disk at the default size, 4567 vertices, hits the bound
   /// of 200 iterations).
   bool multilevel = true;
+  /// A level whose matrix has more non-zeros than this (the background mesh or a
+  /// coarse level) is solved by conjugate gradients preconditioned by a multigrid
+  /// V-cycle of its matrix (multigrid_preconditioner.hpp) instead of a sparse LDLT per
+  /// step: the factorisation grows like n^1.4-1.8 on these meshes, the V-cycle like n
+  /// (bench/native/field_bench.cpp). Below it LDLT is faster. Not for PaperLagrange.
+  long iterativeAboveNonZeros = kIterativeAboveNonZeros;
+  double iterativeTolerance = 1e-8;  ///< relative residual of those CG solves
+  int iterativeMaxIterations = 500;  ///< per solve; past it the system counts as indefinite
   /// Stop coarsening at or below this many unknowns (no hierarchy below it).
   int coarsestUnknowns = 400;
   int maxLevels = 12;
   /// Damping of the Jacobi sweep smoothing the interpolation (0: plain interpolation).
   double prolongationSmoothing = 2.0 / 3;
+  /// CoarseningOptions::dropCoupling of the hierarchy.
+  double dropCoupling = 0.02;
   /// Coarse levels stop when the largest change is below this (the singularities are
   /// in place to well within a coarse triangle; the finest level does the rest).
   double coarseTolerance = 1e-4;
@@ -112,6 +124,8 @@ struct NormalisationResult {
   int shiftedSteps = 0;            ///< Newton: steps with a shifted Hessian
   int paperSteps = 0;              ///< paper steps (all of them for the paper modes)
   int zeroVectorsReplaced = 0;
+  int cgIterations = 0;            ///< conjugate gradient iterations (levels solved iteratively)
+  bool iterativeFineLevel = false; ///< the background mesh level was solved by CG + multigrid
   bool converged = false;
   bool cancelled = false;
   double finalMaxChange = 0;
@@ -122,10 +136,20 @@ struct NormalisationResult {
 
 /// Runs the chosen method from `linear` (the field of linearField). Throws
 /// std::runtime_error("cross field: ...") on a failed factorisation or NaN.
+/// `hierarchy`: the levels below system.Kff built with coarseningOptions(options)
+/// (computeCrossField shares them with the linear step); built here when null and
+/// needsHierarchy.
 NormalisationResult normaliseField(const Eigen::SparseMatrix<double>& K,
                                    const ReducedSystem& system,
                                    const Eigen::MatrixX2d& linear,
-                                   const NormalisationOptions& options = {});
+                                   const NormalisationOptions& options = {},
+                                   const std::vector<CoarseLevel>* hierarchy = nullptr);
+
+/// The coarsening options of the hierarchy the normalisation uses.
+CoarseningOptions coarseningOptions(const NormalisationOptions& options);
+
+/// Whether normaliseField uses a hierarchy below Kff.
+bool needsHierarchy(const NormalisationOptions& options, const Eigen::SparseMatrix<double>& Kff);
 
 /// One step of the paper's iteration from the field v (unit at free vertices),
 /// before the final normalisation: the minimiser of J under v_new(p) . v(p) = 1, by

@@ -156,6 +156,10 @@ async function main() {
     const { default: create } = await import(pathToFileURL(join(root, 'build-wasm', 'crossquad.mjs')).href);
     module = await create();
   }
+  // The first solves of a fresh module run before the engine has optimised its code
+  // (V8 tiers WebAssembly up while it runs): one untimed solve per example first, so
+  // the smallest mesh does not time the compiler.
+  const warmedUp = new Set();
   const rows = [];
   for (const example of o.examples)
     for (const refine of o.refine) {
@@ -166,6 +170,10 @@ async function main() {
         if (method === 'paper-tangent' && triangles !== null && triangles > o.paperMaxTriangles) continue;
         const native = runNative(o, file, method);
         if (method === 'paper-tangent' && native.triangles > o.paperMaxTriangles) continue;
+        if (module && !warmedUp.has(example)) {
+          runWasm(module, mesh, 'newton');
+          warmedUp.add(example);
+        }
         const wasm = module ? runWasm(module, mesh, method) : null;
         const row = { example, refine, method, vertices: native.vertices, triangles: native.triangles, native, wasm };
         rows.push(row);

@@ -14,13 +14,13 @@ CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOpt
   const BoundaryConditions bc = boundaryConditions(mesh, options.boundary);
   const Eigen::SparseMatrix<double> K = cotangentLaplacian(mesh);
   const ReducedSystem sys = reduceToFreeVertices(K, bc);
-  // One algebraic hierarchy for the linear step's multigrid (large meshes) and the
-  // normalisation (coarse-to-fine Newton, multigrid on large levels).
+  // The linear step on a large mesh runs CG + multigrid: its algebraic hierarchy is
+  // then built here (part of the linear step's time) and handed on to the
+  // normalisation, which otherwise builds its own (coarse-to-fine Newton).
   const bool linearMultigrid = chosenLinearSolver(options.linear, sys.Kff) == LinearSolver::Multigrid;
   std::vector<CoarseLevel> hierarchy;
-  if (linearMultigrid || needsHierarchy(options.normalisation, sys.Kff))
-    hierarchy = coarseHierarchy(sys.Kff, coarseningOptions(options.normalisation));
-  const LinearFieldResult lin = linearField(sys, bc, options.linear, &hierarchy);
+  if (linearMultigrid) hierarchy = coarseHierarchy(sys.Kff, coarseningOptions(options.normalisation));
+  const LinearFieldResult lin = linearField(sys, bc, options.linear, linearMultigrid ? &hierarchy : nullptr);
   const auto t1 = Clock::now();
 
   res.linearField = lin.field;
@@ -28,7 +28,8 @@ CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOpt
   res.freeCorners = bc.freeCorners;
   res.dirichletVertices = mesh.vertexCount() - static_cast<int>(sys.freeVertices.size());
 
-  NormalisationResult norm = normaliseField(K, sys, lin.field, options.normalisation, &hierarchy);
+  NormalisationResult norm =
+      normaliseField(K, sys, lin.field, options.normalisation, linearMultigrid ? &hierarchy : nullptr);
   const auto t2 = Clock::now();
 
   res.field = std::move(norm.field);

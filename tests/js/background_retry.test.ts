@@ -12,6 +12,8 @@ import {
   backgroundSizeLadder,
   isRetriable,
   resolveRetries,
+  retryFits,
+  RETRY_TRIANGLE_BUDGET,
 } from '../../web/lib/background_retry.js';
 import { createMesher, GeometryError, InputError, InternalError, type Mesher } from '../../web/lib/index.js';
 import { defaultBackgroundSize } from '../../web/lib/mesher.js';
@@ -38,6 +40,25 @@ describe('the background size ladder', () => {
   it('has distinct factors, none equal to 1', () => {
     expect(new Set(BACKGROUND_RETRY_FACTORS).size).toBe(BACKGROUND_RETRY_FACTORS.length);
     for (const k of BACKGROUND_RETRY_FACTORS) expect(Math.abs(k - 1)).toBeGreaterThan(0.01);
+  });
+
+  it('keeps the retries of a large run within a budget of background triangles', () => {
+    // A small run: the whole ladder fits (about 18 times the first attempt's triangles).
+    let spent = 0;
+    for (const k of BACKGROUND_RETRY_FACTORS) spent = retryFits(1, 15_000, k, spent) ?? Number.NaN;
+    expect(spent).toBeGreaterThan(15 * 15_000);
+    expect(spent).toBeLessThanOrEqual(RETRY_TRIANGLE_BUDGET);
+    // A large one: some retries are skipped, the total never passes the budget.
+    spent = 0;
+    let skipped = 0;
+    for (const k of BACKGROUND_RETRY_FACTORS) {
+      const next = retryFits(1, 130_000, k, spent);
+      if (next === undefined) ++skipped;
+      else spent = next;
+    }
+    expect(skipped).toBeGreaterThan(0);
+    expect(spent).toBeLessThanOrEqual(RETRY_TRIANGLE_BUDGET);
+    expect(retryFits(1, 130_000, 0.85, 0)).toBeCloseTo(130_000 / 0.85 ** 2, 6);
   });
 
   it('checks the retries option', () => {

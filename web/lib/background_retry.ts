@@ -28,6 +28,27 @@ export const BACKGROUND_RETRY_FACTORS: readonly number[] = [0.85, 1.2, 0.7, 0.92
 /** The default number of retries: the whole ladder. */
 export const DEFAULT_RETRIES = BACKGROUND_RETRY_FACTORS.length;
 
+/**
+ * The retries of one run together may triangulate about this many background
+ * triangles (estimated from the first attempt's count and the sizes, triangles
+ * growing like 1 / size^2); a retry that would pass it is skipped (a cheaper, coarser
+ * one later in the ladder may still fit). A run of up to about 21,000 triangles gets
+ * the whole ladder; a large one (the fuzz harness's narrow-gap cases of 130,000
+ * triangles and 8 s per attempt ran past its 90 s bound with the whole ladder) gets a
+ * few. A count, not a clock, so that a run gives the same result on any machine.
+ */
+export const RETRY_TRIANGLE_BUDGET = 400_000;
+
+/**
+ * Whether a retry at `size` fits the budget after `spent` estimated triangles, the
+ * first attempt (at `first`) having had `firstTriangles`; returns the new total, or
+ * undefined when it does not fit.
+ */
+export function retryFits(first: number, firstTriangles: number, size: number, spent: number): number | undefined {
+  const estimate = firstTriangles * (first / size) ** 2;
+  return spent + estimate <= RETRY_TRIANGLE_BUDGET ? spent + estimate : undefined;
+}
+
 /** One failed attempt, as the report lists it. */
 export interface RetryAttempt {
   backgroundSize: number;

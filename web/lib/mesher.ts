@@ -3,7 +3,15 @@
 // stage throws with the report of the stages that did run attached.
 import type { GeometricCorner } from './analysis/corners.js';
 import { narrowestLoopGap } from './analysis/loop_gap.js';
-import { backgroundSizeLadder, isRetriable, resolveRetries, retryWarning, type RetryAttempt } from './background_retry.js';
+import {
+  backgroundSizeLadder,
+  isRetriable,
+  resolveRetries,
+  retryFits,
+  retryWarning,
+  RETRY_TRIANGLE_BUDGET,
+  type RetryAttempt,
+} from './background_retry.js';
 import { loadCrossquadModule, type CrossquadModule, type LoadModuleOptions } from './core/load_module.js';
 import type { CoreField, CoreLayout, CoreQuadMesh, CoreSingularities, FieldIterationInfo, FieldSolveOptions } from './core/session.js';
 import { InputError, InternalError } from './errors.js';
@@ -136,7 +144,18 @@ export class Mesher {
     const sizes = backgroundSizeLadder(resolved.backgroundSize, resolveRetries(options.retries), geometry.diagonal / 4000);
     const attempts: RetryAttempt[] = [];
     let firstError: unknown;
+    let firstTriangles = 0;  // of the first attempt's background triangulation
+    let spent = 0;           // estimated triangles of the retries so far (RETRY_TRIANGLE_BUDGET)
+    let skipped = 0;
     for (const backgroundSize of sizes) {
+      if (attempts.length > 0) {
+        const total = retryFits(sizes[0]!, firstTriangles, backgroundSize, spent);
+        if (total === undefined) {
+          ++skipped;
+          continue;
+        }
+        spent = total;
+      }
       try {
         const result = this.meshOnce(new PipelineRun(this.module, geometry, { ...resolved, backgroundSize }), options, control, started);
         if (attempts.length > 0) {
@@ -147,11 +166,12 @@ export class Mesher {
       } catch (error) {
         firstError ??= error;
         const aborted = signal?.aborted && error === (signal.reason ?? error);
-        if (aborted || !isRetriable(error)) throw attempts.length === 0 ? error : withRetries(error, attempts);
+        if (aborted || !isRetriable(error)) throw attempts.length === 0 ? error : withRetries(error, attempts, 0);
+        if (attempts.length === 0) firstTriangles = (error as InternalError).partialReport?.triangulation?.triangles ?? 0;
         attempts.push({ backgroundSize, stage: (error as InternalError).stage ?? 'unknown', error: error instanceof Error ? error.message : String(error) });
       }
     }
-    throw withRetries(firstError, attempts.slice(1));
+    throw withRetries(firstError, attempts.slice(1), skipped);
   }
 
   /** One attempt: every stage on `run`, which is disposed of on return. */
@@ -219,10 +239,12 @@ export class Mesher {
 }
 
 /** `error` (the first attempt's) with the later failed attempts in its message and report. */
-function withRetries(error: unknown, later: RetryAttempt[]): unknown {
-  if (later.length === 0 || !(error instanceof InternalError)) return error;
+function withRetries(error: unknown, later: RetryAttempt[], skipped: number): unknown {
+  if ((later.length === 0 && skipped === 0) || !(error instanceof InternalError)) return error;
   const sizes = later.map((a) => a.backgroundSize.toPrecision(3)).join(', ');
-  const wrapped = new InternalError(`${error.message} (also failed on ${later.length} other background size(s): ${sizes})`);
+  const tried = later.length > 0 ? `also failed on ${later.length} other background size(s): ${sizes}` : 'not retried';
+  const budget = skipped > 0 ? `; ${skipped} finer size(s) not tried: the retries' budget of ${RETRY_TRIANGLE_BUDGET} background triangles` : '';
+  const wrapped = new InternalError(`${error.message} (${tried}${budget})`);
   wrapped.stage = error.stage;
   wrapped.partialResults = error.partialResults;
   if (error.partialReport) wrapped.partialReport = { ...error.partialReport, error: { message: wrapped.message }, retries: later };

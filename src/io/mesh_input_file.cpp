@@ -13,11 +13,13 @@ namespace {
 template <typename T>
 void readArray(std::istream& in, const char* name, std::vector<T>& out) {
   std::string label;
-  std::size_t count = 0;
+  // 64 bits whatever size_t is (32 in WebAssembly: a shift by 32 there was undefined).
+  unsigned long long count = 0;
   if (!(in >> label) || label != name) throw std::invalid_argument(std::string("mesh file: expected section ") + name);
-  if (!(in >> count) || count > (std::size_t{1} << 32)) throw std::invalid_argument(std::string("mesh file: bad count for ") + name);
-  out.resize(count);
-  for (std::size_t i = 0; i < count; ++i) {
+  if (!(in >> count) || count > (1ULL << 32) || count > out.max_size())
+    throw std::invalid_argument(std::string("mesh file: bad count for ") + name);
+  out.resize(static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < out.size(); ++i) {
     double value;
     if (!(in >> value)) throw std::invalid_argument(std::string("mesh file: section ") + name + " ends early");
     out[i] = static_cast<T>(value);

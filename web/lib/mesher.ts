@@ -64,7 +64,10 @@ export interface MeshResult {
 export type MeshStage = 'triangulate' | 'field' | 'singularities' | 'separatrices' | 'quads';
 
 export interface MeshRunControl {
-  /** Called after each stage with the stage just finished and how many of the 5 are done. */
+  /**
+   * Called after each stage with the stage just finished and how many of the 5 are
+   * done; a retried run (MeshOptions.retries) counts again from 1 on each attempt.
+   */
   onProgress?: (stage: MeshStage, done: number, total: number) => void;
   /**
    * Checked between stages and after every field iteration: once aborted, the run

@@ -84,12 +84,12 @@ int main(int argc, char** argv) {
                 " \"secondsField\": %.6f, \"linearSolves\": %d, \"iterations\": %d, \"converged\": %s,"
                 " \"finalMaxChange\": %.3e, \"newtonSteps\": %d, \"shiftedSteps\": %d, \"paperSteps\": %d,"
                 " \"fineIterations\": %d, \"coarseIterations\": %d, \"coarseLinearSolves\": %d,"
-                " \"cgIterations\": %d, \"energyLinear\": %.12g, \"energyFinal\": %.12g",
+                " \"cgIterations\": %d, \"directFallbacks\": %d, \"energyLinear\": %.12g, \"energyFinal\": %.12g",
                 file.c_str(), method.c_str(), r.solver.c_str(), mesh.vertexCount(), mesh.triangleCount(),
                 std::chrono::duration<double>(t1 - t0).count(), r.secondsLinear, r.secondsNormalisation,
                 std::chrono::duration<double>(t2 - t1).count(), r.linearSolves, r.iterations,
                 r.converged ? "true" : "false", r.finalMaxChange, r.newtonSteps, r.shiftedSteps, r.paperSteps,
-                r.fineIterations, r.coarseIterations, r.coarseLinearSolves, r.cgIterations, r.energyLinear, r.energyFinal);
+                r.fineIterations, r.coarseIterations, r.coarseLinearSolves, r.cgIterations, r.directFallbacks, r.energyLinear, r.energyFinal);
     std::printf(", \"levelUnknowns\": [");
     for (std::size_t k = 0; k < r.levelUnknowns.size(); ++k) std::printf("%s%d", k ? ", " : "", r.levelUnknowns[k]);
     std::printf("]");

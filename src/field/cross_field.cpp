@@ -52,6 +52,7 @@ CrossFieldResult computeCrossField(const TriangleMesh& mesh, const CrossFieldOpt
   res.solver = std::string(normalisationName(options.normalisation.method)) + "+" + linearSolverName(lin.solver);
   if (norm.iterativeFineLevel && lin.solver != LinearSolver::Multigrid) res.solver += "+CG+multigrid";
   res.cgIterations = lin.cgIterations + norm.cgIterations;
+  res.directFallbacks = norm.directFallbacks;
   if (options.normalisation.method == Normalisation::PaperLagrange)
     res.solver += options.normalisation.saddleSolver == SaddleSolver::SparseLU ? "+SparseLU" : "+MINRES";
   res.secondsLinear = std::chrono::duration<double>(t1 - t0).count();

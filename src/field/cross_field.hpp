@@ -37,6 +37,7 @@ struct CrossFieldResult {
   int fineIterations = 0, coarseIterations = 0;  ///< iterations = their sum
   int coarseLinearSolves = 0;                    ///< part of linearSolves, on coarse levels
   int cgIterations = 0;  ///< conjugate gradient iterations, linear step and normalisation (large meshes)
+  int directFallbacks = 0;  ///< paper steps whose CG did not converge, solved by LDLT instead
   std::vector<int> levelUnknowns;                ///< Newton hierarchy, finest first
   int dirichletVertices = 0;
   std::vector<int> freeCorners;  ///< constrained vertices left free (no direction)

@@ -52,7 +52,10 @@ class TangentSystem {
         if (M_.innerIndexPtr()[k] == col) diagonalPosition_[col] = k;
     for (Eigen::Index p : diagonalPosition_)
       if (p < 0) throw std::runtime_error("cross field: a free vertex has no stiffness");
-    if (!multigrid_) ldlt_.analyzePattern(M_);
+    if (!multigrid_) {
+      ldlt_.analyzePattern(M_);
+      analysed_ = true;
+    }
   }
 
   /// vf: f by 2, the free vectors.
@@ -76,26 +79,35 @@ class TangentSystem {
   /// direction of non-positive curvature, or does not converge (an ill-conditioned
   /// shift; the caller shifts further).
   /// checkPivots false: M is known to be positive definite (the paper step's T^T K T),
-  /// only a breakdown counts.
+  /// only a breakdown counts; with an iterative solve that does not converge (K's
+  /// V-cycle can precondition T^T K T poorly where the field turns fast: measured on a
+  /// million-triangle mesh), the step is then solved directly instead.
   Outcome solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, bool checkPivots = true) {
-    if (!multigrid_) {
-      ldlt_.factorize(M_);
-      if (ldlt_.info() != Eigen::Success) return Outcome::NotPositiveDefinite;
-      const Eigen::VectorXd& D = ldlt_.vectorD();
-      if (checkPivots && D.size() > 0 && !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff()))
-        return Outcome::NotPositiveDefinite;
-      x = ldlt_.solve(b);
-      return Outcome::Solved;
+    if (multigrid_) {
+      x = Eigen::VectorXd::Zero(b.size());
+      const ConjugateGradientResult r = conjugateGradient(
+          [this](const Eigen::VectorXd& v) { return Eigen::VectorXd(M_ * v); },
+          [this](const Eigen::VectorXd& v) { return multigrid_->apply(v); }, b, x, options_.iterativeTolerance,
+          options_.iterativeMaxIterations);
+      cgIterations += r.iterations;
+      if (r.converged && !r.negativeCurvature) return Outcome::Solved;
+      if (checkPivots) return Outcome::NotPositiveDefinite;
+      ++directFallbacks;
     }
-    x = Eigen::VectorXd::Zero(b.size());
-    const ConjugateGradientResult r = conjugateGradient(
-        [this](const Eigen::VectorXd& v) { return Eigen::VectorXd(M_ * v); },
-        [this](const Eigen::VectorXd& v) { return multigrid_->apply(v); }, b, x, options_.iterativeTolerance,
-        options_.iterativeMaxIterations);
-    cgIterations += r.iterations;
-    return r.converged && !r.negativeCurvature ? Outcome::Solved : Outcome::NotPositiveDefinite;
+    if (!analysed_) {
+      ldlt_.analyzePattern(M_);
+      analysed_ = true;
+    }
+    ldlt_.factorize(M_);
+    if (ldlt_.info() != Eigen::Success) return Outcome::NotPositiveDefinite;
+    const Eigen::VectorXd& D = ldlt_.vectorD();
+    if (checkPivots && D.size() > 0 && !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff()))
+      return Outcome::NotPositiveDefinite;
+    x = ldlt_.solve(b);
+    return Outcome::Solved;
   }
 
+  int directFallbacks = 0;  ///< iterative solves of a positive definite M that fell back to LDLT
   int cgIterations = 0;  ///< summed over the iterative solves
 
  private:
@@ -105,6 +117,7 @@ class TangentSystem {
   const MultigridPreconditioner* multigrid_;
   const NormalisationOptions& options_;
   Eigen::SimplicialLDLT<SpMat> ldlt_;
+  bool analysed_ = false;
 };
 
 /// Eq. 7: [A C; C^T 0] [w; lambda] = [b; 1] with A = diag(K_FF, K_FF) acting on
@@ -235,7 +248,8 @@ Eigen::MatrixX2d rotated(const Eigen::MatrixX2d& w, const Eigen::VectorXd& delta
 }
 
 struct LevelStats {
-  int iterations = 0, linearSolves = 0, newtonSteps = 0, shiftedSteps = 0, paperSteps = 0, cgIterations = 0;
+  int iterations = 0, linearSolves = 0, newtonSteps = 0, shiftedSteps = 0, paperSteps = 0, cgIterations = 0,
+      directFallbacks = 0;
   bool converged = false, cancelled = false;
   double finalMaxChange = 0;
   /// In: the shift the level's first Newton step tries first. Out: the shift its
@@ -255,7 +269,10 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
   struct CountCg {  // the CG iterations of this level, however it returns
     LevelStats& st;
     const TangentSystem& ts;
-    ~CountCg() { st.cgIterations = ts.cgIterations; }
+    ~CountCg() {
+      st.cgIterations = ts.cgIterations;
+      st.directFallbacks = ts.directFallbacks;
+    }
   } countCg{st, ts};
   SaddleSystem saddle(A, b, options);
   // Newton: the shift to try first (0 = plain Newton). A level started from a
@@ -495,6 +512,7 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
                  options.coarseTolerance, options.maxNewtonIterations, l, 0.0, iterationCounter, solveCounter,
                  st, nullptr, multigrid(static_cast<std::size_t>(l)));
         res.cgIterations += st.cgIterations;
+        res.directFallbacks += st.directFallbacks;
         levelShift = st.firstShift;
         res.coarseIterations += st.iterations;
         res.coarseLinearSolves += st.linearSolves;
@@ -533,6 +551,7 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
     runLevel(A, b, w, options, options.method, fineWarmup, options.tolerance, maxIterations, 0, offset,
              iterationCounter, solveCounter, st, &res.energyHistory, multigrid(0));
     res.cgIterations += st.cgIterations;
+    res.directFallbacks += st.directFallbacks;
     res.iterativeFineLevel = multigrid(0) != nullptr;
     res.fineIterations = st.iterations;
     res.paperSteps += st.paperSteps;

@@ -126,6 +126,7 @@ struct NormalisationResult {
   int zeroVectorsReplaced = 0;
   int cgIterations = 0;            ///< conjugate gradient iterations (levels solved iteratively)
   bool iterativeFineLevel = false; ///< the background mesh level was solved by CG + multigrid
+  int directFallbacks = 0;         ///< paper steps whose CG did not converge, solved by LDLT instead
   bool converged = false;
   bool cancelled = false;
   double finalMaxChange = 0;

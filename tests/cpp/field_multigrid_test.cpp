@@ -135,5 +135,27 @@ TEST(Multigrid, IterativePaperStepsRunTooAndAgree) {
   EXPECT_LT((a.field - b.field).cwiseAbs().maxCoeff(), 1e-5);
 }
 
+// A paper step whose CG does not converge (forced: one iteration allowed) is solved by
+// LDLT instead of failing the run (found at a million triangles, bench/scaling.mjs);
+// a Newton step whose CG does not converge counts as not positive definite.
+TEST(Multigrid, APaperStepWhoseConjugateGradientsFailIsSolvedDirectly) {
+  const TriangleMesh mesh(plateWithHole(0.08));
+  CrossFieldOptions direct, starved;
+  direct.normalisation.method = starved.normalisation.method = Normalisation::PaperTangent;
+  starved.normalisation.iterativeAboveNonZeros = 0;
+  starved.normalisation.iterativeMaxIterations = 1;
+  const CrossFieldResult a = computeCrossField(mesh, direct), b = computeCrossField(mesh, starved);
+  EXPECT_TRUE(b.converged);
+  EXPECT_GT(b.directFallbacks, 0);
+  EXPECT_LT((a.field - b.field).cwiseAbs().maxCoeff(), 1e-9);
+
+  CrossFieldOptions newton;
+  newton.normalisation.iterativeAboveNonZeros = 0;
+  newton.normalisation.iterativeMaxIterations = 1;
+  const CrossFieldResult c = computeCrossField(mesh, newton);
+  EXPECT_TRUE(c.converged);
+  EXPECT_GT(c.directFallbacks, 0);  // every Newton attempt fails, the paper steps do the work
+}
+
 }  // namespace
 }  // namespace crossquad

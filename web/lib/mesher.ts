@@ -246,7 +246,7 @@ function withRetries(error: unknown, later: RetryAttempt[], skipped: number): un
   if ((later.length === 0 && skipped === 0) || !(error instanceof InternalError)) return error;
   const sizes = later.map((a) => a.backgroundSize.toPrecision(3)).join(', ');
   const tried = later.length > 0 ? `also failed on ${later.length} other background size(s): ${sizes}` : 'not retried';
-  const budget = skipped > 0 ? `; ${skipped} finer size(s) not tried: the retries' budget of ${RETRY_TRIANGLE_BUDGET} background triangles` : '';
+  const budget = skipped > 0 ? `; ${skipped} other size(s) not tried: the retries' budget of ${RETRY_TRIANGLE_BUDGET} background triangles` : '';
   const wrapped = new InternalError(`${error.message} (${tried}${budget})`);
   wrapped.stage = error.stage;
   wrapped.partialResults = error.partialResults;

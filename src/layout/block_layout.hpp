@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,16 @@ struct LayoutEdge {
     double s = 0;
     for (std::size_t i = 1; i < polyline.size(); ++i) s += (polyline[i] - polyline[i - 1]).norm();
     return s;
+  }
+  /// The total turn of the polyline's tangent, absolute turns summed (degrees).
+  double tangentTurnDeg() const {
+    double turn = 0;
+    for (std::size_t i = 2; i < polyline.size(); ++i) {
+      const Eigen::Vector2d a = polyline[i - 1] - polyline[i - 2], b = polyline[i] - polyline[i - 1];
+      if (a.squaredNorm() == 0 || b.squaredNorm() == 0) continue;
+      turn += std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+    }
+    return turn * 180.0 / 3.14159265358979323846;
   }
 };
 

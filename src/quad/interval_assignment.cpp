@@ -72,14 +72,7 @@ struct ClassVariable {
 // a heptagon whatever the quad size.
 int minimumSegments(const LayoutEdge& edge, double maxTurnDeg) {
   if (!(maxTurnDeg > 0) || edge.curve < 0 || edge.polyline.size() < 3) return 1;
-  double turn = 0;
-  for (std::size_t i = 2; i < edge.polyline.size(); ++i) {
-    const Eigen::Vector2d a = edge.polyline[i - 1] - edge.polyline[i - 2];
-    const Eigen::Vector2d b = edge.polyline[i] - edge.polyline[i - 1];
-    if (a.squaredNorm() == 0 || b.squaredNorm() == 0) continue;
-    turn += std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
-  }
-  const double turnDeg = turn * 180.0 / 3.14159265358979323846;
+  const double turnDeg = edge.tangentTurnDeg();
   return std::max(1, static_cast<int>(std::ceil(turnDeg / maxTurnDeg - 1e-9)));
 }
 

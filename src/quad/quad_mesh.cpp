@@ -78,17 +78,6 @@ std::string chordDeviation(const LayoutEdge& edge, int segments) {
   return m.str();
 }
 
-/// The total turn of a polyline's tangent (degrees, absolute turns summed).
-double polylineTurnDeg(const std::vector<Eigen::Vector2d>& p) {
-  double turn = 0;
-  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-    const Eigen::Vector2d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
-    if (a.squaredNorm() > 0 && b.squaredNorm() > 0)
-      turn += std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
-  }
-  return turn * 180.0 / 3.14159265358979323846;
-}
-
 }  // namespace
 
 QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
@@ -113,7 +102,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       const double target = intervals.edgeTarget[e];
       if (n <= 0 || target < options.maxCoarsening || n * options.maxCoarsening >= target) continue;
       const auto& p = layout.edges[e].polyline;
-      if (layout.edges[e].curve < 0 || polylineTurnDeg(p) <= 20.0) continue;
+      if (layout.edges[e].curve < 0 || layout.edges[e].tangentTurnDeg() <= 20.0) continue;
       const Eigen::Vector2d mid = p[p.size() / 2];
       std::ostringstream m;
       m << "interval assignment: layout edge " << e << " near (" << mid.x() << ", " << mid.y() << ") gets " << n

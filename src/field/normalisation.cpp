@@ -52,10 +52,6 @@ class TangentSystem {
         if (M_.innerIndexPtr()[k] == col) diagonalPosition_[col] = k;
     for (Eigen::Index p : diagonalPosition_)
       if (p < 0) throw std::runtime_error("cross field: a free vertex has no stiffness");
-    if (!multigrid_) {
-      ldlt_.analyzePattern(M_);
-      analysed_ = true;
-    }
   }
 
   /// vf: f by 2, the free vectors.
@@ -94,7 +90,7 @@ class TangentSystem {
       if (checkPivots) return Outcome::NotPositiveDefinite;
       ++directFallbacks;
     }
-    if (!analysed_) {
+    if (!analysed_) {  // once: the pattern of M never changes
       ldlt_.analyzePattern(M_);
       analysed_ = true;
     }

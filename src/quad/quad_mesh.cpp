@@ -205,7 +205,41 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       }
     }
     grid.minScaledJacobian = q;
-    if (q <= 0) {
+  }
+  // 4a. A block still folded after its own smoothing had only its interior to move;
+  // its sides are often the trouble (a separatrix edge that bends into the block, a
+  // corner node placed badly). Untangle again with the vertices off the curves within
+  // a few rings of the inverted quads free, block sides and interior layout nodes
+  // included (they are shared by the neighbouring blocks' quads, so the mesh stays
+  // conforming); the curves stay fixed.
+  std::vector<char> onCurve(mesh.vertices.size(), 0);
+  for (std::size_t e = 0; e < layout.edges.size(); ++e)
+    if (layout.edges[e].curve >= 0)
+      for (int v : disc.edgeVertices[e]) onCurve[v] = 1;
+  if (so.enabled) {
+    std::vector<int> folded;
+    for (int b = 0; b < nBlocks; ++b)
+      if (mesh.blockGrids[b].minScaledJacobian <= 0) folded.push_back(b);
+    if (!folded.empty()) {
+      const CrossBlockUntangling u = untangleAcrossBlocks(mesh.vertices, mesh.quads, onCurve, so);
+      mesh.crossBlockUntangleMoves = u.moves;
+      for (BlockGrid& grid : mesh.blockGrids)
+        grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+      int rescued = 0;
+      for (int b : folded)
+        if (mesh.blockGrids[b].minScaledJacobian > 0) ++rescued;
+      if (rescued > 0) {
+        std::ostringstream m;
+        m << "quad mesh: " << rescued << " block(s) folded after their own smoothing were untangled by moving "
+          << u.freeVertices << " vertices of their sides and neighbours (" << u.rings << " rings, " << u.moves
+          << " moves)";
+        mesh.warnings.push_back(m.str());
+      }
+    }
+  }
+  for (int b = 0; b < nBlocks; ++b) {
+    const BlockGrid& grid = mesh.blockGrids[b];
+    if (grid.minScaledJacobian <= 0) {
       int inverted = 0, worst = grid.firstQuad;
       double worstQ = 1;
       for (int k = grid.firstQuad; k < grid.firstQuad + grid.quads; ++k) {
@@ -229,14 +263,10 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   }
   // 4b. Final global smoothing across block sides (never lowers the minimum).
   if (so.enabled && so.globalSweeps > 0) {
-    std::vector<char> fixed(mesh.vertices.size(), 0);
-    for (std::size_t e = 0; e < layout.edges.size(); ++e)
-      if (layout.edges[e].curve >= 0)
-        for (int v : disc.edgeVertices[e]) fixed[v] = 1;
     // Layout nodes on curves (boundary corners, line ends) are in their edges' vertex lists.
     std::vector<int> freeVertices;
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-      if (!fixed[v]) freeVertices.push_back(static_cast<int>(v));
+      if (!onCurve[v]) freeVertices.push_back(static_cast<int>(v));
     const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so);
     mesh.globalSmoothingMoves = g.moves;
     mesh.globalSmoothingSweeps = g.sweeps;

@@ -82,6 +82,7 @@ struct QuadMesh {
   QuadQuality quality;
   std::vector<std::string> warnings;
   int globalSmoothingSweeps = 0, globalSmoothingMoves = 0;  ///< the final global smoothing
+  int crossBlockUntangleMoves = 0;  ///< moves of the untangling across block sides (0: not needed)
   QuadMeshTimings timingsMs;
 };
 

@@ -387,4 +387,66 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
   return result;
 }
 
+CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
+                                          const std::vector<std::array<int, 4>>& quads,
+                                          const std::vector<char>& fixed, const SmoothingOptions& options) {
+  CrossBlockUntangling result;
+  std::vector<std::vector<int>> vertexQuads(positions.size());
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    for (int v : quads[q]) vertexQuads[v].push_back(static_cast<int>(q));
+  auto invertedQuads = [&] {
+    std::vector<int> out;
+    for (std::size_t q = 0; q < quads.size(); ++q)
+      if (quadScaledJacobian(positions, quads[q]) <= 0) out.push_back(static_cast<int>(q));
+    return out;
+  };
+  std::vector<int> inverted = invertedQuads();
+  result.invertedBefore = result.invertedAfter = static_cast<int>(inverted.size());
+  for (int rings : {2, 4, 8}) {
+    if (inverted.empty()) break;
+    result.rings = rings;
+    // Vertices within `rings` quad rings of the inverted quads.
+    std::vector<char> inSet(positions.size(), 0);
+    std::vector<int> frontier;
+    for (int q : inverted)
+      for (int v : quads[q])
+        if (!inSet[v]) {
+          inSet[v] = 1;
+          frontier.push_back(v);
+        }
+    for (int r = 0; r < rings; ++r) {
+      std::vector<int> next;
+      for (int v : frontier)
+        for (int q : vertexQuads[v])
+          for (int w : quads[q])
+            if (!inSet[w]) {
+              inSet[w] = 1;
+              next.push_back(w);
+            }
+      frontier.swap(next);
+    }
+    std::vector<int> freeVertices;
+    std::vector<char> quadTaken(quads.size(), 0);
+    std::vector<std::array<int, 4>> local;
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+      if (!inSet[v] || fixed[v]) continue;
+      freeVertices.push_back(static_cast<int>(v));
+      for (int q : vertexQuads[v])
+        if (!quadTaken[q]) {
+          quadTaken[q] = 1;
+          local.push_back(quads[q]);
+        }
+    }
+    if (freeVertices.empty()) break;
+    result.freeVertices = static_cast<int>(freeVertices.size());
+    const PatchOptimisation u = untangleAndSmooth(positions, local, freeVertices, options);
+    result.moves += u.moves;
+    if (u.minAfter < options.optimiseBelowScaledJacobian)
+      result.moves += optimiseMinScaledJacobian(positions, local, freeVertices, options).moves;
+    inverted = invertedQuads();
+    result.invertedAfter = static_cast<int>(inverted.size());
+  }
+  return result;
+}
+
 }  // namespace crossquad

@@ -96,4 +96,21 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
                                            const std::vector<std::array<int, 4>>& quads,
                                            const std::vector<int>& freeVertices, const SmoothingOptions& options);
 
+struct CrossBlockUntangling {
+  int rings = 0;         ///< the neighbourhood of the inverted quads finally used
+  int freeVertices = 0;  ///< vertices moved in it (off the curves)
+  int moves = 0;
+  int invertedBefore = 0, invertedAfter = 0;
+};
+
+/// Untangles the inverted quads of a whole conforming mesh, moving every vertex not
+/// flagged `fixed` (the curves) within `rings` quad rings of an inverted quad: first 2
+/// rings, then 4, then 8 while some quad is still inverted; each round is
+/// untangleAndSmooth then optimiseMinScaledJacobian on the quads around the free
+/// vertices. Like them it never inverts a valid quad. For blocks that their own
+/// interior cannot unfold (the block's sides bend into it).
+CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
+                                          const std::vector<std::array<int, 4>>& quads,
+                                          const std::vector<char>& fixed, const SmoothingOptions& options);
+
 }  // namespace crossquad

@@ -453,7 +453,7 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
         const std::size_t from = j == (i + 1) % na ? k : kj, to = j == (i + 1) % na ? kj : k;
         double len = 0;
         for (std::size_t q = from; q != to; q = (q + 1) % m) len += polylineLength(edges_[f.half[q] / 2].pts);
-        if (len < 0.25 * local && c.angle[k] + c.angle[kj] - kPi < kPi - opt_.cornerAngle) {
+        if (len < 1.0 * local && c.angle[k] + c.angle[kj] - kPi < kPi - opt_.cornerAngle) {
           drop[i] = true;
           break;
         }

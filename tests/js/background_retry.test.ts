@@ -114,7 +114,7 @@ describe('retried runs', () => {
   });
 
   it("a run that fails at every size throws the first attempt's error and lists the others", () => {
-    const input = text('tests/data/unmeshable_multi_domain-s7-i346.json');
+    const input = text('tests/data/unmeshable_random_simple-s1-i91.json');
     let error: unknown;
     try {
       mesher.mesh(input);

@@ -409,7 +409,7 @@ std::vector<LayoutGraph::Face> LayoutGraph::faces() const {
   return result;
 }
 
-LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
+LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f, bool lastResort) const {
   Corners c;
   const std::size_t m = f.half.size();
   c.corner.assign(m, false);
@@ -426,10 +426,15 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
   }
   for (std::size_t k = 0; k < m; ++k)
     if (c.corner[k]) c.at.push_back(k);
-  // A tiny step of a curve (a reflex corner next to a convex one, the side between
-  // them far shorter than the local size) is one convex corner at the scale of the
+  // A small step of a curve (a reflex corner next to a convex one, the side between
+  // them shorter than the local size) is one convex corner at the scale of the
   // mesh: as a block corner the reflex end would be a quad that no smoothing can
   // unfold (its corner angle is the curve's), so it is taken back as a kink of a side.
+  // When the two turn back to about straight (their angles sum to 360 degrees within
+  // cornerAngle: a step in a side, fuzz holes-s1-i3989), the face has more than 4
+  // corners and no repair line is left to try (`lastResort`: a line from the reflex
+  // corner gives far better quads, aerofoil p5 0.89 against 0.55), both are kinks of
+  // one side.
   if (c.at.size() > 3) {
     const std::size_t na = c.at.size();
     // The scale of the face: the local size weighted by edge length along it.
@@ -444,6 +449,7 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
     // size the background mesh is refined to the step itself.
     const double local = std::max(perimeter > 0 ? weighted / perimeter : h_, h_);
     std::vector<bool> drop(na, false);
+    std::size_t remaining = na;
     for (std::size_t i = 0; i < na; ++i) {
       const std::size_t k = c.at[i];
       if (c.angle[k] < kPi + opt_.cornerAngle) continue;
@@ -453,8 +459,17 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
         const std::size_t from = j == (i + 1) % na ? k : kj, to = j == (i + 1) % na ? kj : k;
         double len = 0;
         for (std::size_t q = from; q != to; q = (q + 1) % m) len += polylineLength(edges_[f.half[q] / 2].pts);
-        if (len < 1.0 * local && c.angle[k] + c.angle[kj] - kPi < kPi - opt_.cornerAngle) {
+        const double merged = c.angle[k] + c.angle[kj] - kPi;
+        if (len < 1.0 * local && merged < kPi - opt_.cornerAngle) {
           drop[i] = true;
+          --remaining;
+          break;
+        }
+        // Two fewer corners must leave four at least (with five, the weak-corner
+        // repair below takes one back instead: aerofoil, a 238 degree corner).
+        if (lastResort && len < 1.0 * local && remaining >= 6 && std::abs(merged - kPi) < opt_.cornerAngle) {
+          drop[i] = drop[j] = true;
+          remaining -= 2;
           break;
         }
       }
@@ -464,9 +479,13 @@ LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f) const {
       if (drop[i]) {
         c.corner[c.at[i]] = false;
         std::ostringstream what;
-        what << "had a reflex corner (" << std::lround(c.angle[c.at[i]] * 180 / kPi)
-             << " deg) at a step of a curve shorter than a quarter of the local size: taken as a kink of a side";
-        c.weakRepair = what.str();
+        if (c.angle[c.at[i]] > kPi)
+          what << "had a reflex corner (" << std::lround(c.angle[c.at[i]] * 180 / kPi)
+               << " deg) at a step of a curve shorter than the local size: taken as a kink of a side";
+        else
+          what << "had a corner (" << std::lround(c.angle[c.at[i]] * 180 / kPi)
+               << " deg) at the end of a step shorter than the local size: taken as a kink of a side";
+        c.weakRepair += (c.weakRepair.empty() ? "" : "; ") + what.str();
       } else {
         kept.push_back(c.at[i]);
       }
@@ -1024,7 +1043,7 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       continue;
     }
     if (refused[i]) continue;
-    const Corners c = faceCorners(f);
+    const Corners c = faceCorners(f, true);
     const std::size_t m = f.half.size();
     if (!c.weakRepair.empty())
       defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " " + c.weakRepair, where, true});

@@ -131,7 +131,9 @@ class LayoutGraph {
   std::vector<Face> faces() const;
   Eigen::Vector2d halfDirection(int half) const;
   int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
-  Corners faceCorners(const Face& f) const;
+  /// `lastResort`: the face is final (no repair line will be tried on it), so a
+  /// step of two lines in one side may be taken as kinks too (see the .cpp).
+  Corners faceCorners(const Face& f, bool lastResort = false) const;
   /// Seeds along a closed run of half-edges (a curve no line reaches), normals to the left.
   std::vector<Seed> runSeeds(const std::vector<int>& run, int count) const;
   Hit firstHit(const std::vector<Eigen::Vector2d>& line, const std::set<int>& ignoreNear, double ignoreArc) const;

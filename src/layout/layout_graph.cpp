@@ -232,6 +232,12 @@ void LayoutGraph::addLine(const Line& line) {
   addEdge(from, line.endNode, cur, -1, line.separatrix, d, d);
 }
 
+namespace {
+bool onCurve(LayoutNodeKind k) {
+  return k == LayoutNodeKind::BoundaryCorner || k == LayoutNodeKind::BoundaryEnd || k == LayoutNodeKind::InterfaceCrossing;
+}
+}  // namespace
+
 void LayoutGraph::contract(double nodeMerge) {
   for (std::size_t round = 0; round <= edges_.size(); ++round) {
     int best = -1;
@@ -243,6 +249,12 @@ void LayoutGraph::contract(double nodeMerge) {
       if (a == b) continue;
       if (nodes_[a].kind == LayoutNodeKind::BoundaryCorner && nodes_[b].kind == LayoutNodeKind::BoundaryCorner) continue;
       if (nodes_[a].kind == LayoutNodeKind::FieldSingularity && nodes_[b].kind == LayoutNodeKind::FieldSingularity) continue;
+      // A short separatrix edge between two points on curves joins two places of the
+      // boundary that are close in the plane but not along it (across a spike or a
+      // notch): merging its ends would reroute the boundary and cut the spike off the
+      // domain (fuzz short_edges-s1-i7180: 0.003 across, the spike lost with its
+      // area). It is left for the sliver removal, which deletes the edge instead.
+      if (e.curve < 0 && onCurve(nodes_[a].kind) && onCurve(nodes_[b].kind)) continue;
       // Relative to the local size (the smaller of the two ends: a graded mesh).
       const double len = polylineLength(e.pts) / (nodeMerge * std::min(size(a), size(b)));
       if (len < bestRatio) {

@@ -311,7 +311,19 @@ void LayoutGraph::contract(double nodeMerge) {
         if (!a.alive || !b.alive || (a.separatrix < 0 && b.separatrix < 0)) continue;
         const int fa = a.from == static_cast<int>(n) ? a.to : a.from;
         const int fb = b.from == static_cast<int>(n) ? b.to : b.from;
-        const double tol = nodeMerge * std::min({size(static_cast<int>(n)), size(fa), size(fb)});
+        // The local size along the two edges (their ends may sit in a refined part,
+        // the edges run through a coarse one: aerofoil, two valence-5 singularities
+        // 0.7 local sizes apart at the slat, whose lines run parallel 72 h to the far
+        // wall and bound a face that the walk cannot orient).
+        double weighted = 0, length = 0;
+        for (const Edge* e : {&a, &b}) {
+          const double l = polylineLength(e->pts);
+          weighted += l * 0.5 * (size(e->from) + size(e->to));
+          length += l;
+        }
+        const double alongSize = length > 0 ? weighted / length : size(static_cast<int>(n));
+        const double tol = nodeMerge * std::max(std::min({size(static_cast<int>(n)), size(fa), size(fb)}),
+                                                std::min(alongSize, size(static_cast<int>(n))));
         if ((nodes_[fa].point - nodes_[fb].point).norm() > tol) continue;
         if (polylineDistance(a.pts, b.pts) > tol || polylineDistance(b.pts, a.pts) > tol) continue;
         Edge& victim = a.separatrix < 0 ? b : b.separatrix < 0 ? a : a.separatrix < b.separatrix ? b : a;

@@ -85,8 +85,11 @@ describe('retried runs', () => {
     mesher = await createMesher();
   });
 
-  it('the aerofoil: refused at the default size, meshed at the next sizes, and reported', () => {
-    const input = text('examples/aerofoil_3element.json');
+  it('a layout refused at the default size is meshed at the next sizes, and reported', () => {
+    // Fuzz star-s7-i153: a face with 5 corners at the default background size. (The
+    // aerofoil example was this case until the layout merged the twin lines of its
+    // slat's singularity pair.)
+    const input = text('tests/regressions/retried/star-s7-i153.json');
     const first = defaultBackgroundSize(parseGeometry(input));
     const ladder = backgroundSizeLadder(first, BACKGROUND_RETRY_FACTORS.length, 0);
     let refused: unknown;

@@ -13,13 +13,13 @@ const cli = join(repo, 'bin/crossquad.mjs');
 const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
 
 /**
- * Examples whose block layout the partition stage cannot complete at the default
- * background size (a face it has to refuse): the default run meshes after a retry on
- * another background size (background_retry.ts) and says so; with --retries 0 it
- * fails with exit 1 and still prints the report of the stages before. Keep this list
- * honest: an example that meshes at the first attempt fails here.
+ * A fuzz input whose block layout the partition stage cannot complete at the default
+ * background size (a face with 5 corners it has to refuse): the default run meshes
+ * after a retry on another background size (background_retry.ts) and says so; with
+ * --retries 0 it fails with exit 1 and still prints the report of the stages before.
+ * Every example meshes at the first attempt.
  */
-const FIRST_ATTEMPT_REFUSED = new Set(['aerofoil_3element.json']);
+const FIRST_ATTEMPT_REFUSED = 'tests/regressions/retried/star-s7-i153.json';
 
 function run(args: string[]): { status: number; stdout: string; stderr: string } {
   const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 120000 });
@@ -27,6 +27,26 @@ function run(args: string[]): { status: number; stdout: string; stderr: string }
 }
 
 describe('crossquad mesh', () => {
+  it('retries a layout refused at the first attempt and reports it; --retries 0 fails with exit 1', () => {
+    const r = run(['mesh', FIRST_ATTEMPT_REFUSED, '--report', '-']);
+    expect(r.status, r.stderr).toBe(0);
+    const report = JSON.parse(r.stdout);
+    expect(report.quad.inverted).toBe(0);
+    expect(report.quad.conforming).toBe(true);
+    expect(report.retries.length).toBeGreaterThan(0);
+    expect(report.retries[0].stage).toBe('quads');
+    expect(report.retries[0].error).toMatch(/layout/);
+    expect(report.warnings[0]).toMatch(/^meshed with background size .* after \d+ failed attempt/);
+    expect(r.stderr).toMatch(/warning: meshed with background size/);
+    const first = run(['mesh', FIRST_ATTEMPT_REFUSED, '--retries', '0', '--report', '-']);
+    expect(first.status).toBe(1);
+    const refused = JSON.parse(first.stdout);
+    expect(refused.error.message).toMatch(/layout/);
+    expect(refused.error.message).not.toMatch(/also failed/);
+    expect(refused.retries).toEqual([]);
+    expect(first.stderr).toMatch(/internal error: .*layout/);
+  });
+
   it('has the paper cases as examples', () => {
     for (const name of [
       'unit_square', 'disk', 'l_shape', 'rect_two_quarter_circles_sym', 'rect_two_quarter_circles_asym_13',
@@ -42,25 +62,7 @@ describe('crossquad mesh', () => {
     expect(report.quad.triangles).toBe(0);
     expect(report.quad.inverted).toBe(0);
     expect(report.quad.conforming).toBe(true);
-    if (FIRST_ATTEMPT_REFUSED.has(file)) {
-      expect(report.retries.length).toBeGreaterThan(0);
-      expect(report.retries[0].stage).toBe('quads');
-      expect(report.retries[0].error).toMatch(/layout/);
-      expect(report.warnings[0]).toMatch(/^meshed with background size .* after \d+ failed attempt/);
-      expect(r.stderr).toMatch(/warning: meshed with background size/);
-      // The aerofoil's slots (0.022 wide) are narrower than the background edges near
-      // them would be by default: the default background size follows the gap.
-      expect(report.retries[0].backgroundSize).toBeLessThan(1.5 * 0.022 + 1e-9);
-      const first = run(['mesh', `examples/${file}`, '--retries', '0', '--report', '-']);
-      expect(first.status).toBe(1);
-      const refused = JSON.parse(first.stdout);
-      expect(refused.error.message).toMatch(/layout/);
-      expect(refused.error.message).not.toMatch(/also failed/);
-      expect(refused.retries).toEqual([]);
-      expect(first.stderr).toMatch(/internal error: .*layout/);
-    } else {
-      expect(report.retries, 'meshes at the first attempt').toEqual([]);
-    }
+    expect(report.retries, 'meshes at the first attempt').toEqual([]);
     const geometry = JSON.parse(readFileSync(join(repo, 'examples', file), 'utf8'));
     expect(report.input.domains).toBe(geometry.domains.length);
     expect(report.input.curves).toBe(geometry.curves.length);

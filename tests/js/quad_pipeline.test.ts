@@ -18,7 +18,7 @@ import { readVtk } from '../../web/lib/io/vtk.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
-/** Every example meshes (the aerofoil after a retry on another background size: cli.test.ts). */
+/** Every example meshes, at the first attempt (cli.test.ts). */
 const meshable = examples;
 
 function geometryText(name: string): string {

@@ -263,11 +263,68 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   }
   // 4b. Final global smoothing across block sides (never lowers the minimum).
   if (so.enabled && so.globalSweeps > 0) {
-    // Layout nodes on curves (boundary corners, line ends) are in their edges' vertex lists.
+    // Layout nodes on curves (boundary corners, line ends) are in their edges' vertex
+    // lists and stay. The other vertices of curve edges slide along their edge's
+    // polyline (the background boundary, on the curve at its vertices): a grid line
+    // may then meet a curve at a better angle than the interpolation gave it
+    // (two_domains_shared_curve: the S-shaped interface).
     std::vector<int> freeVertices;
+    std::vector<const std::vector<Eigen::Vector2d>*> slideAlong;
+    std::vector<int> slideCurve(mesh.vertices.size(), -1);
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
       if (!onCurve[v]) freeVertices.push_back(static_cast<int>(v));
-    const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so);
+    slideAlong.assign(freeVertices.size(), nullptr);
+    if (so.slideAlongCurves)
+      for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+        const std::vector<int>& ev = disc.edgeVertices[e];
+        if (layout.edges[e].curve < 0 || ev.size() < 3) continue;
+        for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
+          freeVertices.push_back(ev[k]);
+          slideAlong.push_back(&layout.edges[e].polyline);
+          slideCurve[ev[k]] = layout.edges[e].curve;
+        }
+      }
+    // First the minimum, across block sides: the per-block optimiser (step 4) could
+    // move only a block's interior, and only below optimiseBelowScaledJacobian; here
+    // block sides and the layout nodes off the curves move too, around every quad
+    // below globalMinBelowScaledJacobian (gear12: the minimum 0.68 -> 0.79, the
+    // multi-hole plate 0.42 -> 0.87). The mean smoothing after it never lowers a
+    // local minimum, so it keeps what this pass gained.
+    if (so.globalMinBelowScaledJacobian > 0) {
+      SmoothingOptions mo = so;
+      mo.optimiseBelowScaledJacobian = so.globalMinBelowScaledJacobian;
+      mo.optimiserSweeps = so.globalMinSweeps;
+      std::vector<int> inner;
+      for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+        if (!onCurve[v]) inner.push_back(static_cast<int>(v));
+      mesh.globalMinMoves = optimiseMinScaledJacobian(mesh.vertices, mesh.quads, inner, mo).moves;
+    }
+    const std::vector<Eigen::Vector2d> before = mesh.vertices;
+    const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so, slideAlong);
+    // Back onto the exact curves (the polyline is a chord between its vertices).
+    std::vector<int> slid, slidCurve;
+    std::vector<Eigen::Vector2d> slidPoints;
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+      if (slideCurve[v] >= 0 && mesh.vertices[v] != before[v]) {
+        slid.push_back(static_cast<int>(v));
+        slidCurve.push_back(slideCurve[v]);
+        slidPoints.push_back(mesh.vertices[v]);
+      }
+    if (!slid.empty() && options.snapToCurves) {
+      options.snapToCurves(slidCurve, slidPoints);
+      for (std::size_t i = 0; i < slid.size(); ++i) mesh.vertices[slid[i]] = slidPoints[i];
+    }
+    mesh.slidVertices = static_cast<int>(slid.size());
+    // The snap moves a vertex by a chord's sagitta; should it fold a quad (never seen),
+    // the smoothing is done again without sliding.
+    if (!slid.empty() && minQuadScaledJacobian(mesh.vertices, mesh.quads, 0, mesh.quads.size()) <= 0) {
+      mesh.vertices = before;
+      freeVertices.resize(freeVertices.size() - std::count_if(slideAlong.begin(), slideAlong.end(),
+                                                               [](const auto* p) { return p != nullptr; }));
+      smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so);
+      mesh.slidVertices = 0;
+      mesh.warnings.push_back("quad mesh: snapping the vertices slid along curves folded a quad; smoothed again without sliding");
+    }
     mesh.globalSmoothingMoves = g.moves;
     mesh.globalSmoothingSweeps = g.sweeps;
     for (BlockGrid& grid : mesh.blockGrids)

@@ -39,7 +39,7 @@ struct QuadMeshOptions {
   /// target segments are never refused. 0 disables the check.
   double maxCoarsening = 4.0;
   int maxBranchNodes = 20000;
-  SnapToCurves snapToCurves;        ///< optional, called once with every point on a curve
+  SnapToCurves snapToCurves;        ///< optional: every point placed on a curve, then those the smoothing slid
   SmoothingOptions smoothing;
   /// false only for debugging tools (tools/layout_picture): a block left with
   /// inverted quads is then a warning, and the mesh is returned to be looked at.
@@ -83,6 +83,8 @@ struct QuadMesh {
   std::vector<std::string> warnings;
   int globalSmoothingSweeps = 0, globalSmoothingMoves = 0;  ///< the final global smoothing
   int crossBlockUntangleMoves = 0;  ///< moves of the untangling across block sides (0: not needed)
+  int slidVertices = 0;  ///< curve vertices the global smoothing moved along their curve
+  int globalMinMoves = 0;  ///< moves of the minimum pass across block sides (before the mean smoothing)
   QuadMeshTimings timingsMs;
 };
 

@@ -287,9 +287,45 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
   return result;
 }
 
+namespace {
+
+/// The closest point to p on the polyline q, searching the segments within `reach` of
+/// `segment` (updated to the segment found): the vertices move little per trial.
+Eigen::Vector2d closestOnPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& q, int& segment,
+                                  int reach = 8) {
+  const int n = static_cast<int>(q.size()) - 1;
+  if (n < 1) return q.empty() ? p : q.front();
+  Eigen::Vector2d best = q.front();
+  double bestD = std::numeric_limits<double>::infinity();
+  int bestS = segment;
+  for (int i = std::max(0, segment - reach); i <= std::min(n - 1, segment + reach); ++i) {
+    const Eigen::Vector2d ab = q[i + 1] - q[i];
+    const double l2 = ab.squaredNorm();
+    const double t = l2 > 0 ? std::clamp((p - q[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d c = q[i] + t * ab;
+    const double d = (p - c).squaredNorm();
+    if (d < bestD) {
+      bestD = d;
+      best = c;
+      bestS = i;
+    }
+  }
+  segment = bestS;
+  return best;
+}
+
+int nearestSegment(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& q) {
+  int s = 0;
+  closestOnPolyline(p, q, s, static_cast<int>(q.size()));
+  return s;
+}
+
+}  // namespace
+
 PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positions,
                                            const std::vector<std::array<int, 4>>& quads,
-                                           const std::vector<int>& freeVertices, const SmoothingOptions& options) {
+                                           const std::vector<int>& freeVertices, const SmoothingOptions& options,
+                                           const std::vector<const std::vector<Eigen::Vector2d>*>& slideAlong) {
   PatchOptimisation result;
   auto quadQuality = [&](int q) { return quadScaledJacobian(positions, quads[q]); };
   const double before = minScaledJacobian(positions, quads);
@@ -311,12 +347,24 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
   // starting (min, sum) is then read, not recomputed (the trial positions are).
   std::vector<double> cached(quads.size());
   for (std::size_t q = 0; q < quads.size(); ++q) cached[q] = quadQuality(static_cast<int>(q));
+  const bool sliding = slideAlong.size() == nf;
+  std::vector<int> slideSegment(sliding ? nf : 0, 0);
+  for (std::size_t k = 0; k < slideSegment.size(); ++k)
+    if (slideAlong[k]) slideSegment[k] = nearestSegment(positions[freeVertices[k]], *slideAlong[k]);
   std::vector<char> active(nf, 1), nextActive(nf, 0);
   for (int sweep = 0; sweep < options.globalSweeps; ++sweep) {
     int moved = 0;
     std::fill(nextActive.begin(), nextActive.end(), 0);
     for (std::size_t k = 0; k < nf; ++k) {
       if (!active[k] || adj.neighbours[k].empty()) continue;
+      const std::vector<Eigen::Vector2d>* along = sliding ? slideAlong[k] : nullptr;
+      // A trial position: on the vertex's curve when it slides.
+      int segment = along ? slideSegment[k] : 0;
+      auto place = [&](const Eigen::Vector2d& x) {
+        if (!along) return x;
+        segment = slideSegment[k];
+        return closestOnPolyline(x, *along, segment);
+      };
       double m0 = 1, s0 = 0;
       for (int q : adj.incident[k]) {
         m0 = std::min(m0, cached[q]);
@@ -336,17 +384,19 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
       if (!(edge > 0)) continue;
       double bestS = s0 + options.globalTolerance;
       Eigen::Vector2d bestX = x0;
+      int bestSegment = segment;
       // Returns true when a step along `step` (halved up to globalLineSearchSteps times)
       // keeps the minimum and raises the sum past the best so far.
       auto search = [&](const Eigen::Vector2d& step) {
         double t = 1;
         bool found = false;
         for (int ls = 0; ls < options.globalLineSearchSteps; ++ls, t *= 0.5) {
-          positions[v] = x0 + t * step;
+          positions[v] = place(x0 + t * step);
           const std::pair<double, double> ms = local(k);
           if (ms.first >= m0 && ms.second > bestS) {
             bestS = ms.second;
             bestX = positions[v];
+            bestSegment = segment;
             found = true;
             break;
           }
@@ -372,6 +422,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
       }
       if (bestX != x0) {
         positions[v] = bestX;
+        if (along) slideSegment[k] = bestSegment;
         for (int q : adj.incident[k]) cached[q] = quadQuality(q);
         ++moved;
         ++result.moves;

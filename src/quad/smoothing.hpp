@@ -53,6 +53,15 @@ struct SmoothingOptions {
   /// The global smoothing leaves alone a vertex whose quads are all better than this.
   double globalBelowScaledJacobian = 0.995;
   int globalLineSearchSteps = 5;
+  /// Before the mean smoothing, the minimum optimiser (optimiseMinScaledJacobian)
+  /// runs once over the whole mesh, on the vertices off the curves around every quad
+  /// below this; 0 disables it.
+  double globalMinBelowScaledJacobian = 0.95;
+  int globalMinSweeps = 200;
+  /// The global smoothing also slides the vertices inside the layout edges on
+  /// boundary and interface curves along their curve (then snaps them onto the exact
+  /// curve); the layout nodes on curves (corners, line ends) stay.
+  bool slideAlongCurves = true;
 };
 
 /// Structured grid, node (i, j) at j (M + 1) + i; the boundary nodes are not moved.
@@ -92,9 +101,14 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
 /// backtracking, and takes a move only when the minimum scaled Jacobian of its quads
 /// does not decrease AND their sum increases. The mesh minimum therefore never
 /// decreases and the mean only rises; no quad is ever inverted by it.
+///
+/// `slideAlong` (empty, or one entry per free vertex): a free vertex with a polyline
+/// moves along it only (every trial position is projected onto it: a vertex of a
+/// boundary or interface curve slides along the curve), nullptr = moves in the plane.
 PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positions,
                                            const std::vector<std::array<int, 4>>& quads,
-                                           const std::vector<int>& freeVertices, const SmoothingOptions& options);
+                                           const std::vector<int>& freeVertices, const SmoothingOptions& options,
+                                           const std::vector<const std::vector<Eigen::Vector2d>*>& slideAlong = {});
 
 struct CrossBlockUntangling {
   int rings = 0;         ///< the neighbourhood of the inverted quads finally used

@@ -14,6 +14,9 @@ namespace crossquad {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+/// Rings of quads around the poor ones that the minimum pass may move (step 4b).
+constexpr int kMinPassRings = 3;
+
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 int countInverted(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads, int first,
@@ -294,10 +297,28 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       SmoothingOptions mo = so;
       mo.optimiseBelowScaledJacobian = so.globalMinBelowScaledJacobian;
       mo.optimiserSweeps = so.globalMinSweeps;
+      // Only around the quads below the threshold (and kMinPassRings rings more, so
+      // that neighbours can make room: with one ring the two-domain example's mean
+      // fell from 0.980 to 0.977): setting the pass up over the whole mesh cost more
+      // than its moves (paper case at 9,000 quads: 12 ms native, against 1 ms).
+      std::vector<char> near(mesh.vertices.size(), 0);
+      for (const auto& q : mesh.quads)
+        if (quadScaledJacobian(mesh.vertices, q) < mo.optimiseBelowScaledJacobian)
+          for (int v : q) near[v] = 1;
+      std::vector<char> ring = near;
+      for (int r = 0; r < kMinPassRings; ++r) {
+        const std::vector<char> inside = ring;
+        for (const auto& q : mesh.quads)
+          if (inside[q[0]] || inside[q[1]] || inside[q[2]] || inside[q[3]])
+            for (int v : q) ring[v] = 1;
+      }
       std::vector<int> inner;
       for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-        if (!onCurve[v]) inner.push_back(static_cast<int>(v));
-      mesh.globalMinMoves = optimiseMinScaledJacobian(mesh.vertices, mesh.quads, inner, mo).moves;
+        if (ring[v] && !onCurve[v]) inner.push_back(static_cast<int>(v));
+      std::vector<std::array<int, 4>> around;
+      for (const auto& q : mesh.quads)
+        if (ring[q[0]] || ring[q[1]] || ring[q[2]] || ring[q[3]]) around.push_back(q);
+      mesh.globalMinMoves = optimiseMinScaledJacobian(mesh.vertices, around, inner, mo).moves;
     }
     const std::vector<Eigen::Vector2d> before = mesh.vertices;
     const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so, slideAlong);

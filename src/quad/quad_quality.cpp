@@ -89,7 +89,7 @@ double cornerScaledJacobian(const Eigen::Vector2d& prev, const Eigen::Vector2d& 
   return l > 0 ? cross(e1, e2) / l : 0.0;
 }
 
-double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p) {
+double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p) noexcept {
   // The four edges and their lengths once (each edge is shared by two corners: four
   // square roots instead of eight; the smoothers call this in their inner loops).
   // Corner k between e_k = p[k+1] - p[k] and -e_{k-1}: cross(e_k, -e_{k-1}) =
@@ -109,7 +109,7 @@ double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p) {
   return sj;
 }
 
-double quadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q) {
+double quadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q) noexcept {
   return quadScaledJacobian({x[q[0]], x[q[1]], x[q[2]], x[q[3]]});
 }
 

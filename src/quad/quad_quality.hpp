@@ -29,9 +29,9 @@ namespace crossquad {
 /// cross(e1, e2) / (|e1| |e2|) at `at`, e1 = next - at, e2 = prev - at; 0 if an edge has length 0.
 double cornerScaledJacobian(const Eigen::Vector2d& prev, const Eigen::Vector2d& at, const Eigen::Vector2d& next);
 /// Corners counter-clockwise.
-double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p);
+double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p) noexcept;
 /// Quad `q` given as vertex indices into `x`.
-double quadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q);
+double quadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q) noexcept;
 /// The smallest scaled Jacobian of quads[first, first + count) (1 for none).
 double minQuadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
                              std::size_t first, std::size_t count);

@@ -406,7 +406,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
       };
       // The centroid of the neighbours first (a Laplacian step: cheap, and where the
       // grid is smooth all it takes); the gradient of the sum only where it fails.
-      if (!search(centroid - x0)) {
+      if (!search(centroid - x0) && m0 < options.globalGradientBelowScaledJacobian) {
         const double eps = 1e-6 * edge;
         Eigen::Vector2d grad;
         for (int d = 0; d < 2; ++d) {

@@ -53,6 +53,10 @@ struct SmoothingOptions {
   /// The global smoothing leaves alone a vertex whose quads are all better than this.
   double globalBelowScaledJacobian = 0.995;
   int globalLineSearchSteps = 5;
+  /// Where the Laplacian step fails, the mean smoothing tries the gradient of the sum
+  /// only around vertices whose worst quad is below this (near-perfect quads gain
+  /// little from it and it is most of the pass's time).
+  double globalGradientBelowScaledJacobian = 1.0;
   /// Before the mean smoothing, the minimum optimiser (optimiseMinScaledJacobian)
   /// runs once over the whole mesh, on the vertices off the curves around every quad
   /// below this; 0 disables it.

@@ -86,7 +86,10 @@ TEST(QuadMesh, DiskInFiveBlocksSnapsOntoTheCircle) {
   const QuadMesh m = meshBlocks(layout, o);
   printFigures("disk", m);
   expectValidMesh(m);
-  EXPECT_EQ(calls, 1);  // one batched call
+  // Two batched calls: every point placed on the circle, then the vertices the
+  // global smoothing slid along it (each still on the circle to 1e-15, below).
+  EXPECT_EQ(calls, 2);
+  EXPECT_GT(m.slidVertices, 0);
   EXPECT_EQ(m.quality.irregularInterior, 4);
   int valence3 = 0;
   for (std::size_t v = 0; v < m.vertices.size(); ++v)

@@ -3,9 +3,12 @@
 //   once, snapped onto the exact curves (edge_discretisation.hpp) -> one Coons patch
 //   per four-sided block, three patches per three-sided block (transfinite_
 //   interpolation.hpp, three_sided_block.hpp) -> smoothing of the blocks that fold or
-//   are poor (smoothing.hpp) -> the no-inversion check -> a final global smoothing
-//   across block sides that never lowers the minimum (smoothMeanScaledJacobian) ->
-//   quality (quad_quality.hpp).
+//   are poor (smoothing.hpp) -> untangling across block sides where a block is still
+//   folded (untangleAcrossBlocks) -> the no-inversion check -> across block sides, a
+//   minimum pass around the poor quads (optimiseMinScaledJacobian) and a mean pass
+//   that slides curve vertices along their curves (smoothMeanScaledJacobian; both
+//   never lower a local minimum; the slid vertices are snapped onto the exact curves
+//   again) -> quality (quad_quality.hpp).
 // One global vertex array: layout nodes, then edge interiors, then block interiors;
 // a vertex on a shared edge exists once because the edge is discretised once, so the
 // mesh conforms by construction (no merging by tolerance).

@@ -292,34 +292,14 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
     // block sides and the layout nodes off the curves move too, around every quad
     // below globalMinBelowScaledJacobian (gear12: the minimum 0.68 -> 0.79, the
     // multi-hole plate 0.42 -> 0.87). The mean smoothing after it never lowers a
-    // local minimum, so it keeps what this pass gained.
-    if (so.globalMinBelowScaledJacobian > 0) {
-      SmoothingOptions mo = so;
-      mo.optimiseBelowScaledJacobian = so.globalMinBelowScaledJacobian;
-      mo.optimiserSweeps = so.globalMinSweeps;
-      // Only around the quads below the threshold (and kMinPassRings rings more, so
-      // that neighbours can make room: with one ring the two-domain example's mean
-      // fell from 0.980 to 0.977): setting the pass up over the whole mesh cost more
-      // than its moves (paper case at 9,000 quads: 12 ms native, against 1 ms).
-      std::vector<char> near(mesh.vertices.size(), 0);
-      for (const auto& q : mesh.quads)
-        if (quadScaledJacobian(mesh.vertices, q) < mo.optimiseBelowScaledJacobian)
-          for (int v : q) near[v] = 1;
-      std::vector<char> ring = near;
-      for (int r = 0; r < kMinPassRings; ++r) {
-        const std::vector<char> inside = ring;
-        for (const auto& q : mesh.quads)
-          if (inside[q[0]] || inside[q[1]] || inside[q[2]] || inside[q[3]])
-            for (int v : q) ring[v] = 1;
-      }
-      std::vector<int> inner;
-      for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-        if (ring[v] && !onCurve[v]) inner.push_back(static_cast<int>(v));
-      std::vector<std::array<int, 4>> around;
-      for (const auto& q : mesh.quads)
-        if (ring[q[0]] || ring[q[1]] || ring[q[2]] || ring[q[3]]) around.push_back(q);
-      mesh.globalMinMoves = optimiseMinScaledJacobian(mesh.vertices, around, inner, mo).moves;
-    }
+    // local minimum, so it keeps what this pass gained. Only within kMinPassRings
+    // rings of those quads, so that neighbours can make room (with one ring the
+    // two-domain example's mean fell from 0.980 to 0.977): set up over the whole mesh
+    // it cost more than its moves (paper case at 9,000 quads: 12 ms native, against 1).
+    if (so.globalMinBelowScaledJacobian > 0)
+      mesh.globalMinMoves = optimiseMinAcrossBlocks(mesh.vertices, mesh.quads, onCurve, so.globalMinBelowScaledJacobian,
+                                                    kMinPassRings, so.globalMinSweeps, so)
+                                .moves;
     const std::vector<Eigen::Vector2d> before = mesh.vertices;
     const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so, slideAlong);
     // Back onto the exact curves (the polyline is a chord between its vertices).

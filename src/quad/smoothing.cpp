@@ -5,6 +5,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "layout/polyline_distance.hpp"
 #include "quad/quad_quality.hpp"
 
 namespace crossquad {
@@ -299,10 +300,7 @@ Eigen::Vector2d closestOnPolyline(const Eigen::Vector2d& p, const std::vector<Ei
   double bestD = std::numeric_limits<double>::infinity();
   int bestS = segment;
   for (int i = std::max(0, segment - reach); i <= std::min(n - 1, segment + reach); ++i) {
-    const Eigen::Vector2d ab = q[i + 1] - q[i];
-    const double l2 = ab.squaredNorm();
-    const double t = l2 > 0 ? std::clamp((p - q[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    const Eigen::Vector2d c = q[i] + t * ab;
+    const Eigen::Vector2d c = closestOnSegment(p, q[i], q[i + 1]);
     const double d = (p - c).squaredNorm();
     if (d < bestD) {
       bestD = d;
@@ -438,66 +436,105 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
   return result;
 }
 
+namespace {
+
+/// Per vertex, the quads it belongs to.
+std::vector<std::vector<int>> quadsOfVertices(std::size_t vertexCount, const std::vector<std::array<int, 4>>& quads) {
+  std::vector<std::vector<int>> out(vertexCount);
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    for (int v : quads[q]) out[v].push_back(static_cast<int>(q));
+  return out;
+}
+
+/// The vertices within `rings` quad rings of the `seeds` quads that are not `fixed`
+/// (ascending), and the quads around them (each once, in the order met).
+struct Neighbourhood {
+  std::vector<int> freeVertices;
+  std::vector<std::array<int, 4>> quads;
+};
+
+Neighbourhood neighbourhood(const std::vector<std::array<int, 4>>& quads,
+                            const std::vector<std::vector<int>>& vertexQuads, const std::vector<int>& seeds,
+                            int rings, const std::vector<char>& fixed) {
+  std::vector<char> inSet(vertexQuads.size(), 0);
+  std::vector<int> frontier;
+  for (int q : seeds)
+    for (int v : quads[q])
+      if (!inSet[v]) {
+        inSet[v] = 1;
+        frontier.push_back(v);
+      }
+  for (int r = 0; r < rings; ++r) {
+    std::vector<int> next;
+    for (int v : frontier)
+      for (int q : vertexQuads[v])
+        for (int w : quads[q])
+          if (!inSet[w]) {
+            inSet[w] = 1;
+            next.push_back(w);
+          }
+    frontier.swap(next);
+  }
+  Neighbourhood out;
+  std::vector<char> quadTaken(quads.size(), 0);
+  for (std::size_t v = 0; v < vertexQuads.size(); ++v) {
+    if (!inSet[v] || fixed[v]) continue;
+    out.freeVertices.push_back(static_cast<int>(v));
+    for (int q : vertexQuads[v])
+      if (!quadTaken[q]) {
+        quadTaken[q] = 1;
+        out.quads.push_back(quads[q]);
+      }
+  }
+  return out;
+}
+
+/// The quads whose scaled Jacobian is at most (`inclusive`) or below `bound`.
+std::vector<int> quadsBelow(const std::vector<Eigen::Vector2d>& positions, const std::vector<std::array<int, 4>>& quads,
+                            double bound, bool inclusive) {
+  std::vector<int> out;
+  for (std::size_t q = 0; q < quads.size(); ++q) {
+    const double s = quadScaledJacobian(positions, quads[q]);
+    if (inclusive ? s <= bound : s < bound) out.push_back(static_cast<int>(q));
+  }
+  return out;
+}
+
+}  // namespace
+
 CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
                                           const std::vector<std::array<int, 4>>& quads,
                                           const std::vector<char>& fixed, const SmoothingOptions& options) {
   CrossBlockUntangling result;
-  std::vector<std::vector<int>> vertexQuads(positions.size());
-  for (std::size_t q = 0; q < quads.size(); ++q)
-    for (int v : quads[q]) vertexQuads[v].push_back(static_cast<int>(q));
-  auto invertedQuads = [&] {
-    std::vector<int> out;
-    for (std::size_t q = 0; q < quads.size(); ++q)
-      if (quadScaledJacobian(positions, quads[q]) <= 0) out.push_back(static_cast<int>(q));
-    return out;
-  };
-  std::vector<int> inverted = invertedQuads();
+  const std::vector<std::vector<int>> vertexQuads = quadsOfVertices(positions.size(), quads);
+  std::vector<int> inverted = quadsBelow(positions, quads, 0.0, true);
   result.invertedBefore = result.invertedAfter = static_cast<int>(inverted.size());
   for (int rings : {2, 4, 8}) {
     if (inverted.empty()) break;
     result.rings = rings;
-    // Vertices within `rings` quad rings of the inverted quads.
-    std::vector<char> inSet(positions.size(), 0);
-    std::vector<int> frontier;
-    for (int q : inverted)
-      for (int v : quads[q])
-        if (!inSet[v]) {
-          inSet[v] = 1;
-          frontier.push_back(v);
-        }
-    for (int r = 0; r < rings; ++r) {
-      std::vector<int> next;
-      for (int v : frontier)
-        for (int q : vertexQuads[v])
-          for (int w : quads[q])
-            if (!inSet[w]) {
-              inSet[w] = 1;
-              next.push_back(w);
-            }
-      frontier.swap(next);
-    }
-    std::vector<int> freeVertices;
-    std::vector<char> quadTaken(quads.size(), 0);
-    std::vector<std::array<int, 4>> local;
-    for (std::size_t v = 0; v < positions.size(); ++v) {
-      if (!inSet[v] || fixed[v]) continue;
-      freeVertices.push_back(static_cast<int>(v));
-      for (int q : vertexQuads[v])
-        if (!quadTaken[q]) {
-          quadTaken[q] = 1;
-          local.push_back(quads[q]);
-        }
-    }
-    if (freeVertices.empty()) break;
-    result.freeVertices = static_cast<int>(freeVertices.size());
-    const PatchOptimisation u = untangleAndSmooth(positions, local, freeVertices, options);
+    const Neighbourhood around = neighbourhood(quads, vertexQuads, inverted, rings, fixed);
+    if (around.freeVertices.empty()) break;
+    result.freeVertices = static_cast<int>(around.freeVertices.size());
+    const PatchOptimisation u = untangleAndSmooth(positions, around.quads, around.freeVertices, options);
     result.moves += u.moves;
     if (u.minAfter < options.optimiseBelowScaledJacobian)
-      result.moves += optimiseMinScaledJacobian(positions, local, freeVertices, options).moves;
-    inverted = invertedQuads();
+      result.moves += optimiseMinScaledJacobian(positions, around.quads, around.freeVertices, options).moves;
+    inverted = quadsBelow(positions, quads, 0.0, true);
     result.invertedAfter = static_cast<int>(inverted.size());
   }
   return result;
+}
+
+PatchOptimisation optimiseMinAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
+                                          const std::vector<std::array<int, 4>>& quads,
+                                          const std::vector<char>& fixed, double below, int rings, int sweeps,
+                                          const SmoothingOptions& options) {
+  SmoothingOptions mo = options;
+  mo.optimiseBelowScaledJacobian = below;
+  mo.optimiserSweeps = sweeps;
+  const Neighbourhood around =
+      neighbourhood(quads, quadsOfVertices(positions.size(), quads), quadsBelow(positions, quads, below, false), rings, fixed);
+  return optimiseMinScaledJacobian(positions, around.quads, around.freeVertices, mo);
 }
 
 }  // namespace crossquad

@@ -131,4 +131,13 @@ CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& position
                                           const std::vector<std::array<int, 4>>& quads,
                                           const std::vector<char>& fixed, const SmoothingOptions& options);
 
+/// The minimum optimiser (optimiseMinScaledJacobian, moving the vertices around quads
+/// below `below`, for `sweeps` sweeps at most) on the vertices not `fixed` within
+/// `rings` quad rings of the quads below `below`, across block sides. Never lowers
+/// the minimum around a vertex it moves.
+PatchOptimisation optimiseMinAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
+                                          const std::vector<std::array<int, 4>>& quads,
+                                          const std::vector<char>& fixed, double below, int rings, int sweeps,
+                                          const SmoothingOptions& options);
+
 }  // namespace crossquad

@@ -67,9 +67,10 @@ int main(int argc, char** argv) {
     options.normalisation.method = methodFrom(method);
     if (linearOnly) options.normalisation.maxNewtonIterations = options.normalisation.maxPaperIterations = 0;
     if (trace)
-      options.normalisation.onIteration = [](const crossquad::IterationInfo& info) {
-        std::fprintf(stderr, "it %4d  level %d  J %.12g  change %.3e  solves %d  %s\n", info.iteration, info.level,
-                     info.energy, info.maxChange, info.linearSolves, info.step);
+      options.normalisation.onIteration = [start = Clock::now()](const crossquad::IterationInfo& info) {
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        std::fprintf(stderr, "it %4d  level %d  J %.12g  change %.3e  solves %d  %8.2f ms  %s\n", info.iteration,
+                     info.level, info.energy, info.maxChange, info.linearSolves, ms, info.step);
         return true;
       };
 

@@ -90,23 +90,24 @@ double cornerScaledJacobian(const Eigen::Vector2d& prev, const Eigen::Vector2d& 
 }
 
 double quadScaledJacobian(const std::array<Eigen::Vector2d, 4>& p) noexcept {
-  // The four edges and their lengths once (each edge is shared by two corners: four
-  // square roots instead of eight; the smoothers call this in their inner loops).
-  // Corner k between e_k = p[k+1] - p[k] and -e_{k-1}: cross(e_k, -e_{k-1}) =
-  // cross(e_{k-1}, e_k), the same value as cornerScaledJacobian.
+  // The smoothers call this in their inner loops, so one square root per quad: corner
+  // k has cross(e_{k-1}, e_k) / (|e_{k-1}| |e_k|) (e_k = p[k+1] - p[k]; the same value
+  // as cornerScaledJacobian), and its square with the sign, c |c| / (|e_{k-1}|^2
+  // |e_k|^2), orders the corners the same way.
   std::array<Eigen::Vector2d, 4> e;
-  std::array<double, 4> len;
+  std::array<double, 4> len2;
   for (int k = 0; k < 4; ++k) {
     e[k] = p[(k + 1) % 4] - p[k];
-    len[k] = e[k].norm();
+    len2[k] = e[k].squaredNorm();
   }
-  double sj = 1;
+  double worst = 1;  // signed square of the smallest corner value
   for (int k = 0; k < 4; ++k) {
     const int prev = (k + 3) % 4;
-    const double l = len[k] * len[prev];
-    sj = std::min(sj, l > 0 ? cross(e[prev], e[k]) / l : 0.0);
+    const double l = len2[k] * len2[prev];
+    const double c = cross(e[prev], e[k]);
+    worst = std::min(worst, l > 0 ? c * std::abs(c) / l : 0.0);
   }
-  return sj;
+  return worst >= 0 ? std::sqrt(worst) : -std::sqrt(-worst);
 }
 
 double quadScaledJacobian(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& q) noexcept {

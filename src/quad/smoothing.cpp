@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "layout/polyline_distance.hpp"
+#include "quad/corner_gradient.hpp"
 #include "quad/quad_quality.hpp"
 
 namespace crossquad {
@@ -218,64 +219,98 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     for (int q : adj.incident[k]) m = std::min(m, quadQuality(q));
     return m;
   };
+  std::vector<CornerPiece> pieces;
+  std::vector<Eigen::Vector2d> activeGradients;
 
   std::vector<char> active(nf, 1), nextActive(nf, 0);
   for (int sweep = 0; sweep < options.optimiserSweeps; ++sweep) {
     int moved = 0;
     std::fill(nextActive.begin(), nextActive.end(), 0);
     for (std::size_t k = 0; k < nf; ++k) {
-      if (!active[k]) continue;
+      if (!active[k] || neighbours[k].empty()) continue;
       const int v = freeVertices[k];
-      const double q0 = localMin(k);
-      if (q0 >= options.optimiseBelowScaledJacobian || neighbours[k].empty()) continue;
-      const Eigen::Vector2d x0 = positions[v];
-      double edge = 0;
-      Eigen::Vector2d centroid(0, 0);
-      for (int n : neighbours[k]) {
-        edge += (positions[n] - x0).norm();
-        centroid += positions[n];
-      }
-      edge /= neighbours[k].size();
-      centroid /= static_cast<double>(neighbours[k].size());
-      if (!(edge > 0)) continue;
+      bool vertexMoved = false;
+      for (int inner = 0; inner < options.optimiserStepsPerVisit; ++inner) {
+        // The corners around v (those that do not move with it have gradient 0).
+        pieces.clear();
+        for (int q : adj.incident[k])
+          for (const CornerPiece& c : quadCornersAround(positions, quads[q], v)) pieces.push_back(c);
+        double q0 = 1;
+        for (const CornerPiece& c : pieces) q0 = std::min(q0, c.value);
+        if (q0 >= options.optimiseBelowScaledJacobian) break;
+        const Eigen::Vector2d x0 = positions[v];
+        double edge = 0;
+        Eigen::Vector2d centroid(0, 0);
+        for (int n : neighbours[k]) {
+          edge += (positions[n] - x0).norm();
+          centroid += positions[n];
+        }
+        edge /= neighbours[k].size();
+        centroid /= static_cast<double>(neighbours[k].size());
+        if (!(edge > 0)) break;
 
-      // Gradient of the active (worst) piece by central differences.
-      const double eps = 1e-6 * edge;
-      Eigen::Vector2d grad;
-      for (int d = 0; d < 2; ++d) {
-        positions[v] = x0;
-        positions[v][d] += eps;
-        const double plus = localMin(k);
-        positions[v][d] -= 2 * eps;
-        const double minus = localMin(k);
-        grad[d] = (plus - minus) / (2 * eps);
-      }
-      positions[v] = x0;
+        // A move must raise the local minimum by at least minImprovement.
+        double bestQ = q0 + options.minImprovement;
+        Eigen::Vector2d bestX = x0;
+        bool improved = false;
+        auto search = [&](const Eigen::Vector2d& step) {
+          double s = 1;
+          for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
+            positions[v] = x0 + s * step;
+            const double q = localMin(k);
+            if (q > bestQ) {
+              bestQ = q;
+              bestX = positions[v];
+              improved = true;
+              break;
+            }
+          }
+          positions[v] = x0;
+        };
+        search(centroid - x0);
+        if (options.optimiserWorstGradient) {
+          // The gradient of the worst corner alone (what the optimiser did before).
+          const CornerPiece* worst = &pieces.front();
+          for (const CornerPiece& c : pieces)
+            if (c.value < worst->value) worst = &c;
+          if (worst->gradient.squaredNorm() > 0) search(0.5 * edge * worst->gradient.normalized());
+        }
 
-      // A move must raise the local minimum by at least minImprovement.
-      double bestQ = q0 + options.minImprovement;
-      Eigen::Vector2d bestX = x0;
-      bool improved = false;
-      auto search = [&](const Eigen::Vector2d& step) {
-        double s = 1;
-        for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
-          positions[v] = x0 + s * step;
-          const double q = localMin(k);
-          if (q > bestQ) {
-            bestQ = q;
-            bestX = positions[v];
-            improved = true;
-            break;
+        // Steepest ascent of the minimum: the smallest vector in the hull of the
+        // gradients of the corners within optimiserActiveBand of it, so that the step
+        // raises all of them together (the gradient of the worst corner alone makes
+        // the next one the worst after a tiny step: the minimum then creeps over many
+        // sweeps). A corner that does not move with v and is the minimum cannot be
+        // raised from here.
+        bool fixedWorst = false;
+        activeGradients.clear();
+        for (const CornerPiece& c : pieces) {
+          if (c.value > q0 + options.optimiserActiveBand) continue;
+          if (c.gradient.squaredNorm() > 0) activeGradients.push_back(c.gradient);
+          else if (c.value <= q0) fixedWorst = true;
+        }
+        if (!fixedWorst && !activeGradients.empty()) {
+          const Eigen::Vector2d d = minimumNormInHull(activeGradients);
+          const double rate = d.squaredNorm();  // every active corner rises at least this fast
+          if (rate > 0) {
+            // Up to where the linear model of a corner outside the band meets the
+            // minimum's, within a trust region of half an edge.
+            double alpha = 0.5 * edge / std::sqrt(rate);
+            for (const CornerPiece& c : pieces) {
+              if (c.value <= q0 + options.optimiserActiveBand) continue;
+              const double closing = rate - c.gradient.dot(d);
+              if (closing > 0) alpha = std::min(alpha, (c.value - q0) / closing);
+            }
+            search(alpha * d);
           }
         }
-        positions[v] = x0;
-      };
-      search(centroid - x0);
-      if (grad.norm() > 0) search(0.5 * edge * grad.normalized());
-      if (improved) {
+        if (!improved) break;
         positions[v] = bestX;
-        ++moved;
+        vertexMoved = true;
         ++result.moves;
+      }
+      if (vertexMoved) {
+        ++moved;
         nextActive[k] = 1;
         for (int n : touching[k]) nextActive[n] = 1;
       }
@@ -405,17 +440,16 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
       // The centroid of the neighbours first (a Laplacian step: cheap, and where the
       // grid is smooth all it takes); the gradient of the sum only where it fails.
       if (!search(centroid - x0) && m0 < options.globalGradientBelowScaledJacobian) {
-        const double eps = 1e-6 * edge;
-        Eigen::Vector2d grad;
-        for (int d = 0; d < 2; ++d) {
-          positions[v] = x0;
-          positions[v][d] += eps;
-          const double plus = local(k).second;
-          positions[v][d] -= 2 * eps;
-          const double minus = local(k).second;
-          grad[d] = (plus - minus) / (2 * eps);
+        // The gradient of the sum: of each quad's worst corner (0 when that corner
+        // does not move with v).
+        Eigen::Vector2d grad(0, 0);
+        for (int q : adj.incident[k]) {
+          const std::array<CornerPiece, 4> c = quadCornersAround(positions, quads[q], v);
+          const CornerPiece* worst = &c[0];
+          for (const CornerPiece& p : c)
+            if (p.value < worst->value) worst = &p;
+          grad += worst->gradient;
         }
-        positions[v] = x0;
         if (grad.norm() > 0) search(0.25 * edge * grad.normalized());
       }
       if (bestX != x0) {

@@ -44,6 +44,13 @@ struct SmoothingOptions {
   int lineSearchSteps = 12;  ///< backtracking halvings
   /// A move must raise the minimum scaled Jacobian around its vertex by this much.
   double minImprovement = 1e-4;
+  /// The minimum optimiser's ascent direction raises together every corner around
+  /// the vertex within this of the worst one.
+  double optimiserActiveBand = 1e-2;
+  /// Moves of one vertex in a row, each from where the last one ended, before the
+  /// sweep goes on to the next vertex.
+  int optimiserStepsPerVisit = 1;
+  bool optimiserWorstGradient = true;
   /// Sweeps of the final global smoothing (smoothMeanScaledJacobian) over every
   /// vertex off the curves, across block sides; 0 disables it.
   int globalSweeps = 20;

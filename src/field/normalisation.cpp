@@ -194,6 +194,21 @@ double levelEnergy(const SpMat& A, const Eigen::MatrixX2d& b, const Eigen::Matri
   return (w.array() * Aw.array()).sum() - 2.0 * (b.array() * w.array()).sum();
 }
 
+/// Nonlinear Gauss-Seidel: each free vector in turn becomes the minimiser of J over
+/// its own unit circle with the others fixed, w_p = -h_p / |h_p|, h_p = sum_{q != p}
+/// A_pq w_q - b_p (J = w^T A w - 2 b . w). Every update lowers J. On a prolongated
+/// field it removes the interpolation's small-scale error for O(nnz) per sweep.
+void gaussSeidelSweeps(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, int sweeps) {
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+    for (int p = 0; p < A.outerSize(); ++p) {
+      Eigen::Vector2d h = -b.row(p).transpose();
+      for (SpMat::InnerIterator it(A, p); it; ++it)
+        if (it.row() != p) h += it.value() * w.row(it.row()).transpose();
+      const double n = h.norm();
+      if (n > 0) w.row(p) = -h.transpose() / n;
+    }
+}
+
 /// r_p = perp(w_p) . g_p (half the derivative of J along the rotation of w_p) and
 /// lambda_p = w_p . g_p, g = A w - b (half the gradient of J).
 void gradientAndMultiplier(const SpMat& A, const Eigen::MatrixX2d& b, const Eigen::MatrixX2d& w,
@@ -529,6 +544,15 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
           else up.row(i) = fallback.row(i);
         }
         wc = std::move(up);
+        // The interpolation leaves an error at the scale of the finer level's
+        // triangles, which the Newton steps there would remove one bounded step at a
+        // time. Not before the background mesh's own steps: there it led Newton to
+        // other, higher minima (gear12 J 163.36 -> 163.66, its worst quad 0.79 -> 0.68;
+        // symmetric_holes 390.40 -> 392.55), while between coarse levels it kept the
+        // energies within 0.3% and saved solves (paper case 36 -> 31, aerofoil 86 -> 63).
+        if (options.levelStartSweeps > 0 && l >= 2)
+          gaussSeidelSweeps(levels[static_cast<std::size_t>(l - 2)].A, levelB[static_cast<std::size_t>(l - 2)], wc,
+                            options.levelStartSweeps);
       }
       // Keep the coarse start only if it is better than the normalised linear field
       // (it always was where measured): J then never increases after J0.

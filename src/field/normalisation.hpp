@@ -101,6 +101,11 @@ struct NormalisationOptions {
   double prolongationSmoothing = 2.0 / 3;
   /// CoarseningOptions::dropCoupling of the hierarchy.
   double dropCoupling = 0.02;
+  /// Newton, coarse to fine: nonlinear Gauss-Seidel sweeps (each vector turned to the
+  /// minimiser of J with the others fixed) on the field prolongated to a coarse level,
+  /// before that level's Newton steps (not on the background mesh: see
+  /// normalisation.cpp). Cheap (O(non-zeros) per sweep) and J only decreases.
+  int levelStartSweeps = 20;
   /// Coarse levels stop when the largest change is below this (the singularities are
   /// in place to well within a coarse triangle; the finest level does the rest).
   double coarseTolerance = 1e-4;

@@ -16,6 +16,38 @@ std::string blockColour(std::size_t i) {
   return s.str();
 }
 
+/// Writes a pixel coordinate with at most 3 decimals (trailing zeros dropped). A
+/// layout picture holds some ten thousand of them and the stream's number formatting
+/// was most of its time (5 ms of every mesh() call in WebAssembly on the paper case).
+struct Pixel {
+  double value;
+};
+std::ostream& operator<<(std::ostream& out, Pixel p) {
+  if (!std::isfinite(p.value)) return out << p.value;
+  char buf[32];
+  char* end = buf + sizeof buf;
+  char* at = end;
+  long long v = std::llround(std::abs(p.value) * 1000.0);
+  const bool negative = p.value < 0 && v != 0;
+  int frac = static_cast<int>(v % 1000);
+  v /= 1000;
+  if (frac != 0) {
+    int digits = 3;
+    while (frac % 10 == 0) {
+      frac /= 10;
+      --digits;
+    }
+    for (int k = 0; k < digits; ++k, frac /= 10) *--at = static_cast<char>('0' + frac % 10);
+    *--at = '.';
+  }
+  do {
+    *--at = static_cast<char>('0' + v % 10);
+    v /= 10;
+  } while (v > 0 && at > buf + 1);
+  if (negative) *--at = '-';
+  return out.write(at, end - at);
+}
+
 }  // namespace
 
 std::string layoutSvg(const BlockLayout& layout, const LayoutSvgOptions& options) {
@@ -42,8 +74,8 @@ std::string layoutSvg(const BlockLayout& layout, const LayoutSvgOptions& options
   hi += Eigen::Vector2d(margin, margin);
   const double scale = options.widthPx / (hi.x() - lo.x());
   const double heightPx = (hi.y() - lo.y()) * scale;
-  auto X = [&](const Eigen::Vector2d& p) { return (p.x() - lo.x()) * scale; };
-  auto Y = [&](const Eigen::Vector2d& p) { return (hi.y() - p.y()) * scale; };
+  auto X = [&](const Eigen::Vector2d& p) { return Pixel{(p.x() - lo.x()) * scale}; };
+  auto Y = [&](const Eigen::Vector2d& p) { return Pixel{(hi.y() - p.y()) * scale}; };
   const double stroke = std::max(1.0, options.widthPx / 600);
 
   std::ostringstream s;

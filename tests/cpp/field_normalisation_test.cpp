@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "field/cotangent_laplacian.hpp"
 #include "field/linear_field.hpp"
 #include "field/normalisation.hpp"
+#include "field/singularities.hpp"
+#include "field/cross_field.hpp"
 #include "test_meshes.hpp"
 
 namespace crossquad {
@@ -113,6 +116,33 @@ TEST(FieldNormalisation, MultilevelNewtonReachesAnEnergyAtLeastAsLowAsThePaperIt
     EXPECT_LE(multilevel.field.energyFinal, paper.field.energyFinal * (1 + 1e-9));
     EXPECT_LT(multilevel.field.linearSolves, paper.field.linearSolves);
   }
+}
+
+// Nonlinear Gauss-Seidel sweeps on the field prolongated to each coarse level
+// (levelStartSweeps) remove the interpolation's small-scale error before that level's
+// Newton steps: fewer linear solves in all, the same singularities. Measured with 20
+// sweeps against none: disk 71 -> 62 solves, plate 40 -> 33, quarter circles 35 -> 25
+// (J 48.09 against 48.00 there: a nearby minimum; the disk's is lower, 97.48 against
+// 97.62). On the examples: paper case 36 -> 31, aerofoil 86 -> 63, disk 66 -> 49.
+TEST(FieldNormalisation, SweepsOnTheProlongatedFieldSaveLinearSolves) {
+  const std::vector<TriangleMeshInput> cases = {disk({0, 0}, 1, 0, 0.045), plateWithHole(0.05), quarterCircleRectangle(0.032)};
+  int withSweeps = 0, without = 0;
+  for (const TriangleMeshInput& in : cases) {
+    TriangleMesh mesh(in);
+    CrossFieldOptions options;
+    const CrossFieldResult swept = computeCrossField(mesh, options);
+    options.normalisation.levelStartSweeps = 0;
+    const CrossFieldResult plain = computeCrossField(mesh, options);
+    EXPECT_TRUE(swept.converged);
+    const SingularityResult a = computeSingularities(mesh, swept.field), b = computeSingularities(mesh, plain.field);
+    EXPECT_EQ(a.valence3, b.valence3);
+    EXPECT_EQ(a.valence5, b.valence5);
+    std::printf("[figures] %d vertices: %d linear solves with the sweeps, %d without; J %.6f, %.6f\n",
+                mesh.vertexCount(), swept.linearSolves, plain.linearSolves, swept.energyFinal, plain.energyFinal);
+    withSweeps += swept.linearSolves;
+    without += plain.linearSolves;
+  }
+  EXPECT_LT(withSweeps, without);
 }
 
 TEST(FieldNormalisation, IterationBoundIsReportedAndTheCallbackCanCancel) {

@@ -8,6 +8,7 @@
 #include "layout/polyline_distance.hpp"
 #include "quad/corner_gradient.hpp"
 #include "quad/quad_quality.hpp"
+#include "quad/vertex_star.hpp"
 
 namespace crossquad {
 
@@ -205,7 +206,6 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
                                             const std::vector<std::array<int, 4>>& quads,
                                             const std::vector<int>& freeVertices, const SmoothingOptions& options) {
   PatchOptimisation result;
-  auto quadQuality = [&](int q) { return quadScaledJacobian(positions, quads[q]); };
   const double before = minScaledJacobian(positions, quads);
   result.minBefore = result.minAfter = before;
   if (freeVertices.empty() || quads.empty()) return result;
@@ -214,11 +214,6 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
   const std::size_t nf = freeVertices.size();
   const auto& neighbours = adj.neighbours;
   const auto& touching = adj.touching;
-  auto localMin = [&](std::size_t k) {
-    double m = 1;
-    for (int q : adj.incident[k]) m = std::min(m, quadQuality(q));
-    return m;
-  };
   std::vector<CornerPiece> pieces;
   std::vector<Eigen::Vector2d> activeGradients;
 
@@ -253,19 +248,18 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
         double bestQ = q0 + options.minImprovement;
         Eigen::Vector2d bestX = x0;
         bool improved = false;
+        const VertexStar star(positions, quads, adj.incident[k], v);
         auto search = [&](const Eigen::Vector2d& step) {
           double s = 1;
           for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
-            positions[v] = x0 + s * step;
-            const double q = localMin(k);
+            const double q = star.min(x0 + s * step);
             if (q > bestQ) {
               bestQ = q;
-              bestX = positions[v];
+              bestX = x0 + s * step;
               improved = true;
               break;
             }
           }
-          positions[v] = x0;
         };
         search(centroid - x0);
         if (options.optimiserWorstGradient) {
@@ -366,16 +360,6 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
   if (freeVertices.empty() || quads.empty() || options.globalSweeps <= 0) return result;
   const PatchAdjacency adj(quads, freeVertices);
   const std::size_t nf = freeVertices.size();
-  // (min, sum) of the scaled Jacobians of the quads around free vertex k.
-  auto local = [&](std::size_t k) {
-    double m = 1, s = 0;
-    for (int q : adj.incident[k]) {
-      const double v = quadQuality(q);
-      m = std::min(m, v);
-      s += v;
-    }
-    return std::pair<double, double>(m, s);
-  };
   // The scaled Jacobian of every quad, kept up to date as vertices move: a vertex's
   // starting (min, sum) is then read, not recomputed (the trial positions are).
   std::vector<double> cached(quads.size());
@@ -418,24 +402,22 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
       double bestS = s0 + options.globalTolerance;
       Eigen::Vector2d bestX = x0;
       int bestSegment = segment;
+      const VertexStar star(positions, quads, adj.incident[k], v);
       // Returns true when a step along `step` (halved up to globalLineSearchSteps times)
       // keeps the minimum and raises the sum past the best so far.
       auto search = [&](const Eigen::Vector2d& step) {
         double t = 1;
-        bool found = false;
         for (int ls = 0; ls < options.globalLineSearchSteps; ++ls, t *= 0.5) {
-          positions[v] = place(x0 + t * step);
-          const std::pair<double, double> ms = local(k);
+          const Eigen::Vector2d trial = place(x0 + t * step);
+          const std::pair<double, double> ms = star.minAndSum(trial);
           if (ms.first >= m0 && ms.second > bestS) {
             bestS = ms.second;
-            bestX = positions[v];
+            bestX = trial;
             bestSegment = segment;
-            found = true;
-            break;
+            return true;
           }
         }
-        positions[v] = x0;
-        return found;
+        return false;
       };
       // The centroid of the neighbours first (a Laplacian step: cheap, and where the
       // grid is smooth all it takes); the gradient of the sum only where it fails.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include "layout/polyline_distance.hpp"
 #include "quad/corner_gradient.hpp"
@@ -48,37 +47,105 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
 
 namespace {
 
-// Local structure shared by the vertex optimisers: for each free vertex, its quads,
-// its edge neighbours and the free vertices that share a quad with it.
+/// A run of indices in a flat array (one row of a compressed list of lists).
+struct IndexRange {
+  const int* first;
+  const int* last;
+  const int* begin() const { return first; }
+  const int* end() const { return last; }
+  std::size_t size() const { return static_cast<std::size_t>(last - first); }
+  bool empty() const { return first == last; }
+  int operator[](std::size_t i) const { return first[i]; }
+};
+
+/// Rows of indices stored back to back (compressed sparse rows): built once per
+/// patch, where vectors of vectors cost more in allocation than the optimisers' work
+/// on small patches.
+class CompressedLists {
+ public:
+  /// rows[k] = the values of the (row, value) pairs with that row, in the order of
+  /// `pairs`, or sorted and each once when `unique`. Bucketed by row (linear time:
+  /// the rows are short).
+  CompressedLists(std::size_t rows, const std::vector<std::pair<int, int>>& pairs, bool unique) : start_(rows + 1, 0) {
+    for (const auto& pr : pairs) ++start_[static_cast<std::size_t>(pr.first) + 1];
+    for (std::size_t r = 0; r < rows; ++r) start_[r + 1] += start_[r];
+    values_.resize(pairs.size());
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (const auto& [row, value] : pairs) values_[static_cast<std::size_t>(fill[static_cast<std::size_t>(row)]++)] = value;
+    if (!unique) return;
+    int out = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      const auto first = values_.begin() + start_[r], last = values_.begin() + start_[r + 1];
+      std::sort(first, last);
+      const auto end = std::unique(first, last);
+      start_[r] = out;
+      for (auto it = first; it != end; ++it) values_[static_cast<std::size_t>(out++)] = *it;
+    }
+    start_[rows] = out;
+    values_.resize(static_cast<std::size_t>(out));
+  }
+  IndexRange operator[](std::size_t row) const {
+    return {values_.data() + start_[row], values_.data() + start_[row + 1]};
+  }
+
+ private:
+  std::vector<int> start_, values_;
+};
+
+// Local structure shared by the vertex optimisers: for each free vertex, its quads
+// (in the order of `quads`), its edge neighbours and the free vertices that share a
+// quad with it (both ascending, each once).
 struct PatchAdjacency {
-  std::unordered_map<int, int> local;
-  std::vector<std::vector<int>> incident, neighbours, touching;
-  PatchAdjacency(const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices) {
-    const std::size_t nf = freeVertices.size();
-    for (std::size_t k = 0; k < nf; ++k) local[freeVertices[k]] = static_cast<int>(k);
-    incident.resize(nf);
-    neighbours.resize(nf);
-    touching.resize(nf);
+  CompressedLists incident, neighbours, touching;
+  PatchAdjacency(const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices)
+      : PatchAdjacency(quads, freeVertices, localIndex(freeVertices)) {}
+
+ private:
+  struct Local {
+    int offset = 0;
+    std::vector<int> index;  ///< vertex - offset -> free index, or -1
+    int operator()(int v) const {
+      const int i = v - offset;
+      return i >= 0 && i < static_cast<int>(index.size()) ? index[static_cast<std::size_t>(i)] : -1;
+    }
+  };
+  static Local localIndex(const std::vector<int>& freeVertices) {
+    Local l;
+    if (freeVertices.empty()) return l;
+    const auto [lo, hi] = std::minmax_element(freeVertices.begin(), freeVertices.end());
+    l.offset = *lo;
+    l.index.assign(static_cast<std::size_t>(*hi - *lo + 1), -1);
+    for (std::size_t k = 0; k < freeVertices.size(); ++k)
+      l.index[static_cast<std::size_t>(freeVertices[k] - l.offset)] = static_cast<int>(k);
+    return l;
+  }
+  enum List { kIncident, kNeighbours, kTouching };
+  /// (free index, value) for one of the three lists.
+  static std::vector<std::pair<int, int>> pairs(const std::vector<std::array<int, 4>>& quads, const Local& local,
+                                                List what) {
+    std::vector<std::pair<int, int>> out;
     for (std::size_t q = 0; q < quads.size(); ++q)
       for (int c = 0; c < 4; ++c) {
-        auto it = local.find(quads[q][c]);
-        if (it == local.end()) continue;
-        incident[it->second].push_back(static_cast<int>(q));
-        neighbours[it->second].push_back(quads[q][(c + 1) % 4]);
-        neighbours[it->second].push_back(quads[q][(c + 3) % 4]);
-      }
-    for (std::size_t k = 0; k < nf; ++k) {
-      for (int q : incident[k])
-        for (int v : quads[q]) {
-          auto it = local.find(v);
-          if (it != local.end() && it->second != static_cast<int>(k)) touching[k].push_back(it->second);
+        const int k = local(quads[q][c]);
+        if (k < 0) continue;
+        if (what == kIncident) {
+          out.emplace_back(k, static_cast<int>(q));
+        } else if (what == kNeighbours) {
+          out.emplace_back(k, quads[q][(c + 1) % 4]);
+          out.emplace_back(k, quads[q][(c + 3) % 4]);
+        } else {
+          for (int v : quads[q]) {
+            const int n = local(v);
+            if (n >= 0 && n != k) out.emplace_back(k, n);
+          }
         }
-      for (auto* list : {&neighbours[k], &touching[k]}) {
-        std::sort(list->begin(), list->end());
-        list->erase(std::unique(list->begin(), list->end()), list->end());
       }
-    }
+    return out;
   }
+  PatchAdjacency(const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices, const Local& local)
+      : incident(freeVertices.size(), pairs(quads, local, kIncident), false),
+        neighbours(freeVertices.size(), pairs(quads, local, kNeighbours), true),
+        touching(freeVertices.size(), pairs(quads, local, kTouching), true) {}
 };
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }

@@ -17,9 +17,11 @@ namespace crossquad {
 
 class VertexStar {
  public:
-  /// `quads` (counter-clockwise, indices into x) all contain vertex v.
+  /// The quads[q] for q in `around` (counter-clockwise, indices into x) all contain
+  /// vertex v.
+  template <class Indices>
   VertexStar(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
-             const std::vector<int>& around, int v) {
+             const Indices& around, int v) {
     quads_.reserve(around.size());
     for (int q : around) {
       const std::array<int, 4>& c = quads[q];

@@ -108,7 +108,7 @@ struct NormalisationOptions {
   int levelStartSweeps = 20;
   /// Coarse levels stop when the largest change is below this (the singularities are
   /// in place to well within a coarse triangle; the finest level does the rest).
-  double coarseTolerance = 1e-4;
+  double coarseTolerance = 1e-2;
   /// A free vector shorter than this after the linear solve is a zero of the field at
   /// a vertex: it is replaced by the normalised mean of its neighbours (or (1, 0)).
   double zeroNorm = 1e-12;

@@ -121,7 +121,7 @@ TEST(FieldNormalisation, MultilevelNewtonReachesAnEnergyAtLeastAsLowAsThePaperIt
 // Nonlinear Gauss-Seidel sweeps on the field prolongated to each coarse level
 // (levelStartSweeps) remove the interpolation's small-scale error before that level's
 // Newton steps: fewer linear solves in all, the same singularities. Measured with 20
-// sweeps against none: disk 71 -> 62 solves, plate 40 -> 33, quarter circles 35 -> 25
+// sweeps against none: disk 67 -> 59 solves, plate 38 -> 30, quarter circles 33 -> 22
 // (J 48.09 against 48.00 there: a nearby minimum; the disk's is lower, 97.48 against
 // 97.62). On the examples: paper case 36 -> 31, aerofoil 86 -> 63, disk 66 -> 49.
 TEST(FieldNormalisation, SweepsOnTheProlongatedFieldSaveLinearSolves) {

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
       else if (a == "--coarsest") options.normalisation.coarsestUnknowns = std::stoi(next());
       else if (a == "--coarse-tolerance") options.normalisation.coarseTolerance = std::stod(next());
       else if (a == "--smoothing") options.normalisation.prolongationSmoothing = std::stod(next());
+      else if (a == "--drop") options.normalisation.dropCoupling = std::stod(next());
       else if (a == "--singularities") singularities = true;
       else if (a == "--trace") trace = true;
       else if (a == "--linear-only") linearOnly = true;

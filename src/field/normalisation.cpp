@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <unsupported/Eigen/IterativeSolvers>
@@ -44,8 +45,22 @@ class TangentSystem {
   enum class Outcome { Solved, NotPositiveDefinite };
 
   TangentSystem(const SpMat& Kff, const MultigridPreconditioner* multigrid, const NormalisationOptions& options)
-      : Kff_(Kff), M_(Kff), multigrid_(multigrid), options_(options) {
-    M_.makeCompressed();
+      : multigrid_(multigrid), options_(options) {
+    if (multigrid_) {
+      K_ = Kff;
+    } else {
+      // Solved directly: the fill-reducing ordering once, and M kept in that order, so
+      // that every factorisation reads M as it is (Eigen otherwise permutes its input
+      // at every factorize: 2 ms of the paper case's 40 in WebAssembly).
+      Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+      Eigen::AMDOrdering<int>()(Kff, inverse);
+      const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order = inverse.inverse();
+      K_ = Kff.selfadjointView<Eigen::Lower>().twistedBy(order);
+      oldIndex_.resize(static_cast<std::size_t>(Kff.rows()));
+      for (Eigen::Index i = 0; i < Kff.rows(); ++i) oldIndex_[static_cast<std::size_t>(order.indices()[i])] = static_cast<int>(i);
+    }
+    K_.makeCompressed();
+    M_ = K_;
     diagonalPosition_.assign(static_cast<std::size_t>(M_.cols()), -1);
     for (int col = 0; col < M_.outerSize(); ++col)
       for (Eigen::Index k = M_.outerIndexPtr()[col]; k < M_.outerIndexPtr()[col + 1]; ++k)
@@ -56,17 +71,18 @@ class TangentSystem {
 
   /// vf: f by 2, the free vectors.
   void setTangent(const Eigen::MatrixX2d& vf) {
-    const double* k = Kff_.valuePtr();
+    const Eigen::MatrixX2d& v = ordered(vf);
+    const double* k = K_.valuePtr();
     double* m = M_.valuePtr();
     for (int col = 0; col < M_.outerSize(); ++col)
       for (Eigen::Index i = M_.outerIndexPtr()[col]; i < M_.outerIndexPtr()[col + 1]; ++i) {
         const int row = M_.innerIndexPtr()[i];
-        m[i] = k[i] * (vf(row, 0) * vf(col, 0) + vf(row, 1) * vf(col, 1));
+        m[i] = k[i] * (v(row, 0) * v(col, 0) + v(row, 1) * v(col, 1));
       }
   }
   void addDiagonal(const Eigen::VectorXd& d) {
     for (std::size_t p = 0; p < diagonalPosition_.size(); ++p)
-      M_.valuePtr()[diagonalPosition_[p]] += d[static_cast<Eigen::Index>(p)];
+      M_.valuePtr()[diagonalPosition_[p]] += d[oldIndex_.empty() ? static_cast<Eigen::Index>(p) : oldIndex_[p]];
   }
 
   /// x = M^-1 b when M is positive definite. Direct: NotPositiveDefinite when an LDLT
@@ -90,29 +106,55 @@ class TangentSystem {
       if (checkPivots) return Outcome::NotPositiveDefinite;
       ++directFallbacks;
     }
-    if (!analysed_) {  // once: the pattern of M never changes
-      ldlt_.analyzePattern(M_);
-      analysed_ = true;
-    }
-    ldlt_.factorize(M_);
-    if (ldlt_.info() != Eigen::Success) return Outcome::NotPositiveDefinite;
-    const Eigen::VectorXd& D = ldlt_.vectorD();
-    if (checkPivots && D.size() > 0 && !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff()))
-      return Outcome::NotPositiveDefinite;
-    x = ldlt_.solve(b);
-    return Outcome::Solved;
+    return multigrid_ ? factorised(fallback_, b, x, checkPivots) : factorised(ordered_, b, x, checkPivots);
   }
 
   int directFallbacks = 0;  ///< iterative solves of a positive definite M that fell back to LDLT
   int cgIterations = 0;  ///< summed over the iterative solves
 
  private:
-  const SpMat& Kff_;
+  /// Rows of a free-vertex array in M's order (the array itself when M is not reordered).
+  const Eigen::MatrixX2d& ordered(const Eigen::MatrixX2d& a) {
+    if (oldIndex_.empty()) return a;
+    reordered_.resize(a.rows(), 2);
+    for (std::size_t i = 0; i < oldIndex_.size(); ++i) reordered_.row(static_cast<Eigen::Index>(i)) = a.row(oldIndex_[i]);
+    return reordered_;
+  }
+
+  template <class Solver>
+  Outcome factorised(Solver& ldlt, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool checkPivots) {
+    if (!analysed_) {  // once: the pattern of M never changes
+      ldlt.analyzePattern(M_);
+      analysed_ = true;
+    }
+    ldlt.factorize(M_);
+    if (ldlt.info() != Eigen::Success) return Outcome::NotPositiveDefinite;
+    const Eigen::VectorXd& D = ldlt.vectorD();
+    if (checkPivots && D.size() > 0 && !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff()))
+      return Outcome::NotPositiveDefinite;
+    if (oldIndex_.empty()) {
+      x = ldlt.solve(b);
+      return Outcome::Solved;
+    }
+    Eigen::VectorXd bo(b.size());
+    for (std::size_t i = 0; i < oldIndex_.size(); ++i) bo[static_cast<Eigen::Index>(i)] = b[oldIndex_[i]];
+    const Eigen::VectorXd xo = ldlt.solve(bo);
+    x.resize(b.size());
+    for (std::size_t i = 0; i < oldIndex_.size(); ++i) x[oldIndex_[i]] = xo[static_cast<Eigen::Index>(i)];
+    return Outcome::Solved;
+  }
+
+  SpMat K_;  ///< K_FF, in M's order
   SpMat M_;
   std::vector<Eigen::Index> diagonalPosition_;
+  std::vector<int> oldIndex_;  ///< M's row i is free vertex oldIndex_[i]; empty: not reordered
+  Eigen::MatrixX2d reordered_;
   const MultigridPreconditioner* multigrid_;
   const NormalisationOptions& options_;
-  Eigen::SimplicialLDLT<SpMat> ldlt_;
+  /// Direct solves, on M already in fill-reducing order (Upper: read without a copy).
+  Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ordered_;
+  /// The direct fallback of the iterative solves.
+  Eigen::SimplicialLDLT<SpMat> fallback_;
   bool analysed_ = false;
 };
 

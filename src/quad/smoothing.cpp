@@ -438,6 +438,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
   std::vector<char> active(nf, 1), nextActive(nf, 0);
   for (int sweep = 0; sweep < options.globalSweeps; ++sweep) {
     int moved = 0;
+    double sweepGain = 0;  // the rise of the sum of the scaled Jacobians in this sweep
     std::fill(nextActive.begin(), nextActive.end(), 0);
     for (std::size_t k = 0; k < nf; ++k) {
       if (!active[k] || adj.neighbours[k].empty()) continue;
@@ -502,6 +503,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
         if (grad.norm() > 0) search(0.25 * edge * grad.normalized());
       }
       if (bestX != x0) {
+        sweepGain += bestS - s0;
         positions[v] = bestX;
         if (along) slideSegment[k] = bestSegment;
         for (int q : adj.incident[k]) cached[q] = quadQuality(q);
@@ -513,6 +515,11 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
     }
     result.sweeps = sweep + 1;
     active.swap(nextActive);
+    // Diminishing returns: on a mesh already near its optimum the sweeps after the
+    // first few raise the mean by 1e-5 to 5e-5 each (paper case at 9,000 quads: 11
+    // sweeps instead of 20, mean 0.9937 -> 0.9935; the two-domain example gains more
+    // than 1e-4 per sweep to the end and keeps all 20).
+    if (sweepGain < options.globalStopMeanGain * static_cast<double>(quads.size())) break;
     if (moved == 0) break;
   }
   result.minAfter = minScaledJacobian(positions, quads);

@@ -60,6 +60,9 @@ struct SmoothingOptions {
   /// The global smoothing leaves alone a vertex whose quads are all better than this.
   double globalBelowScaledJacobian = 0.995;
   int globalLineSearchSteps = 5;
+  /// The global smoothing also stops after a sweep that raised the mean scaled
+  /// Jacobian by less than this.
+  double globalStopMeanGain = 5e-5;
   /// Where the Laplacian step fails, the mean smoothing tries the gradient of the sum
   /// only around vertices whose worst quad is below this (near-perfect quads gain
   /// little from it and it is most of the pass's time).

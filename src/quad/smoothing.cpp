@@ -283,6 +283,10 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
   const auto& touching = adj.touching;
   std::vector<CornerPiece> pieces;
   std::vector<Eigen::Vector2d> activeGradients;
+  // The scaled Jacobian of every quad, kept up to date as vertices move: most visits
+  // find every quad around the vertex above the bound and stop there.
+  std::vector<double> cached(quads.size());
+  for (std::size_t q = 0; q < quads.size(); ++q) cached[q] = quadScaledJacobian(positions, quads[q]);
 
   std::vector<char> active(nf, 1), nextActive(nf, 0);
   for (int sweep = 0; sweep < options.optimiserSweeps; ++sweep) {
@@ -293,6 +297,9 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
       const int v = freeVertices[k];
       bool vertexMoved = false;
       for (int inner = 0; inner < options.optimiserStepsPerVisit; ++inner) {
+        double worstQuad = 1;
+        for (int q : adj.incident[k]) worstQuad = std::min(worstQuad, cached[q]);
+        if (worstQuad >= options.optimiseBelowScaledJacobian) break;
         // The corners around v (those that do not move with it have gradient 0).
         pieces.clear();
         for (int q : adj.incident[k])
@@ -367,6 +374,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
         }
         if (!improved) break;
         positions[v] = bestX;
+        for (int q : adj.incident[k]) cached[q] = quadScaledJacobian(positions, quads[q]);
         vertexMoved = true;
         ++result.moves;
       }

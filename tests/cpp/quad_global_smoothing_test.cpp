@@ -42,7 +42,7 @@ TEST(GlobalSmoothing, SlidingAlongCurvesRaisesTheMeanAndKeepsVerticesOnTheirEdge
 
 TEST(GlobalSmoothing, MinimumPassRaisesTheMinimumAcrossBlockSides) {
   // The slotted block: its worst quads sit against block sides that the per-block
-  // smoothing cannot move (measured: min 0.498 -> 0.564, p5 0.543 -> 0.712).
+  // smoothing cannot move (measured: min 0.475 -> 0.553, p5 0.558 -> 0.751).
   const BlockLayout layout = testing::slottedBlockLayout();
   const QuadMesh without = run(layout, false, true), with = run(layout, true, true);
   std::printf("[figures] slotted SJ min / p5 %.4f / %.4f without the minimum pass, %.4f / %.4f with it (%d moves)\n",
@@ -54,6 +54,44 @@ TEST(GlobalSmoothing, MinimumPassRaisesTheMinimumAcrossBlockSides) {
   EXPECT_GT(with.quality.scaledJacobian.p5, without.quality.scaledJacobian.p5 + 0.1);
   EXPECT_EQ(with.quality.inverted, 0);
   EXPECT_TRUE(with.quality.conforming);
+}
+
+TEST(GlobalSmoothing, MeanPassStopsWhenASweepGainsLittle) {
+  // globalStopMeanGain: the sweeps end once one raises the mean scaled Jacobian by
+  // less than 5e-5; run to the sweep bound instead (0), the mean is barely higher
+  // (measured on the disk: 11 sweeps, 0.98850, against 20, 0.98862).
+  for (const BlockLayout& layout : {testing::diskLayout(1.0, 0.4, 6), testing::sectorLayout(45.0, 8)}) {
+    QuadMeshOptions o;
+    o.size = 0.1;
+    const QuadMesh stopped = meshBlocks(layout, o);
+    o.smoothing.globalStopMeanGain = 0;
+    const QuadMesh full = meshBlocks(layout, o);
+    std::printf("[figures] mean pass: %d sweeps, SJ mean %.5f; to the bound: %d sweeps, %.5f\n",
+                stopped.globalSmoothingSweeps, stopped.quality.scaledJacobian.mean, full.globalSmoothingSweeps,
+                full.quality.scaledJacobian.mean);
+    EXPECT_LE(stopped.globalSmoothingSweeps, full.globalSmoothingSweeps);
+    EXPECT_GT(stopped.quality.scaledJacobian.mean, full.quality.scaledJacobian.mean - 1e-3);
+    EXPECT_EQ(stopped.quality.inverted, 0);
+  }
+}
+
+TEST(GlobalSmoothing, SteepestAscentOfTheMinimumDoesAtLeastAsWellAsTheWorstCorner) {
+  // The minimum optimiser's step along the smallest vector in the hull of the
+  // gradients of the corners near the minimum, against its step along the worst
+  // corner's gradient alone (optimiserActiveBand 0 leaves only that one). Measured:
+  // 0.553 against 0.473 on the slotted block.
+  const BlockLayout layout = testing::slottedBlockLayout();
+  QuadMeshOptions o;
+  o.size = 0.1;
+  const QuadMesh hull = meshBlocks(layout, o);
+  o.smoothing.optimiserActiveBand = 0;
+  const QuadMesh worst = meshBlocks(layout, o);
+  std::printf("[figures] slotted SJ min %.4f (%d minimum-pass moves) with the hull of the gradients, %.4f (%d) with "
+              "the worst corner's\n",
+              hull.quality.scaledJacobian.min, hull.globalMinMoves, worst.quality.scaledJacobian.min,
+              worst.globalMinMoves);
+  EXPECT_GT(hull.quality.scaledJacobian.min, worst.quality.scaledJacobian.min + 0.03);
+  EXPECT_EQ(hull.quality.inverted, 0);
 }
 
 TEST(GlobalSmoothing, MinimumPassNeverLowersTheMinimum) {

@@ -288,97 +288,98 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
   std::vector<double> cached(quads.size());
   for (std::size_t q = 0; q < quads.size(); ++q) cached[q] = quadScaledJacobian(positions, quads[q]);
 
+  // One move of free vertex k, if one raises the minimum around it.
+  auto tryMove = [&](std::size_t k) -> bool {
+    const int v = freeVertices[k];
+    double worstQuad = 1;
+    for (int q : adj.incident[k]) worstQuad = std::min(worstQuad, cached[q]);
+    if (worstQuad >= options.optimiseBelowScaledJacobian) return false;
+    // The corners around v (those that do not move with it have gradient 0).
+    pieces.clear();
+    for (int q : adj.incident[k])
+      for (const CornerPiece& c : quadCornersAround(positions, quads[q], v)) pieces.push_back(c);
+    double q0 = 1;
+    for (const CornerPiece& c : pieces) q0 = std::min(q0, c.value);
+    if (q0 >= options.optimiseBelowScaledJacobian) return false;
+    const Eigen::Vector2d x0 = positions[v];
+    double edge = 0;
+    Eigen::Vector2d centroid(0, 0);
+    for (int n : neighbours[k]) {
+      edge += (positions[n] - x0).norm();
+      centroid += positions[n];
+    }
+    edge /= neighbours[k].size();
+    centroid /= static_cast<double>(neighbours[k].size());
+    if (!(edge > 0)) return false;
+
+    // A move must raise the local minimum by at least minImprovement.
+    double bestQ = q0 + options.minImprovement;
+    Eigen::Vector2d bestX = x0;
+    bool improved = false;
+    const VertexStar star(positions, quads, adj.incident[k], v);
+    auto search = [&](const Eigen::Vector2d& step) {
+      double s = 1;
+      for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
+        const double q = star.min(x0 + s * step);
+        if (q > bestQ) {
+          bestQ = q;
+          bestX = x0 + s * step;
+          improved = true;
+          break;
+        }
+      }
+    };
+    search(centroid - x0);
+    {
+      // The gradient of the worst corner alone.
+      const CornerPiece* worst = &pieces.front();
+      for (const CornerPiece& c : pieces)
+        if (c.value < worst->value) worst = &c;
+      if (worst->gradient.squaredNorm() > 0) search(0.5 * edge * worst->gradient.normalized());
+    }
+
+    // Steepest ascent of the minimum: the smallest vector in the hull of the
+    // gradients of the corners within optimiserActiveBand of it, so that the step
+    // raises all of them together (the gradient of the worst corner alone makes
+    // the next one the worst after a tiny step: the minimum then creeps over many
+    // sweeps). A corner that does not move with v and is the minimum cannot be
+    // raised from here.
+    bool fixedWorst = false;
+    activeGradients.clear();
+    for (const CornerPiece& c : pieces) {
+      if (c.value > q0 + options.optimiserActiveBand) continue;
+      if (c.gradient.squaredNorm() > 0) activeGradients.push_back(c.gradient);
+      else if (c.value <= q0) fixedWorst = true;
+    }
+    if (!fixedWorst && !activeGradients.empty()) {
+      const Eigen::Vector2d d = minimumNormInHull(activeGradients);
+      const double rate = d.squaredNorm();  // every active corner rises at least this fast
+      if (rate > 0) {
+        // Up to where the linear model of a corner outside the band meets the
+        // minimum's, within a trust region of half an edge.
+        double alpha = 0.5 * edge / std::sqrt(rate);
+        for (const CornerPiece& c : pieces) {
+          if (c.value <= q0 + options.optimiserActiveBand) continue;
+          const double closing = rate - c.gradient.dot(d);
+          if (closing > 0) alpha = std::min(alpha, (c.value - q0) / closing);
+        }
+        search(alpha * d);
+      }
+    }
+    if (!improved) return false;
+    positions[v] = bestX;
+    for (int q : adj.incident[k]) cached[q] = quadScaledJacobian(positions, quads[q]);
+    ++result.moves;
+    return true;
+  };
+
   std::vector<char> active(nf, 1), nextActive(nf, 0);
   for (int sweep = 0; sweep < options.optimiserSweeps; ++sweep) {
     int moved = 0;
     std::fill(nextActive.begin(), nextActive.end(), 0);
     for (std::size_t k = 0; k < nf; ++k) {
       if (!active[k] || neighbours[k].empty()) continue;
-      const int v = freeVertices[k];
-      bool vertexMoved = false;
-      for (int inner = 0; inner < options.optimiserStepsPerVisit; ++inner) {
-        double worstQuad = 1;
-        for (int q : adj.incident[k]) worstQuad = std::min(worstQuad, cached[q]);
-        if (worstQuad >= options.optimiseBelowScaledJacobian) break;
-        // The corners around v (those that do not move with it have gradient 0).
-        pieces.clear();
-        for (int q : adj.incident[k])
-          for (const CornerPiece& c : quadCornersAround(positions, quads[q], v)) pieces.push_back(c);
-        double q0 = 1;
-        for (const CornerPiece& c : pieces) q0 = std::min(q0, c.value);
-        if (q0 >= options.optimiseBelowScaledJacobian) break;
-        const Eigen::Vector2d x0 = positions[v];
-        double edge = 0;
-        Eigen::Vector2d centroid(0, 0);
-        for (int n : neighbours[k]) {
-          edge += (positions[n] - x0).norm();
-          centroid += positions[n];
-        }
-        edge /= neighbours[k].size();
-        centroid /= static_cast<double>(neighbours[k].size());
-        if (!(edge > 0)) break;
-
-        // A move must raise the local minimum by at least minImprovement.
-        double bestQ = q0 + options.minImprovement;
-        Eigen::Vector2d bestX = x0;
-        bool improved = false;
-        const VertexStar star(positions, quads, adj.incident[k], v);
-        auto search = [&](const Eigen::Vector2d& step) {
-          double s = 1;
-          for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
-            const double q = star.min(x0 + s * step);
-            if (q > bestQ) {
-              bestQ = q;
-              bestX = x0 + s * step;
-              improved = true;
-              break;
-            }
-          }
-        };
-        search(centroid - x0);
-        if (options.optimiserWorstGradient) {
-          // The gradient of the worst corner alone (what the optimiser did before).
-          const CornerPiece* worst = &pieces.front();
-          for (const CornerPiece& c : pieces)
-            if (c.value < worst->value) worst = &c;
-          if (worst->gradient.squaredNorm() > 0) search(0.5 * edge * worst->gradient.normalized());
-        }
-
-        // Steepest ascent of the minimum: the smallest vector in the hull of the
-        // gradients of the corners within optimiserActiveBand of it, so that the step
-        // raises all of them together (the gradient of the worst corner alone makes
-        // the next one the worst after a tiny step: the minimum then creeps over many
-        // sweeps). A corner that does not move with v and is the minimum cannot be
-        // raised from here.
-        bool fixedWorst = false;
-        activeGradients.clear();
-        for (const CornerPiece& c : pieces) {
-          if (c.value > q0 + options.optimiserActiveBand) continue;
-          if (c.gradient.squaredNorm() > 0) activeGradients.push_back(c.gradient);
-          else if (c.value <= q0) fixedWorst = true;
-        }
-        if (!fixedWorst && !activeGradients.empty()) {
-          const Eigen::Vector2d d = minimumNormInHull(activeGradients);
-          const double rate = d.squaredNorm();  // every active corner rises at least this fast
-          if (rate > 0) {
-            // Up to where the linear model of a corner outside the band meets the
-            // minimum's, within a trust region of half an edge.
-            double alpha = 0.5 * edge / std::sqrt(rate);
-            for (const CornerPiece& c : pieces) {
-              if (c.value <= q0 + options.optimiserActiveBand) continue;
-              const double closing = rate - c.gradient.dot(d);
-              if (closing > 0) alpha = std::min(alpha, (c.value - q0) / closing);
-            }
-            search(alpha * d);
-          }
-        }
-        if (!improved) break;
-        positions[v] = bestX;
-        for (int q : adj.incident[k]) cached[q] = quadScaledJacobian(positions, quads[q]);
-        vertexMoved = true;
-        ++result.moves;
-      }
-      if (vertexMoved) {
+      if (tryMove(k)) {
         ++moved;
         nextActive[k] = 1;
         for (int n : touching[k]) nextActive[n] = 1;

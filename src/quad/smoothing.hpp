@@ -13,9 +13,12 @@
 // 2. Simultaneous untangling and smoothing (untangleAndSmooth below).
 // 3. A guarded optimisation of the minimum scaled Jacobian, vertex by vertex
 //    (Gauss-Seidel sweeps): for each free vertex the candidates are its Laplacian
-//    position and a step along the gradient of the worst incident corner, each with
-//    a backtracking line search; a move is taken only when it raises the minimum
-//    scaled Jacobian of the quads around the vertex. The block's minimum can
+//    position, a step along the gradient of the worst incident corner, and a step
+//    along the steepest ascent of the minimum (the smallest vector in the hull of the
+//    gradients of the corners near the worst, Freitag and Plassmann 2000: it raises
+//    them together where the worst corner's gradient alone makes the next corner the
+//    worst after a tiny step), each with a backtracking line search; a move is taken
+//    only when it raises the minimum scaled Jacobian of the quads around the vertex. The block's minimum can
 //    therefore never decrease, and no valid quad ever becomes inverted. Works on any
 //    quad patch (three-sided blocks too) and untangles (it maximises the minimum
 //    also when it is negative).
@@ -47,10 +50,7 @@ struct SmoothingOptions {
   /// The minimum optimiser's ascent direction raises together every corner around
   /// the vertex within this of the worst one.
   double optimiserActiveBand = 1e-2;
-  /// Moves of one vertex in a row, each from where the last one ended, before the
-  /// sweep goes on to the next vertex.
-  int optimiserStepsPerVisit = 1;
-  bool optimiserWorstGradient = true;
+
   /// Sweeps of the final global smoothing (smoothMeanScaledJacobian) over every
   /// vertex off the curves, across block sides; 0 disables it.
   int globalSweeps = 20;

@@ -148,6 +148,20 @@ struct PatchAdjacency {
         touching(freeVertices.size(), pairs(quads, local, kTouching), true) {}
 };
 
+/// The mean length of the edges from x0 to its (non-empty) `neighbours`, and their
+/// centroid (the Laplacian position).
+std::pair<double, Eigen::Vector2d> meanEdgeAndCentroid(const std::vector<Eigen::Vector2d>& positions,
+                                                       const IndexRange& neighbours, const Eigen::Vector2d& x0) {
+  double edge = 0;
+  Eigen::Vector2d centroid(0, 0);
+  for (int n : neighbours) {
+    edge += (positions[n] - x0).norm();
+    centroid += positions[n];
+  }
+  const double count = static_cast<double>(neighbours.size());
+  return {edge / count, centroid / count};
+}
+
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// The smallest scaled Jacobian over `quads` (1 for none).
@@ -302,14 +316,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     for (const CornerPiece& c : pieces) q0 = std::min(q0, c.value);
     if (q0 >= options.optimiseBelowScaledJacobian) return false;
     const Eigen::Vector2d x0 = positions[v];
-    double edge = 0;
-    Eigen::Vector2d centroid(0, 0);
-    for (int n : neighbours[k]) {
-      edge += (positions[n] - x0).norm();
-      centroid += positions[n];
-    }
-    edge /= neighbours[k].size();
-    centroid /= static_cast<double>(neighbours[k].size());
+    const auto [edge, centroid] = meanEdgeAndCentroid(positions, neighbours[k], x0);
     if (!(edge > 0)) return false;
 
     // A move must raise the local minimum by at least minImprovement.
@@ -467,14 +474,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
       if (m0 >= options.globalBelowScaledJacobian) continue;
       const int v = freeVertices[k];
       const Eigen::Vector2d x0 = positions[v];
-      double edge = 0;
-      Eigen::Vector2d centroid(0, 0);
-      for (int n : adj.neighbours[k]) {
-        edge += (positions[n] - x0).norm();
-        centroid += positions[n];
-      }
-      edge /= adj.neighbours[k].size();
-      centroid /= static_cast<double>(adj.neighbours[k].size());
+      const auto [edge, centroid] = meanEdgeAndCentroid(positions, adj.neighbours[k], x0);
       if (!(edge > 0)) continue;
       double bestS = s0 + options.globalTolerance;
       Eigen::Vector2d bestX = x0;

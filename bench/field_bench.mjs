@@ -5,7 +5,7 @@
 // paper's iteration (paper-tangent, up to --paper-max-triangles).
 //
 //   node bench/field_bench.mjs [--examples disk,plate_with_hole,aerofoil_3element]
-//        [--refine 1,2,4,8,11] [--paper-max-triangles 40000] [--no-wasm]
+//        [--refine 1,2,4,8,11] [--paper-max-triangles 40000] [--max-triangles N] [--no-wasm]
 //        [--native build-native/crossquad_bench] [--out bench/results/field.json]
 //        [--mesh-dir DIR] [--timeout-seconds 3600]
 //
@@ -27,6 +27,7 @@ function parseArgs(argv) {
     examples: ['disk', 'plate_with_hole', 'aerofoil_3element'],
     refine: [1, 2, 4, 8, 11],
     paperMaxTriangles: 40000,
+    maxTriangles: Infinity,
     wasm: true,
     native: join(root, 'build-native', 'crossquad_bench'),
     out: join(root, 'bench', 'results', 'field.json'),
@@ -42,6 +43,7 @@ function parseArgs(argv) {
     if (a === '--examples') o.examples = next().split(',');
     else if (a === '--refine') o.refine = next().split(',').map(Number);
     else if (a === '--paper-max-triangles') o.paperMaxTriangles = Number(next());
+    else if (a === '--max-triangles') o.maxTriangles = Number(next());
     else if (a === '--no-wasm') o.wasm = false;
     else if (a === '--native') o.native = resolve(next());
     else if (a === '--out') o.out = resolve(next());
@@ -163,24 +165,47 @@ async function main() {
   const rows = [];
   for (const example of o.examples)
     for (const refine of o.refine) {
+      // Triangles grow like refine^2: a mesh that would be far above --max-triangles is
+      // not even triangulated (the aerofoil at /11 would be 6 million triangles).
+      const previous = rows.filter((r) => r.example === example).at(-1);
+      if (previous && previous.triangles * (refine / previous.refine) ** 2 > 2 * o.maxTriangles) {
+        console.error(`${example} /${refine}: about ${Math.round(previous.triangles * (refine / previous.refine) ** 2)} triangles, above --max-triangles ${o.maxTriangles}: skipped`);
+        break;
+      }
       const file = await makeMesh(example, refine, o.meshDir);
       const mesh = o.wasm ? readCoreMesh(file) : null;
       for (const method of ['newton', 'paper-tangent']) {
         const triangles = mesh ? mesh.triangles.length / 3 : null;
         if (method === 'paper-tangent' && triangles !== null && triangles > o.paperMaxTriangles) continue;
+        if (triangles !== null && triangles > o.maxTriangles) {
+          console.error(`${example} /${refine}: ${triangles} triangles, above --max-triangles ${o.maxTriangles}: skipped`);
+          break;
+        }
         const native = runNative(o, file, method);
         if (method === 'paper-tangent' && native.triangles > o.paperMaxTriangles) continue;
         if (module && !warmedUp.has(example)) {
           runWasm(module, mesh, 'newton');
           warmedUp.add(example);
         }
-        const wasm = module ? runWasm(module, mesh, method) : null;
+        let wasm = null;
+        if (module) {
+          try {
+            wasm = runWasm(module, mesh, method);
+          } catch (e) {
+            // Out of memory (the module's 2 GB) or another failure: recorded, and a
+            // fresh module for the next rows (this one may be unusable).
+            wasm = { error: /** @type {Error} */ (e).message };
+            const { default: create } = await import(pathToFileURL(join(root, 'build-wasm', 'crossquad.mjs')).href);
+            module = await create();
+            warmedUp.clear();
+          }
+        }
         const row = { example, refine, method, vertices: native.vertices, triangles: native.triangles, native, wasm };
         rows.push(row);
         console.error(
           `${example} /${refine} ${method}: n=${native.vertices} native ${f3(native.secondsField)} s` +
             ` (${native.linearSolves} solves, converged ${native.converged})` +
-            (wasm ? `, wasm ${f3(wasm.secondsField)} s (${wasm.linearSolves} solves, converged ${wasm.converged})` : ''),
+            (wasm?.error ? `, wasm failed: ${wasm.error}` : wasm ? `, wasm ${f3(wasm.secondsField)} s (${wasm.linearSolves} solves, converged ${wasm.converged})` : ''),
         );
       }
     }
@@ -191,7 +216,7 @@ async function main() {
   lines.push('|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|');
   for (const r of rows) {
     const n = r.native;
-    const w = r.wasm;
+    const w = r.wasm && !r.wasm.error ? r.wasm : null;
     const nField = n.secondsLinear + n.secondsNormalisation;
     const wField = w ? w.secondsLinear + w.secondsNormalisation : NaN;
     r.ratioWasmNativeLinear = w ? w.secondsLinear / n.secondsLinear : null;
@@ -213,7 +238,9 @@ async function main() {
       exponents[`${example}/${method}`] = {
         nativeLinear: growthExponent(rs.map((r) => [r.vertices, r.native.secondsLinear])),
         nativeField: growthExponent(rs.map((r) => [r.vertices, r.native.secondsLinear + r.native.secondsNormalisation])),
-        wasmField: o.wasm ? growthExponent(rs.map((r) => [r.vertices, r.wasm.secondsLinear + r.wasm.secondsNormalisation])) : null,
+        wasmField: o.wasm
+          ? growthExponent(rs.filter((r) => r.wasm && !r.wasm.error).map((r) => [r.vertices, r.wasm.secondsLinear + r.wasm.secondsNormalisation]))
+          : null,
         largestTriangles: Math.max(...rs.map((r) => r.triangles)),
       };
     }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <iterator>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,16 @@ struct CornerPiece {
 /// an edge of length 0 has value 0 and gradient 0 (as quadScaledJacobian).
 std::array<CornerPiece, 4> quadCornersAround(const std::vector<Eigen::Vector2d>& x, const std::array<int, 4>& quad,
                                              int v);
+
+/// The worst (smallest value) of a non-empty range of corner pieces, the first of
+/// equal ones.
+template <class Pieces>
+const CornerPiece& worstCorner(const Pieces& pieces) {
+  const CornerPiece* worst = &*std::begin(pieces);
+  for (const CornerPiece& c : pieces)
+    if (c.value < worst->value) worst = &c;
+  return *worst;
+}
 
 /// The point of smallest norm in the convex hull of `points` (2D; (0, 0) when the
 /// hull contains the origin or `points` is empty). For the gradients of the active

@@ -337,13 +337,9 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
       }
     };
     search(centroid - x0);
-    {
-      // The gradient of the worst corner alone.
-      const CornerPiece* worst = &pieces.front();
-      for (const CornerPiece& c : pieces)
-        if (c.value < worst->value) worst = &c;
-      if (worst->gradient.squaredNorm() > 0) search(0.5 * edge * worst->gradient.normalized());
-    }
+    // The gradient of the worst corner alone.
+    const Eigen::Vector2d& worstGradient = worstCorner(pieces).gradient;
+    if (worstGradient.squaredNorm() > 0) search(0.5 * edge * worstGradient.normalized());
 
     // Steepest ascent of the minimum: the smallest vector in the hull of the
     // gradients of the corners within optimiserActiveBand of it, so that the step
@@ -502,13 +498,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
         // The gradient of the sum: of each quad's worst corner (0 when that corner
         // does not move with v).
         Eigen::Vector2d grad(0, 0);
-        for (int q : adj.incident[k]) {
-          const std::array<CornerPiece, 4> c = quadCornersAround(positions, quads[q], v);
-          const CornerPiece* worst = &c[0];
-          for (const CornerPiece& p : c)
-            if (p.value < worst->value) worst = &p;
-          grad += worst->gradient;
-        }
+        for (int q : adj.incident[k]) grad += worstCorner(quadCornersAround(positions, quads[q], v)).gradient;
         if (grad.norm() > 0) search(0.25 * edge * grad.normalized());
       }
       if (bestX != x0) {

@@ -18,8 +18,8 @@
 //    gradients of the corners near the worst, Freitag and Plassmann 2000: it raises
 //    them together where the worst corner's gradient alone makes the next corner the
 //    worst after a tiny step), each with a backtracking line search; a move is taken
-//    only when it raises the minimum scaled Jacobian of the quads around the vertex. The block's minimum can
-//    therefore never decrease, and no valid quad ever becomes inverted. Works on any
+//    only when it raises the minimum scaled Jacobian of the quads around the vertex.
+//    The block's minimum can therefore never decrease, and no valid quad ever becomes inverted. Works on any
 //    quad patch (three-sided blocks too) and untangles (it maximises the minimum
 //    also when it is negative).
 #pragma once

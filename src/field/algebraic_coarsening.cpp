@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include <Eigen/SparseCholesky>
+
 namespace crossquad {
 
 using SpMat = Eigen::SparseMatrix<double>;
@@ -32,6 +34,15 @@ SpMat sparsified(const SpMat& A, double drop) {
   out.setFromTriplets(t.begin(), t.end());
   out.makeCompressed();
   return out;
+}
+
+/// Whether the LDLT pivots of A are all positive (Sylvester: A is then positive
+/// definite), relative to the largest.
+bool isPositiveDefinite(const SpMat& A) {
+  Eigen::SimplicialLDLT<SpMat> ldlt(A);
+  if (ldlt.info() != Eigen::Success) return false;
+  const Eigen::VectorXd& D = ldlt.vectorD();
+  return D.size() == 0 || D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff();
 }
 
 }  // namespace
@@ -100,9 +111,28 @@ CoarseLevel coarsen(const SpMat& A, double smoothing, double drop) {
 std::vector<CoarseLevel> coarseHierarchy(const SpMat& A, const CoarseningOptions& options) {
   std::vector<CoarseLevel> levels;
   const SpMat* fine = &A;
+  double smoothing = options.prolongationSmoothing;
   while (static_cast<int>(fine->rows()) > options.coarsestUnknowns && static_cast<int>(levels.size()) < options.maxLevels) {
-    CoarseLevel lvl = coarsen(*fine, options.prolongationSmoothing, options.dropCoupling);
+    CoarseLevel lvl = coarsen(*fine, smoothing, options.dropCoupling);
+    // The lumping of sparsified() moves a dropped negative coupling a_ij onto the
+    // diagonals, which lowers the energy by |a_ij| |x_i - x_j|^2. The smoothed
+    // prolongation widens the stencils level by level (5, 14, 21, 33, 73 entries per
+    // row of P), and on those dense operators the dropped couplings can add up to an
+    // indefinite operator (measured: the three deepest levels of a 644,000-triangle
+    // plate with a hole, the deepest of a 145,000-triangle disk), on which the coarse
+    // field problem has no minimum: its steps oscillated for the whole iteration bound
+    // and the finer levels inherited a wrong start. Such a level is rebuilt, and the
+    // deeper ones built, with plain interpolation (sparse operators, few couplings to
+    // drop); if that too is indefinite the hierarchy ends above it. Checked where a
+    // factorisation is cheap; the larger levels (the first ones, near a mesh Laplacian)
+    // have not been seen indefinite, and their conjugate gradient solves would say so.
+    const bool check = lvl.A.nonZeros() <= options.checkDefiniteBelowNonZeros;
+    if (check && smoothing > 0 && !isPositiveDefinite(lvl.A)) {
+      smoothing = 0;
+      lvl = coarsen(*fine, smoothing, options.dropCoupling);
+    }
     if (lvl.A.rows() < 2 || lvl.A.rows() > 0.7 * static_cast<double>(fine->rows())) break;
+    if (check && !isPositiveDefinite(lvl.A)) break;
     levels.push_back(std::move(lvl));
     fine = &levels.back().A;
   }

@@ -32,6 +32,9 @@ struct CoarseningOptions {
   /// Couplings of a Galerkin operator weaker than this fraction of the smaller of
   /// their two diagonals are lumped onto the diagonals (row sums kept).
   double dropCoupling = 0.02;
+  /// A level with at most this many non-zeros is factorised once to check that it is
+  /// positive definite; one that is not ends the hierarchy (coarseHierarchy).
+  long checkDefiniteBelowNonZeros = 200000;
 };
 
 /// One coarsening step of A.

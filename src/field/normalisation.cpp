@@ -558,12 +558,17 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
       Eigen::MatrixX2d wc = start.back();
       for (int l = static_cast<int>(levels.size()); l >= 1; --l) {
         const CoarseLevel& lvl = levels[static_cast<std::size_t>(l - 1)];
+        // The coarsest level always: it carries the singularities from the linear
+        // field's cluster to their places.
+        const bool coarsest = l == static_cast<int>(levels.size());
+        const bool iterativeLevel = lvl.A.nonZeros() > options.iterativeAboveNonZeros;
+        const int steps = iterativeLevel && !coarsest ? options.iterativeCoarseSteps : options.maxNewtonIterations;
         LevelStats st;
         st.firstShift = levelShift;
-        runLevel(lvl.A, levelB[static_cast<std::size_t>(l - 1)], wc, options, Normalisation::Newton,
-                 l == static_cast<int>(levels.size()) ? options.newtonWarmupPaperSteps : 0,
-                 options.coarseTolerance, options.maxNewtonIterations, l, 0.0, iterationCounter, solveCounter,
-                 st, nullptr, multigrid(static_cast<std::size_t>(l)));
+        if (steps > 0)
+          runLevel(lvl.A, levelB[static_cast<std::size_t>(l - 1)], wc, options, Normalisation::Newton,
+                   coarsest ? options.newtonWarmupPaperSteps : 0, options.coarseTolerance, steps, l, 0.0,
+                   iterationCounter, solveCounter, st, nullptr, multigrid(static_cast<std::size_t>(l)));
         res.cgIterations += st.cgIterations;
         res.directFallbacks += st.directFallbacks;
         levelShift = st.firstShift;

@@ -109,6 +109,18 @@ struct NormalisationOptions {
   /// Coarse levels stop when the largest change is below this (the singularities are
   /// in place to well within a coarse triangle; the finest level does the rest).
   double coarseTolerance = 1e-2;
+  /// Newton steps on a coarse level solved iteratively (more than
+  /// iterativeAboveNonZeros non-zeros; only on large meshes). The default 0 passes the
+  /// field through such a level with the Gauss-Seidel sweeps alone: its Galerkin
+  /// operator is two to three times denser per row than the mesh's, so a step there
+  /// costs about as much as one on the background mesh, and its steps crept (on a
+  /// 579,000-triangle disk its first level took 73 steps, 41 s of 60, after which the
+  /// background mesh still took 13). Measured (native, disk and plate with a hole at
+  /// 145,000 and 580,000 to 645,000 triangles): 0 steps 2.3 to 8.4 s, 8 steps 2.9 to
+  /// 15.8 s, to convergence 4.6 to 45 s; the background mesh took 7 to 11 steps in
+  /// every case, and the final energies were within 0.4% of each other (other local
+  /// minima, the same singularity counts).
+  int iterativeCoarseSteps = 0;
   /// A free vector shorter than this after the linear solve is a zero of the field at
   /// a vertex: it is replaced by the normalised mean of its neighbours (or (1, 0)).
   double zeroNorm = 1e-12;

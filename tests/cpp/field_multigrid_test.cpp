@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <Eigen/SparseCholesky>
+
 #include "field/algebraic_coarsening.hpp"
 #include "field/conjugate_gradient.hpp"
 #include "field/cotangent_laplacian.hpp"
@@ -41,6 +43,31 @@ TEST(Multigrid, CoarseningQuartersTheUnknownsDownToTheCoarsest) {
     fine = l.A.rows();
   }
   EXPECT_LE(levels.back().A.rows(), 100);
+}
+
+int nonPositivePivots(const Eigen::SparseMatrix<double>& A) {
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  const Eigen::VectorXd& D = ldlt.vectorD();
+  return static_cast<int>((D.array() <= 0).count());
+}
+
+// Lumping the dropped couplings onto the diagonal can make a Galerkin operator
+// indefinite (forced here by a stronger dropping than the default: 0.05 on the default
+// disk; at the default 0.02 it happened on the deepest levels of meshes of 145,000
+// triangles and more). Every level the hierarchy keeps is positive definite.
+TEST(Multigrid, EveryLevelOfTheHierarchyIsPositiveDefinite) {
+  const ReducedSystem sys = diskSystem(0.03);
+  CoarseningOptions o;
+  o.coarsestUnknowns = 50;
+  o.dropCoupling = 0.05;
+  const std::vector<CoarseLevel> levels = coarseHierarchy(sys.Kff, o);
+  ASSERT_GE(levels.size(), 3u);
+  for (const CoarseLevel& l : levels) EXPECT_EQ(nonPositivePivots(l.A), 0) << l.A.rows() << " unknowns";
+  // Without the check (the hierarchy before it) the same coarsening is indefinite.
+  o.checkDefiniteBelowNonZeros = 0;
+  int indefinite = 0;
+  for (const CoarseLevel& l : coarseHierarchy(sys.Kff, o)) indefinite += nonPositivePivots(l.A) > 0;
+  EXPECT_GT(indefinite, 0);
 }
 
 TEST(Multigrid, VCycleIsSymmetricPositiveDefinite) {
@@ -111,6 +138,9 @@ TEST(Multigrid, IterativeNewtonFindsTheSameFieldAsTheDirectOne) {
     CrossFieldOptions direct, iterative;
     iterative.linear.iterativeAboveNonZeros = 0;
     iterative.normalisation.iterativeAboveNonZeros = 0;
+    // The same steps as the direct run, only solved by CG: Newton on every coarse level
+    // (by default a level solved iteratively is passed through without its steps).
+    iterative.normalisation.iterativeCoarseSteps = iterative.normalisation.maxNewtonIterations;
     const CrossFieldResult a = computeCrossField(mesh, direct), b = computeCrossField(mesh, iterative);
     EXPECT_TRUE(b.converged);
     EXPECT_EQ(b.solver, "newton+CG+multigrid");
@@ -121,6 +151,28 @@ TEST(Multigrid, IterativeNewtonFindsTheSameFieldAsTheDirectOne) {
     EXPECT_EQ(sa.valence3, sb.valence3);
     EXPECT_EQ(sa.valence5, sb.valence5);
     EXPECT_LT(hausdorffOneWay(singularPoints(sa), singularPoints(sb)), mesh.meanEdgeLength());
+  }
+}
+
+// By default a coarse level solved iteratively (all but the coarsest here, forced) is
+// passed through with Gauss-Seidel sweeps and no Newton steps: fewer coarse solves,
+// the same singularities.
+TEST(Multigrid, IterativeCoarseLevelsArePassedThrough) {
+  for (const TriangleMeshInput& in : {disk({0, 0}, 1, 0, 0.03), plateWithHole(0.04)}) {
+    const TriangleMesh mesh(in);
+    CrossFieldOptions passed, stepped;
+    passed.linear.iterativeAboveNonZeros = stepped.linear.iterativeAboveNonZeros = 0;
+    passed.normalisation.iterativeAboveNonZeros = stepped.normalisation.iterativeAboveNonZeros = 0;
+    stepped.normalisation.iterativeCoarseSteps = stepped.normalisation.maxNewtonIterations;
+    const CrossFieldResult a = computeCrossField(mesh, passed), b = computeCrossField(mesh, stepped);
+    ASSERT_GE(a.levelUnknowns.size(), 3u);  // a level to pass through
+    EXPECT_TRUE(a.converged);
+    EXPECT_LT(a.coarseLinearSolves, b.coarseLinearSolves);
+    for (std::size_t k = 2; k < a.energyHistory.size(); ++k) EXPECT_LE(a.energyHistory[k], a.energyHistory[k - 1] * (1 + 1e-12));
+    EXPECT_NEAR(a.energyFinal, b.energyFinal, 0.01 * b.energyFinal);
+    const SingularityResult sa = computeSingularities(mesh, a.field), sb = computeSingularities(mesh, b.field);
+    EXPECT_EQ(sa.valence3, sb.valence3);
+    EXPECT_EQ(sa.valence5, sb.valence5);
   }
 }
 

@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
       else if (a == "--no-multilevel") options.normalisation.multilevel = false;
       else if (a == "--coarsest") options.normalisation.coarsestUnknowns = std::stoi(next());
       else if (a == "--coarse-tolerance") options.normalisation.coarseTolerance = std::stod(next());
-      else if (a == "--iterative-coarse-steps") options.normalisation.iterativeCoarseSteps = std::stoi(next());
+      else if (a == "--newton-coarse-unknowns") options.normalisation.newtonCoarseUnknowns = std::stoi(next());
+      else if (a == "--large-coarse-steps") options.normalisation.largeCoarseLevelSteps = std::stoi(next());
       else if (a == "--smoothing") options.normalisation.prolongationSmoothing = std::stod(next());
       else if (a == "--drop") options.normalisation.dropCoupling = std::stod(next());
       else if (a == "--singularities") singularities = true;

@@ -558,11 +558,11 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
       Eigen::MatrixX2d wc = start.back();
       for (int l = static_cast<int>(levels.size()); l >= 1; --l) {
         const CoarseLevel& lvl = levels[static_cast<std::size_t>(l - 1)];
-        // The coarsest level always: it carries the singularities from the linear
-        // field's cluster to their places.
+        // NormalisationOptions::newtonCoarseUnknowns: Newton on the small levels and the
+        // coarsest, the larger ones passed through with the sweeps below.
         const bool coarsest = l == static_cast<int>(levels.size());
-        const bool iterativeLevel = lvl.A.nonZeros() > options.iterativeAboveNonZeros;
-        const int steps = iterativeLevel && !coarsest ? options.iterativeCoarseSteps : options.maxNewtonIterations;
+        const bool large = lvl.A.rows() > options.newtonCoarseUnknowns;
+        const int steps = large && !coarsest ? options.largeCoarseLevelSteps : options.maxNewtonIterations;
         LevelStats st;
         st.firstShift = levelShift;
         if (steps > 0)

@@ -109,18 +109,25 @@ struct NormalisationOptions {
   /// Coarse levels stop when the largest change is below this (the singularities are
   /// in place to well within a coarse triangle; the finest level does the rest).
   double coarseTolerance = 1e-2;
-  /// Newton steps on a coarse level solved iteratively (more than
-  /// iterativeAboveNonZeros non-zeros; only on large meshes). The default 0 passes the
-  /// field through such a level with the Gauss-Seidel sweeps alone: its Galerkin
-  /// operator is two to three times denser per row than the mesh's, so a step there
-  /// costs about as much as one on the background mesh, and its steps crept (on a
-  /// 579,000-triangle disk its first level took 73 steps, 41 s of 60, after which the
-  /// background mesh still took 13). Measured (native, disk and plate with a hole at
-  /// 145,000 and 580,000 to 645,000 triangles): 0 steps 2.3 to 8.4 s, 8 steps 2.9 to
-  /// 15.8 s, to convergence 4.6 to 45 s; the background mesh took 7 to 11 steps in
-  /// every case, and the final energies were within 0.4% of each other (other local
-  /// minima, the same singularity counts).
-  int iterativeCoarseSteps = 0;
+  /// Newton, coarse to fine: Newton steps are taken on the coarse levels of at most
+  /// this many unknowns (and always on the coarsest, which carries the singularities
+  /// from the linear field's cluster to their places); a larger coarse level gets
+  /// largeCoarseLevelSteps, by default none: the field passes through it with the
+  /// Gauss-Seidel sweeps alone and the background mesh finishes. A large coarse level's
+  /// Galerkin operator is two to three times denser per row than the mesh's, so its
+  /// steps cost nearly as much as the background mesh's, and they crept: on a
+  /// 579,000-triangle disk the 79,111-unknown level took 73 steps, 41 s of 60, after
+  /// which the background mesh still took 13. Measured (native; final energies within
+  /// 0.6% of each other, other local minima with the same singularity counts; the
+  /// background mesh took 7 to 17 steps in every case): disk and plate with a hole at
+  /// 36,000 to 40,000 triangles 0.82 and 0.78 s -> 0.47 and 0.67 s, at 145,000 to
+  /// 160,000 4.6 and 5.7 s -> 2.0 and 2.7 s, at 580,000 to 645,000 61 and 38 s -> 8.2
+  /// and 7.3 s. Below 2,000 unknowns a step costs a few milliseconds and passing the
+  /// level through led elsewhere (gear12 J 163.36 -> 163.86, the asymmetric quarter
+  /// circles 38 -> 86 solves): every example but the aerofoil has all its coarse
+  /// levels below it.
+  int newtonCoarseUnknowns = 2000;
+  int largeCoarseLevelSteps = 0;
   /// A free vector shorter than this after the linear solve is a zero of the field at
   /// a vertex: it is replaced by the normalised mean of its neighbours (or (1, 0)).
   double zeroNorm = 1e-12;

@@ -141,9 +141,7 @@ TEST(Multigrid, IterativeNewtonFindsTheSameFieldAsTheDirectOne) {
     CrossFieldOptions direct, iterative;
     iterative.linear.iterativeAboveNonZeros = 0;
     iterative.normalisation.iterativeAboveNonZeros = 0;
-    // The same steps as the direct run, only solved by CG: Newton on every coarse level
-    // (by default a level solved iteratively is passed through without its steps).
-    iterative.normalisation.iterativeCoarseSteps = iterative.normalisation.maxNewtonIterations;
+    // The same steps as the direct run, only solved by CG.
     const CrossFieldResult a = computeCrossField(mesh, direct), b = computeCrossField(mesh, iterative);
     EXPECT_TRUE(b.converged);
     EXPECT_EQ(b.solver, "newton+CG+multigrid");
@@ -157,18 +155,21 @@ TEST(Multigrid, IterativeNewtonFindsTheSameFieldAsTheDirectOne) {
   }
 }
 
-// By default a coarse level solved iteratively (all but the coarsest here, forced) is
+// A coarse level above NormalisationOptions::newtonCoarseUnknowns (forced low here) is
 // passed through with Gauss-Seidel sweeps and no Newton steps: fewer coarse solves,
-// the same singularities.
-TEST(Multigrid, IterativeCoarseLevelsArePassedThrough) {
+// the same singularities, J still decreasing on the background mesh. Solved by CG as
+// on the large meshes where this happens by default.
+TEST(Multigrid, LargeCoarseLevelsArePassedThrough) {
   for (const TriangleMeshInput& in : {disk({0, 0}, 1, 0, 0.03), plateWithHole(0.04)}) {
     const TriangleMesh mesh(in);
     CrossFieldOptions passed, stepped;
     passed.linear.iterativeAboveNonZeros = stepped.linear.iterativeAboveNonZeros = 0;
     passed.normalisation.iterativeAboveNonZeros = stepped.normalisation.iterativeAboveNonZeros = 0;
-    stepped.normalisation.iterativeCoarseSteps = stepped.normalisation.maxNewtonIterations;
+    passed.normalisation.newtonCoarseUnknowns = stepped.normalisation.newtonCoarseUnknowns = 500;
+    stepped.normalisation.largeCoarseLevelSteps = stepped.normalisation.maxNewtonIterations;
     const CrossFieldResult a = computeCrossField(mesh, passed), b = computeCrossField(mesh, stepped);
-    ASSERT_GE(a.levelUnknowns.size(), 3u);  // a level to pass through
+    ASSERT_GE(a.levelUnknowns.size(), 3u);
+    ASSERT_GT(a.levelUnknowns[1], 500);  // a level to pass through
     EXPECT_TRUE(a.converged);
     EXPECT_LT(a.coarseLinearSolves, b.coarseLinearSolves);
     for (std::size_t k = 2; k < a.energyHistory.size(); ++k) EXPECT_LE(a.energyHistory[k], a.energyHistory[k - 1] * (1 + 1e-12));

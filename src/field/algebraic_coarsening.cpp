@@ -124,13 +124,15 @@ std::vector<CoarseLevel> coarseHierarchy(const SpMat& A, const CoarseningOptions
     // and the finer levels inherited a wrong start. Such a level is rebuilt, and the
     // deeper ones built, with plain interpolation (sparse operators, few couplings to
     // drop); if that too is indefinite the hierarchy ends above it. Checked from the
-    // second level down where a factorisation is cheap: the first level, the Galerkin
-    // operator of the mesh matrix itself (about 16 entries per row), was positive
-    // definite on every mesh measured (the 13 examples, the disk, the plate and the
-    // aerofoil from 9,000 to 1.2 million triangles), and factorising it only to check
-    // cost 3 ms of the paper case's 30 ms field; the larger levels' conjugate gradient
-    // solves would say if they were not.
-    const bool check = !levels.empty() && lvl.A.nonZeros() <= options.checkDefiniteBelowNonZeros;
+    // second level down where a factorisation is cheap (checkDefiniteUpToUnknowns):
+    // the first level, the Galerkin operator of the mesh matrix itself (about 16
+    // entries per row), was positive definite on every mesh measured (the 13 examples,
+    // the disk, the plate and the aerofoil from 9,000 to 1.2 million triangles), and
+    // factorising it only to check cost 3 ms of the paper case's 30 ms field. The
+    // larger levels (on meshes of more than about 150,000 triangles) are not solved by
+    // Newton (NormalisationOptions::newtonCoarseUnknowns), only smoothed in V-cycles,
+    // whose conjugate gradients would meet a direction of negative curvature.
+    const bool check = !levels.empty() && lvl.A.rows() <= options.checkDefiniteUpToUnknowns;
     if (check && smoothing > 0 && !isPositiveDefinite(lvl.A)) {
       smoothing = 0;
       lvl = coarsen(*fine, smoothing, options.dropCoupling);

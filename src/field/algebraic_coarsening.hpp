@@ -32,9 +32,11 @@ struct CoarseningOptions {
   /// Couplings of a Galerkin operator weaker than this fraction of the smaller of
   /// their two diagonals are lumped onto the diagonals (row sums kept).
   double dropCoupling = 0.02;
-  /// A level with at most this many non-zeros is factorised once to check that it is
-  /// positive definite; one that is not ends the hierarchy (coarseHierarchy).
-  long checkDefiniteBelowNonZeros = 200000;
+  /// A level below the first with at most this many unknowns is factorised once to
+  /// check that it is positive definite (coarseHierarchy). 10,000: at most about 0.1 s
+  /// (measured: 4,778 unknowns, 263,000 non-zeros, 76 ms; 28,836 unknowns, 1 million
+  /// non-zeros, 1.2 s, on a mesh whose whole field takes 20 s).
+  int checkDefiniteUpToUnknowns = 10000;
 };
 
 /// One coarsening step of A.

@@ -66,7 +66,7 @@ TEST(Multigrid, EveryLevelOfTheHierarchyIsPositiveDefinite) {
   for (std::size_t k = 1; k < levels.size(); ++k)
     EXPECT_EQ(nonPositivePivots(levels[k].A), 0) << levels[k].A.rows() << " unknowns";
   // Without the check (the hierarchy before it) the same levels are indefinite.
-  o.checkDefiniteBelowNonZeros = 0;
+  o.checkDefiniteUpToUnknowns = 0;
   const std::vector<CoarseLevel> unchecked = coarseHierarchy(sys.Kff, o);
   int indefinite = 0;
   for (std::size_t k = 1; k < unchecked.size(); ++k) indefinite += nonPositivePivots(unchecked[k].A) > 0;

@@ -353,6 +353,7 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
       // the singularities) keeps its exact Newton step; mu = 1 leaves
       // T^T A T + diag(min(lambda, 0)), positive definite.
       double mu = nextShift;
+      double stationaryChange = -1;  // >= 0: a Newton step without descent, of this size
       const Eigen::VectorXd lambdaPlus = lambda.cwiseMax(0.0);
       for (int attempt = 0; attempt <= options.maxShifts && !stepFound; ++attempt) {
         ts.setTangent(w);
@@ -369,7 +370,19 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
         const double largest = delta.cwiseAbs().maxCoeff();
         if (largest > options.maxStepAngle) delta *= options.maxStepAngle / largest;
         const double slope = 2.0 * r.dot(delta);  // dJ/dt at t = 0
-        if (!(slope < 0)) break;                  // no descent: take the paper step
+        // A step that cannot be taken (no descent, or no decrease of J in the line
+        // search) and is below the tolerance anyway: at a minimum reached to rounding the
+        // gradient and J's changes are noise, and the field is converged as it stands
+        // (the paper step would cost a solve to move it by about 1e-13: measured at the
+        // last iteration of the aerofoil at 203,000 triangles, where the WebAssembly
+        // build's rounding met this and the native one did not). Otherwise the paper
+        // step is taken. The fine tolerance on every level: on a coarse one a step of
+        // 1e-3 that finds no decrease is not rounding.
+        const double stepChange = 2 * std::sin(0.5 * std::min(largest, options.maxStepAngle));
+        if (!(slope < 0)) {
+          stationaryChange = stepChange;
+          break;
+        }
         double t = 1;
         for (int k = 0; k <= options.maxBacktracks; ++k, t *= 0.5) {
           Eigen::MatrixX2d trial = rotated(w, delta, t);
@@ -380,7 +393,10 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
             break;
           }
         }
-        if (!stepFound) break;
+        if (!stepFound) {
+          stationaryChange = stepChange;
+          break;
+        }
         if (firstNewtonStep) {
           st.firstShift = mu;
           firstNewtonStep = false;
@@ -394,6 +410,11 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
         }
         // A full step says the model is good: relax the shift; a shortened one keeps it.
         nextShift = t == 1 ? (mu < options.firstShift ? 0 : mu / 2) : mu;
+      }
+      if (!stepFound && stationaryChange >= 0 && stationaryChange < options.tolerance) {
+        st.converged = true;
+        st.finalMaxChange = stationaryChange;
+        return;
       }
       if (!stepFound) nextShift = options.firstShift;
     }

@@ -145,6 +145,30 @@ TEST(FieldNormalisation, SweepsOnTheProlongatedFieldSaveLinearSolves) {
   EXPECT_LT(withSweeps, without);
 }
 
+// At a stationary point the Newton step has no descent; when it is below the tolerance
+// the field is converged as it stands, with the one solve of that step and no paper step
+// after it. Made exact here: the constant field (1, 0) with the second components of the
+// Dirichlet data set to 0 has a gradient whose tangential part is exactly 0 (the
+// rectangle's own data carry sin(2 pi) = -2.4e-16).
+TEST(FieldNormalisation, ANewtonStepWithoutDescentAtAStationaryPointEndsTheIteration) {
+  const FieldProblem s(rectangle(2, 1, 0.1));
+  ReducedSystem sys = s.sys;
+  sys.rhs.col(1).setZero();
+  Eigen::MatrixX2d start(s.linear.rows(), 2);
+  start.col(0).setOnes();
+  start.col(1).setZero();
+  NormalisationOptions o;
+  o.multilevel = false;
+  o.newtonWarmupPaperSteps = 0;
+  const NormalisationResult r = normaliseField(s.K, sys, start, o);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.linearSolves, 1);
+  EXPECT_EQ(r.paperSteps, 0);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_LT(r.finalMaxChange, o.tolerance);
+  EXPECT_EQ((r.field - start).cwiseAbs().maxCoeff(), 0.0);
+}
+
 TEST(FieldNormalisation, IterationBoundIsReportedAndTheCallbackCanCancel) {
   const TriangleMesh mesh(disk({0, 0}, 1, 0, 0.08));
   CrossFieldOptions o;

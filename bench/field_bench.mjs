@@ -7,7 +7,7 @@
 //   node bench/field_bench.mjs [--examples disk,plate_with_hole,aerofoil_3element]
 //        [--refine 1,2,4,8,11] [--paper-max-triangles 40000] [--max-triangles N] [--no-wasm]
 //        [--native build-native/crossquad_bench] [--out bench/results/field.json]
-//        [--mesh-dir DIR] [--timeout-seconds 3600]
+//        [--mesh-dir DIR] [--timeout-seconds 3600] [--repeats 3 (fields under 5 s: the median of 3)]
 //
 // --refine lists divisors of the default background size (bbox diagonal / 100):
 // triangles grow like their square, 11 gives about 1e6 on the disk. The meshes are
@@ -33,6 +33,8 @@ function parseArgs(argv) {
     out: join(root, 'bench', 'results', 'field.json'),
     meshDir: join(tmpdir(), 'crossquad-field-bench'),
     timeoutSeconds: 3600,
+    repeats: 3,
+    repeatBelowSeconds: 5,
   };
   for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];
@@ -49,6 +51,7 @@ function parseArgs(argv) {
     else if (a === '--out') o.out = resolve(next());
     else if (a === '--mesh-dir') o.meshDir = resolve(next());
     else if (a === '--timeout-seconds') o.timeoutSeconds = Number(next());
+    else if (a === '--repeats') o.repeats = Number(next());
     else throw new Error(`unknown option ${a}`);
   }
   return o;
@@ -131,6 +134,12 @@ function runWasm(module, mesh, method) {
   }
 }
 
+/** The run of median field time (secondsLinear + secondsNormalisation) among `runs`. */
+function medianRun(runs) {
+  const time = (r) => r.secondsLinear + r.secondsNormalisation;
+  return [...runs].sort((a, b) => time(a) - time(b))[Math.floor(runs.length / 2)];
+}
+
 /** Least-squares slope of log(time) against log(n). */
 function growthExponent(points) {
   const p = points.filter(([n, t]) => n > 0 && t > 0).map(([n, t]) => [Math.log(n), Math.log(t)]);
@@ -181,8 +190,14 @@ async function main() {
           console.error(`${example} /${refine}: ${triangles} triangles, above --max-triangles ${o.maxTriangles}: skipped`);
           break;
         }
-        const native = runNative(o, file, method);
+        let native = runNative(o, file, method);
         if (method === 'paper-tangent' && native.triangles > o.paperMaxTriangles) continue;
+        // A field of a few seconds is timed against the machine's noise (one
+        // run of the smallest disk took 0.07 s in one build and 0.10 s in the other):
+        // the short ones are run `repeats` times and the run of median time kept, on
+        // both sides.
+        const repeats = native.secondsField < o.repeatBelowSeconds ? o.repeats : 1;
+        if (repeats > 1) native = medianRun([native, ...Array.from({ length: repeats - 1 }, () => runNative(o, file, method))]);
         if (module && !warmedUp.has(example)) {
           runWasm(module, mesh, 'newton');
           warmedUp.add(example);
@@ -190,7 +205,7 @@ async function main() {
         let wasm = null;
         if (module) {
           try {
-            wasm = runWasm(module, mesh, method);
+            wasm = medianRun(Array.from({ length: repeats }, () => runWasm(module, mesh, method)));
           } catch (e) {
             // Out of memory (the module's 2 GB) or another failure: recorded, and a
             // fresh module for the next rows (this one may be unusable).

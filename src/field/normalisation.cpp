@@ -353,7 +353,7 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
       // the singularities) keeps its exact Newton step; mu = 1 leaves
       // T^T A T + diag(min(lambda, 0)), positive definite.
       double mu = nextShift;
-      double stationaryChange = -1;  // >= 0: a Newton step without descent, of this size
+      double stationaryChange = -1;  // >= 0: the size of a Newton step that could not be taken
       const Eigen::VectorXd lambdaPlus = lambda.cwiseMax(0.0);
       for (int attempt = 0; attempt <= options.maxShifts && !stepFound; ++attempt) {
         ts.setTangent(w);

@@ -6,6 +6,8 @@
 
 #include <Eigen/SparseCholesky>
 
+#include "field/ldlt_pivots.hpp"
+
 namespace crossquad {
 
 using SpMat = Eigen::SparseMatrix<double>;
@@ -36,13 +38,10 @@ SpMat sparsified(const SpMat& A, double drop) {
   return out;
 }
 
-/// Whether the LDLT pivots of A are all positive (Sylvester: A is then positive
-/// definite), relative to the largest.
+/// Whether A is positive definite, by its LDLT pivots.
 bool isPositiveDefinite(const SpMat& A) {
-  Eigen::SimplicialLDLT<SpMat> ldlt(A);
-  if (ldlt.info() != Eigen::Success) return false;
-  const Eigen::VectorXd& D = ldlt.vectorD();
-  return D.size() == 0 || D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff();
+  const Eigen::SimplicialLDLT<SpMat> ldlt(A);
+  return ldlt.info() == Eigen::Success && pivotsPositive(ldlt.vectorD());
 }
 
 }  // namespace
@@ -133,12 +132,14 @@ std::vector<CoarseLevel> coarseHierarchy(const SpMat& A, const CoarseningOptions
     // Newton (NormalisationOptions::newtonCoarseUnknowns), only smoothed in V-cycles,
     // whose conjugate gradients would meet a direction of negative curvature.
     const bool check = !levels.empty() && lvl.A.rows() <= options.checkDefiniteUpToUnknowns;
-    if (check && smoothing > 0 && !isPositiveDefinite(lvl.A)) {
+    bool definite = !check || isPositiveDefinite(lvl.A);  // one factorisation per level built
+    if (!definite && smoothing > 0) {
       smoothing = 0;
       lvl = coarsen(*fine, smoothing, options.dropCoupling);
+      definite = isPositiveDefinite(lvl.A);
     }
     if (lvl.A.rows() < 2 || lvl.A.rows() > 0.7 * static_cast<double>(fine->rows())) break;
-    if (check && !isPositiveDefinite(lvl.A)) break;
+    if (!definite) break;
     levels.push_back(std::move(lvl));
     fine = &levels.back().A;
   }

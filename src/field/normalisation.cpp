@@ -12,6 +12,7 @@
 
 #include "field/algebraic_coarsening.hpp"
 #include "field/conjugate_gradient.hpp"
+#include "field/ldlt_pivots.hpp"
 #include "field/multigrid_preconditioner.hpp"
 #include "field/representation_vector.hpp"
 
@@ -129,9 +130,7 @@ class TangentSystem {
     }
     ldlt.factorize(M_);
     if (ldlt.info() != Eigen::Success) return Outcome::NotPositiveDefinite;
-    const Eigen::VectorXd& D = ldlt.vectorD();
-    if (checkPivots && D.size() > 0 && !(D.minCoeff() > 1e-12 * D.cwiseAbs().maxCoeff()))
-      return Outcome::NotPositiveDefinite;
+    if (checkPivots && !pivotsPositive(ldlt.vectorD())) return Outcome::NotPositiveDefinite;
     if (oldIndex_.empty()) {
       x = ldlt.solve(b);
       return Outcome::Solved;

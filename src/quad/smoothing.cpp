@@ -312,8 +312,8 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     pieces.clear();
     for (int q : adj.incident[k])
       for (const CornerPiece& c : quadCornersAround(positions, quads[q], v)) pieces.push_back(c);
-    double q0 = 1;
-    for (const CornerPiece& c : pieces) q0 = std::min(q0, c.value);
+    const CornerPiece& worst = worstCorner(pieces);
+    const double q0 = std::min(1.0, worst.value);
     if (q0 >= options.optimiseBelowScaledJacobian) return false;
     const Eigen::Vector2d x0 = positions[v];
     const auto [edge, centroid] = meanEdgeAndCentroid(positions, neighbours[k], x0);
@@ -338,8 +338,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     };
     search(centroid - x0);
     // The gradient of the worst corner alone.
-    const Eigen::Vector2d& worstGradient = worstCorner(pieces).gradient;
-    if (worstGradient.squaredNorm() > 0) search(0.5 * edge * worstGradient.normalized());
+    if (worst.gradient.squaredNorm() > 0) search(0.5 * edge * worst.gradient.normalized());
 
     // Steepest ascent of the minimum: the smallest vector in the hull of the
     // gradients of the corners within optimiserActiveBand of it, so that the step

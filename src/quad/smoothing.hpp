@@ -50,7 +50,6 @@ struct SmoothingOptions {
   /// The minimum optimiser's ascent direction raises together every corner around
   /// the vertex within this of the worst one.
   double optimiserActiveBand = 1e-2;
-
   /// Sweeps of the final global smoothing (smoothMeanScaledJacobian) over every
   /// vertex off the curves, across block sides; 0 disables it.
   int globalSweeps = 20;

@@ -1,16 +1,35 @@
 #include "pipeline.hpp"
 
 #include "checks/quad_mesh_covers_domains.hpp"
+#include "symmetry/unfold_layout.hpp"
+#include "symmetry/unfold_results.hpp"
 
 #include <sstream>
 #include <stdexcept>
 
 namespace crossquad {
 
-Pipeline::Pipeline(const TriangleMeshInput& input) : mesh_(input), summary_(summarizeMesh(mesh_)) {}
+Pipeline::Pipeline(const TriangleMeshInput& input) : input_(input), mesh_(input), summary_(summarizeMesh(mesh_)) {}
+
+namespace {
+TriangleMeshInput unfolded(const TriangleMeshInput& fundamental, const std::vector<MirrorAxis>& axes,
+                           MirrorUnfolding& unfolding) {
+  return axes.empty() ? fundamental : unfoldMeshInput(fundamental, axes, unfolding);
+}
+}  // namespace
+
+Pipeline::Pipeline(const TriangleMeshInput& fundamental, const std::vector<MirrorAxis>& axes)
+    : input_(unfolded(fundamental, axes, unfolding_)), mesh_(input_), summary_(summarizeMesh(mesh_)) {
+  if (!axes.empty()) fundamental_.emplace(fundamental);
+}
 
 const CrossFieldResult& Pipeline::solveField(const CrossFieldOptions& options) {
-  field_ = computeCrossField(mesh_, options);
+  if (fundamental_) {
+    fundamentalField_ = computeCrossField(*fundamental_, options);
+    field_ = unfoldCrossFieldResult(*fundamentalField_, unfolding_);
+  } else {
+    field_ = computeCrossField(mesh_, options);
+  }
   singularities_.reset();  // later stages belong to the previous field
   layout_.reset();
   quads_.reset();
@@ -18,7 +37,14 @@ const CrossFieldResult& Pipeline::solveField(const CrossFieldOptions& options) {
 }
 
 const SingularityResult& Pipeline::findSingularities(const SingularityOptions& options) {
-  singularities_ = computeSingularities(mesh_, field().field, options);
+  if (fundamental_) {
+    field();
+    fundamentalSingularities_ = computeSingularities(*fundamental_, fundamentalField_->field, options);
+    singularities_ = unfoldSingularities(*fundamentalSingularities_, computeSingularities(mesh_, field().field, options),
+                                         unfolding_);
+  } else {
+    singularities_ = computeSingularities(mesh_, field().field, options);
+  }
   layout_.reset();
   quads_.reset();
   return *singularities_;
@@ -27,7 +53,17 @@ const SingularityResult& Pipeline::findSingularities(const SingularityOptions& o
 const BlockLayout& Pipeline::buildLayout(const LayoutOptions& options) {
   layoutDetails_ = {};
   quads_.reset();
-  layout_ = buildBlockLayout(mesh_, field(), singularities(), options, &layoutDetails_);
+  if (!fundamental_) {
+    layout_ = buildBlockLayout(mesh_, field(), singularities(), options, &layoutDetails_);
+    return *layout_;
+  }
+  singularities();
+  const BlockLayout half =
+      buildBlockLayout(*fundamental_, *fundamentalField_, *fundamentalSingularities_, options, &layoutDetails_);
+  LayoutUnfoldOptions uo;
+  uo.reach = options.tangentReach * layoutDetails_.h;
+  layout_ = unfoldBlockLayout(half, unfolding_, uo);
+  measureBlocks(*layout_, layoutDetails_);
   return *layout_;
 }
 

@@ -14,6 +14,7 @@
 #include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
 #include "quad/quad_mesh.hpp"
+#include "symmetry/mirror_unfolding.hpp"
 
 namespace crossquad {
 
@@ -21,8 +22,18 @@ class Pipeline {
  public:
   /// Builds and checks the background mesh (throws std::invalid_argument if bad).
   explicit Pipeline(const TriangleMeshInput& input);
+  /// A mirror-symmetric input meshed on its fundamental domain (symmetry/): `input`
+  /// is the triangulation of the half (quarter) with each axis a curve of its own;
+  /// the field, singularities and layout are computed there and reflected, and
+  /// mesh() and every result are the full domain's. No axes: the constructor above.
+  Pipeline(const TriangleMeshInput& fundamental, const std::vector<MirrorAxis>& axes);
 
   const TriangleMesh& mesh() const { return mesh_; }
+  /// The mesh the stages run on: the fundamental domain's, or mesh() without axes.
+  const TriangleMesh& solveMesh() const { return fundamental_ ? *fundamental_ : mesh_; }
+  const MirrorUnfolding& unfolding() const { return unfolding_; }
+  /// The input as the core meshed it (the full domain's mesh, unfolded).
+  const TriangleMeshInput& meshInput() const { return input_; }
   const MeshSummary& summary() const { return summary_; }
 
   /// Paper section 2: boundary conditions, linear step, normalisation.
@@ -47,6 +58,11 @@ class Pipeline {
   const QuadMesh& quads() const;
 
  private:
+  MirrorUnfolding unfolding_;
+  TriangleMeshInput input_;
+  std::optional<TriangleMesh> fundamental_;
+  std::optional<CrossFieldResult> fundamentalField_;
+  std::optional<SingularityResult> fundamentalSingularities_;
   TriangleMesh mesh_;
   MeshSummary summary_;
   std::optional<CrossFieldResult> field_;

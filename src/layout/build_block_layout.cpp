@@ -463,6 +463,16 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
     layout.separatrices.push_back(std::move(s));
   }
 
+  measureBlocks(layout, details);
+  const auto t2 = Clock::now();
+  details.secondsSeparatrices = std::chrono::duration<double>(t1 - t0).count();
+  details.secondsLayout = std::chrono::duration<double>(t2 - t1).count();
+  if (detailsOut) *detailsOut = std::move(details);
+  return layout;
+}
+
+void measureBlocks(const BlockLayout& layout, BlockLayoutDetails& details) {
+  details.threeSided = 0;
   details.smallestBlockSide = 0;
   bool first = true;
   for (const Block& b : layout.blocks) {
@@ -474,11 +484,6 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
       first = false;
     }
   }
-  const auto t2 = Clock::now();
-  details.secondsSeparatrices = std::chrono::duration<double>(t1 - t0).count();
-  details.secondsLayout = std::chrono::duration<double>(t2 - t1).count();
-  if (detailsOut) *detailsOut = std::move(details);
-  return layout;
 }
 
 }  // namespace crossquad

@@ -88,4 +88,7 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
                              const SingularityResult& singularities, const LayoutOptions& options = {},
                              BlockLayoutDetails* details = nullptr);
 
+/// The block figures of `details` (threeSided, smallestBlockSide) from `layout`.
+void measureBlocks(const BlockLayout& layout, BlockLayoutDetails& details);
+
 }  // namespace crossquad

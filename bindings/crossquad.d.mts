@@ -13,6 +13,17 @@ export interface CoreMeshInput {
   cornerVertices: Uint32Array;
   domainCount: number;
   curveCount: number;
+  /** For a triangulation of the fundamental domain of a mirror-symmetric input (see src/symmetry). */
+  mirrorAxes?: CoreMirrorAxis[];
+}
+
+/** A mirror axis: the fundamental mesh's edges of curve `curve` lie on it (curve >= the input's curve count). */
+export interface CoreMirrorAxis {
+  point: [number, number];
+  direction: [number, number];
+  curve: number;
+  /** Per input curve: the curve it is reflected onto. */
+  curveMirror: Int32Array;
 }
 
 export interface CoreMeshSummary {
@@ -244,7 +255,8 @@ export interface QuadMeshCoreOptions {
 
 /** One background mesh and every stage's result on it. Call delete() when done. */
 export interface CoreSession {
-  load(input: CoreMeshInput): CoreResult<{ summary: CoreMeshSummary }>;
+  /** With input.mirrorAxes, `mesh` is the unfolded full mesh the later results refer to. */
+  load(input: CoreMeshInput): CoreResult<{ summary: CoreMeshSummary; mesh?: CoreMeshInput }>;
   solveField(options: FieldSolveOptions, onIteration?: (info: FieldIterationInfo) => boolean | void): CoreResult<CoreField>;
   findSingularities(): CoreResult<CoreSingularities>;
   buildLayout(options: { mode?: 'joint' | 'separate' }): CoreResult<CoreLayout>;

@@ -49,6 +49,44 @@ crossquad::TriangleMeshInput meshInputFrom(const val& js) {
   return in;
 }
 
+/// input.mirrorAxes (optional): [{point: [x, y], direction: [x, y], curve, curveMirror}]
+/// for a triangulation of the fundamental domain of a mirror-symmetric input.
+std::vector<crossquad::MirrorAxis> mirrorAxesFrom(const val& js) {
+  std::vector<crossquad::MirrorAxis> axes;
+  const val list = js["mirrorAxes"];
+  if (list.isUndefined() || list.isNull()) return axes;
+  const int n = list["length"].as<int>();
+  for (int k = 0; k < n; ++k) {
+    const val a = list[k];
+    crossquad::MirrorAxis axis;
+    const std::vector<double> point = arrayField<double>(a, "point"), direction = arrayField<double>(a, "direction");
+    if (point.size() != 2 || direction.size() != 2)
+      throw std::invalid_argument("mirror axis " + std::to_string(k) + ": point and direction must be [x, y]");
+    axis.point = {point[0], point[1]};
+    axis.direction = {direction[0], direction[1]};
+    axis.curve = a["curve"].as<int>();
+    axis.curveMirror = arrayField<int>(a, "curveMirror");
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+val meshInputObject(const crossquad::TriangleMeshInput& in) {
+  val out = val::object();
+  out.set("positions", typedArray("Float64Array", in.positions));
+  out.set("triangles", typedArray("Uint32Array", in.triangles));
+  out.set("triangleDomain", typedArray("Int32Array", in.triangleDomain));
+  out.set("constrainedEdges", typedArray("Uint32Array", in.constrainedEdges));
+  out.set("constrainedEdgeCurve", typedArray("Int32Array", in.constrainedEdgeCurve));
+  out.set("tangentVertex", typedArray("Uint32Array", in.tangentVertex));
+  out.set("tangentCurve", typedArray("Int32Array", in.tangentCurve));
+  out.set("tangentDirection", typedArray("Float64Array", in.tangentDirection));
+  out.set("cornerVertices", typedArray("Uint32Array", in.cornerVertices));
+  out.set("domainCount", in.domainCount);
+  out.set("curveCount", in.curveCount);
+  return out;
+}
+
 val failure(const char* kind, const std::string& message) {
   val out = val::object();
   out.set("ok", false);
@@ -332,12 +370,17 @@ val quadMeshObject(const crossquad::QuadMesh& q) {
 /// return {ok: true, ...} or {ok: false, errorKind, error}; JS must delete() it.
 class CoreSession {
  public:
+  /// input: CoreMeshInput, with mirrorAxes for a fundamental domain (then the
+  /// result's `mesh` is the unfolded full mesh).
   val load(val input) {
     return guarded([&] {
-      pipeline_ = std::make_unique<crossquad::Pipeline>(meshInputFrom(input));
+      const std::vector<crossquad::MirrorAxis> axes = mirrorAxesFrom(input);
+      pipeline_ = std::make_unique<crossquad::Pipeline>(meshInputFrom(input), axes);
       val out = val::object();
       out.set("ok", true);
       out.set("summary", summaryObject(pipeline_->summary()));
+      // Unfolded from a fundamental domain: the full mesh every later result refers to.
+      if (!axes.empty()) out.set("mesh", meshInputObject(pipeline_->meshInput()));
       return out;
     });
   }

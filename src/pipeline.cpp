@@ -2,6 +2,7 @@
 
 #include "checks/quad_mesh_covers_domains.hpp"
 #include "symmetry/unfold_layout.hpp"
+#include "symmetry/unfold_quad_mesh.hpp"
 #include "symmetry/unfold_results.hpp"
 
 #include <sstream>
@@ -58,11 +59,11 @@ const BlockLayout& Pipeline::buildLayout(const LayoutOptions& options) {
     return *layout_;
   }
   singularities();
-  const BlockLayout half =
+  fundamentalLayout_ =
       buildBlockLayout(*fundamental_, *fundamentalField_, *fundamentalSingularities_, options, &layoutDetails_);
   LayoutUnfoldOptions uo;
   uo.reach = options.tangentReach * layoutDetails_.h;
-  layout_ = unfoldBlockLayout(half, unfolding_, uo);
+  layout_ = unfoldBlockLayout(*fundamentalLayout_, unfolding_, uo, &layoutSteps_);
   measureBlocks(*layout_, layoutDetails_);
   return *layout_;
 }
@@ -88,7 +89,7 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
   if (unrepaired > 0)
     throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
                              " unrepaired defect(s), meshing it would leave holes: " + refused.str());
-  QuadMesh mesh = crossquad::meshBlocks(l, options);
+  QuadMesh mesh = fundamental_ ? meshFundamentalBlocks(options) : crossquad::meshBlocks(l, options);
   const std::vector<std::string> problems = checkQuadMeshCoversDomains(mesh_, mesh);
   if (!problems.empty()) {
     std::string all;
@@ -97,6 +98,39 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
   }
   quads_ = std::move(mesh);
   return *quads_;
+}
+
+QuadMesh Pipeline::meshFundamentalBlocks(const QuadMeshOptions& options) const {
+  // The fundamental layout's axis sides are boundary edges of the axis curves, which
+  // the caller's curves do not include: their points go onto the axis line here, the
+  // others to the caller.
+  QuadMeshOptions o = options;
+  if (options.snapToCurves) {
+    const SnapToCurves& outer = options.snapToCurves;
+    const MirrorUnfolding& u = unfolding_;
+    o.snapToCurves = [&outer, &u](const std::vector<int>& curveOfPoint, std::vector<Eigen::Vector2d>& points) {
+      std::vector<int> index, curves;
+      std::vector<Eigen::Vector2d> subset;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const int c = curveOfPoint[i];
+        const MirrorAxis* axis = nullptr;
+        for (const MirrorStep& s : u.steps)
+          if (s.axis.curve == c) axis = &s.axis;
+        if (axis) {
+          points[i] = axis->point + axis->direction.dot(points[i] - axis->point) * axis->direction;
+          continue;
+        }
+        index.push_back(static_cast<int>(i));
+        curves.push_back(c);
+        subset.push_back(points[i]);
+      }
+      if (subset.empty()) return;
+      outer(curves, subset);
+      if (subset.size() != index.size()) throw std::runtime_error("quad mesh: snapToCurves changed the number of points");
+      for (std::size_t k = 0; k < index.size(); ++k) points[index[k]] = subset[k];
+    };
+  }
+  return unfoldQuadMesh(crossquad::meshBlocks(*fundamentalLayout_, o), layoutSteps_, unfolding_);
 }
 
 const QuadMesh& Pipeline::quads() const {

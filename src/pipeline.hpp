@@ -15,6 +15,7 @@
 #include "mesh/triangle_mesh.hpp"
 #include "quad/quad_mesh.hpp"
 #include "symmetry/mirror_unfolding.hpp"
+#include "symmetry/unfold_layout.hpp"
 
 namespace crossquad {
 
@@ -58,11 +59,16 @@ class Pipeline {
   const QuadMesh& quads() const;
 
  private:
+  /// The quad stage on the fundamental layout, unfolded.
+  QuadMesh meshFundamentalBlocks(const QuadMeshOptions& options) const;
+
   MirrorUnfolding unfolding_;
   TriangleMeshInput input_;
   std::optional<TriangleMesh> fundamental_;
   std::optional<CrossFieldResult> fundamentalField_;
   std::optional<SingularityResult> fundamentalSingularities_;
+  std::optional<BlockLayout> fundamentalLayout_;
+  std::vector<LayoutUnfoldStep> layoutSteps_;
   TriangleMesh mesh_;
   MeshSummary summary_;
   std::optional<CrossFieldResult> field_;

@@ -55,7 +55,10 @@ BlockSide concatenated(const BlockSide& a, const BlockSide& b) {
 /// Joins the two edges left at each node of `candidates` that has exactly two (of one
 /// curve, or both interior) and is no block corner; then drops the dead edges and the
 /// nodes no edge, block or separatrix uses. Indices are renumbered throughout.
-void joinPassThroughNodes(BlockLayout& l, std::vector<bool>& deadEdge, const std::vector<bool>& candidates) {
+/// finalEdge: per edge given, its index afterwards (the joined edge for both parts;
+/// -1 for an edge that was dead already).
+void joinPassThroughNodes(BlockLayout& l, std::vector<bool>& deadEdge, const std::vector<bool>& candidates,
+                          std::vector<int>& finalEdge) {
   const int nNodes = static_cast<int>(l.nodes.size());
   std::vector<bool> corner(nNodes, false);
   for (const Block& b : l.blocks)
@@ -66,7 +69,7 @@ void joinPassThroughNodes(BlockLayout& l, std::vector<bool>& deadEdge, const std
     incident[l.edges[e].from].push_back(static_cast<int>(e));
     if (l.edges[e].to != l.edges[e].from) incident[l.edges[e].to].push_back(static_cast<int>(e));
   }
-  // joinedInto[e2] = e1: edge e2 is now part of e1.
+  std::vector<int> joinedInto(l.edges.size(), -1);  // e2 -> e1: e2 is now part of e1
   for (int n = 0; n < nNodes; ++n) {
     if (!candidates[n] || corner[n] || incident[n].size() != 2) continue;
     const int e1 = incident[n][0], e2 = incident[n][1];
@@ -101,6 +104,7 @@ void joinPassThroughNodes(BlockLayout& l, std::vector<bool>& deadEdge, const std
     a.polyline = std::move(pa);
     if (a.separatrix < 0) a.separatrix = b.separatrix;
     deadEdge[e2] = true;
+    joinedInto[e2] = e1;
     std::replace(incident[farB].begin(), incident[farB].end(), e2, e1);
     incident[n].clear();
   }
@@ -112,6 +116,12 @@ void joinPassThroughNodes(BlockLayout& l, std::vector<bool>& deadEdge, const std
       edgeIndex[e] = static_cast<int>(edges.size());
       edges.push_back(std::move(l.edges[e]));
     }
+  finalEdge.assign(l.edges.size(), -1);
+  for (std::size_t e = 0; e < l.edges.size(); ++e) {
+    int x = static_cast<int>(e);
+    while (joinedInto[x] >= 0) x = joinedInto[x];
+    finalEdge[e] = edgeIndex[x];
+  }
   std::vector<bool> used(nNodes, false);
   for (const LayoutEdge& e : edges) used[e.from] = used[e.to] = true;
   for (const Block& b : l.blocks)
@@ -147,7 +157,8 @@ void joinPassThroughNodes(BlockLayout& l, std::vector<bool>& deadEdge, const std
   l.edges = std::move(edges);
 }
 
-BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, const LayoutUnfoldOptions& o) {
+BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, const LayoutUnfoldOptions& o,
+                              LayoutUnfoldStep& map) {
   const MirrorAxis& axis = step.axis;
   const int nNodes = static_cast<int>(l.nodes.size()), nEdges = static_cast<int>(l.edges.size());
   std::vector<bool> axisEdge(nEdges, false), axisNode(nNodes, false);
@@ -235,6 +246,7 @@ BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, cons
     }
     return m;
   };
+  map.block.clear();
   for (const Block& b : l.blocks) {
     int axisSide = -1, axisSides = 0;
     for (std::size_t k = 0; k < b.sides.size(); ++k) {
@@ -259,6 +271,8 @@ BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, cons
               db.squaredNorm() > 0 && da.squaredNorm() > 0;
     }
     if (!merge) {
+      const int i = static_cast<int>(r.blocks.size());
+      map.block.push_back({i, i + 1});
       r.blocks.push_back(b);
       r.blocks.push_back(imageBlock(b));
       continue;
@@ -272,6 +286,7 @@ BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, cons
     m.sides = {S(2), concatenated(S(3), imageSide(S(3), edgeImage)), imageSide(S(2), edgeImage),
                concatenated(imageSide(S(1), edgeImage), S(1))};
     for (int e : S(0).edges) deadEdge[e] = true;
+    map.block.push_back({static_cast<int>(r.blocks.size()), static_cast<int>(r.blocks.size())});
     r.blocks.push_back(std::move(m));
   }
   // An axis edge that is left (between two blocks that were not merged, or next to a
@@ -287,16 +302,26 @@ BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, cons
   }
   std::vector<bool> candidates(r.nodes.size(), false);
   for (int n = 0; n < nNodes; ++n) candidates[n] = axisNode[n];
-  joinPassThroughNodes(r, deadEdge, candidates);
+  std::vector<int> finalEdge;
+  joinPassThroughNodes(r, deadEdge, candidates, finalEdge);
+  map.axisEdge = axisEdge;
+  map.edge.assign(nEdges, {-1, -1});
+  for (int e = 0; e < nEdges; ++e) map.edge[e] = {finalEdge[e], finalEdge[edgeImage[e]]};
+  map.layout = r;
   return r;
 }
 
 }  // namespace
 
 BlockLayout unfoldBlockLayout(const BlockLayout& fundamental, const MirrorUnfolding& unfolding,
-                              const LayoutUnfoldOptions& options) {
+                              const LayoutUnfoldOptions& options, std::vector<LayoutUnfoldStep>* steps) {
   BlockLayout l = fundamental;
-  for (const MirrorStep& s : unfolding.steps) l = reflectLayoutOnce(l, s, options);
+  if (steps) steps->clear();
+  for (const MirrorStep& s : unfolding.steps) {
+    LayoutUnfoldStep map;
+    l = reflectLayoutOnce(l, s, options, map);
+    if (steps) steps->push_back(std::move(map));
+  }
   return l;
 }
 

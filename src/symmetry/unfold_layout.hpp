@@ -9,6 +9,9 @@
 // as an interior line between them and their image.
 #pragma once
 
+#include <array>
+#include <vector>
+
 #include "layout/block_layout.hpp"
 #include "symmetry/mirror_unfolding.hpp"
 
@@ -25,9 +28,22 @@ struct LayoutUnfoldOptions {
   double reach = 0;
 };
 
+/// What one reflection did, for unfolding what was computed on the layout before it
+/// (the quad mesh): indices before the step -> after it.
+struct LayoutUnfoldStep {
+  /// Per block: the block it became and the block its image became (the same merged one).
+  std::vector<std::array<int, 2>> block;
+  /// Per edge: the edge it became and the edge its image became (-1: removed, an axis
+  /// edge inside a merged block; both the joined edge where it was joined with its image).
+  std::vector<std::array<int, 2>> edge;
+  std::vector<bool> axisEdge;  ///< per edge: it lay on the axis (its own image)
+  BlockLayout layout;          ///< the layout after the step
+};
+
 /// The full domain's layout. Node mesh vertices and edge curves are mapped with the
 /// unfolding's vertex images and curve maps.
 BlockLayout unfoldBlockLayout(const BlockLayout& fundamental, const MirrorUnfolding& unfolding,
-                              const LayoutUnfoldOptions& options = {});
+                              const LayoutUnfoldOptions& options = {},
+                              std::vector<LayoutUnfoldStep>* steps = nullptr);
 
 }  // namespace crossquad

@@ -86,8 +86,8 @@ MirrorRun run(Pipeline& p) {
   return r;
 }
 
-/// Every block corner has a block corner at its mirror image (to rounding), and the
-/// blocks are four-sided.
+/// Every block corner, quad vertex and singularity has one at its mirror image (to
+/// rounding), and the blocks are four-sided.
 void expectExactlyMirrored(const MirrorRun& r, const MirrorAxis& axis) {
   std::vector<Eigen::Vector2d> corners;
   for (const Block& b : r.layout.blocks) {
@@ -98,6 +98,12 @@ void expectExactlyMirrored(const MirrorRun& r, const MirrorAxis& axis) {
     double best = 1e300;
     for (const auto& q : corners) best = std::min(best, (axis.reflect(p) - q).norm());
     EXPECT_LT(best, 1e-9) << "corner " << p.transpose();
+  }
+  // The quads too: meshed on the fundamental layout and reflected.
+  for (const auto& p : r.quads.vertices) {
+    double best = 1e300;
+    for (const auto& q : r.quads.vertices) best = std::min(best, (axis.reflect(p) - q).norm());
+    EXPECT_LT(best, 1e-9) << "quad vertex " << p.transpose();
   }
   std::vector<Eigen::Vector2d> sing;
   for (const auto& s : r.singularities.singularities) sing.emplace_back(s.x, s.y);

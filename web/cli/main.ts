@@ -1,5 +1,5 @@
 // `crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-//                [--retries N] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`
+//                [--no-symmetry] [--retries N] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`
 // (../shared/CONTRACT.md section 2). Exit 0 success, 2 bad input, 1 internal failure;
 // messages on stderr; with `--report -` stdout holds the report and nothing else.
 import { readFileSync, writeFileSync, statSync } from 'node:fs';
@@ -13,7 +13,7 @@ import { writeVtk } from '../lib/io/vtk.js';
 import { createMesher, type MeshMode, type MeshOptions, type MeshResult } from '../lib/mesher.js';
 
 const USAGE = `usage: crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-                      [--retries N] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`;
+                      [--no-symmetry] [--retries N] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`;
 
 /** Geometry files larger than this are refused before reading (bytes). */
 const MAX_INPUT_BYTES = 50 * 1024 * 1024;
@@ -58,6 +58,9 @@ export function parseArguments(argv: readonly string[]): CliArguments {
         options.retries = n;
         break;
       }
+      case '--no-symmetry':
+        options.symmetry = false;
+        break;
       case '--mode': {
         const mode = value();
         if (mode !== 'joint' && mode !== 'separate') throw new UsageError(`--mode must be joint or separate, got "${mode ?? ''}"`);

@@ -32,6 +32,12 @@ export interface MeshOptions extends GeometryOptions {
   /** Background triangulation edge length. Default: diagonal / 100, below 1.5 x the narrowest gap between loops (defaultBackgroundSize). */
   backgroundSize?: number;
   mode?: MeshMode;
+  /**
+   * Mesh a mirror-symmetric input (one axis, or two perpendicular ones, that cross
+   * the boundary only at smooth points) on its half or quarter and reflect the
+   * results, so that field, layout and quads are exactly symmetric. Default true.
+   */
+  symmetry?: boolean;
   /** Normalisation method and tolerance of the field solve (section 2.4). */
   field?: FieldSolveOptions;
   /** Called after every normalisation iteration; return false to stop. */
@@ -112,7 +118,9 @@ export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): Re
     throw new InputError(`backgroundSize ${backgroundSize} is finer than diagonal / 4000 = ${finest}; use a larger --background-size`);
   // More than about 1e7 quads would exhaust the 2 GB WebAssembly heap.
   if (size < geometry.diagonal / 5000) throw new InputError(`size ${size} is finer than diagonal / 5000 = ${geometry.diagonal / 5000}`);
-  return { size, backgroundSize, mode };
+  if (options.symmetry !== undefined && typeof options.symmetry !== 'boolean')
+    throw new InputError(`option symmetry must be true or false, got ${String(options.symmetry)}`);
+  return { size, backgroundSize, mode, symmetry: options.symmetry ?? true };
 }
 
 function isGeometry(value: unknown): value is Geometry {
@@ -144,7 +152,8 @@ export class Mesher {
     if (signal?.aborted) throw signal.reason ?? new DOMException('crossquad run aborted', 'AbortError');
     const geometry = isGeometry(input) ? input : parseGeometry(input, options);
     const resolved = resolveMeshOptions(geometry, options);
-    const sizes = backgroundSizeLadder(resolved.backgroundSize, resolveRetries(options.retries), geometry.diagonal / 4000);
+    const retries = resolveRetries(options.retries);
+    const sizes = backgroundSizeLadder(resolved.backgroundSize, retries, geometry.diagonal / 4000);
     const attempts: RetryAttempt[] = [];
     let firstError: unknown;
     let firstTriangles = 0;  // of the first attempt's background triangulation
@@ -159,19 +168,29 @@ export class Mesher {
         }
         spent = total;
       }
-      try {
-        const result = this.meshOnce(new PipelineRun(this.module, geometry, { ...resolved, backgroundSize }), options, control, started);
-        if (attempts.length > 0) {
-          result.report.retries = attempts;
-          result.report.warnings.unshift(retryWarning(attempts, backgroundSize));
+      // A symmetric input meshed on its half or quarter that fails is tried on the
+      // whole domain on the same background before the next size (unless retries: 0).
+      let symmetry = resolved.symmetry;
+      for (;;) {
+        const run = new PipelineRun(this.module, geometry, { ...resolved, backgroundSize, symmetry });
+        try {
+          const result = this.meshOnce(run, options, control, started);
+          if (attempts.length > 0) {
+            result.report.retries = attempts;
+            result.report.warnings.unshift(retryWarning(attempts, backgroundSize));
+          }
+          return result;
+        } catch (error) {
+          firstError ??= error;
+          const aborted = signal?.aborted && error === (signal.reason ?? error);
+          if (aborted || !isRetriable(error)) throw attempts.length === 0 ? error : withRetries(error, attempts, 0);
+          if (attempts.length === 0) firstTriangles = (error as InternalError).partialReport?.triangulation?.triangles ?? 0;
+          const stage = (error as InternalError).stage ?? 'unknown';
+          const message = error instanceof Error ? error.message : String(error);
+          attempts.push({ backgroundSize, stage: run.mirrorAxes.length > 0 ? `${stage} (on the symmetric part)` : stage, error: message });
+          if (run.mirrorAxes.length === 0 || retries === 0) break;
+          symmetry = false;
         }
-        return result;
-      } catch (error) {
-        firstError ??= error;
-        const aborted = signal?.aborted && error === (signal.reason ?? error);
-        if (aborted || !isRetriable(error)) throw attempts.length === 0 ? error : withRetries(error, attempts, 0);
-        if (attempts.length === 0) firstTriangles = (error as InternalError).partialReport?.triangulation?.triangles ?? 0;
-        attempts.push({ backgroundSize, stage: (error as InternalError).stage ?? 'unknown', error: error instanceof Error ? error.message : String(error) });
       }
     }
     throw withRetries(firstError, attempts.slice(1), skipped);

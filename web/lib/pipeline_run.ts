@@ -15,6 +15,9 @@ import {
 } from './core/session.js';
 import { InputError } from './errors.js';
 import type { Geometry } from './geometry/types.js';
+import { fundamentalDomain } from './geometry/fundamental_domain.js';
+import { findMirrorAxes, type MirrorAxis } from './geometry/mirror_symmetry.js';
+import { fundamentalCoreInput, unfoldedTriangulation } from './triangulation/fundamental_background.js';
 import { triangulate } from './triangulation/triangulate.js';
 import type { Triangulation } from './triangulation/types.js';
 import type { CoreMeshInput, CoreMeshSummary } from '../../build-wasm/crossquad.mjs';
@@ -25,6 +28,8 @@ export interface ResolvedMeshOptions {
   size: number;
   backgroundSize: number;
   mode: MeshMode;
+  /** Mesh a mirror-symmetric input on its half or quarter and reflect (exactly symmetric results). */
+  symmetry: boolean;
 }
 
 /** The flat arrays the core takes (no call per element). */
@@ -57,6 +62,10 @@ export class PipelineRun {
   readonly corners: GeometricCorner[];
   readonly timingsMs: StageTimings = {};
   triangulation?: Triangulation;
+  /** The mirror axes the run used (empty: the whole domain was solved). */
+  mirrorAxes: MirrorAxis[] = [];
+  /** With mirror axes: the triangulation of the fundamental domain the stages ran on. */
+  fundamentalTriangulation?: Triangulation;
   coreSummary?: CoreMeshSummary;
   field?: CoreField;
   singularities?: CoreSingularities;
@@ -87,11 +96,28 @@ export class PipelineRun {
   /** The background triangulation T_h (paper 1.2), checked by the core. */
   triangulate(): Triangulation {
     this.dispose();
-    const t = this.timed('triangulate', () => triangulate(this.geometry, { size: this.options.backgroundSize }));
-    this.triangulation = t;
-    this.session = this.timed('mesh', () => new Session(this.module, coreMeshInput(this.geometry, t)));
-    this.coreSummary = this.session.summary;
-    return t;
+    this.mirrorAxes = this.options.symmetry ? findMirrorAxes(this.geometry) : [];
+    this.fundamentalTriangulation = undefined;
+    if (this.mirrorAxes.length === 0) {
+      const t = this.timed('triangulate', () => triangulate(this.geometry, { size: this.options.backgroundSize }));
+      this.triangulation = t;
+      this.session = this.timed('mesh', () => new Session(this.module, coreMeshInput(this.geometry, t)));
+      this.coreSummary = this.session.summary;
+      return t;
+    }
+    // A mirror-symmetric input: triangulate the half (quarter), the core unfolds it.
+    const axes = this.mirrorAxes;
+    const { domain, half } = this.timed('triangulate', () => {
+      const domain = fundamentalDomain(this.geometry, axes);
+      return { domain, half: triangulate(domain.geometry, { size: this.options.backgroundSize }) };
+    });
+    this.fundamentalTriangulation = half;
+    const session = this.timed('mesh', () => new Session(this.module, fundamentalCoreInput(this.geometry, domain, axes, half)));
+    this.session = session;
+    if (!session.mesh) throw new Error('the core did not return the unfolded mesh of the fundamental domain');
+    this.triangulation = unfoldedTriangulation(half, session.mesh);
+    this.coreSummary = session.summary;
+    return this.triangulation;
   }
 
   /** Section 2: the unit representation field; `onIteration` sees every normalisation iteration. */

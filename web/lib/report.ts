@@ -88,6 +88,17 @@ export interface OptionsReport {
   size: number;
   backgroundSize: number;
   mode: 'joint' | 'separate';
+  /** Added: whether a mirror-symmetric input may be meshed on its half or quarter. */
+  symmetry: boolean;
+}
+
+/** Added: the mirror axes a symmetric input was meshed with (its half or quarter solved, then reflected). */
+export interface SymmetryReport {
+  axes: { point: [number, number]; direction: [number, number] }[];
+  /** Copies of the fundamental domain that make the domain (2 or 4). */
+  copies: number;
+  /** Triangles of the fundamental domain's triangulation, on which field and layout were solved. */
+  fundamentalTriangles: number;
 }
 
 export interface TimingsReport {
@@ -108,6 +119,7 @@ export interface Report {
   singularities?: SingularitiesReport;
   layout?: LayoutReport;
   quad?: QuadReport;
+  symmetry?: SymmetryReport;
   options: OptionsReport;
   timingsMs: TimingsReport;
   /** Problems that did not stop the run but that a user should know about. */

@@ -79,6 +79,12 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
       refinementRounds: triangulation.quality.refinementRounds,
     };
   }
+  if (run.mirrorAxes.length > 0)
+    report.symmetry = {
+      axes: run.mirrorAxes.map((a) => ({ point: [a.point[0], a.point[1]], direction: [a.direction[0], a.direction[1]] })),
+      copies: 2 ** run.mirrorAxes.length,
+      fundamentalTriangles: run.fundamentalTriangulation?.quality.triangles ?? 0,
+    };
   if (field)
     report.field = {
       iterations: field.iterations,

@@ -21,11 +21,15 @@ export type { CoreField, CoreLayout, CoreQuadMesh, QuadMeshCoreOptions, CoreSing
 export class Session {
   private core: CoreSession | undefined;
   readonly summary: CoreMeshSummary;
+  /** With input.mirrorAxes: the unfolded full mesh every later result refers to. */
+  readonly mesh: CoreMeshInput | undefined;
 
   constructor(module: CrossquadModule, input: CoreMeshInput) {
     this.core = new module.CoreSession();
     try {
-      this.summary = unwrapCoreResult(this.core.load(input), 'background triangulation').summary;
+      const loaded = unwrapCoreResult(this.core.load(input), 'background triangulation');
+      this.summary = loaded.summary;
+      this.mesh = loaded.mesh;
     } catch (error) {
       this.dispose();
       throw error;

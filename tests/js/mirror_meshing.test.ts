@@ -1,0 +1,116 @@
+// Mirror-symmetric inputs through the whole pipeline (issue 4): the front end finds
+// the axes, triangulates the half or quarter, the core solves there and reflects.
+// The layout and the quad mesh must be mirror images of themselves to rounding (not
+// "within h": that is what the whole-domain solve gave, 47 of 126 block corners of the
+// multi-hole plate farther than h from a mirrored corner), with the same blocks on
+// both sides, and `symmetry: false` must give back the whole-domain solve.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { beforeAll, describe, expect, it } from 'vitest';
+
+import { createMesher, type Mesher, type MeshResult } from '../../web/lib/index.js';
+
+const repo = fileURLToPath(new URL('../..', import.meta.url));
+const example = (name: string): string => readFileSync(join(repo, 'examples', name), 'utf8');
+
+type Axis = { point: [number, number]; direction: [number, number] };
+const reflect = (a: Axis, x: number, y: number): [number, number] => {
+  const rx = x - a.point[0], ry = y - a.point[1];
+  const d = rx * a.direction[0] + ry * a.direction[1];
+  return [a.point[0] + 2 * d * a.direction[0] - rx, a.point[1] + 2 * d * a.direction[1] - ry];
+};
+
+/** Largest distance from a reflected point to the nearest point of the set (brute force on a grid hash). */
+function mirrorGap(points: ArrayLike<number>, axis: Axis): number {
+  const cell = 1e-3;
+  const key = (x: number, y: number): string => `${Math.round(x / cell)},${Math.round(y / cell)}`;
+  const grid = new Map<string, number[]>();
+  for (let i = 0; i < points.length; i += 2) {
+    const k = key(points[i]!, points[i + 1]!);
+    (grid.get(k) ?? grid.set(k, []).get(k)!).push(i);
+  }
+  let worst = 0;
+  for (let i = 0; i < points.length; i += 2) {
+    const [x, y] = reflect(axis, points[i]!, points[i + 1]!);
+    let best = Infinity;
+    const cx = Math.round(x / cell), cy = Math.round(y / cell);
+    for (let dx = -1; dx <= 1; ++dx)
+      for (let dy = -1; dy <= 1; ++dy)
+        for (const j of grid.get(`${cx + dx},${cy + dy}`) ?? []) best = Math.min(best, Math.hypot(points[j]! - x, points[j + 1]! - y));
+    worst = Math.max(worst, best);
+  }
+  return worst;
+}
+
+function blockCorners(r: MeshResult): number[] {
+  const out: number[] = [];
+  for (const b of r.layout.blocks) for (const c of b.corners) out.push(r.layout.nodes[c]!.x, r.layout.nodes[c]!.y);
+  return out;
+}
+
+/** Blocks whose corner centroid lies strictly on each side of the axis. */
+function blocksPerSide(r: MeshResult, axis: Axis): [number, number] {
+  let left = 0, right = 0;
+  for (const b of r.layout.blocks) {
+    let x = 0, y = 0;
+    for (const c of b.corners) {
+      x += r.layout.nodes[c]!.x / b.corners.length;
+      y += r.layout.nodes[c]!.y / b.corners.length;
+    }
+    const side = axis.direction[0] * (y - axis.point[1]) - axis.direction[1] * (x - axis.point[0]);
+    if (side > 1e-9) ++left;
+    else if (side < -1e-9) ++right;
+  }
+  return [left, right];
+}
+
+let mesher: Mesher;
+beforeAll(async () => {
+  mesher = await createMesher();
+});
+
+describe('mirror-symmetric inputs (issue 4)', () => {
+  it('the multi-hole plate is meshed on its quarter and its layout and quads are exact mirror images', () => {
+    const r = mesher.mesh(example('symmetric_holes.json'));
+    const s = r.report.symmetry;
+    expect(s?.copies).toBe(4);
+    const axes = s!.axes;
+    const vertical = axes.find((a) => Math.abs(a.direction[0]) < 1e-12)!;
+    const horizontal = axes.find((a) => Math.abs(a.direction[1]) < 1e-12)!;
+    expect(vertical.point[0]).toBeCloseTo(2, 9);
+    expect(horizontal.point[1]).toBeCloseTo(1, 9);
+    const h = r.layout.h;
+    for (const axis of axes) {
+      expect(mirrorGap(blockCorners(r), axis)).toBeLessThan(1e-9 * 4);
+      expect(mirrorGap(r.quads.positions, axis)).toBeLessThan(1e-9 * 4);
+      const [left, right] = blocksPerSide(r, axis);
+      expect(left).toBe(right);
+      expect(mirrorGap(Float64Array.from(r.singularities.singularities.flatMap((p) => [p.x, p.y])), axis)).toBeLessThan(1e-9);
+    }
+    expect(r.report.layout.unrepairedDefects).toBe(0);
+    expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
+    expect(r.report.quad.triangles).toBe(0);
+    expect(r.report.layout.smallestBlockSideOverH).toBeGreaterThanOrEqual(0.5);
+    expect(h).toBeGreaterThan(0);
+    // The whole background is there (the field and views refer to it).
+    expect(r.triangulation.triangles.length / 3).toBe(r.report.triangulation.triangles);
+    expect(r.field.field.length).toBe(r.triangulation.positions.length);
+  });
+
+  it('symmetry: false solves the whole domain, as before', () => {
+    const r = mesher.mesh(example('symmetric_holes.json'), { symmetry: false });
+    expect(r.report.symmetry).toBeUndefined();
+    expect(r.report.options.symmetry).toBe(false);
+    const axis: Axis = { point: [2, 0], direction: [0, 1] };
+    // Not exact: the whole-domain field is pinned by an asymmetric mesh.
+    expect(mirrorGap(blockCorners(r), axis)).toBeGreaterThan(1e-6);
+  });
+
+  it('an input without a mirror axis is meshed whole', () => {
+    const r = mesher.mesh(example('aerofoil_3element.json'), { retries: 0 });
+    expect(r.report.symmetry).toBeUndefined();
+  });
+});

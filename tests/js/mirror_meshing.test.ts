@@ -11,6 +11,7 @@ import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import { createMesher, type Mesher, type MeshResult } from '../../web/lib/index.js';
+import { transformedJson } from './example_transforms.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const example = (name: string): string => readFileSync(join(repo, 'examples', name), 'utf8');
@@ -98,6 +99,26 @@ describe('mirror-symmetric inputs (issue 4)', () => {
     // The whole background is there (the field and views refer to it).
     expect(r.triangulation.triangles.length / 3).toBe(r.report.triangulation.triangles);
     expect(r.field.field.length).toBe(r.triangulation.positions.length);
+  });
+
+  it.each([17, 45])('the multi-hole plate rotated by %i degrees: the rotated axes, the same blocks, exact mirror images', (deg) => {
+    const base = mesher.mesh(example('symmetric_holes.json'));
+    const r = mesher.mesh(transformedJson('symmetric_holes', { rot: deg, mirror: false, scale: 1.3, offset: [0.7, -2.1] }));
+    expect(r.report.symmetry?.copies).toBe(4);
+    expect(r.report.layout.blocks).toBe(base.report.layout.blocks);
+    expect(r.report.layout.threeSided).toBe(base.report.layout.threeSided);
+    expect(r.report.singularities.valence3).toBe(base.report.singularities.valence3);
+    expect(r.report.singularities.valence5).toBe(base.report.singularities.valence5);
+    const scale = Math.hypot(r.geometry.diagonal, 1);
+    for (const axis of r.report.symmetry!.axes) {
+      const angle = (Math.atan2(axis.direction[1], axis.direction[0]) * 180) / Math.PI;
+      const offAxis = (((angle - deg) % 90) + 90) % 90;
+      expect(Math.min(offAxis, 90 - offAxis)).toBeLessThan(1e-6);
+      expect(mirrorGap(blockCorners(r), axis)).toBeLessThan(1e-8 * scale);
+      expect(mirrorGap(r.quads.positions, axis)).toBeLessThan(1e-8 * scale);
+    }
+    expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
   });
 
   it('symmetry: false solves the whole domain, as before', () => {

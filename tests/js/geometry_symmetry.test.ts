@@ -4,9 +4,12 @@
 // point of its curves lies on the input curve it came from or on its axis, and its
 // area is the right fraction of the input's.
 
+import { readdirSync } from 'node:fs';
+
 import { describe, expect, it } from 'vitest';
 import { parseGeometry, type Geometry, type SmoothPiece, type Vec2 } from '../../web/lib/geometry/index.js';
-import { findMirrorAxes, reflectPoint, signedDistance, type MirrorAxis } from '../../web/lib/geometry/mirror_symmetry.js';
+import { reflectPoint, signedDistance } from '../../web/lib/geometry/axis_line.js';
+import { findMirrorAxes, type MirrorAxis } from '../../web/lib/geometry/mirror_symmetry.js';
 import { fundamentalDomain } from '../../web/lib/geometry/fundamental_domain.js';
 import { triangulate } from '../../web/lib/triangulation/triangulate.js';
 import { checkTriangulation } from './triangulation_checks.js';
@@ -97,13 +100,43 @@ function distanceToCurve(pieces: readonly SmoothPiece[], p: Vec2): number {
   return Math.min(...coarse.slice(0, 2).map(({ k }) => distanceToPiece(pieces[k]!, p)));
 }
 
+/**
+ * findMirrorAxes that fails the test when the search threw: it returns no axis then
+ * (right for the mesher), and a crash must not pass as "no symmetry".
+ */
+function axesOf(g: Geometry, options: { relativeTolerance?: number } = {}): MirrorAxis[] {
+  const errors: unknown[] = [];
+  const axes = findMirrorAxes(g, { ...options, onError: (e) => errors.push(e) });
+  expect(errors, `findMirrorAxes threw on "${g.name}"`).toEqual([]);
+  return axes;
+}
+
+/** A regular n-gon on the unit circle with a vertex at angle 0: one closed polyline, or n line curves. */
+function regularPolygon(n: number, as: 'polyline' | 'lines'): Geometry {
+  const pts = Array.from({ length: n }, (_, k): [number, number] => [Math.cos((2 * Math.PI * k) / n), Math.sin((2 * Math.PI * k) / n)]);
+  if (as === 'polyline') {
+    return parseGeometry({ name: `${n}-gon`, curves: [{ id: 'p', type: 'polyline', points: [...pts, pts[0]] }], domains: [{ id: 'd', loops: [['p']] }] });
+  }
+  const lines = pts.map((p, i) => ({ id: `e${i}`, type: 'line', points: [p, pts[(i + 1) % n]] }));
+  return parseGeometry({ name: `${n}-gon`, curves: lines, domains: [{ id: 'd', loops: [lines.map((c) => c.id)] }] });
+}
+
+/** The axes and the time of one search (after a warm-up run), printed: the search must stay fast on many curves. */
+function timedAxes(label: string, g: Geometry): MirrorAxis[] {
+  axesOf(g);
+  const t0 = performance.now();
+  const axes = axesOf(g);
+  console.log(`findMirrorAxes ${label}: ${(performance.now() - t0).toFixed(1)} ms, axes at ${JSON.stringify(axes.map((a) => Number(angleDeg(a).toFixed(9))))} degrees`);
+  return axes;
+}
+
 const idMirror = (g: Geometry, a: MirrorAxis): Record<string, string> =>
   Object.fromEntries(g.curves.map((c) => [c.id, g.curves[a.curveMirror[c.index]!]!.id]));
 
 describe('findMirrorAxes', () => {
   it('symmetric_holes: the axes y = 1 and x = 2, with the holes paired', () => {
     const g = load('symmetric_holes');
-    const axes = findMirrorAxes(g);
+    const axes = axesOf(g);
     expect(axes).toHaveLength(2);
     const [horizontal, vertical] = axes as [MirrorAxis, MirrorAxis];
     expect(Math.abs(horizontal.direction[1])).toBeLessThan(1e-9);
@@ -133,7 +166,7 @@ describe('findMirrorAxes', () => {
     ['triangle', []],
   ] as const)('%s: axes at %j degrees', (name, expected) => {
     const g = load(name);
-    const axes = findMirrorAxes(g);
+    const axes = axesOf(g);
     expect(axes.map((a) => Number(angleDeg(a).toFixed(9)))).toEqual([...expected]);
     for (const a of axes) {
       // The image of each curve is a curve of the same length, and the map is an involution.
@@ -148,7 +181,7 @@ describe('findMirrorAxes', () => {
 
   it('the x axis of rect_two_quarter_circles_sym maps the arcs onto each other', () => {
     const g = load('rect_two_quarter_circles_sym');
-    const [axis] = findMirrorAxes(g) as [MirrorAxis];
+    const [axis] = axesOf(g) as [MirrorAxis];
     expect(axis.point[0]).toBeCloseTo(2, 12);
     expect(idMirror(g, axis)).toMatchObject({ arc_left: 'arc_right', left: 'right', bottom: 'bottom', top: 'top' });
   });
@@ -159,24 +192,24 @@ describe('findMirrorAxes', () => {
     ['plate_with_hole', 17],
     ['plate_with_hole', 45],
   ] as const)('%s rotated by %d degrees about a point: the rotated axes', (name, rot) => {
-    const original = findMirrorAxes(load(name));
+    const original = axesOf(load(name));
     const t: Transform = { rot, mirror: false, scale: 1, offset: [0.37, -1.21] };
     const g = transformed(name, t);
-    expectTransformedAxes(findMirrorAxes(g), original, t, g.diagonal);
+    expectTransformedAxes(axesOf(g), original, t, g.diagonal);
   });
 
   it.each(['symmetric_holes', 'plate_with_hole'])('%s mirrored (and rotated by 17 degrees): the mirrored axes', (name) => {
-    const original = findMirrorAxes(load(name));
+    const original = axesOf(load(name));
     for (const rot of [0, 17]) {
       const t: Transform = { rot, mirror: true, scale: 1, offset: [2.5, 0.75] };
       const g = transformed(name, t, 11);
-      expectTransformedAxes(findMirrorAxes(g), original, t, g.diagonal);
+      expectTransformedAxes(axesOf(g), original, t, g.diagonal);
     }
   });
 
   it('a rotated copy still gives a quarter that triangulates on the kept side', () => {
     const g = transformed('symmetric_holes', { rot: 17, mirror: false, scale: 1, offset: [0.37, -1.21] });
-    const axes = findMirrorAxes(g);
+    const axes = axesOf(g);
     expect(axes).toHaveLength(2);
     expectTriangulatesOnKeptSide(g, axes);
     expect(totalArea(fundamentalDomain(g, axes).geometry) / totalArea(g)).toBeCloseTo(0.25, 9);
@@ -194,21 +227,21 @@ describe('findMirrorAxes', () => {
       const [x, y] = c.center as [number, number];
       c.center = [x + d / Math.SQRT2, y + d / Math.SQRT2];
     };
-    expect(findMirrorAxes(perturbed('symmetric_holes', 'hole1', grow, 1e-4))).toHaveLength(0);
-    expect(findMirrorAxes(perturbed('plate_with_hole', 'hole', shift, 1e-4))).toHaveLength(0);
-    expect(findMirrorAxes(perturbed('symmetric_holes', 'hole_centre', shift, 1e-4))).toHaveLength(0);
-    expect(findMirrorAxes(perturbed('symmetric_holes', 'hole1', grow, 1e-10))).toHaveLength(2);
+    expect(axesOf(perturbed('symmetric_holes', 'hole1', grow, 1e-4))).toHaveLength(0);
+    expect(axesOf(perturbed('plate_with_hole', 'hole', shift, 1e-4))).toHaveLength(0);
+    expect(axesOf(perturbed('symmetric_holes', 'hole_centre', shift, 1e-4))).toHaveLength(0);
+    expect(axesOf(perturbed('symmetric_holes', 'hole1', grow, 1e-10))).toHaveLength(2);
   });
 
   it('an axis through a shallow corner is rejected (a roof apex of 20 degrees: a vertex, or a knot of a polyline)', () => {
     const pts: [number, number][] = [[0, 0], [2, 0], [2, 1], [1, 1.18], [0, 1]];
     const lines = pts.map((p, i) => ({ id: `e${i}`, type: 'line', points: [p, pts[(i + 1) % pts.length]] }));
     const house = parseGeometry({ name: 'house', curves: lines, domains: [{ id: 'd', loops: [lines.map((c) => c.id)] }] });
-    expect(findMirrorAxes(house)).toEqual([]);
+    expect(axesOf(house)).toEqual([]);
     const closed = { id: 'p', type: 'polyline', points: [...pts, pts[0]] };
     const knotted = parseGeometry({ name: 'house', curves: [closed], domains: [{ id: 'd', loops: [['p']] }] });
     expect(knotted.curves[0]!.pieces.some((p) => (p.knots ?? []).length > 0)).toBe(true);
-    expect(findMirrorAxes(knotted)).toEqual([]);
+    expect(axesOf(knotted)).toEqual([]);
     // Control: with a rounded roof (a smooth arc over the axis) the vertical axis is accepted.
     const arcs = [
       { id: 'b', type: 'line', points: [[0, 1], [0, 0]] },
@@ -217,20 +250,20 @@ describe('findMirrorAxes', () => {
       { id: 'roof', type: 'svg', d: 'M 2 1 A 1.5 1.5 0 0 1 0 1' },
     ];
     const rounded = parseGeometry({ name: 'rounded', curves: arcs, domains: [{ id: 'd', loops: [['b', 'c', 'd', 'roof']] }] });
-    expect(findMirrorAxes(rounded).map(angleDeg)).toEqual([90]);
+    expect(axesOf(rounded).map(angleDeg)).toEqual([90]);
   });
 
   it('a bad tolerance option or a degenerate geometry gives no error', () => {
     const g = load('unit_square');
-    expect(findMirrorAxes(g, { relativeTolerance: Number.NaN })).toHaveLength(2);
+    expect(axesOf(g, { relativeTolerance: Number.NaN })).toHaveLength(2);
     const broken = { ...g, curves: g.curves.map((c) => ({ ...c, pieces: [] })) } as Geometry;
-    expect(findMirrorAxes(broken)).toEqual([]);
-    expect(findMirrorAxes({ ...g, domains: [] })).toEqual([]);
+    expect(axesOf(broken)).toEqual([]);
+    expect(axesOf({ ...g, domains: [] })).toEqual([]);
   });
 
   it('the reflection of every sampled boundary point of gear12 lies on the boundary', () => {
     const g = load('gear12');
-    const axes = findMirrorAxes(g);
+    const axes = axesOf(g);
     expect(axes).toHaveLength(2);
     const outline = g.curves[0]!;
     for (const a of axes) {
@@ -239,6 +272,58 @@ describe('findMirrorAxes', () => {
         expect(distanceToCurve(outline.pieces, p)).toBeLessThan(1e-9 * g.diagonal);
       }
     }
+  });
+  // Axes of a regular n-gon: through a vertex (and, n even, the opposite vertex; n odd,
+  // the opposite edge midpoint) and, n even, through two opposite edge midpoints. An
+  // axis through a vertex is rejected like one through any corner, even through a
+  // polyline knot turning 1.44 degrees: the boundary meets it at (180 - 1.44) / 2
+  // degrees on each side, not at the right angle the axis-aligned cross field needs.
+  // A perpendicular pair of edge-midpoint axes needs n divisible by 4, so the 250-gon
+  // has one usable axis (the smallest angle, 180 / 250 degrees) and the 2000-gon a pair.
+  it('a regular 250-gon as one closed polyline (inner vertices are knots): the axis through the first edge midpoint', () => {
+    const g = regularPolygon(250, 'polyline');
+    expect(g.curves[0]!.pieces).toHaveLength(1);
+    expect(g.curves[0]!.pieces[0]!.knots).toHaveLength(249);
+    expect(timedAxes('250-gon, one polyline', g).map((a) => Number(angleDeg(a).toFixed(9)))).toEqual([0.72]);
+  });
+
+  it('a regular 249-gon as one closed polyline: no axis (every axis runs through a vertex or knot)', () => {
+    expect(timedAxes('249-gon, one polyline', regularPolygon(249, 'polyline'))).toEqual([]);
+  });
+
+  it.each([
+    [250, [0.72]],
+    [2000, [0.09, 90.09]],
+  ] as const)('a regular %d-gon of line curves: axes at %j degrees, the curves paired by the reflection', (n, expected) => {
+    const g = regularPolygon(n, 'lines');
+    const axes = timedAxes(`${n}-gon, ${n} line curves`, g);
+    expect(axes.map((a) => Number(angleDeg(a).toFixed(9)))).toEqual([...expected]);
+    // The axis at k * 180 / n degrees (k odd) maps edge i (from vertex i to i + 1) onto edge k - 1 - i.
+    for (const a of axes) {
+      const k = Math.round((angleDeg(a) * n) / 180);
+      g.curves.forEach((c, i) => expect(a.curveMirror[c.index]).toBe((((k - 1 - i) % n) + n) % n));
+    }
+  });
+
+  it('symmetric_holes: time of the search (printed), and every example without an error', () => {
+    timedAxes('symmetric_holes', load('symmetric_holes'));
+    for (const file of readdirSync(new URL('../../examples/', import.meta.url))) {
+      if (file.endsWith('.json')) axesOf(load(file.replace(/\.json$/, '')));
+    }
+  });
+
+  it('an error inside the search is passed to onError, and no axis is returned', () => {
+    const g = load('unit_square');
+    const failure = new Error('evaluate failed');
+    const failing = {
+      ...g,
+      curves: g.curves.map((c) => ({ ...c, pieces: c.pieces.map((p) => ({ ...p, length: p.length, evaluate: (): never => { throw failure; } })) })),
+    } as Geometry;
+    const errors: unknown[] = [];
+    expect(findMirrorAxes(failing, { onError: (e) => errors.push(e) })).toEqual([]);
+    expect(errors).toEqual([failure]);
+    // Without onError it stays silent: the mesher then meshes the input whole.
+    expect(findMirrorAxes(failing)).toEqual([]);
   });
 });
 

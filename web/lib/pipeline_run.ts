@@ -53,8 +53,25 @@ function sizesOf(items: readonly { size: number | undefined }[]): Float64Array {
   return Float64Array.from(items, (item) => item.size ?? 0);
 }
 
+/**
+ * The mirror axes of a geometry, found once per parsed geometry (a retried run asks
+ * again). A failure of the detection never stops a run: the input is meshed whole and
+ * the error becomes a warning.
+ */
+const axesOfGeometry = new WeakMap<Geometry, { axes: MirrorAxis[]; error?: string }>();
+function mirrorAxesOf(geometry: Geometry): { axes: MirrorAxis[]; error?: string } {
+  let found = axesOfGeometry.get(geometry);
+  if (!found) {
+    let error: string | undefined;
+    const axes = findMirrorAxes(geometry, { onError: (e) => void (error = e instanceof Error ? e.message : String(e)) });
+    found = error === undefined ? { axes } : { axes, error };
+    axesOfGeometry.set(geometry, found);
+  }
+  return found;
+}
+
 /** Milliseconds each stage took. */
-export type StageTimings = Partial<Record<'triangulate' | 'mesh' | 'field' | 'singularities' | 'separatrices' | 'layout' | 'quads', number>>;
+export type StageTimings = Partial<Record<'symmetry' | 'triangulate' | 'mesh' | 'field' | 'singularities' | 'separatrices' | 'layout' | 'quads', number>>;
 
 export class PipelineRun {
   readonly geometry: Geometry;
@@ -64,6 +81,8 @@ export class PipelineRun {
   triangulation?: Triangulation;
   /** The mirror axes the run used (empty: the whole domain was solved). */
   mirrorAxes: MirrorAxis[] = [];
+  /** Why the mirror symmetry detection failed (the input was then meshed whole). */
+  symmetryError?: string;
   /** With mirror axes: the triangulation of the fundamental domain the stages ran on. */
   fundamentalTriangulation?: Triangulation;
   coreSummary?: CoreMeshSummary;
@@ -96,7 +115,9 @@ export class PipelineRun {
   /** The background triangulation T_h (paper 1.2), checked by the core. */
   triangulate(): Triangulation {
     this.dispose();
-    this.mirrorAxes = this.options.symmetry ? findMirrorAxes(this.geometry) : [];
+    const found: { axes: MirrorAxis[]; error?: string } = this.options.symmetry ? this.timed('symmetry', () => mirrorAxesOf(this.geometry)) : { axes: [] };
+    this.mirrorAxes = found.axes;
+    this.symmetryError = found.error;
     this.fundamentalTriangulation = undefined;
     if (this.mirrorAxes.length === 0) {
       const t = this.timed('triangulate', () => triangulate(this.geometry, { size: this.options.backgroundSize }));

@@ -10,6 +10,7 @@ function warningsOf(run: PipelineRun): string[] {
   const { field, singularities, layout, quads, triangulation, geometry } = run;
   if (triangulation && triangulation.quality.obtuseOppositeConstrained > 0)
     warnings.push(`${triangulation.quality.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
+  if (run.symmetryError) warnings.push(`mirror symmetry not used (the input is meshed whole): ${run.symmetryError}`);
   const summary = run.coreSummary;
   if (summary && summary.narrowPassageEdges > 0)
     warnings.push(

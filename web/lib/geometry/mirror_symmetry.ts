@@ -2,8 +2,8 @@
 // use (fundamental_domain.ts triangulates only the part on one side, the core solves
 // there and mirrors). An axis is accepted only when reflecting the input gives the
 // input back to a tight tolerance, curve by curve and domain by domain, and when the
-// axis meets the boundary at right angles only: the core imposes the cross field
-// aligned with the axis along it, which is the symmetric field exactly there.
+// axis meets the boundary at right angles only (axis_crossings.ts): the core imposes
+// the cross field aligned with the axis along it, which is the symmetric field exactly there.
 //
 // The search is rotation invariant: every candidate axis passes through the area
 // centroid, with directions taken from the shape itself (principal axes of the area,
@@ -11,7 +11,12 @@
 // input yields the rotated axes. The x and y directions are extra candidates only.
 
 import type { Curve, Geometry, SmoothPiece, Vec2 } from './types.js';
-import type { PieceImpl } from './piece.js';
+import { angleMod180, axisOfAngle, reflectPoint, type AxisLine } from './axis_line.js';
+import { areaMoments, type AreaMoments } from './area_moments.js';
+import { axisCrossings } from './axis_crossings.js';
+import { footOnCurve, sampleCurve, type CurveIndex } from './curve_foot.js';
+import { KNOT_MIN_TURN } from './piece.js';
+import { PointGrid } from './point_grid.js';
 import { cross, dot, sub } from './vec.js';
 
 export interface MirrorAxis {
@@ -22,303 +27,60 @@ export interface MirrorAxis {
   readonly curveMirror: Int32Array;
 }
 
-/** The line part of an axis: what the reflection and the crossing analysis need. */
-export interface AxisLine {
-  readonly point: Vec2;
-  readonly direction: Vec2;
-}
-
 /** Default "maps onto" tolerance, relative to Geometry.diagonal. */
 export const DEFAULT_MIRROR_TOLERANCE = 1e-7;
-/** A point this close to an axis (relative to the diagonal) lies on it: below the reader's own merge tolerance. */
-export const ON_AXIS_RELATIVE = 1e-9;
-/** A crossing tangent may deviate this much (radians) from the axis normal: a true symmetric crossing is exact to rounding. */
-const RIGHT_ANGLE_TOLERANCE = 1e-6;
-/** Joint turns above this (radians, 0.5 degree, like KNOT_MIN_TURN) make a joint a corner. */
-const CORNER_TURN = (0.5 * Math.PI) / 180;
+/**
+ * Joints and knots turning more than this are corners: the reader's own threshold for
+ * keeping a polyline vertex as a knot (it cuts flatter joints by chords), so every
+ * knot it keeps is a feature.
+ */
+const CORNER_TURN = KNOT_MIN_TURN;
+/** A knot's sides are sampled this far from it (in the piece's parameter): far below any sub-piece, far above rounding. */
+const KNOT_SIDE = 1e-9;
+/**
+ * At most this many candidate directions are tried, the complete list first (see
+ * candidateAngles): it bounds the search on inputs with many features (a 2000-gon).
+ */
+export const MAX_CANDIDATE_DIRECTIONS = 720;
 /** Relative eigenvalue gap of the area's second moment above which the principal axes are the candidates. */
 const ANISOTROPY = 1e-6;
 /** The centroid from samples is good to far better than this (relative): the loose stage before refinement. */
 const LOOSE_RELATIVE = 1e-5;
 
 // ---------------------------------------------------------------------------------
-// Reflection
+// Corner features and candidate directions
 
-/** > 0 on the left of the directed axis. */
-export const signedDistance = (axis: AxisLine, p: Vec2): number => cross(axis.direction, sub(p, axis.point));
+const turnBetween = (ta: Vec2, tb: Vec2): number => Math.abs(Math.atan2(cross(ta, tb), dot(ta, tb)));
 
-export function reflectPoint(axis: AxisLine, p: Vec2): Vec2 {
-  const dx = p[0] - axis.point[0];
-  const dy = p[1] - axis.point[1];
-  const [d0, d1] = axis.direction;
-  const t = dx * d0 + dy * d1;
-  return [axis.point[0] + 2 * t * d0 - dx, axis.point[1] + 2 * t * d1 - dy];
-}
-
-const axisOfAngle = (point: Vec2, angle: number): AxisLine => ({ point, direction: [Math.cos(angle), Math.sin(angle)] });
-
-/** Angle of a direction modulo 180 degrees, in [0, pi). */
-function angleMod180(a: number): number {
-  const r = a % Math.PI;
-  return r < 0 ? r + Math.PI : r;
-}
-
-// ---------------------------------------------------------------------------------
-// Dense samples of a curve in its pieces' own parameters, and the nearest exact point
-
-/** Samples of one curve, piece by piece (both ends of every piece included). */
-interface CurveSampling {
-  readonly points: Vec2[];
-  readonly piece: number[];
-  readonly u: number[];
-}
-
-const pieceTurn = (p: SmoothPiece): number => {
-  const t = (p as Partial<PieceImpl>).totalTurn;
-  return typeof t === 'number' && Number.isFinite(t) ? t : 2 * Math.PI;
-};
-
-/** Uniform in u per piece (a compound piece's u runs with arc length), fine in length and turn. */
-function sampleCurve(curve: Curve, maxLen: number, maxTurn: number): CurveSampling {
-  const out: CurveSampling = { points: [], piece: [], u: [] };
-  curve.pieces.forEach((p, k) => {
-    const n = Math.min(20000, Math.max(8, Math.ceil(Math.max(p.length / maxLen, (2 * pieceTurn(p)) / maxTurn))));
-    for (let i = 0; i <= n; i++) {
-      out.points.push(p.evaluate(i / n).point);
-      out.piece.push(k);
-      out.u.push(i / n);
-    }
-  });
+/** Points of a piece's inner knots where its tangent turns by more than CORNER_TURN (a polyline vertex inside a compound piece). */
+function kinkedKnots(piece: SmoothPiece): Vec2[] {
+  const out: Vec2[] = [];
+  for (const u of piece.knots ?? []) {
+    if (turnBetween(piece.evaluate(u - KNOT_SIDE).tangent, piece.evaluate(u + KNOT_SIDE).tangent) > CORNER_TURN) out.push(piece.evaluate(u).point);
+  }
   return out;
 }
-
-/** Uniform grid of points for nearest-point queries (far points are clamped into edge cells). */
-class PointGrid {
-  private readonly cells = new Map<number, number[]>();
-  constructor(
-    private readonly points: readonly Vec2[],
-    private readonly origin: Vec2,
-    private readonly cell: number,
-  ) {
-    points.forEach((p, i) => {
-      const key = this.key(this.index(p[0], 0), this.index(p[1], 1));
-      const list = this.cells.get(key);
-      if (list) list.push(i);
-      else this.cells.set(key, [i]);
-    });
-  }
-  private index(x: number, axis: 0 | 1): number {
-    const i = Math.floor((x - this.origin[axis]) / this.cell);
-    return Number.isFinite(i) ? Math.max(-(1 << 20), Math.min(1 << 20, i)) : 0;
-  }
-  private key(ix: number, iy: number): number {
-    return (ix + (1 << 20)) * (1 << 22) + (iy + (1 << 20));
-  }
-  /** Index of the nearest point within `reach`, or -1. */
-  nearest(p: Vec2, reach: number): number {
-    const r = Math.min(64, Math.ceil(reach / this.cell));
-    const ix = this.index(p[0], 0);
-    const iy = this.index(p[1], 1);
-    let best = -1;
-    let bestD = reach;
-    for (let dx = -r; dx <= r; dx++) {
-      for (let dy = -r; dy <= r; dy++) {
-        for (const i of this.cells.get(this.key(ix + dx, iy + dy)) ?? []) {
-          const q = this.points[i]!;
-          const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
-          if (d <= bestD) {
-            bestD = d;
-            best = i;
-          }
-        }
-      }
-    }
-    return best;
-  }
-}
-
-/** Minimum of f on [a, b] by golden-section search (f unimodal there); returns [x, f(x)]. */
-export function goldenMinimum(f: (x: number) => number, a: number, b: number, iterations = 60): [number, number] {
-  const g = 0.5 * (Math.sqrt(5) - 1);
-  let lo = a;
-  let hi = b;
-  let x1 = hi - g * (hi - lo);
-  let x2 = lo + g * (hi - lo);
-  let f1 = f(x1);
-  let f2 = f(x2);
-  for (let i = 0; i < iterations && hi - lo > 0; i++) {
-    if (f1 <= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - g * (hi - lo);
-      f1 = f(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + g * (hi - lo);
-      f2 = f(x2);
-    }
-  }
-  let best: [number, number] = f1 <= f2 ? [x1, f1] : [x2, f2];
-  for (const x of [a, b]) {
-    const fx = f(x);
-    if (fx < best[1]) best = [x, fx];
-  }
-  return best;
-}
-
-/** The nearest point of the exact curve: piece, parameter and distance. */
-interface Foot {
-  readonly piece: number;
-  readonly u: number;
-  readonly distance: number;
-}
-
-/** Curve samples with their grid: what the nearest-point search on one curve needs. */
-interface CurveIndex {
-  readonly curve: Curve;
-  readonly sampling: CurveSampling;
-  readonly grid: PointGrid;
-}
-
-/**
- * Nearest point of the exact curve to p: the nearest dense sample, then a
- * golden-section search of the parameter on the chords next to it (on both pieces at
- * a joint). A chord polyline would be off by its sag, far above the tolerance.
- */
-function footOnCurve(index: CurveIndex, p: Vec2, reach: number, iterations = 60): Foot | undefined {
-  const { sampling: s, curve } = index;
-  const m = index.grid.nearest(p, reach);
-  if (m < 0) return undefined;
-  const n = s.points.length;
-  const around = [m];
-  if (m > 0 && s.piece[m - 1] !== s.piece[m]) around.push(m - 1);
-  if (m + 1 < n && s.piece[m + 1] !== s.piece[m]) around.push(m + 1);
-  if (curve.closed && m === 0) around.push(n - 1);
-  if (curve.closed && m === n - 1) around.push(0);
-  let best: Foot | undefined;
-  for (const i of around) {
-    const k = s.piece[i]!;
-    const ua = i > 0 && s.piece[i - 1] === k ? s.u[i - 1]! : s.u[i]!;
-    const ub = i + 1 < n && s.piece[i + 1] === k ? s.u[i + 1]! : s.u[i]!;
-    const piece = curve.pieces[k]!;
-    const [u, d2] = goldenMinimum((x) => {
-      const q = piece.evaluate(x).point;
-      return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
-    }, ua, ub, iterations);
-    const d = Math.sqrt(d2);
-    if (best === undefined || d < best.distance) best = { piece: k, u, distance: d };
-  }
-  return best;
-}
-
-// ---------------------------------------------------------------------------------
-// Area, centroid and second moments of the union of the domains
-
-interface AreaMoments {
-  readonly area: number;
-  readonly centroid: Vec2;
-  /** Central second moments: integrals of x^2, y^2, xy over the area about the centroid. */
-  readonly ixx: number;
-  readonly iyy: number;
-  readonly ixy: number;
-}
-
-const GAUSS4_X = [0.06943184420297371, 0.33000947820757187, 0.6699905217924281, 0.9305681557970263];
-const GAUSS4_W = [0.17392742256872692, 0.3260725774312731, 0.3260725774312731, 0.17392742256872692];
-
-/** Running sums of the Green's-theorem integrals of [area, x, y, x^2, y^2, xy] over an area. */
-type MomentSums = [number, number, number, number, number, number];
-
-/**
- * Add the boundary path a -> m -> b (m on the exact curve half way in parameter) as
- * the quadratic through the three points: the polygon formulas' chord error would be
- * O(h^2), far above the symmetry tolerance; the quadratic's is O(h^4). The integrands
- * are polynomials of degree <= 7 in t, so four Gauss points are exact for the quadratic.
- */
-function addQuadraticPath(sum: MomentSums, a: Vec2, m: Vec2, b: Vec2): void {
-  const bx = 4 * m[0] - 3 * a[0] - b[0];
-  const by = 4 * m[1] - 3 * a[1] - b[1];
-  const cx = 2 * a[0] - 4 * m[0] + 2 * b[0];
-  const cy = 2 * a[1] - 4 * m[1] + 2 * b[1];
-  for (let g = 0; g < 4; g++) {
-    const t = GAUSS4_X[g]!;
-    const w = GAUSS4_W[g]!;
-    const x = a[0] + t * (bx + t * cx);
-    const y = a[1] + t * (by + t * cy);
-    const dx = bx + 2 * t * cx;
-    const dy = by + 2 * t * cy;
-    sum[0] += w * 0.5 * (x * dy - y * dx);
-    sum[1] += w * 0.5 * x * x * dy;
-    sum[2] -= w * 0.5 * y * y * dx;
-    sum[3] += (w * x * x * x * dy) / 3;
-    sum[4] -= (w * y * y * y * dx) / 3;
-    sum[5] += w * 0.5 * x * x * y * dy;
-  }
-}
-
-/** Moments of the union of the domains (outer loops minus holes), shifted to `origin` for conditioning. */
-function areaMoments(geometry: Geometry, samplings: readonly CurveSampling[], origin: Vec2): AreaMoments | undefined {
-  const sum: MomentSums = [0, 0, 0, 0, 0, 0];
-  const local = (p: Vec2): Vec2 => [p[0] - origin[0], p[1] - origin[1]];
-  for (const d of geometry.domains) {
-    for (const loop of d.loops) {
-      // Run every loop with the domain on its left, so holes subtract.
-      const flip = loop.indexInDomain === 0 !== loop.signedArea > 0;
-      for (const lc of loop.curves) {
-        const curve = geometry.curves[lc.curve]!;
-        const s = samplings[lc.curve]!;
-        const backwards = lc.reversed !== flip;
-        for (let i = 0; i + 1 < s.points.length; i++) {
-          if (s.piece[i] !== s.piece[i + 1]) continue;
-          const mid = curve.pieces[s.piece[i]!]!.evaluate(0.5 * (s.u[i]! + s.u[i + 1]!)).point;
-          const a = local(s.points[i]!);
-          const b = local(s.points[i + 1]!);
-          if (backwards) addQuadraticPath(sum, b, local(mid), a);
-          else addQuadraticPath(sum, a, local(mid), b);
-        }
-      }
-    }
-  }
-  const [area, mx, my, ixx, iyy, ixy] = sum;
-  if (!(area > 0) || !Number.isFinite(area)) return undefined;
-  const cx = mx / area;
-  const cy = my / area;
-  return {
-    area,
-    centroid: [cx + origin[0], cy + origin[1]],
-    ixx: ixx - area * cx * cx,
-    iyy: iyy - area * cy * cy,
-    ixy: ixy - area * cx * cy,
-  };
-}
-
-// ---------------------------------------------------------------------------------
-// Corner features and candidate directions
 
 /**
  * Points every symmetry must map onto each other: the ends of open curves (a curve
  * maps onto a curve, so ends onto ends), the joints of pieces where the tangent turns
- * (corners) and the start of a closed curve that is a corner. The start of a smooth
- * closed curve is arbitrary (a circle's start angle) and is no feature.
+ * (corners), the start of a closed curve that is a corner, and the kinks inside
+ * pieces (knots: a regular 250-gon given as one polyline is one piece with 249 knots,
+ * and its start vertex must map onto a knot). The start of a smooth closed curve is
+ * arbitrary (a circle's start angle) and is no feature.
  */
 function cornerFeatures(geometry: Geometry): Vec2[] {
   const out: Vec2[] = [];
-  const isCorner = (a: SmoothPiece, b: SmoothPiece): boolean => {
-    const ta = a.evaluate(1).tangent;
-    const tb = b.evaluate(0).tangent;
-    return Math.abs(Math.atan2(cross(ta, tb), dot(ta, tb))) > CORNER_TURN;
-  };
+  const isCorner = (a: SmoothPiece, b: SmoothPiece): boolean => turnBetween(a.evaluate(1).tangent, b.evaluate(0).tangent) > CORNER_TURN;
   const vertexFeature = new Array<boolean>(geometry.vertices.length).fill(false);
   for (const c of geometry.curves) {
     const np = c.pieces.length;
     if (!c.closed) {
       vertexFeature[c.startVertex] = true;
       vertexFeature[c.endVertex] = true;
-    } else if (isCorner(c.pieces[np - 1]!, c.pieces[0]!)) vertexFeature[c.startVertex] = true;
+    } else if (np > 0 && isCorner(c.pieces[np - 1]!, c.pieces[0]!)) vertexFeature[c.startVertex] = true;
     for (let k = 1; k < np; k++) if (isCorner(c.pieces[k - 1]!, c.pieces[k]!)) out.push(c.pieces[k]!.evaluate(0).point);
+    for (const p of c.pieces) for (const k of kinkedKnots(p)) out.push(k);
   }
   geometry.vertices.forEach((v, i) => {
     if (vertexFeature[i]) out.push(v.point);
@@ -326,13 +88,104 @@ function cornerFeatures(geometry: Geometry): Vec2[] {
   return out;
 }
 
+/** The feature farthest from c (the first of those within looseTol of the farthest), or undefined. */
+function farthestFeature(c: Vec2, features: readonly Vec2[], looseTol: number): { f0: Vec2; r0: number } | undefined {
+  let best: { f0: Vec2; r0: number } | undefined;
+  for (const f of features) {
+    const r = Math.hypot(f[0] - c[0], f[1] - c[1]);
+    if (best === undefined || r > best.r0 + looseTol) best = { f0: f, r0: r };
+  }
+  return best;
+}
+
+/**
+ * The directions that contain every mirror axis of an isotropic area with corner
+ * features: an axis through the centroid c either passes through the feature f0
+ * farthest from c or maps it to another feature f at the same distance, and is then
+ * the perpendicular bisector of f0 f. At most one direction per feature.
+ */
+function featureAxisAngles(c: Vec2, features: readonly Vec2[], looseTol: number): number[] {
+  const far = farthestFeature(c, features, looseTol);
+  if (far === undefined) return [];
+  const { f0, r0 } = far;
+  const out: number[] = [];
+  if (r0 > looseTol) out.push(Math.atan2(f0[1] - c[1], f0[0] - c[0]));
+  for (const f of features) {
+    const r = Math.hypot(f[0] - c[0], f[1] - c[1]);
+    const chord = Math.hypot(f[0] - f0[0], f[1] - f0[1]);
+    if (Math.abs(r - r0) > looseTol || chord <= looseTol) continue;
+    out.push(Math.atan2(f[1] - f0[1], f[0] - f0[0]) + 0.5 * Math.PI);
+  }
+  return out;
+}
+
+/** Directions to the points from c and their perpendiculars: extra candidates (a disk has no feature at all). */
+function pointAngles(c: Vec2, points: readonly Vec2[], looseTol: number): number[] {
+  const out: number[] = [];
+  for (const p of points) {
+    if (Math.hypot(p[0] - c[0], p[1] - c[1]) <= looseTol) continue;
+    const a = Math.atan2(p[1] - c[1], p[0] - c[0]);
+    out.push(a, a + 0.5 * Math.PI);
+  }
+  return out;
+}
+
+/** The distinct directions mod pi in angle order: neighbours closer than 1e-9 are one, and so are 179.9999999 and 0. */
+function sortedDistinct(angles: readonly number[]): number[] {
+  const sorted = angles.map(angleMod180).sort((a, b) => a - b);
+  const out: number[] = [];
+  for (const a of sorted) {
+    const last = out[out.length - 1];
+    if (last === undefined || a - last > 1e-9) out.push(a);
+  }
+  if (out.length > 1 && out[0]! + Math.PI - out[out.length - 1]! <= 1e-9) out.pop();
+  return out;
+}
+
+/** Index of the entry of the sorted list nearest to a (mod pi). */
+function nearestIndex(sorted: readonly number[], a: number): number {
+  let lo = 0;
+  let hi = sorted.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (sorted[mid]! < a) lo = mid + 1;
+    else hi = mid;
+  }
+  const gap = (i: number): number => {
+    const d = Math.abs(sorted[(i + sorted.length) % sorted.length]! - a);
+    return Math.min(d, Math.PI - d);
+  };
+  return gap(lo - 1) <= gap(lo) ? (lo - 1 + sorted.length) % sorted.length : lo % sorted.length;
+}
+
+/**
+ * The distinct directions of the prioritised list in angle order, at most `cap`: when
+ * there are more, the ones first in the list are kept. Under the cap the result does
+ * not depend on the order at all.
+ */
+function cappedAngles(prioritised: readonly number[], cap: number): number[] {
+  const all = sortedDistinct(prioritised);
+  if (all.length <= cap) return all;
+  const kept = new Set<number>();
+  for (const a of prioritised) {
+    if (kept.size >= cap) break;
+    kept.add(nearestIndex(all, angleMod180(a)));
+  }
+  return [...kept].sort((a, b) => a - b).map((i) => all[i]!);
+}
+
 /**
  * Candidate directions (angles mod pi). With distinct eigenvalues of the second
  * moment every mirror axis is a principal axis, so those two are complete. For an
- * isotropic area (disk, square, gear) a mirror axis either passes through the corner
- * feature f0 farthest from the centroid or maps it to another feature f at the same
- * distance, and is then the perpendicular bisector of f0 f: with the directions to
- * every vertex and feature (and their perpendiculars) the list is complete too.
+ * isotropic area (disk, square, gear) featureAxisAngles is complete; the directions
+ * to every vertex and feature (and their perpendiculars) are extras.
+ *
+ * The list is capped at MAX_CANDIDATE_DIRECTIONS, the complete part first: an input
+ * with fewer than MAX_CANDIDATE_DIRECTIONS - 4 features loses no real axis to the
+ * cap, only extras. Beyond that (a 2000-gon: 2000 bisector directions) the
+ * directions of the features listed last are dropped; the axes found are still true
+ * ones (every candidate passes the full check), possibly fewer or none, and the input
+ * is then meshed on a half or whole: slower, never wrong.
  */
 function candidateAngles(geometry: Geometry, m: AreaMoments, features: readonly Vec2[], looseTol: number): number[] {
   const angles: number[] = [];
@@ -346,39 +199,11 @@ function candidateAngles(geometry: Geometry, m: AreaMoments, features: readonly 
   if (gap <= 1e3 * ANISOTROPY * trace) {
     const c = m.centroid;
     angles.push(0, 0.5 * Math.PI);
-    const points = [...geometry.vertices.map((v) => v.point), ...features];
-    for (const p of points) {
-      if (Math.hypot(p[0] - c[0], p[1] - c[1]) <= looseTol) continue;
-      const a = Math.atan2(p[1] - c[1], p[0] - c[0]);
-      angles.push(a, a + 0.5 * Math.PI);
-    }
-    let f0: Vec2 | undefined;
-    let r0 = -1;
-    for (const f of features) {
-      const r = Math.hypot(f[0] - c[0], f[1] - c[1]);
-      if (r > r0 + looseTol) {
-        r0 = r;
-        f0 = f;
-      }
-    }
-    if (f0 !== undefined) {
-      for (const f of features) {
-        const r = Math.hypot(f[0] - c[0], f[1] - c[1]);
-        const chord = Math.hypot(f[0] - f0[0], f[1] - f0[1]);
-        if (Math.abs(r - r0) > looseTol || chord <= looseTol) continue;
-        angles.push(Math.atan2(f[1] - f0[1], f[0] - f0[0]) + 0.5 * Math.PI);
-      }
-    }
+    // No spread: 10^5 arguments overflow the stack.
+    for (const a of featureAxisAngles(c, features, looseTol)) angles.push(a);
+    for (const a of pointAngles(c, geometry.vertices.map((v) => v.point).concat(features), looseTol)) angles.push(a);
   }
-  const sorted = angles.map(angleMod180).sort((a, b) => a - b);
-  const out: number[] = [];
-  for (const a of sorted) {
-    const last = out[out.length - 1];
-    if (last === undefined || a - last > 1e-9) out.push(a);
-  }
-  // 179.9999999 and 0 are one direction.
-  if (out.length > 1 && out[0]! + Math.PI - out[out.length - 1]! <= 1e-9) out.pop();
-  return out;
+  return cappedAngles(angles, MAX_CANDIDATE_DIRECTIONS);
 }
 
 // ---------------------------------------------------------------------------------
@@ -389,6 +214,9 @@ interface SymmetryContext {
   readonly indexes: readonly CurveIndex[];
   readonly features: readonly Vec2[];
   readonly featureGrid: PointGrid;
+  /** Every sample of every curve, with the same origin and cell as each curve's own grid, and the curve it belongs to. */
+  readonly sampleGrid: PointGrid;
+  readonly sampleCurve: Int32Array;
   /** Chord bound of the samplings: the reach of every nearest-sample query. */
   readonly reach: number;
   readonly tol: number;
@@ -411,7 +239,7 @@ function reflectsOnto(ctx: SymmetryContext, axis: AxisLine, i: number, j: number
   const curve = ctx.geometry.curves[i]!;
   const target = ctx.indexes[j]!;
   const iterations = tol > ctx.tol ? 30 : 60;
-  const onTarget = (p: Vec2): boolean => (footOnCurve(target, reflectPoint(axis, p), ctx.reach, iterations)?.distance ?? Infinity) <= tol;
+  const onTarget = (p: Vec2): boolean => (footOnCurve(target, reflectPoint(axis, p), ctx.reach, iterations, tol)?.distance ?? Infinity) <= tol;
   for (let k = 0; k < s.points.length; k += stride) {
     if (!onTarget(s.points[k]!)) return false;
     if (k + 1 < s.points.length && s.piece[k] === s.piece[k + 1]) {
@@ -438,17 +266,34 @@ function plausibleImage(ctx: SymmetryContext, axis: AxisLine, a: Curve, b: Curve
 }
 
 /**
+ * The curves that can pass reflectsOnto(a, b) at all, in index order: its first test
+ * is that b has a sample within `reach` of the reflection of a's first sample, and
+ * sampleGrid scans the same cells as b's own grid, so no image is missed. Mostly one
+ * or two curves (those sharing the reflected vertex), which keeps the matching linear.
+ */
+function imageCandidates(ctx: SymmetryContext, axis: AxisLine, a: number): readonly number[] {
+  const first = ctx.indexes[a]!.sampling.points[0];
+  // A curve without samples (a degenerate input) passes against anything: try all.
+  if (first === undefined) return ctx.geometry.curves.map((c) => c.index);
+  const owners = new Set<number>();
+  for (const i of ctx.sampleGrid.within(reflectPoint(axis, first), ctx.reach)) owners.add(ctx.sampleCurve[i]!);
+  return [...owners].sort((x, y) => x - y);
+}
+
+/**
  * The curve bijection of the reflection (an involution), or undefined when some curve
- * has no image. Each pairing is tried on every 16th sample first (a wrong pairing
- * fails within a few), then on all unless `coarseOnly` (the loose stage before
- * refinement only needs the pairing).
+ * has no image. Each curve's image is the first of its candidates (imageCandidates,
+ * in index order) that passes: every 16th sample first (a wrong pairing fails within
+ * a few), then all unless `coarseOnly` (the loose stage before refinement only needs
+ * the pairing).
  */
 function curveMirrorMap(ctx: SymmetryContext, axis: AxisLine, tol: number, coarseOnly = false): Int32Array | undefined {
   const curves = ctx.geometry.curves;
   const map = new Int32Array(curves.length).fill(-1);
   for (const a of curves) {
     let image = -1;
-    for (const b of curves) {
+    for (const bi of imageCandidates(ctx, axis, a.index)) {
+      const b = curves[bi]!;
       if (!plausibleImage(ctx, axis, a, b, tol)) continue;
       if (reflectsOnto(ctx, axis, a.index, b.index, 16, tol) && (coarseOnly || reflectsOnto(ctx, axis, a.index, b.index, 1, tol))) {
         image = b.index;
@@ -474,11 +319,15 @@ function domainsMapToThemselves(geometry: Geometry, map: Int32Array): boolean {
   const key = (list: readonly number[]): string => [...list].sort((a, b) => a - b).join(',');
   for (let c = 0; c < map.length; c++) if (key(users[c]!) !== key(users[map[c]!]!)) return false;
   for (const d of geometry.domains) {
-    const loopKeys = d.loops.map((l) => key(l.curves.map((lc) => lc.curve)));
+    // Loop keys are distinct (a curve is in one loop of a domain): key -> loop index.
+    const loopOfKey = new Map<string, number>();
+    d.loops.forEach((l, li) => {
+      const k = key(l.curves.map((lc) => lc.curve));
+      if (!loopOfKey.has(k)) loopOfKey.set(k, li);
+    });
     for (let li = 0; li < d.loops.length; li++) {
-      const image = key(d.loops[li]!.curves.map((lc) => map[lc.curve]!));
-      const target = loopKeys.indexOf(image);
-      if (target < 0 || (li === 0) !== (target === 0)) return false;
+      const target = loopOfKey.get(key(d.loops[li]!.curves.map((lc) => map[lc.curve]!)));
+      if (target === undefined || (li === 0) !== (target === 0)) return false;
     }
   }
   return true;
@@ -499,9 +348,11 @@ function refineAxis(ctx: SymmetryContext, axis: AxisLine, map: Int32Array): Axis
   let rho = 0;
   let total = 0;
   for (const ix of ctx.indexes) total += ix.sampling.points.length;
-  // ~1500 rows fit two unknowns; the residual is the normal component, insensitive to
-  // the foot's tangential error, so 30 golden-section steps are plenty.
-  const stride = Math.max(1, Math.floor(total / 1500));
+  // ~300 rows fit two unknowns (more only average rounding noise, at a cost that
+  // dominated the search on polygons); the residual is the normal component, insensitive to
+  // the foot's tangential error, so 30 golden-section steps are plenty. The stride runs
+  // over all samples in turn, not per curve: 250 short curves give 300 rows, not 500.
+  const stride = Math.max(1, Math.floor(total / 300));
   for (let iter = 0; iter < 4; iter++) {
     const d: Vec2 = [Math.cos(theta), Math.sin(theta)];
     const n: Vec2 = [-d[1], d[0]];
@@ -512,9 +363,11 @@ function refineAxis(ctx: SymmetryContext, axis: AxisLine, map: Int32Array): Axis
     let g1 = 0;
     let g2 = 0;
     let worst = 0;
+    /** Samples of the curves before this one: row k of the whole list is every stride-th. */
+    let seen = 0;
     for (const ix of ctx.indexes) {
       const target = ctx.indexes[map[ix.curve.index]!]!;
-      for (let k = 0; k < ix.sampling.points.length; k += stride) {
+      for (let k = (stride - (seen % stride)) % stride; k < ix.sampling.points.length; k += stride) {
         const p = ix.sampling.points[k]!;
         const r = reflectPoint(current, p);
         const foot = footOnCurve(target, r, ctx.reach, 30);
@@ -533,6 +386,7 @@ function refineAxis(ctx: SymmetryContext, axis: AxisLine, map: Int32Array): Axis
         g2 += j2 * res;
         worst = Math.max(worst, Math.abs(res));
       }
+      seen += ix.sampling.points.length;
     }
     if (worst <= 1e-6 * ctx.tol) break;
     const lambda = 1e-10 * (a11 + a22) + 1e-300;
@@ -564,216 +418,6 @@ function orientAxis(axis: AxisLine): { axis: AxisLine; angle: number } {
 }
 
 // ---------------------------------------------------------------------------------
-// Where the boundary meets an axis (also what fundamental_domain.ts cuts at)
-
-/** A point of a curve on the axis, strictly inside the curve: piece `piece` at parameter u (u = 0: the joint before it). */
-export interface AxisCut {
-  readonly piece: number;
-  readonly u: number;
-  readonly point: Vec2;
-  /** Identity of the point, shared with the AxisCrossing of the same point. */
-  readonly key: string;
-}
-
-/** A point where a domain's boundary crosses the axis. */
-export interface AxisCrossing {
-  /** dot(point - axis.point, axis.direction) */
-  readonly position: number;
-  readonly point: Vec2;
-  /** `v${vertex}` at a geometry vertex, else the key of the curve's AxisCut. */
-  readonly key: string;
-}
-
-export interface AxisCrossings {
-  /** Per curve, the cuts inside it in curve order (empty for curves no loop uses). */
-  readonly cuts: readonly (readonly AxisCut[])[];
-  readonly vertexOnAxis: readonly boolean[];
-  /** Per domain, its boundary crossings in axis order: inside the domain between the 2i-th and (2i+1)-th. */
-  readonly domainCrossings: readonly (readonly AxisCrossing[])[];
-}
-
-export type CrossingResult = { readonly ok: true; readonly crossings: AxisCrossings } | { readonly ok: false; readonly reason: string };
-
-/** Zeros of the signed distance inside one piece, and the sides its ends leave towards. */
-interface PieceZeros {
-  readonly zeros: { u: number; point: Vec2 }[];
-  /** Sign of the distance just after u = 0 and just before u = 1. */
-  readonly firstSign: number;
-  readonly lastSign: number;
-}
-
-class CrossingFailure extends Error {}
-
-const cutKey = (curve: number, piece: number, u: number): string => `c${curve}:${piece}:${u}`;
-
-/** The piece's zeros by sign changes of dense samples, each bisected to rounding; touching and running along fail. */
-function pieceZeros(
-  piece: SmoothPiece,
-  axis: AxisLine,
-  ends: readonly [boolean, boolean],
-  zeroTol: number,
-  touchTol: number,
-  maxLen: number,
-  what: string,
-): PieceZeros {
-  const n = Math.min(20000, Math.max(16, Math.ceil(Math.max(piece.length / maxLen, (2 * pieceTurn(piece)) / 0.035))));
-  const sd = (u: number): number => signedDistance(axis, piece.evaluate(u).point);
-  const s: number[] = [];
-  for (let i = 0; i <= n; i++) s.push(sd(i / n));
-  for (const [i, on] of [[0, ends[0]], [n, ends[1]]] as const) {
-    if (on) s[i] = 0;
-    else if (Math.abs(s[i]!) <= touchTol) throw new CrossingFailure(`${what} has a joint within the tolerance of the axis`);
-  }
-  const sign = s.map((v) => (Math.abs(v) <= zeroTol ? 0 : Math.sign(v)));
-  if ((sign[0] === 0 && sign[1] === 0) || (sign[n] === 0 && sign[n - 1] === 0)) throw new CrossingFailure(`${what} runs along the axis`);
-  const zeros: { u: number; point: Vec2 }[] = [];
-  let last = -1;
-  for (let i = 0; i <= n; i++) {
-    if (sign[i] === 0) continue;
-    if (last >= 0) {
-      if (i - last > 2) throw new CrossingFailure(`${what} runs along the axis`);
-      if (sign[last] !== sign[i]) zeros.push(bisectZero(piece, axis, last / n, s[last]!, i / n, s[i]!, what));
-      else if (i - last === 2) throw new CrossingFailure(`${what} touches the axis`);
-    }
-    last = i;
-  }
-  if (last < 0) throw new CrossingFailure(`${what} lies on the axis`);
-  // A dip towards the axis between samples without a sign change: a tangential touch.
-  for (let i = 0; i <= n; i++) {
-    if (sign[i] === 0 || Math.abs(s[i]!) > maxLen) continue;
-    const prev = i > 0 ? Math.abs(s[i - 1]!) : Infinity;
-    const next = i < n ? Math.abs(s[i + 1]!) : Infinity;
-    if (Math.abs(s[i]!) > prev || Math.abs(s[i]!) > next) continue;
-    if ((i > 0 && sign[i - 1] !== sign[i]) || (i < n && sign[i + 1] !== sign[i])) continue;
-    const [, m] = goldenMinimum((u) => Math.abs(sd(u)), Math.max(0, i - 1) / n, Math.min(n, i + 1) / n);
-    if (m <= touchTol) throw new CrossingFailure(`${what} touches the axis`);
-  }
-  const firstSign = sign.find((v) => v !== 0) ?? 0;
-  const lastSign = [...sign].reverse().find((v) => v !== 0) ?? 0;
-  return { zeros, firstSign, lastSign };
-}
-
-/** Bisection of the sign change in [ua, ub] to rounding; the tangent on both sides of the zero must be normal to the axis. */
-function bisectZero(piece: SmoothPiece, axis: AxisLine, ua: number, sa: number, ub: number, sb: number, what: string): { u: number; point: Vec2 } {
-  let a = ua;
-  let b = ub;
-  let fa = sa;
-  let fb = sb;
-  for (let k = 0; k < 200; k++) {
-    const m = 0.5 * (a + b);
-    if (!(m > a && m < b)) break;
-    const fm = signedDistance(axis, piece.evaluate(m).point);
-    if (fm === 0) {
-      a = b = m;
-      fa = fb = 0;
-      break;
-    }
-    if (Math.sign(fm) === Math.sign(fa)) {
-      a = m;
-      fa = fm;
-    } else {
-      b = m;
-      fb = fm;
-    }
-  }
-  // A knot at the zero puts a and b on different sub-pieces: both tangents are checked.
-  for (const u of [a, b]) {
-    if (Math.abs(dot(piece.evaluate(u).tangent, axis.direction)) > RIGHT_ANGLE_TOLERANCE) {
-      throw new CrossingFailure(`${what} crosses the axis not at a right angle (a corner or an oblique crossing)`);
-    }
-  }
-  const u = Math.abs(fa) <= Math.abs(fb) ? a : b;
-  if (!(u > 0 && u < 1)) throw new CrossingFailure(`${what} crosses the axis at a joint`);
-  return { u, point: piece.evaluate(u).point };
-}
-
-/** Tangent of a piece at its start (atEnd false) or end, in the running direction. */
-function runningTangent(piece: SmoothPiece, reversed: boolean, atEnd: boolean): Vec2 {
-  const t = piece.evaluate(atEnd !== reversed ? 1 : 0).tangent;
-  return reversed ? [-t[0], -t[1]] : t;
-}
-
-/**
- * Where every loop crosses the axis. Fails (with the reason) where the boundary meets
- * the axis other than by crossing it at a right angle at a smooth point: at a corner,
- * obliquely, tangentially, or running along it.
- */
-export function axisCrossings(geometry: Geometry, axis: AxisLine, tol: number): CrossingResult {
-  try {
-    return { ok: true, crossings: crossingsOrThrow(geometry, axis, tol) };
-  } catch (e) {
-    if (e instanceof CrossingFailure) return { ok: false, reason: e.message };
-    throw e;
-  }
-}
-
-function crossingsOrThrow(geometry: Geometry, axis: AxisLine, tol: number): AxisCrossings {
-  const zeroTol = ON_AXIS_RELATIVE * geometry.diagonal;
-  const maxLen = geometry.diagonal / 1000;
-  const used = new Array<boolean>(geometry.curves.length).fill(false);
-  for (const d of geometry.domains) for (const l of d.loops) for (const lc of l.curves) used[lc.curve] = true;
-  const vertexOnAxis = geometry.vertices.map((v) => Math.abs(signedDistance(axis, v.point)) <= zeroTol);
-  /** Per curve: is the point at joint j (0 = start, np = end) on the axis. */
-  const jointOn = geometry.curves.map((c) =>
-    c.pieces.map((p, j) => (j === 0 ? vertexOnAxis[c.startVertex]! : Math.abs(signedDistance(axis, p.evaluate(0).point)) <= zeroTol)).concat([vertexOnAxis[c.endVertex]!]),
-  );
-  const zeros: PieceZeros[][] = geometry.curves.map((c, ci) =>
-    used[ci] ? c.pieces.map((p, k) => pieceZeros(p, axis, [jointOn[ci]![k]!, jointOn[ci]![k + 1]!], zeroTol, tol, maxLen, `curve "${c.id}"`)) : [],
-  );
-  const cuts: AxisCut[][] = geometry.curves.map((c, ci) => {
-    const out: AxisCut[] = [];
-    if (!used[ci]) return out;
-    c.pieces.forEach((p, k) => {
-      if (k > 0 && jointOn[ci]![k]) out.push({ piece: k, u: 0, point: p.evaluate(0).point, key: cutKey(ci, k, 0) });
-      for (const z of zeros[ci]![k]!.zeros) out.push({ piece: k, u: z.u, point: z.point, key: cutKey(ci, k, z.u) });
-    });
-    return out;
-  });
-  const position = (p: Vec2): number => dot(sub(p, axis.point), axis.direction);
-  const domainCrossings = geometry.domains.map((d) => {
-    const list: AxisCrossing[] = [];
-    for (const loop of d.loops) {
-      // The loop as one chain of directed pieces; a joint on the axis is checked once per loop.
-      const chain: { curve: number; piece: number; reversed: boolean }[] = [];
-      for (const lc of loop.curves) {
-        const np = geometry.curves[lc.curve]!.pieces.length;
-        for (let q = 0; q < np; q++) chain.push({ curve: lc.curve, piece: lc.reversed ? np - 1 - q : q, reversed: lc.reversed });
-      }
-      chain.forEach((cur, i) => {
-        const curve = geometry.curves[cur.curve]!;
-        for (const z of zeros[cur.curve]![cur.piece]!.zeros) {
-          list.push({ position: position(z.point), point: z.point, key: cutKey(cur.curve, cur.piece, z.u) });
-        }
-        // The joint at the start of this piece in running order.
-        const prev = chain[(i + chain.length - 1) % chain.length]!;
-        const j = cur.reversed ? cur.piece + 1 : cur.piece;
-        if (!jointOn[cur.curve]![j]) return;
-        const tin = runningTangent(geometry.curves[prev.curve]!.pieces[prev.piece]!, prev.reversed, true);
-        const tout = runningTangent(curve.pieces[cur.piece]!, cur.reversed, false);
-        const name = `curve "${curve.id}"`;
-        if (Math.abs(dot(tin, axis.direction)) > RIGHT_ANGLE_TOLERANCE || Math.abs(dot(tout, axis.direction)) > RIGHT_ANGLE_TOLERANCE || dot(tin, tout) <= 0) {
-          throw new CrossingFailure(`${name} meets the axis at a corner or not at a right angle`);
-        }
-        const zp = zeros[prev.curve]![prev.piece]!;
-        const zc = zeros[cur.curve]![cur.piece]!;
-        const before = prev.reversed ? zp.firstSign : zp.lastSign;
-        const after = cur.reversed ? zc.lastSign : zc.firstSign;
-        if (before === after) throw new CrossingFailure(`${name} touches the axis at a joint`);
-        const np = curve.pieces.length;
-        const atVertex = j === 0 || j === np;
-        const vertex = j === 0 ? curve.startVertex : curve.endVertex;
-        const point = atVertex ? geometry.vertices[vertex]!.point : curve.pieces[j]!.evaluate(0).point;
-        list.push({ position: position(point), point, key: atVertex ? `v${vertex}` : cutKey(cur.curve, j, 0) });
-      });
-    }
-    list.sort((a, b) => a.position - b.position || (a.key < b.key ? -1 : a.key > b.key ? 1 : 0));
-    if (list.length % 2 !== 0) throw new CrossingFailure(`domain "${d.id}" crosses the axis an odd number of times`);
-    return list;
-  });
-  return { cuts, vertexOnAxis, domainCrossings };
-}
-
-// ---------------------------------------------------------------------------------
 // The search
 
 function buildContext(geometry: Geometry, relTol: number): SymmetryContext {
@@ -787,28 +431,48 @@ function buildContext(geometry: Geometry, relTol: number): SymmetryContext {
   });
   const features = cornerFeatures(geometry);
   const looseTol = Math.max(LOOSE_RELATIVE, relTol) * diag;
+  const samples: Vec2[] = [];
+  const owner: number[] = [];
+  for (const ix of indexes) {
+    for (const p of ix.sampling.points) {
+      samples.push(p);
+      owner.push(ix.curve.index);
+    }
+  }
   return {
     geometry,
     indexes,
     features,
     featureGrid: new PointGrid(features, origin, Math.max(looseTol, diag / 1000)),
+    sampleGrid: new PointGrid(samples, origin, maxLen),
+    sampleCurve: Int32Array.from(owner),
     reach: Math.max(maxLen, 4 * looseTol),
     tol: relTol * diag,
     looseTol,
   };
 }
 
-/** The axis through the centroid at this angle when it passes every test (see the file header), else undefined. */
-function acceptAxis(ctx: SymmetryContext, candidate: AxisLine): { axis: MirrorAxis; angle: number } | undefined {
+/** An axis that passed screenAxis; verified lazily (verifyAxis, memoised in `map`: undefined = not yet, null = fails). */
+interface ScreenedAxis {
+  readonly axis: AxisLine;
+  readonly angle: number;
+  map?: Int32Array | null;
+}
+
+/**
+ * Every test of the file header but the tight curve bijection, on the axis refined
+ * from this candidate: undefined when one fails. Cheapest test first (each is a
+ * necessary condition, so the order does not change the answer): the crossings take
+ * a few samples per piece and reject the true symmetries through corners and kinks,
+ * half the candidates of a regular polygon.
+ */
+function screenAxis(ctx: SymmetryContext, candidate: AxisLine): ScreenedAxis | undefined {
   // Loose stage: the centroid and a principal direction are inexact.
   if (!featuresMap(ctx, candidate, ctx.looseTol)) return undefined;
   const loose = curveMirrorMap(ctx, candidate, ctx.looseTol, true);
   if (loose === undefined) return undefined;
   const { axis, angle } = orientAxis(refineAxis(ctx, candidate, loose));
-  // Tight stage: the curve bijection to the tolerance, domain by domain.
   if (!featuresMap(ctx, axis, ctx.tol)) return undefined;
-  const map = curveMirrorMap(ctx, axis, ctx.tol);
-  if (map === undefined || !domainsMapToThemselves(ctx.geometry, map)) return undefined;
   const crossing = axisCrossings(ctx.geometry, axis, ctx.tol);
   if (!crossing.ok) return undefined;
   // The axis must run through some domain, not only along holes or outside.
@@ -816,8 +480,55 @@ function acceptAxis(ctx: SymmetryContext, candidate: AxisLine): { axis: MirrorAx
     for (let i = 0; i + 1 < list.length; i += 2) if (list[i + 1]!.position - list[i]!.position > ctx.tol) return true;
     return false;
   });
-  if (!inside) return undefined;
-  return { axis: { point: axis.point, direction: axis.direction, curveMirror: map }, angle };
+  return inside ? { axis, angle } : undefined;
+}
+
+/** The curve bijection to the tight tolerance, domain by domain (every sample: the costly test, run once per axis). */
+function verifyAxis(ctx: SymmetryContext, s: ScreenedAxis): Int32Array | undefined {
+  if (s.map === undefined) {
+    const map = curveMirrorMap(ctx, s.axis, ctx.tol);
+    s.map = map !== undefined && domainsMapToThemselves(ctx.geometry, map) ? map : null;
+  }
+  return s.map ?? undefined;
+}
+
+const mirrorAxis = (s: ScreenedAxis, map: Int32Array): MirrorAxis => ({ point: s.axis.point, direction: s.axis.direction, curveMirror: map });
+
+/**
+ * Up to two axes: a perpendicular pair if there is one (the first, in angle order,
+ * whose smaller axis has a partner), else the accepted axis of smallest angle. The
+ * candidates run in angle order, and each one that passes tries its perpendicular at
+ * once, so a symmetric input stops at its first pair (gear12: 2 full checks, not 12).
+ * The tight bijection of an axis is only checked when the answer depends on it: for
+ * a pair, for a duplicate, or at the end for the smallest single axis (a 250-gon has
+ * 125 axes and no pair: one bijection check instead of 125). The answer is that of
+ * checking every axis in full.
+ */
+function searchAxes(ctx: SymmetryContext, centroid: Vec2, angles: readonly number[]): MirrorAxis[] {
+  const passed: ScreenedAxis[] = [];
+  for (const angle of angles) {
+    const found = screenAxis(ctx, axisOfAngle(centroid, angle));
+    if (!found) continue;
+    // Two candidates may refine to the same axis: skip it when that one is accepted.
+    const parallel = (a: ScreenedAxis): boolean => Math.abs(cross(a.axis.direction, found.axis.direction)) <= 1e-9;
+    if (passed.some((a) => parallel(a) && verifyAxis(ctx, a) !== undefined)) continue;
+    const partner = screenAxis(ctx, axisOfAngle(found.axis.point, found.angle + 0.5 * Math.PI));
+    if (partner && Math.abs(dot(partner.axis.direction, found.axis.direction)) <= 1e-7) {
+      const foundMap = verifyAxis(ctx, found);
+      if (foundMap === undefined) continue;
+      const partnerMap = verifyAxis(ctx, partner);
+      if (partnerMap !== undefined) {
+        const pair = [mirrorAxis(found, foundMap), mirrorAxis(partner, partnerMap)];
+        return found.angle <= partner.angle ? pair : [pair[1]!, pair[0]!];
+      }
+    }
+    passed.push(found);
+  }
+  for (const s of [...passed].sort((a, b) => a.angle - b.angle)) {
+    const map = verifyAxis(ctx, s);
+    if (map !== undefined) return [mirrorAxis(s, map)];
+  }
+  return [];
 }
 
 function findAxesOrThrow(geometry: Geometry, relTol: number): MirrorAxis[] {
@@ -828,33 +539,31 @@ function findAxesOrThrow(geometry: Geometry, relTol: number): MirrorAxis[] {
     0.5 * (geometry.bbox.min[1] + geometry.bbox.max[1]),
   ]);
   if (moments === undefined) return [];
-  // Up to two axes: a perpendicular pair if there is one (the first, in angle order,
-  // whose smaller axis has a partner), else the accepted axis of smallest angle. The
-  // candidates run in angle order, and each accepted one tries its perpendicular at
-  // once, so a symmetric input stops at its first pair (gear12: 2 full checks, not 12).
-  const accepted: { axis: MirrorAxis; angle: number }[] = [];
-  for (const angle of candidateAngles(geometry, moments, ctx.features, ctx.looseTol)) {
-    const found = acceptAxis(ctx, axisOfAngle(moments.centroid, angle));
-    // Two candidates may refine to the same axis.
-    if (!found || accepted.some((a) => Math.abs(cross(a.axis.direction, found.axis.direction)) <= 1e-9)) continue;
-    const partner = acceptAxis(ctx, axisOfAngle(found.axis.point, found.angle + 0.5 * Math.PI));
-    if (partner && Math.abs(dot(partner.axis.direction, found.axis.direction)) <= 1e-7) {
-      return [found, partner].sort((a, b) => a.angle - b.angle).map((a) => a.axis);
-    }
-    accepted.push(found);
-  }
-  accepted.sort((a, b) => a.angle - b.angle);
-  return accepted.length > 0 ? [accepted[0]!.axis] : [];
+  return searchAxes(ctx, moments.centroid, candidateAngles(geometry, moments, ctx.features, ctx.looseTol));
+}
+
+export interface MirrorSearchOptions {
+  /** "Maps onto" tolerance relative to Geometry.diagonal, in (0, 1e-2); else DEFAULT_MIRROR_TOLERANCE. */
+  relativeTolerance?: number;
+  /**
+   * Called with the error when the search throws, before it returns no axis. The
+   * search never fails the caller (the input is then meshed whole, which is correct),
+   * but a programming error must not pass silently as "no symmetry": the mesher turns
+   * it into a report warning, the tests into a failure. An error thrown by onError
+   * itself propagates.
+   */
+  onError?: (error: unknown) => void;
 }
 
 /** 0, 1 or 2 (then perpendicular) mirror axes of the geometry that the fundamental-domain meshing can use. Deterministic. */
-export function findMirrorAxes(geometry: Geometry, options?: { relativeTolerance?: number }): MirrorAxis[] {
+export function findMirrorAxes(geometry: Geometry, options?: MirrorSearchOptions): MirrorAxis[] {
   const requested = options?.relativeTolerance;
   const relTol = typeof requested === 'number' && requested > 0 && requested < 1e-2 ? requested : DEFAULT_MIRROR_TOLERANCE;
   try {
     return findAxesOrThrow(geometry, relTol);
-  } catch {
-    // Bad or degenerate input (missing pieces, non-finite points): no axis, never an error.
+  } catch (error) {
+    // Bad or degenerate input (missing pieces, non-finite points) or a bug: no axis.
+    options?.onError?.(error);
     return [];
   }
 }

@@ -287,6 +287,23 @@ describe('findMirrorAxes', () => {
     expect(timedAxes('250-gon, one polyline', g).map((a) => Number(angleDeg(a).toFixed(9)))).toEqual([0.72]);
   });
 
+  it('a disk with three round holes 120 degrees apart: an axis through a hole centre (the centres are the only clue)', () => {
+    // Isotropic area, no corner anywhere: without the holes' centres as candidate
+    // directions, only the arbitrary start points of the circles would be tried.
+    const holes = [90, 210, 330].map((deg, i) => ({
+      id: `h${i}`, type: 'arc', center: [0.5 * Math.cos((deg * Math.PI) / 180), 0.5 * Math.sin((deg * Math.PI) / 180)], radius: 0.15,
+      start_deg: 17 * i + 5, end_deg: 17 * i + 365,
+    }));
+    const g = parseGeometry({
+      name: 'three_holes',
+      curves: [{ id: 'rim', type: 'arc', center: [0, 0], radius: 1, start_deg: 11, end_deg: 371 }, ...holes],
+      domains: [{ id: 'd', loops: [['rim'], ['h0'], ['h1'], ['h2']] }],
+    });
+    const axes = axesOf(g);
+    // Axes at 30, 90 and 150 degrees, no perpendicular pair: the smallest one.
+    expect(axes.map((a) => Number(angleDeg(a).toFixed(6)))).toEqual([30]);
+  });
+
   it('a regular 249-gon as one closed polyline: no axis (every axis runs through a vertex or knot)', () => {
     expect(timedAxes('249-gon, one polyline', regularPolygon(249, 'polyline'))).toEqual([]);
   });

@@ -140,6 +140,7 @@ const LAYERS: { name: LayerName; label: string; on: boolean; swatch?: string }[]
   { name: 'crosses', label: 'crosses', on: false, swatch: COLOURS.cross },
   { name: 'singularities', label: 'singularities', on: true, swatch: COLOURS.valence3 },
   { name: 'separatrices', label: 'separatrices', on: true, swatch: COLOURS.separatrix },
+  { name: 'mirrorAxes', label: 'mirror axes (the part solved, then reflected)', on: true, swatch: COLOURS.mirrorAxis },
   { name: 'blocks', label: 'blocks (one colour each)', on: false },
   { name: 'blockEdges', label: 'block edges', on: false, swatch: COLOURS.blockEdge },
   { name: 'quads', label: 'quad mesh (scaled Jacobian)', on: true },
@@ -199,6 +200,9 @@ function updateLegend(): void {
     if (s.concaveCorners.length) parts.push(`<div><span class="dot" style="background:${COLOURS.concaveCorner}"></span> concave corner (${s.concaveCorners.length})</div>`);
   }
   if (result && visible.has('separatrices')) parts.push(`<div><span class="swatch" style="background:${COLOURS.separatrix}"></span> separatrix</div>`);
+  const symmetry = result?.report.symmetry;
+  if (symmetry && visible.has('mirrorAxes'))
+    parts.push(`<div><span class="swatch" style="background:${COLOURS.mirrorAxis}"></span> mirror axis: the ${symmetry.copies === 4 ? 'quarter' : 'half'} was solved and reflected</div>`);
   if (result && visible.has('quads'))
     parts.push(
       `<div>scaled Jacobian</div><div class="bar" style="background:${jacobianGradientCss()}"></div><div class="ticks"><span>0</span><span>0.5</span><span>1</span></div>` +
@@ -448,6 +452,13 @@ function updateFigures(): void {
       ['max angle', `${fmt(r.triangulation.maxAngleDeg)}°`],
       ['edge / h', `${fmt(r.triangulation.minEdgeOverH)} – ${fmt(r.triangulation.maxEdgeOverH)}`],
     );
+    }
+    if (r.symmetry) {
+      group('mirror symmetry');
+      rows.push(
+        ['axes', String(r.symmetry.axes.length)],
+        ['solved on', `${r.symmetry.copies === 4 ? 'a quarter' : 'a half'}: ${r.symmetry.fundamentalTriangles} triangles`],
+      );
     }
     if (r.field) {
       group('cross field');

@@ -6,6 +6,7 @@ import type { MeshResult } from '../lib/mesher.js';
 import { COLOURS } from '../viewer/colours.js';
 import { markers, quadFill, thickLines, thinLines, triangleFill, blockFill, segmentColours } from '../viewer/layers.js';
 import {
+  axisSegments,
   boundarySegments,
   crossSegments,
   glyphVertices,
@@ -44,6 +45,7 @@ export function availableLayers(result: DemoResult | undefined): Set<LayerName> 
   if (result.singularities) out.add('singularities');
   const layout = layoutDrawing(result.layout);
   if (layout?.separatrices.length) out.add('separatrices');
+  if (result.report?.symmetry?.axes.length) out.add('mirrorAxes');
   if (layout?.blockPolygons.length) out.add('blocks').add('blockEdges');
   if (quadData(result.quads)) out.add('quads').add('quadEdges');
   return out;
@@ -88,6 +90,11 @@ export function showResult(viewer: Viewer, result: DemoResult, view?: FieldView)
     viewer.setLayer('blockEdges', thickLines(segments, segmentColours(new Array<string>(segments.length / 4).fill(COLOURS.blockEdge)), 1.8));
   } else viewer.setLayer('blockEdges', undefined);
 
+  // Mirror axes: the stages ran on the part on one side of each, then were reflected.
+  const axes = result.report?.symmetry?.axes ?? [];
+  const { min, max } = result.geometry.bbox;
+  viewer.setLayer('mirrorAxes', axes.length ? thickLines(axisSegments(axes, min, max, 0.03 * result.geometry.diagonal), COLOURS.mirrorAxis, 1.6) : undefined);
+
   const quads = quadData(result.quads);
   viewer.setLayer('quads', quads ? quadFill(quads) : undefined);
   viewer.setLayer('quadEdges', quads ? thinLines(quadEdgeSegments(quads), COLOURS.quadEdge) : undefined);
@@ -95,6 +102,6 @@ export function showResult(viewer: Viewer, result: DemoResult, view?: FieldView)
 }
 
 export function clearResult(viewer: Viewer): void {
-  const names: LayerName[] = ['triangles', 'triangleEdges', 'boundary', 'crosses', 'vectors', 'singularities', 'separatrices', 'blocks', 'blockEdges', 'quads', 'quadEdges'];
+  const names: LayerName[] = ['triangles', 'triangleEdges', 'boundary', 'crosses', 'vectors', 'singularities', 'separatrices', 'mirrorAxes', 'blocks', 'blockEdges', 'quads', 'quadEdges'];
   for (const name of names) viewer.setLayer(name, undefined);
 }

@@ -13,6 +13,7 @@ export const COLOURS = {
   valence5: '#1f5fd6',
   concaveCorner: '#ff9f1c',
   separatrix: '#e8590c',
+  mirrorAxis: '#00897b',
   blockEdge: '#222222',
   quadEdge: '#3a3a3a',
   sketch: '#7b1fa2',

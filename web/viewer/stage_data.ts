@@ -101,6 +101,36 @@ export function polylineXY(polyline: unknown): Float64Array {
   return out;
 }
 
+/**
+ * Mirror axes (point, unit direction) as segments across the box [min, max] widened
+ * by `margin` on every side: where each line enters and leaves it (slab clipping). An
+ * axis that misses the box gives no segment.
+ */
+export function axisSegments(
+  axes: readonly { point: readonly [number, number]; direction: readonly [number, number] }[],
+  min: readonly [number, number],
+  max: readonly [number, number],
+  margin: number,
+): Segments {
+  const out: number[] = [];
+  for (const { point, direction } of axes) {
+    let t0 = -Infinity, t1 = Infinity;
+    for (let k = 0; k < 2; ++k) {
+      const lo = min[k]! - margin, hi = max[k]! + margin, p = point[k]!, d = direction[k]!;
+      if (Math.abs(d) < 1e-15) {
+        if (p < lo || p > hi) t1 = -Infinity;  // parallel to this slab and outside it
+        continue;
+      }
+      const a = (lo - p) / d, b = (hi - p) / d;
+      t0 = Math.max(t0, Math.min(a, b));
+      t1 = Math.min(t1, Math.max(a, b));
+    }
+    if (!(t1 > t0)) continue;
+    out.push(point[0] + t0 * direction[0], point[1] + t0 * direction[1], point[0] + t1 * direction[0], point[1] + t1 * direction[1]);
+  }
+  return Float64Array.from(out);
+}
+
 export function polylineSegments(polylines: readonly Float64Array[]): Segments {
   let count = 0;
   for (const p of polylines) count += Math.max(0, p.length / 2 - 1);

@@ -16,6 +16,7 @@ export const LAYER_ORDER = [
   'boundary',
   'blockEdges',
   'separatrices',
+  'mirrorAxes',
   'vectors',
   'crosses',
   'singularities',

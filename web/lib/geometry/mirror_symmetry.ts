@@ -187,7 +187,13 @@ function cappedAngles(prioritised: readonly number[], cap: number): number[] {
  * ones (every candidate passes the full check), possibly fewer or none, and the input
  * is then meshed on a half or whole: slower, never wrong.
  */
-function candidateAngles(geometry: Geometry, m: AreaMoments, features: readonly Vec2[], looseTol: number): number[] {
+function candidateAngles(
+  geometry: Geometry,
+  m: AreaMoments,
+  features: readonly Vec2[],
+  curveCentres: readonly Vec2[],
+  looseTol: number,
+): number[] {
   const angles: number[] = [];
   const gap = Math.hypot(m.ixx - m.iyy, 2 * m.ixy);
   const trace = m.ixx + m.iyy;
@@ -202,6 +208,9 @@ function candidateAngles(geometry: Geometry, m: AreaMoments, features: readonly 
     // No spread: 10^5 arguments overflow the stack.
     for (const a of featureAxisAngles(c, features, looseTol)) angles.push(a);
     for (const a of pointAngles(c, geometry.vertices.map((v) => v.point).concat(features), looseTol)) angles.push(a);
+    // Round holes have no corner: the directions to their centres are the axes of
+    // three holes on a circle, which nothing above offers (a circle's start is arbitrary).
+    for (const a of pointAngles(c, curveCentres, looseTol)) angles.push(a);
   }
   return cappedAngles(angles, MAX_CANDIDATE_DIRECTIONS);
 }
@@ -531,6 +540,25 @@ function searchAxes(ctx: SymmetryContext, centroid: Vec2, angles: readonly numbe
   return [];
 }
 
+/** Centre (arc-length centroid of the chords) of every closed curve's sampling: a candidate direction, not a feature (it is only as exact as the sampling). */
+function closedCurveCentres(geometry: Geometry, indexes: readonly CurveIndex[]): Vec2[] {
+  const out: Vec2[] = [];
+  geometry.curves.forEach((curve, i) => {
+    const pts = indexes[i]?.sampling.points ?? [];
+    if (!curve.closed || pts.length < 3) return;
+    let x = 0, y = 0, total = 0;
+    for (let k = 0; k < pts.length; ++k) {
+      const a = pts[k]!, b = pts[(k + 1) % pts.length]!;
+      const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
+      x += 0.5 * (a[0] + b[0]) * len;
+      y += 0.5 * (a[1] + b[1]) * len;
+      total += len;
+    }
+    if (total > 0) out.push([x / total, y / total]);
+  });
+  return out;
+}
+
 function findAxesOrThrow(geometry: Geometry, relTol: number): MirrorAxis[] {
   if (!(geometry.diagonal > 0) || !Number.isFinite(geometry.diagonal) || geometry.curves.length === 0) return [];
   const ctx = buildContext(geometry, relTol);
@@ -539,7 +567,8 @@ function findAxesOrThrow(geometry: Geometry, relTol: number): MirrorAxis[] {
     0.5 * (geometry.bbox.min[1] + geometry.bbox.max[1]),
   ]);
   if (moments === undefined) return [];
-  return searchAxes(ctx, moments.centroid, candidateAngles(geometry, moments, ctx.features, ctx.looseTol));
+  const centres = closedCurveCentres(geometry, ctx.indexes);
+  return searchAxes(ctx, moments.centroid, candidateAngles(geometry, moments, ctx.features, centres, ctx.looseTol));
 }
 
 export interface MirrorSearchOptions {

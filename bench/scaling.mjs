@@ -6,9 +6,10 @@
 // quads; time and quad count per size, and the fitted growth exponent
 // (time ~ quads^a, least squares in log-log). Then the whole pipeline for background
 // triangulations of about 1e4 .. 1e6 triangles (--full).
-// Writes bench/results/scaling.json.
+// Writes bench/results/scaling.json (with --no-symmetry: scaling_whole.json, the
+// mirror-symmetric example meshed whole instead of on its half).
 //
-//   node bench/scaling.mjs [--example rect_two_quarter_circles_sym] [--max 1e6] [--full]
+//   node bench/scaling.mjs [--example rect_two_quarter_circles_sym] [--max 1e6] [--full] [--no-symmetry]
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -24,6 +25,8 @@ const argValue = (/** @type {string} */ name) => {
 const example = argValue('--example') ?? 'rect_two_quarter_circles_sym';
 const maxQuads = Number(argValue('--max') ?? 1e6);
 const full = args.includes('--full');
+const symmetry = !args.includes('--no-symmetry');
+const outFile = symmetry ? 'bench/results/scaling.json' : 'bench/results/scaling_whole.json';
 
 /** @param {number[][]} pts [x, y] */
 export function fitExponent(pts) {
@@ -42,7 +45,7 @@ const geometry = parseGeometry(JSON.parse(text));
 const mesher = await createMesher();
 
 // Area of the domains from the default-size quad mesh, to aim at the quad counts.
-const probe = mesher.mesh(text, {});
+const probe = mesher.mesh(text, { symmetry });
 let area = 0;
 {
   const p = probe.quads.positions, v = probe.quads.quads;
@@ -54,7 +57,7 @@ let area = 0;
 }
 
 const quadStage = [];
-const run = mesher.start(text, {});
+const run = mesher.start(text, { symmetry });
 try {
   const t0 = performance.now();
   run.triangulate();
@@ -92,7 +95,7 @@ if (full) {
     const backgroundSize = Math.sqrt((2.3 * area) / triangles);
     const t = performance.now();
     try {
-      const r = mesher.mesh(text, { backgroundSize, size: Math.max(backgroundSize, geometry.diagonal / 50) });
+      const r = mesher.mesh(text, { backgroundSize, size: Math.max(backgroundSize, geometry.diagonal / 50), symmetry });
       const ms = performance.now() - t;
       pipeline.push({ backgroundSize, triangles: r.triangulation.triangles.length / 3, quads: r.report.quad.quads, ms, timingsMs: r.report.timingsMs });
       console.log(`  whole pipeline, background ${r.triangulation.triangles.length / 3} triangles: ${ms.toFixed(0)} ms`);
@@ -105,5 +108,5 @@ if (full) {
 const pipelineExponent = pipeline.filter((r) => !('error' in r)).length >= 2 ? fitExponent(pipeline.filter((r) => !('error' in r)).map((r) => [r.triangles, r.ms])) : undefined;
 if (pipelineExponent !== undefined) console.log(`whole pipeline: time ~ triangles^${pipelineExponent.toFixed(2)}`);
 mkdirSync(join(repo, 'bench/results'), { recursive: true });
-writeFileSync(join(repo, 'bench/results/scaling.json'), JSON.stringify({ example, date: new Date().toISOString(), quadStage, quadExponent, pipeline, pipelineExponent }, null, 1) + '\n');
-console.log('wrote bench/results/scaling.json');
+writeFileSync(join(repo, outFile), JSON.stringify({ example, symmetry, date: new Date().toISOString(), quadStage, quadExponent, pipeline, pipelineExponent }, null, 1) + '\n');
+console.log(`wrote ${outFile}`);

@@ -202,7 +202,7 @@ function updateLegend(): void {
   if (result && visible.has('separatrices')) parts.push(`<div><span class="swatch" style="background:${COLOURS.separatrix}"></span> separatrix</div>`);
   const symmetry = result?.report.symmetry;
   if (symmetry && visible.has('mirrorAxes'))
-    parts.push(`<div><span class="swatch" style="background:${COLOURS.mirrorAxis}"></span> mirror axis: the ${symmetry.copies === 4 ? 'quarter' : 'half'} was solved and reflected</div>`);
+    parts.push(`<div><span class="swatch" style="background:${COLOURS.mirrorAxis}"></span> mirror axis (${symmetry.copies === 4 ? 'quarter' : 'half'} solved)</div>`);
   if (result && visible.has('quads'))
     parts.push(
       `<div>scaled Jacobian</div><div class="bar" style="background:${jacobianGradientCss()}"></div><div class="ticks"><span>0</span><span>0.5</span><span>1</span></div>` +

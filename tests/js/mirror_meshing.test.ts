@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { createMesher, type Mesher, type MeshResult } from '../../web/lib/index.js';
+import { createMesher, findMirrorAxes, fundamentalDomain, parseGeometry, type Mesher, type MeshResult } from '../../web/lib/index.js';
 import { transformedJson } from './example_transforms.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
@@ -128,6 +128,17 @@ describe('mirror-symmetric inputs (issue 4)', () => {
     const axis: Axis = { point: [2, 0], direction: [0, 1] };
     // Not exact: the whole-domain field is pinned by an asymmetric mesh.
     expect(mirrorGap(blockCorners(r), axis)).toBeGreaterThan(1e-6);
+  });
+
+  it('the package exports the symmetry search and the fundamental domain', () => {
+    const g = parseGeometry(JSON.parse(example('symmetric_holes.json')));
+    const axes = findMirrorAxes(g);
+    expect(axes).toHaveLength(2);
+    const quarter = fundamentalDomain(g, axes);
+    const area = (x: typeof g): number =>
+      x.domains.reduce((s, d) => s + d.loops.reduce((t, l, i) => t + (i === 0 ? 1 : -1) * Math.abs(l.signedArea), 0), 0);
+    expect(area(quarter.geometry) / area(g)).toBeCloseTo(0.25, 8);
+    expect(quarter.sourceCurve.length).toBe(quarter.geometry.curves.length);
   });
 
   it('an input without a mirror axis is meshed whole', () => {

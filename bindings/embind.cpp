@@ -380,7 +380,7 @@ class CoreSession {
       out.set("ok", true);
       out.set("summary", summaryObject(pipeline_->summary()));
       // Unfolded from a fundamental domain: the full mesh every later result refers to.
-      if (!axes.empty()) out.set("mesh", meshInputObject(pipeline_->meshInput()));
+      if (!axes.empty()) out.set("mesh", meshInputObject(pipeline_->unfoldedMeshInput()));
       return out;
     });
   }

@@ -10,18 +10,18 @@
 
 namespace crossquad {
 
-Pipeline::Pipeline(const TriangleMeshInput& input) : input_(input), mesh_(input), summary_(summarizeMesh(mesh_)) {}
-
-namespace {
-TriangleMeshInput unfolded(const TriangleMeshInput& fundamental, const std::vector<MirrorAxis>& axes,
-                           MirrorUnfolding& unfolding) {
-  return axes.empty() ? fundamental : unfoldMeshInput(fundamental, axes, unfolding);
-}
-}  // namespace
+Pipeline::Pipeline(const TriangleMeshInput& input) : mesh_(input), summary_(summarizeMesh(mesh_)) {}
 
 Pipeline::Pipeline(const TriangleMeshInput& fundamental, const std::vector<MirrorAxis>& axes)
-    : input_(unfolded(fundamental, axes, unfolding_)), mesh_(input_), summary_(summarizeMesh(mesh_)) {
+    : unfoldedInput_(axes.empty() ? std::nullopt : std::optional(unfoldMeshInput(fundamental, axes, unfolding_))),
+      mesh_(unfoldedInput_ ? *unfoldedInput_ : fundamental),
+      summary_(summarizeMesh(mesh_)) {
   if (!axes.empty()) fundamental_.emplace(fundamental);
+}
+
+const TriangleMeshInput& Pipeline::unfoldedMeshInput() const {
+  if (!unfoldedInput_) throw std::logic_error("pipeline: no mirror axes, the mesh input was not unfolded");
+  return *unfoldedInput_;
 }
 
 const CrossFieldResult& Pipeline::solveField(const CrossFieldOptions& options) {
@@ -117,7 +117,7 @@ QuadMesh Pipeline::meshFundamentalBlocks(const QuadMeshOptions& options) const {
         for (const MirrorStep& s : u.steps)
           if (s.axis.curve == c) axis = &s.axis;
         if (axis) {
-          points[i] = axis->point + axis->direction.dot(points[i] - axis->point) * axis->direction;
+          points[i] = axis->project(points[i]);
           continue;
         }
         index.push_back(static_cast<int>(i));

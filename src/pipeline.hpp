@@ -33,8 +33,10 @@ class Pipeline {
   /// The mesh the stages run on: the fundamental domain's, or mesh() without axes.
   const TriangleMesh& solveMesh() const { return fundamental_ ? *fundamental_ : mesh_; }
   const MirrorUnfolding& unfolding() const { return unfolding_; }
-  /// The input as the core meshed it (the full domain's mesh, unfolded).
-  const TriangleMeshInput& meshInput() const { return input_; }
+  /// With mirror axes: the full domain's mesh input, unfolded from the fundamental
+  /// one (what the front end draws). Throws std::logic_error without axes (the mesh is
+  /// then the caller's own input, not kept a second time).
+  const TriangleMeshInput& unfoldedMeshInput() const;
   const MeshSummary& summary() const { return summary_; }
 
   /// Paper section 2: boundary conditions, linear step, normalisation.
@@ -63,7 +65,7 @@ class Pipeline {
   QuadMesh meshFundamentalBlocks(const QuadMeshOptions& options) const;
 
   MirrorUnfolding unfolding_;
-  TriangleMeshInput input_;
+  std::optional<TriangleMeshInput> unfoldedInput_;
   std::optional<TriangleMesh> fundamental_;
   std::optional<CrossFieldResult> fundamentalField_;
   std::optional<SingularityResult> fundamentalSingularities_;

@@ -90,4 +90,14 @@ struct BlockLayout {
   std::vector<LayoutDefect> defects;
 };
 
+/// Per layout edge: how many block sides use it (1 on the boundary of the blocks, 2
+/// between two blocks).
+inline std::vector<int> blockSideUses(const BlockLayout& layout) {
+  std::vector<int> uses(layout.edges.size(), 0);
+  for (const Block& b : layout.blocks)
+    for (const BlockSide& side : b.sides)
+      for (int e : side.edges) ++uses[e];
+  return uses;
+}
+
 }  // namespace crossquad

@@ -337,10 +337,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   t = Clock::now();
   mesh.vertexCurve.assign(mesh.vertices.size(), -1);
   std::copy(disc.pointCurve.begin(), disc.pointCurve.end(), mesh.vertexCurve.begin());
-  std::vector<int> sideUses(layout.edges.size(), 0);
-  for (const Block& block : layout.blocks)
-    for (const BlockSide& side : block.sides)
-      for (int e : side.edges) ++sideUses[e];
+  const std::vector<int> sideUses = blockSideUses(layout);
   std::vector<std::array<int, 2>> expectedBoundary;
   for (std::size_t e = 0; e < layout.edges.size(); ++e) {
     const std::vector<int>& ev = disc.edgeVertices[e];

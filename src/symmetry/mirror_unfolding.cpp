@@ -83,8 +83,7 @@ TriangleMeshInput reflectOnce(const TriangleMeshInput& in, const MirrorAxis& axi
       continue;
     }
     step.vertexImage[v] = v;
-    const Eigen::Vector2d r = point(v) - axis.point;
-    const double off = std::abs(r.x() * axis.direction.y() - r.y() * axis.direction.x());
+    const double off = std::abs(axis.offset(point(v)));
     if (off > 1e-9 * std::max(extent, 1e-300))
       throw std::invalid_argument(axisName(k) + ": vertex " + std::to_string(v) + " of its curve lies " + std::to_string(off) +
                                   " off the axis");

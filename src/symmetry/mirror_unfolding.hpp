@@ -38,6 +38,13 @@ struct MirrorAxis {
     return point + 2 * r.dot(direction) * direction - r;
   }
   Eigen::Vector2d reflectDirection(const Eigen::Vector2d& d) const { return 2 * d.dot(direction) * direction - d; }
+  /// Signed distance of p from the axis (positive on the left of `direction`).
+  double offset(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d r = p - point;
+    return direction.x() * r.y() - direction.y() * r.x();
+  }
+  /// The foot of p on the axis.
+  Eigen::Vector2d project(const Eigen::Vector2d& p) const { return point + (p - point).dot(direction) * direction; }
   /// The representation vector (cos 4t, sin 4t) of the reflected cross: a direction
   /// at angle t maps to 2a - t (a the axis angle), so u -> e^{8ia} conj(u).
   Eigen::Vector2d reflectRepresentation(const Eigen::Vector2d& u) const;

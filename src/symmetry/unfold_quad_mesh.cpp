@@ -12,19 +12,17 @@ QuadMesh reflectOnce(const QuadMesh& q, const LayoutUnfoldStep& map, const Mirro
   const int n = static_cast<int>(q.vertices.size());
   double extent = 0;
   for (const auto& v : q.vertices) extent = std::max(extent, (v - axis.point).norm());
-  const Eigen::Vector2d normal(-axis.direction.y(), axis.direction.x());
   QuadMesh r;
   r.vertices = q.vertices;
   std::vector<int> image(n);
   std::vector<bool> onAxis(n, false);
   for (int v = 0; v < n; ++v) {
-    const double off = normal.dot(q.vertices[v] - axis.point);
-    if (std::abs(off) <= 1e-9 * extent) {
+    if (std::abs(axis.offset(q.vertices[v])) <= 1e-9 * extent) {
       // On the axis (its edges' points, the corners where it meets a curve): its
       // own image, put on the line exactly.
       onAxis[v] = true;
       image[v] = v;
-      r.vertices[v] -= off * normal;
+      r.vertices[v] = axis.project(q.vertices[v]);
       continue;
     }
     image[v] = static_cast<int>(r.vertices.size());
@@ -146,14 +144,11 @@ QuadMesh reflectOnce(const QuadMesh& q, const LayoutUnfoldStep& map, const Mirro
 QuadMesh unfoldQuadMesh(const QuadMesh& fundamental, const std::vector<LayoutUnfoldStep>& steps,
                         const MirrorUnfolding& unfolding) {
   if (steps.size() != unfolding.steps.size()) throw std::logic_error("mirror quad mesh: the layout steps do not match the axes");
+  if (steps.empty()) return fundamental;  // nothing to reflect: its quality is measured already
   QuadMesh q = fundamental;
   for (std::size_t k = 0; k < steps.size(); ++k) q = reflectOnce(q, steps[k], unfolding.steps[k].axis);
   // Quality on the full mesh; the expected boundary: edges of layout edges that bound one block side.
-  const BlockLayout& layout = steps.empty() ? BlockLayout{} : steps.back().layout;
-  std::vector<int> sideUses(layout.edges.size(), 0);
-  for (const Block& b : layout.blocks)
-    for (const BlockSide& side : b.sides)
-      for (int e : side.edges) ++sideUses[e];
+  const std::vector<int> sideUses = blockSideUses(steps.back().layout);
   std::vector<std::array<int, 2>> expected;
   for (const CurveSegment& s : q.curveSegments)
     if (s.layoutEdge >= 0 && s.layoutEdge < static_cast<int>(sideUses.size()) && sideUses[s.layoutEdge] == 1)

@@ -133,7 +133,7 @@ export class PipelineRun {
       return { domain, half: triangulate(domain.geometry, { size: this.options.backgroundSize }) };
     });
     this.fundamentalTriangulation = half;
-    const session = this.timed('mesh', () => new Session(this.module, fundamentalCoreInput(this.geometry, domain, axes, half)));
+    const session = this.timed('mesh', () => new Session(this.module, fundamentalCoreInput(coreMeshInput(this.geometry, half), domain, axes)));
     this.session = session;
     if (!session.mesh) throw new Error('the core did not return the unfolded mesh of the fundamental domain');
     this.triangulation = unfoldedTriangulation(half, session.mesh);

@@ -11,7 +11,7 @@
 // shared by the curve parts and the axis segments (same coordinates, one vertex), so
 // every loop closes exactly.
 
-import type { BoundingBox, Curve, Domain, Geometry, GeometryVertex, Loop, LoopCurve, SmoothPiece, Vec2 } from './types.js';
+import type { Curve, Domain, Geometry, GeometryVertex, Loop, LoopCurve, SmoothPiece, Vec2 } from './types.js';
 import { linePiece, type PieceImpl } from './piece.js';
 import { denseCurvePoints, DENSE_LENGTH_FRACTION } from './dense_sampling.js';
 import { signedDistance, type AxisLine } from './axis_line.js';
@@ -19,6 +19,7 @@ import { axisCrossings, ON_AXIS_RELATIVE, type AxisCrossings } from './axis_cros
 import { DEFAULT_MIRROR_TOLERANCE, type MirrorAxis } from './mirror_symmetry.js';
 import { restrictPiece } from './restricted_piece.js';
 import { cross, dot } from './vec.js';
+import { boundingBox } from './parse_geometry.js';
 
 export interface FundamentalDomain {
   /** The part of the input on the kept side of every axis: the LEFT side of each directed axis (cross(direction, p - point) >= 0), with every axis piece inside a domain added as a straight curve. A valid Geometry that `triangulate` (web/lib/triangulation/triangulate.ts) accepts. */
@@ -239,21 +240,6 @@ function chainDomainLoops(name: string, curves: readonly NewCurve[], edges: read
 }
 
 /** Bounding box of dense samples of the curves (like the reader's). */
-function boundingBox(curves: readonly NewCurve[], extent: number): BoundingBox {
-  let x0 = Infinity;
-  let y0 = Infinity;
-  let x1 = -Infinity;
-  let y1 = -Infinity;
-  for (const c of curves) {
-    for (const d of denseCurvePoints(c.pieces as PieceImpl[], DENSE_LENGTH_FRACTION * extent)) {
-      x0 = Math.min(x0, d.p[0]);
-      y0 = Math.min(y0, d.p[1]);
-      x1 = Math.max(x1, d.p[0]);
-      y1 = Math.max(y1, d.p[1]);
-    }
-  }
-  return { min: [x0, y0], max: [x1, y1] };
-}
 
 /** The axes must be one, or two perpendicular ones, with unit directions. */
 function checkAxes(axes: readonly MirrorAxis[]): void {
@@ -345,7 +331,8 @@ export function fundamentalDomain(geometry: Geometry, axes: readonly MirrorAxis[
     if (c.endVertex !== c.startVertex) users[c.endVertex]!.push(c.index);
   });
   const outVertices: GeometryVertex[] = vertices.points.map((point, index) => ({ index, point, curves: users[index]! }));
-  const bbox = boundingBox(curves, geometry.diagonal);
+  // The same dense sampling as the reader's (parseGeometry) box.
+  const bbox = boundingBox(curves.map((c) => denseCurvePoints(c.pieces as PieceImpl[], DENSE_LENGTH_FRACTION * geometry.diagonal).map((d) => d.p)));
   const diagonal = Math.hypot(bbox.max[0] - bbox.min[0], bbox.max[1] - bbox.min[1]);
   return {
     geometry: { name: geometry.name, curves: outCurves, vertices: outVertices, domains, bbox, diagonal },

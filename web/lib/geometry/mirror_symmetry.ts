@@ -17,7 +17,7 @@ import { axisCrossings } from './axis_crossings.js';
 import { footOnCurve, sampleCurve, type CurveIndex } from './curve_foot.js';
 import { KNOT_MIN_TURN } from './piece.js';
 import { PointGrid } from './point_grid.js';
-import { cross, dot, sub } from './vec.js';
+import { cross, dot, sub, turnAngle } from './vec.js';
 
 export interface MirrorAxis {
   /** A point on the axis and its unit direction, in input coordinates. */
@@ -50,7 +50,7 @@ const LOOSE_RELATIVE = 1e-5;
 // ---------------------------------------------------------------------------------
 // Corner features and candidate directions
 
-const turnBetween = (ta: Vec2, tb: Vec2): number => Math.abs(Math.atan2(cross(ta, tb), dot(ta, tb)));
+const turnBetween = (ta: Vec2, tb: Vec2): number => Math.abs(turnAngle(ta, tb));
 
 /** Points of a piece's inner knots where its tangent turns by more than CORNER_TURN (a polyline vertex inside a compound piece). */
 function kinkedKnots(piece: SmoothPiece): Vec2[] {

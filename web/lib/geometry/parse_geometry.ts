@@ -80,7 +80,8 @@ function resolveLoops(domains: readonly RawDomain[], indexOf: ReadonlyMap<string
   });
 }
 
-function boundingBox(points: readonly (readonly Vec2[])[]): BoundingBox {
+/** The bounding box of point lists (the dense samples of curves). */
+export function boundingBox(points: readonly (readonly Vec2[])[]): BoundingBox {
   let x0 = Infinity;
   let y0 = Infinity;
   let x1 = -Infinity;

@@ -5,37 +5,25 @@
 import type { CoreMeshInput } from '../../../build-wasm/crossquad.mjs';
 import type { FundamentalDomain } from '../geometry/fundamental_domain.js';
 import type { MirrorAxis } from '../geometry/mirror_symmetry.js';
-import type { Geometry } from '../geometry/types.js';
 import type { Triangulation } from './types.js';
 
 /**
- * The core input for the fundamental domain's triangulation: curve indices of the
- * input geometry (a cut curve is tagged with the curve it is part of) and axis k as
- * curve `geometry.curves.length + k`.
+ * The core input for the fundamental domain's triangulation, from `input` (its
+ * coreMeshInput against the INPUT geometry: domain and curve counts of the input):
+ * curve indices of the input geometry (a cut curve is tagged with the curve it is part
+ * of), axis k as curve `input.curveCount + k`, and the axes.
  */
-export function fundamentalCoreInput(
-  geometry: Geometry,
-  domain: FundamentalDomain,
-  axes: readonly MirrorAxis[],
-  t: Triangulation,
-): CoreMeshInput {
-  const n = geometry.curves.length;
+export function fundamentalCoreInput(input: CoreMeshInput, domain: FundamentalDomain, axes: readonly MirrorAxis[]): CoreMeshInput {
+  const n = input.curveCount;
   const source = (c: number): number => {
     const s = domain.sourceCurve[c];
     if (s === undefined) throw new Error(`fundamental domain: curve ${c} has no source curve`);
     return s >= 0 ? s : n + (-s - 1);
   };
   return {
-    positions: t.positions,
-    triangles: t.triangles,
-    triangleDomain: t.triangleDomain,
-    constrainedEdges: t.constrainedEdges,
-    constrainedEdgeCurve: Int32Array.from(t.constrainedEdgeCurve, source),
-    tangentVertex: t.tangentVertex,
-    tangentCurve: Int32Array.from(t.tangentCurve, source),
-    tangentDirection: t.tangentDirection,
-    cornerVertices: t.cornerVertices,
-    domainCount: geometry.domains.length,
+    ...input,
+    constrainedEdgeCurve: Int32Array.from(input.constrainedEdgeCurve, source),
+    tangentCurve: Int32Array.from(input.tangentCurve, source),
     curveCount: n + axes.length,
     mirrorAxes: axes.map((a, k) => ({
       point: [a.point[0], a.point[1]],

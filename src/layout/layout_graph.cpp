@@ -1,8 +1,6 @@
 #include "layout/layout_graph.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <set>
@@ -18,6 +16,8 @@ namespace crossquad {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// The most corners a block may have: the patterns of the quad stage mesh 2 to 6.
+constexpr std::size_t kMaxBlockCorners = 6;
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -1035,10 +1035,6 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
         around = static_cast<int>(j);
       }
     }
-    if (std::getenv("CQ_DEBUG"))
-      for (int hh : f.half)
-        std::fprintf(stderr, "  hole-face half %d edge %d %d->%d sep %d curve %d len %.4f pts %zu area %.3g\n", hh, hh / 2, edges_[hh / 2].from,
-                     edges_[hh / 2].to, edges_[hh / 2].separatrix, edges_[hh / 2].curve, polylineLength(edges_[hh / 2].pts), edges_[hh / 2].pts.size(), f.area);
     defects.push_back({"face of domain " + std::to_string(f.domain) + " around " + pointText(f.polygon.front()) +
                            " is not simply connected (no separatrix reaches this curve), refused",
                        f.polygon.front(), false});
@@ -1054,14 +1050,6 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       continue;
     }
     if (f.usesBothSides) {
-      if (std::getenv("CQ_DEBUG")) {
-        std::map<int, int> count;
-        for (int hh : f.half) ++count[hh / 2];
-        for (const auto& [e, c] : count)
-          if (c > 1)
-            std::fprintf(stderr, "  bridge edge %d %s -> %s sep %d curve %d len %.3f h\n", e, pointText(nodes_[edges_[e].from].point).c_str(),
-                         pointText(nodes_[edges_[e].to].point).c_str(), edges_[e].separatrix, edges_[e].curve, polylineLength(edges_[e].pts) / h_);
-      }
       defects.push_back({"face at " + pointText(where) + " is not simply connected (a line runs into it and back), refused",
                          where, false});
       continue;
@@ -1071,14 +1059,35 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
     const std::size_t m = f.half.size();
     if (!c.weakRepair.empty())
       defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " " + c.weakRepair, where, true});
-    const int nc = static_cast<int>(c.at.size());
-    if (nc != 3 && nc != 4) {
-      if (std::getenv("CQ_DEBUG"))
-        for (std::size_t k = 0; k < m; ++k)
-          std::fprintf(stderr, "  node %zu %s kind %d angle %.1f%s next edge len %.3f h\n", k, pointText(nodes_[halfOrigin(f.half[k])].point).c_str(),
-                       (int)nodes_[halfOrigin(f.half[k])].kind, c.angle[k] * 180 / kPi, c.corner[k] ? " CORNER" : "", polylineLength(edges_[f.half[k] / 2].pts) / h_);
+    // Faces of 2 to 6 corners are blocks: the quad stage meshes each by its pattern
+    // (quad/block_pattern.hpp: a grid for 4, the midpoint subdivision for 3, 5 and 6,
+    // two triangles for a lens of 2). A face of more corners gives back its flattest
+    // ones (|angle - 180| smallest; they become kinks of a side, as a T-junction does)
+    // until 6 are left: a hexagon's centre of valence 6 is the worst vertex a pattern
+    // adds, and the taken-back corners keep two quads each.
+    std::vector<std::size_t> at = c.at;
+    if (at.size() > kMaxBlockCorners) {
+      std::vector<std::size_t> byTurn = at;
+      std::sort(byTurn.begin(), byTurn.end(), [&](std::size_t x, std::size_t y) {
+        return std::abs(c.angle[x] - kPi) < std::abs(c.angle[y] - kPi);
+      });
+      byTurn.resize(at.size() - kMaxBlockCorners);
+      std::ostringstream what;
+      what << "had " << at.size() << " corners; the " << byTurn.size() << " flattest (";
+      for (std::size_t i = 0; i < byTurn.size(); ++i)
+        what << (i ? ", " : "") << std::lround(c.angle[byTurn[i]] * 180 / kPi) << " degrees";
+      what << ") taken back as kinks of a side, meshed as a hexagon";
+      defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " " + what.str(),
+                         where, true});
+      std::vector<std::size_t> kept;
+      for (std::size_t k : at)
+        if (std::find(byTurn.begin(), byTurn.end(), k) == byTurn.end()) kept.push_back(k);
+      at = std::move(kept);
+    }
+    const int nc = static_cast<int>(at.size());
+    if (nc < 2) {
       defects.push_back({"face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " has " +
-                             std::to_string(nc) + " corners (width " + std::to_string(2 * f.area / f.perimeter / size(halfOrigin(f.half[0]))) +
+                             std::to_string(nc) + " corner(s) (width " + std::to_string(2 * f.area / f.perimeter / size(halfOrigin(f.half[0]))) +
                              " h, " + std::to_string(f.half.size()) + " edges), refused",
                          where, false});
       continue;
@@ -1086,7 +1095,7 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
     Block b;
     b.domain = f.domain;
     for (int ci = 0; ci < nc; ++ci) {
-      const std::size_t k0 = c.at[ci], k1 = c.at[(ci + 1) % nc];
+      const std::size_t k0 = at[ci], k1 = at[(ci + 1) % nc];
       const int h0 = f.half[k0];
       b.corners.push_back(finalIndex_[halfOrigin(h0)]);
       BlockSide side;
@@ -1105,7 +1114,7 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       double len = 0;
       bool feature = side.edges.size() == 1 && layout.edges[side.edges[0]].curve >= 0;
       for (int e : side.edges) len += layout.edges[e].length();
-      const double local = std::min(size(halfOrigin(f.half[c.at[si]])), size(halfOrigin(f.half[c.at[(si + 1) % nc]])));
+      const double local = std::min(size(halfOrigin(f.half[at[si]])), size(halfOrigin(f.half[at[(si + 1) % nc]])));
       if (len < 0.5 * local && !feature) {
         defects.push_back({"block at " + pointText(where) + " has a side of length " + std::to_string(len / local) +
                                " local h (sliver)",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -39,6 +40,7 @@ struct Piece {
 struct ClassVariable {
   std::vector<double> targets;  // of the members
   int minimum = 1;              // the largest minimum count of the members
+  int maximum = std::numeric_limits<int>::max();  // the smallest fixed count of a member
   int base = 1;
   std::vector<Piece> pieces;    // up pieces in order, then down pieces in order
   int column = 0;               // first LP column
@@ -51,7 +53,7 @@ struct ClassVariable {
     double mean = 0;
     for (double t : targets) mean += t;
     mean /= std::max<std::size_t>(1, targets.size());
-    base = std::max(minimum, static_cast<int>(std::floor(mean)));
+    base = std::min(maximum, std::max(minimum, static_cast<int>(std::floor(mean))));
     pieces.clear();
     for (int j = 0; j <= kPieces; ++j) {
       const double slope = cost(base + j + 1) - cost(base + j);
@@ -137,6 +139,90 @@ Eigen::Vector2d sidePoint(const BlockLayout& layout, const BlockSide& side, doub
   return pts.empty() ? Eigen::Vector2d(0, 0) : pts.back();
 }
 
+double sideLength(const BlockLayout& layout, const BlockSide& side) {
+  double total = 0;
+  for (int e : side.edges) total += layout.edges[e].length();
+  return total;
+}
+
+/// Targets of a pattern's variables (length / h): a side part by its split fraction
+/// of the side, a cut by the distance between its ends, a spoke by the distance from
+/// its polygon's centre (the mean of the midpoints of the polygon's sides, as for the
+/// three-sided block) to the midpoint of its side.
+std::vector<double> patternTargets(const BlockLayout& layout, const Block& block, const BlockPattern& pat, double h) {
+  auto splitFraction = [&](int side) {
+    for (const PatternVariable& v : pat.variables)
+      if (v.role == PatternVariableRole::SidePart && v.side == side && v.part == 0) return v.splitFraction;
+    return 0.5;
+  };
+  auto splitPoint = [&](int side) { return sidePoint(layout, block.sides[side], splitFraction(side)); };
+  auto termMidpoint = [&](const PatternTerm& t) -> Eigen::Vector2d {
+    if (t.blockSide >= 0) return sidePoint(layout, block.sides[t.blockSide], 0.5);
+    const PatternVariable& v = pat.variables[t.variable];
+    if (v.role == PatternVariableRole::Cut) return 0.5 * (splitPoint(v.side) + splitPoint(v.toSide));
+    const double f = splitFraction(v.side);
+    return sidePoint(layout, block.sides[v.side], v.part == 0 ? 0.5 * f : 0.5 * (1 + f));
+  };
+  std::vector<double> t(pat.variables.size(), 1.0);
+  if (pat.kind == PatternKind::RingLens) {
+    // A ring one layer thick; inner sides the rest; the lens halves its two sides and
+    // its cut spans the block (between the midpoints of its two boundary chains);
+    // spokes as a triangle with those sides would need them.
+    const int n = pat.corners;
+    t[pat.ringVariable] = 1.0;
+    std::vector<double> inner(n);
+    for (int i = 0; i < n; ++i) inner[i] = t[pat.innerSideVariables[i]] = std::max(1.0, sideLength(layout, block.sides[i]) / h - 2);
+    double chain[2] = {0, 0};
+    Eigen::Vector2d mid[2];
+    for (int s = 0; s < 2; ++s) {
+      const int from = pat.lensCorners[s], to = pat.lensCorners[1 - s];
+      double best = -1;
+      for (int i = from; i != to; i = (i + 1) % n) {
+        chain[s] += inner[i];
+        if (inner[i] > best) {
+          best = inner[i];
+          mid[s] = sidePoint(layout, block.sides[i], 0.5);
+        }
+      }
+    }
+    const int l = pat.lensFirstVariable;
+    t[l + 0] = t[l + 1] = chain[0] / 2;
+    t[l + 2] = t[l + 3] = chain[1] / 2;
+    t[l + 4] = std::max(1.0, (mid[0] - mid[1]).norm() / h);
+    for (const PatternPolygon& poly : pat.polygons) {
+      const std::size_t m = poly.sides.size();
+      for (std::size_t i = 0; i < m; ++i) {
+        auto sideTarget = [&](std::size_t j) { return t[poly.sides[j].front().variable]; };
+        t[poly.spokes[i]] = std::max(1.0, 0.5 * (sideTarget((i + m - 1) % m) + sideTarget((i + 1) % m) - sideTarget(i)));
+      }
+    }
+    return t;
+  }
+  for (std::size_t k = 0; k < pat.variables.size(); ++k) {
+    const PatternVariable& v = pat.variables[k];
+    if (v.role == PatternVariableRole::SidePart) {
+      const double f = splitFraction(v.side);
+      t[k] = (v.part == 0 ? f : 1 - f) * sideLength(layout, block.sides[v.side]) / h;
+    } else if (v.role == PatternVariableRole::Cut) {
+      t[k] = (splitPoint(v.side) - splitPoint(v.toSide)).norm() / h;
+    }
+  }
+  for (const PatternPolygon& poly : pat.polygons) {
+    if (poly.grid) continue;
+    std::vector<Eigen::Vector2d> mid;
+    for (const auto& side : poly.sides) {
+      Eigen::Vector2d m(0, 0);
+      for (const PatternTerm& term : side) m += termMidpoint(term);
+      mid.push_back(m / static_cast<double>(side.size()));
+    }
+    Eigen::Vector2d centre(0, 0);
+    for (const auto& m : mid) centre += m;
+    centre /= static_cast<double>(mid.size());
+    for (std::size_t i = 0; i < mid.size(); ++i) t[poly.spokes[i]] = (centre - mid[i]).norm() / h;
+  }
+  return t;
+}
+
 std::string blockList(const BlockLayout& layout, const std::vector<int>& blocks) {
   std::ostringstream s;
   for (std::size_t i = 0; i < blocks.size(); ++i) {
@@ -166,7 +252,8 @@ std::vector<int> blockSideTotals(const BlockLayout& layout, int block, const std
   return totals;
 }
 
-IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssignmentOptions& options) {
+IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssignmentOptions& options,
+                                   const std::vector<BlockPattern>& patternsIn) {
   if (!(options.size > 0) || !std::isfinite(options.size))
     throw std::invalid_argument("interval assignment: the size must be a positive number");
   const int nEdges = static_cast<int>(layout.edges.size());
@@ -177,8 +264,12 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   out.edgeSize.assign(nEdges, options.size);
   out.spokeSegments.assign(nBlocks, {0, 0, 0});
 
-  // Count variables: edges 0..nEdges-1, then three spokes per three-sided block.
-  std::vector<int> spokeBase(nBlocks, -1);
+  // Count variables: edges 0..nEdges-1, then the variables of every block's pattern
+  // (none for a grid).
+  if (!patternsIn.empty() && static_cast<int>(patternsIn.size()) != nBlocks)
+    throw std::invalid_argument("interval assignment: one pattern per block expected");
+  std::vector<BlockPattern> patterns;
+  std::vector<int> variableBase(nBlocks, -1);
   int nCounts = nEdges;
   std::vector<char> edgeUsed(nEdges, 0);
   std::vector<double> edgeDomainSize(nEdges, 0.0);
@@ -188,12 +279,16 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   for (int b = 0; b < nBlocks; ++b) {
     const Block& block = layout.blocks[b];
     const std::size_t ns = block.sides.size();
-    if ((ns != 3 && ns != 4) || block.corners.size() != ns) {
+    if (ns < 2 || ns > 6 || block.corners.size() != ns) {
       std::ostringstream s;
       s << "interval assignment: block " << b << " has " << block.corners.size() << " corners and " << ns
-        << " sides; only 3- and 4-sided blocks can be meshed";
+        << " sides; only blocks of 2 to 6 sides can be meshed";
       throw std::invalid_argument(s.str());
     }
+    patterns.push_back(patternsIn.empty() ? defaultPattern(static_cast<int>(ns)) : patternsIn[b]);
+    if (patterns.back().corners != static_cast<int>(ns))
+      throw std::invalid_argument("interval assignment: the pattern of block " + std::to_string(b) +
+                                  " is for another number of corners");
     const double domainSize = sizeOf(options.domainSizes, block.domain);
     for (const BlockSide& side : block.sides) {
       if (side.edges.empty())
@@ -207,11 +302,12 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
           edgeDomainSize[e] = edgeDomainSize[e] > 0 ? std::min(edgeDomainSize[e], domainSize) : domainSize;
       }
     }
-    if (ns == 3) {
-      spokeBase[b] = nCounts;
-      nCounts += 3;
+    if (!patterns.back().variables.empty()) {
+      variableBase[b] = nCounts;
+      nCounts += static_cast<int>(patterns.back().variables.size());
     }
   }
+  out.patternCounts.assign(nBlocks, {});
 
   std::vector<double> target(nCounts, 1.0);
   std::vector<int> minimum(nCounts, 1);
@@ -227,15 +323,63 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     target[e] = out.edgeTarget[e];
   }
   for (int b = 0; b < nBlocks; ++b) {
-    if (spokeBase[b] < 0) continue;
+    if (variableBase[b] < 0) continue;
     const Block& block = layout.blocks[b];
     double h = sizeOf(options.domainSizes, block.domain);
     if (h == 0) h = options.size;
-    std::array<Eigen::Vector2d, 3> mid;
-    for (int i = 0; i < 3; ++i) mid[i] = sidePoint(layout, block.sides[i], 0.5);
-    const Eigen::Vector2d centre = (mid[0] + mid[1] + mid[2]) / 3.0;
-    for (int i = 0; i < 3; ++i) target[spokeBase[b] + i] = (centre - mid[i]).norm() / h;
+    const std::vector<double> t = patternTargets(layout, block, patterns[b], h);
+    for (std::size_t v = 0; v < t.size(); ++v) target[variableBase[b] + v] = t[v];
   }
+
+  // The rows of block b over the counts: sum_k a_k n_k = 0 each.
+  auto blockRows = [&](int b) {
+    const Block& block = layout.blocks[b];
+    const BlockPattern& pat = patterns[b];
+    std::vector<std::map<int, int>> rows;
+    auto addTerms = [&](std::map<int, int>& a, const std::vector<PatternTerm>& terms, int sign) {
+      for (const PatternTerm& t : terms) {
+        if (t.blockSide >= 0)
+          for (int e : block.sides[t.blockSide].edges) a[e] += sign;
+        else
+          a[variableBase[b] + t.variable] += sign;
+      }
+    };
+    for (std::size_t v = 0; v < pat.variables.size(); ++v) {  // a split side = its two parts
+      const PatternVariable& var = pat.variables[v];
+      if (var.role != PatternVariableRole::SidePart || var.part != 0) continue;
+      std::map<int, int> a;
+      for (int e : block.sides[var.side].edges) a[e] += 1;
+      for (std::size_t w = 0; w < pat.variables.size(); ++w)
+        if (pat.variables[w].role == PatternVariableRole::SidePart && pat.variables[w].side == var.side)
+          a[variableBase[b] + static_cast<int>(w)] -= 1;
+      rows.push_back(std::move(a));
+    }
+    for (const PatternRow& row : pat.rows) {
+      std::map<int, int> a;
+      for (const auto& [term, coefficient] : row.terms) addTerms(a, {term}, coefficient);
+      rows.push_back(std::move(a));
+    }
+    for (const PatternPolygon& poly : pat.polygons) {
+      const int n = static_cast<int>(poly.sides.size());
+      if (poly.grid) {
+        for (int pair = 0; pair < 2; ++pair) {
+          std::map<int, int> a;
+          addTerms(a, poly.sides[pair], 1);
+          addTerms(a, poly.sides[pair + 2], -1);
+          rows.push_back(std::move(a));
+        }
+      } else {
+        for (int i = 0; i < n; ++i) {  // side i = spoke (i-1) + spoke (i+1)
+          std::map<int, int> a;
+          addTerms(a, poly.sides[i], 1);
+          a[variableBase[b] + poly.spokes[(i + n - 1) % n]] -= 1;
+          a[variableBase[b] + poly.spokes[(i + 1) % n]] -= 1;
+          rows.push_back(std::move(a));
+        }
+      }
+    }
+    return rows;
+  };
 
   // Presolve: opposite sides of one edge each are plain equalities; their edges form
   // the chords of the mesh and share one class variable.
@@ -243,7 +387,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   std::vector<std::pair<int, int>> presolved;  // (block, edge) of every equality merged
   for (int b = 0; b < nBlocks; ++b) {
     const Block& block = layout.blocks[b];
-    if (block.sides.size() != 4) continue;
+    if (patterns[b].kind != PatternKind::Grid) continue;
     for (int pair = 0; pair < 2; ++pair)
       if (block.sides[pair].edges.size() == 1 && block.sides[pair + 2].edges.size() == 1) {
         same.unite(block.sides[pair].edges[0], block.sides[pair + 2].edges[0]);
@@ -261,8 +405,30 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       classOf[k] = it->second;
       classes[it->second].targets.push_back(target[k]);
       classes[it->second].minimum = std::max(classes[it->second].minimum, minimum[k]);
+      if (k < nEdges && k < static_cast<int>(options.fixedSegments.size()) && options.fixedSegments[k] > 0) {
+        const int f = options.fixedSegments[k];
+        classes[it->second].minimum = std::max(classes[it->second].minimum, f);
+        classes[it->second].maximum = std::min(classes[it->second].maximum, f);
+      }
     }
   }
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    if (classes[c].minimum > classes[c].maximum) {
+      std::ostringstream m;
+      m << "interval assignment: edges with fixed segment counts";
+      for (int e = 0; e < nEdges; ++e)
+        if (classOf[e] == static_cast<int>(c) && e < static_cast<int>(options.fixedSegments.size()) &&
+            options.fixedSegments[e] > 0)
+          m << " " << e << " (" << options.fixedSegments[e] << ")";
+      m << " are tied by opposite block sides (or the turn bound asks for " << classes[c].minimum
+        << "): they cannot all keep their counts";
+      std::vector<int> blocks;  // the grid blocks whose opposite sides tie them
+      for (auto [b, e] : presolved)
+        if (classOf[e] == static_cast<int>(c) && std::find(blocks.begin(), blocks.end(), b) == blocks.end())
+          blocks.push_back(b);
+      std::sort(blocks.begin(), blocks.end());
+      throw IntervalInfeasible(m.str(), blocks);
+    }
   for (ClassVariable& c : classes) c.build();
   const int nClasses = static_cast<int>(classes.size());
 
@@ -282,25 +448,8 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     for (auto it = r.a.begin(); it != r.a.end();) it = it->second == 0 ? r.a.erase(it) : std::next(it);
     if (!r.a.empty()) rows.push_back(std::move(r));
   };
-  for (int b = 0; b < nBlocks; ++b) {
-    const Block& block = layout.blocks[b];
-    if (block.sides.size() == 4) {
-      for (int pair = 0; pair < 2; ++pair) {
-        std::map<int, int> a;
-        for (int e : block.sides[pair].edges) a[e] += 1;
-        for (int e : block.sides[pair + 2].edges) a[e] -= 1;
-        addRow(b, a);
-      }
-    } else {
-      for (int i = 0; i < 3; ++i) {  // side i = spoke (i+1) + spoke (i+2)
-        std::map<int, int> a;
-        for (int e : block.sides[i].edges) a[e] += 1;
-        a[spokeBase[b] + (i + 1) % 3] -= 1;
-        a[spokeBase[b] + (i + 2) % 3] -= 1;
-        addRow(b, a);
-      }
-    }
-  }
+  for (int b = 0; b < nBlocks; ++b)
+    for (const auto& a : blockRows(b)) addRow(b, a);
 
   // Connected components of the classes through the rows: independent programs.
   UnionFind uf(std::max(1, nClasses));
@@ -353,13 +502,15 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
         // Never below the class minimum (the turn bound): base >= minimum, and the
         // candidates start there (this once started from 1 and kept it).
         int best = cv.base;
-        for (int n = std::max(cv.minimum, cv.base - 1); n <= cv.base + 2; ++n)
+        for (int n = std::max(cv.minimum, cv.base - 1); n <= std::min(cv.maximum, cv.base + 2); ++n)
           if (cv.cost(n) < cv.cost(best)) best = n;
         classValueOf[c] = best;
       }
       continue;
     }
     Bounds rootBounds{p.lp.lower, p.lp.upper};
+    for (int c : p.counts)  // fixed counts: n <= maximum (n >= minimum is built in)
+      if (classes[c].maximum < std::numeric_limits<int>::max()) branch(classes[c], classes[c].maximum, true, rootBounds);
     std::vector<Bounds> stack{rootBounds};
     double incumbent = LinearProgram::infinity;
     std::vector<int> best;
@@ -457,9 +608,9 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       // chain of opposite sides closes on itself with unequal ends (a ring of strips
       // closed through a T-junction: an edge would need 0 segments), a layout defect.
       bool threeSided = false;
-      for (int b : conflict) threeSided |= layout.blocks[b].threeSided();
+      for (int b : conflict) threeSided |= patterns[b].kind != PatternKind::Grid;
       const std::string why =
-          threeSided ? " (three-sided blocks also need each side shorter than the two others together)"
+          threeSided ? " (pattern blocks also need each side shorter than its neighbours' spokes together)"
                      : " (four-sided blocks only: a chain of opposite sides closes on itself with unequal ends, "
                        "e.g. a ring of blocks closed through a T-junction, so some edge would need 0 segments: a layout defect)";
       std::ostringstream near;
@@ -468,10 +619,11 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
         const Eigen::Vector2d& c = layout.nodes[layout.blocks[conflict.front()].corners.front()].point;
         near << ", near (" << c.x() << ", " << c.y() << ")";
       }
-      throw std::runtime_error(
+      throw IntervalInfeasible(
           "interval assignment: infeasible: block" + std::string(conflict.size() > 1 ? "s " : " ") +
           blockList(layout, conflict) +
-          " cannot all have opposite sides of equal totals with every edge count >= 1" + why + near.str());
+          " cannot all have opposite sides of equal totals with every edge count >= 1" + why + near.str(),
+          conflict);
     }
     if (truncated)
       out.warnings.push_back("interval assignment: branch and bound stopped after " +
@@ -485,20 +637,26 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   for (int k = 0; k < nCounts; ++k)
     if (classOf[k] >= 0) value[k] = classValueOf[classOf[k]];
   for (int e = 0; e < nEdges; ++e) out.edgeSegments[e] = edgeUsed[e] ? value[e] : 0;
-  for (int b = 0; b < nBlocks; ++b)
-    if (spokeBase[b] >= 0)
-      for (int i = 0; i < 3; ++i) out.spokeSegments[b][i] = value[spokeBase[b] + i];
+  for (int b = 0; b < nBlocks; ++b) {
+    if (variableBase[b] < 0) continue;
+    for (std::size_t v = 0; v < patterns[b].variables.size(); ++v)
+      out.patternCounts[b].push_back(value[variableBase[b] + v]);
+    if (patterns[b].kind == PatternKind::Midpoint && patterns[b].corners == 3)
+      for (int i = 0; i < 3; ++i) out.spokeSegments[b][i] = out.patternCounts[b][i];
+  }
   out.objective = 0;
   for (int k = 0; k < nCounts; ++k)
     if (classOf[k] >= 0) out.objective += (value[k] - target[k]) * (value[k] - target[k]);
 
   // Check the result (a guard on the solver, never an unbalanced block).
   for (int b = 0; b < nBlocks; ++b) {
-    const std::vector<int> t = blockSideTotals(layout, b, out.edgeSegments);
-    const auto& s = out.spokeSegments[b];
-    const bool ok = t.size() == 4 ? (t[0] == t[2] && t[1] == t[3])
-                                  : (t[0] == s[1] + s[2] && t[1] == s[2] + s[0] && t[2] == s[0] + s[1] &&
-                                     s[0] >= 1 && s[1] >= 1 && s[2] >= 1);
+    bool ok = true;
+    for (const auto& row : blockRows(b)) {
+      long sum = 0;
+      for (auto [k, a] : row) sum += static_cast<long>(a) * value[k];
+      ok &= sum == 0;
+    }
+    for (int v : out.patternCounts[b]) ok &= v >= 1;
     if (!ok) throw std::runtime_error("interval assignment: internal error, block " + std::to_string(b) + " unbalanced");
   }
   for (int e = 0; e < nEdges; ++e) {

@@ -3,14 +3,19 @@
 // a structured grid and the blocks conform, each n_e as close as it can be to its
 // target t_e = length_e / h_e.
 //
-// Constraints, per block:
-//   four-sided:  sum(side 0) = sum(side 2),  sum(side 1) = sum(side 3)
-//   three-sided (sides a, b, c, meshed as three quad patches around a centre point,
-//   three_sided_block.hpp): three spoke counts s_a, s_b, s_c >= 1 with
-//                a = s_b + s_c,  b = s_c + s_a,  c = s_a + s_b
-//   which is the "triangle primitive" of Mitchell's interval assignment (a + b + c
-//   even, each side shorter than the two others together), written with integer
-//   spokes so that it stays linear.
+// Constraints, per block, by its pattern (block_pattern.hpp):
+//   grid (four sides):  sum(side 0) = sum(side 2),  sum(side 1) = sum(side 3)
+//   midpoint (N = 3, 5, 6 sides, meshed as N quad patches around a centre point):
+//                N spoke counts w_i >= 1 with  side i = w_{i-1} + w_{i+1};
+//                for N = 3 the "triangle primitive" of Mitchell's interval
+//                assignment (a + b + c even, each side shorter than the two others
+//                together), written with integer spokes so that it stays linear
+//   lens, corner cut: a side split into two parts (side = part 0 + part 1), a cut
+//                between split points, and the rows of their sub-polygons, each a
+//                grid or a midpoint polygon over parts, cuts and whole sides.
+// A ring of grid blocks that closes on itself with unequal ends has no solution; the
+// quad stage then cuts a corner of one of the conflicting blocks (IntervalInfeasible
+// names them) and solves again.
 //
 // Objective: minimise sum_k (n_k - t_k)^2 over the counts (edges and spokes),
 // unweighted, so that a chord of the mesh (edges tied by opposite block sides) takes
@@ -29,10 +34,12 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "layout/block_layout.hpp"
+#include "quad/block_pattern.hpp"
 
 namespace crossquad {
 
@@ -51,15 +58,19 @@ struct IntervalAssignmentOptions {
   /// the same chord bound; 30 let balancing coarsen a hole below it, fuzz thin-s1-i5036).
   /// 0 disables it.
   double maxTurnPerSegmentDeg = 20.0;
+  /// By layout edge: a segment count the edge must keep exactly (0 or absent: free).
+  std::vector<int> fixedSegments;
 };
 
 struct IntervalAssignment {
   std::vector<int> edgeSegments;   ///< per layout edge, >= 1 (0 for an edge no block uses)
   std::vector<double> edgeTarget;  ///< per layout edge: length / size
   std::vector<double> edgeSize;    ///< per layout edge: the size it was asked to have
-  /// Per block: the spoke counts {s_a, s_b, s_c} of a three-sided block (spoke i
-  /// runs from the centre to the split point of side i), {0, 0, 0} for four sides.
+  /// Per block: the spoke counts {s_a, s_b, s_c} of a three-sided midpoint block
+  /// (spoke i runs from the centre to the split point of side i), else {0, 0, 0}.
   std::vector<std::array<int, 3>> spokeSegments;
+  /// Per block: the counts of its pattern's variables (block_pattern.hpp), in order.
+  std::vector<std::vector<int>> patternCounts;
   double objective = 0;  ///< sum of (n_k - t_k)^2 over edges and spokes
   int components = 0;    ///< independent integer programs solved
   int branchNodes = 0;   ///< LP relaxations solved, all components
@@ -69,9 +80,20 @@ struct IntervalAssignment {
 /// Side totals of block `block` under `segments` (as many as the block's sides).
 std::vector<int> blockSideTotals(const BlockLayout& layout, int block, const std::vector<int>& segments);
 
+/// No balanced assignment exists: `blocks` is a smallest set found whose constraints
+/// conflict (a deletion filter), what a caller changes to make it feasible.
+struct IntervalInfeasible : std::runtime_error {
+  IntervalInfeasible(const std::string& what, std::vector<int> conflict)
+      : std::runtime_error(what), blocks(std::move(conflict)) {}
+  std::vector<int> blocks;
+};
+
+/// `patterns`: one per block (empty: defaultPattern of each block's corner count).
 /// Throws std::invalid_argument for a size <= 0 or a malformed block (no sides, an
-/// edge index out of range) and std::runtime_error naming the blocks when no
-/// balanced assignment with every count >= 1 exists.
-IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssignmentOptions& options);
+/// edge index out of range, a corner count without a pattern), IntervalInfeasible
+/// naming the blocks when no balanced assignment with every count >= 1 exists, and
+/// std::runtime_error when the branch and bound cannot decide.
+IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssignmentOptions& options,
+                                   const std::vector<BlockPattern>& patterns = {});
 
 }  // namespace crossquad

@@ -6,8 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "quad/block_pattern.hpp"
 #include "quad/interval_assignment.hpp"
-#include "quad/three_sided_block.hpp"
+#include "quad/pattern_block.hpp"
 #include "quad/transfinite_interpolation.hpp"
 
 namespace crossquad {
@@ -16,6 +17,104 @@ namespace {
 using Clock = std::chrono::steady_clock;
 /// Rings of quads around the poor ones that the minimum pass may move (step 4b).
 constexpr int kMinPassRings = 3;
+/// Conflicting blocks tried per conversion step (each with its next patterns).
+constexpr int kConversionCandidates = 6;
+
+/// The two corners a ring lens of `block` runs between: those that cut its boundary
+/// most nearly in half (by length), so that both lens sides are long.
+std::pair<int, int> lensCorners(const BlockLayout& layout, const Block& block) {
+  const int n = static_cast<int>(block.sides.size());
+  std::vector<double> len(n, 0.0);
+  double total = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int e : block.sides[i].edges) len[i] += layout.edges[e].length();
+    total += len[i];
+  }
+  std::pair<int, int> best{0, n / 2};
+  double bestMiss = 1e300;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      double chain = 0;
+      for (int i = a; i < b; ++i) chain += len[i];
+      const double miss = std::abs(2 * chain - total);
+      if (miss < bestMiss - 1e-12 * total) {
+        bestMiss = miss;
+        best = {a, b};
+      }
+    }
+  return best;
+}
+
+/// The conversion ladder: the patterns a block may take next, more permissive each
+/// step. A grid or a midpoint polygon gets a corner cut (at any corner); anything
+/// else but a ring lens becomes the ring lens, which accepts every even total. So a
+/// block is converted at most twice.
+std::vector<BlockPattern> nextPatterns(const BlockLayout& layout, int b, const BlockPattern& current) {
+  std::vector<BlockPattern> next;
+  if (current.kind == PatternKind::RingLens) return next;
+  if (current.kind == PatternKind::Grid || current.kind == PatternKind::Midpoint) {
+    for (int k = 0; k < current.corners; ++k) next.push_back(cornerCutPattern(current.corners, k));
+    return next;
+  }
+  const auto [a, c] = lensCorners(layout, layout.blocks[b]);
+  next.push_back(ringLensPattern(current.corners, a, c));
+  return next;
+}
+
+/// The interval assignment, made feasible: while the solve is infeasible, one block
+/// of the conflict it names takes its next pattern (nextPatterns), the (block,
+/// pattern) that makes the solve feasible or else leaves the smallest conflict. This
+/// ends: every step moves a block up its ladder, and a conflict always holds a block
+/// below the top, since ring lenses alone always balance (block_pattern.hpp). A ring
+/// closed through a T-junction, which no grid can balance, so gets one corner cut.
+IntervalAssignment assignWithPatterns(const BlockLayout& layout, const IntervalAssignmentOptions& io,
+                                      std::vector<BlockPattern>& patterns, int& conversions,
+                                      std::vector<std::string>& warnings) {
+  for (;;) {
+    try {
+      return assignIntervals(layout, io, patterns);
+    } catch (const IntervalInfeasible& infeasible) {
+      int tried = 0, bestBlock = -1;
+      BlockPattern bestPattern;
+      std::size_t bestConflict = static_cast<std::size_t>(-1);
+      bool solved = false;
+      for (int b : infeasible.blocks) {
+        if (solved || tried >= kConversionCandidates) break;
+        const std::vector<BlockPattern> options = nextPatterns(layout, b, patterns[b]);
+        if (options.empty()) continue;
+        ++tried;
+        for (const BlockPattern& option : options) {
+          std::vector<BlockPattern> trial = patterns;
+          trial[b] = option;
+          std::size_t conflict = 0;
+          try {
+            assignIntervals(layout, io, trial);
+          } catch (const IntervalInfeasible& again) {
+            conflict = again.blocks.size();
+          }
+          if (conflict < bestConflict) {
+            bestConflict = conflict;
+            bestBlock = b;
+            bestPattern = option;
+          }
+          if (conflict == 0) {
+            solved = true;
+            break;
+          }
+        }
+      }
+      if (bestBlock < 0) throw;  // cannot happen: see above
+      const Eigen::Vector2d& at = layout.nodes[layout.blocks[bestBlock].corners[0]].point;
+      std::ostringstream m;
+      m << "interval assignment: block " << bestBlock << " (corner (" << at.x() << ", " << at.y() << ")) meshed as a "
+        << patternKindName(bestPattern.kind) << " pattern instead of a " << patternKindName(patterns[bestBlock].kind)
+        << ": the " << infeasible.blocks.size() << " blocks of its conflict could not balance otherwise";
+      warnings.push_back(m.str());
+      patterns[bestBlock] = bestPattern;
+      ++conversions;
+    }
+  }
+}
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
@@ -95,9 +194,15 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   io.domainSizes = options.domainSizes;
   io.sizeTolerance = options.sizeTolerance;
   io.maxBranchNodes = options.maxBranchNodes;
-  const IntervalAssignment intervals = assignIntervals(layout, io);
+  io.fixedSegments = options.fixedSegments;
+  std::vector<BlockPattern> patterns;
+  for (const Block& block : layout.blocks) patterns.push_back(defaultPattern(static_cast<int>(block.corners.size())));
+  std::vector<std::string> conversionWarnings;
+  const IntervalAssignment intervals =
+      assignWithPatterns(layout, io, patterns, mesh.patternConversions, conversionWarnings);
   mesh.edgeSegments = intervals.edgeSegments;
-  mesh.warnings = intervals.warnings;
+  mesh.warnings = conversionWarnings;
+  mesh.warnings.insert(mesh.warnings.end(), intervals.warnings.begin(), intervals.warnings.end());
   mesh.timingsMs.intervals = msSince(t);
   if (options.maxCoarsening > 0)
     for (std::size_t e = 0; e < layout.edges.size(); ++e) {
@@ -137,6 +242,9 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
     grid.block = b;
     grid.domain = block.domain;
     grid.threeSided = block.threeSided();
+    grid.pattern = patterns[b].kind;
+    grid.corners = patterns[b].corners;
+    grid.patternIrregular = patterns[b].irregularVertices();
     std::vector<std::vector<int>> sides;
     for (int s = 0; s < static_cast<int>(block.sides.size()); ++s) sides.push_back(blockSideVertices(layout, disc, b, s));
     if (!(signedArea2(mesh.vertices, sides) > 0)) {
@@ -147,12 +255,12 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
     }
     firstNewVertex[b] = static_cast<int>(mesh.vertices.size());
     grid.firstQuad = static_cast<int>(mesh.quads.size());
-    if (block.threeSided()) {
-      grid.spokes = intervals.spokeSegments[b];
-      meshThreeSidedBlock({sides[0], sides[1], sides[2]}, grid.spokes, mesh.vertices, mesh.quads);
-    } else {
+    if (patterns[b].kind == PatternKind::Grid) {
       patches[b] = meshQuadPatch({sides[0], sides[1], sides[2], sides[3]}, mesh.vertices, mesh.quads);
       grid.size = {patches[b].M, patches[b].N};
+    } else {
+      grid.spokes = intervals.spokeSegments[b];
+      meshPatternBlock(patterns[b], sides, intervals.patternCounts[b], mesh.vertices, mesh.quads);
     }
     grid.quads = static_cast<int>(mesh.quads.size()) - grid.firstQuad;
     mesh.quadBlock.insert(mesh.quadBlock.end(), grid.quads, b);
@@ -170,7 +278,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
     grid.minScaledJacobianInterpolated = q;
     if (so.enabled && q < so.smoothBelowScaledJacobian) {
       grid.smoothed = true;
-      if (!grid.threeSided) {
+      if (grid.pattern == PatternKind::Grid) {
         const QuadPatch& p = patches[b];
         std::vector<Eigen::Vector2d> pts(p.grid.size());
         for (std::size_t k = 0; k < pts.size(); ++k) pts[k] = mesh.vertices[p.grid[k]];
@@ -256,8 +364,8 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       Eigen::Vector2d at(0, 0);
       for (int v : mesh.quads[worst]) at += mesh.vertices[v] / 4.0;
       std::ostringstream m;
-      m << "quad mesh: block " << b << " (domain " << layout.blocks[b].domain << ", "
-        << (grid.threeSided ? "three" : "four") << "-sided) has " << inverted
+      m << "quad mesh: block " << b << " (domain " << layout.blocks[b].domain << ", " << grid.corners << " corners, "
+        << patternKindName(grid.pattern) << " pattern) has " << inverted
         << " inverted quad(s) after smoothing; worst scaled Jacobian " << worstQ << " at (" << at.x() << ", "
         << at.y() << ")" << (so.enabled ? "" : " (smoothing disabled)");
       if (options.refuseInverted) throw std::runtime_error(m.str());

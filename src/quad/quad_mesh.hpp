@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "layout/block_layout.hpp"
+#include "quad/block_pattern.hpp"
 #include "quad/edge_discretisation.hpp"
 #include "quad/quad_quality.hpp"
 #include "quad/smoothing.hpp"
@@ -32,6 +33,7 @@ struct QuadMeshOptions {
   std::vector<double> curveSizes;   ///< by input curve index; 0 or absent = unset
   std::vector<double> domainSizes;  ///< by domain index; 0 or absent = unset
   double sizeTolerance = 0.3;       ///< see IntervalAssignmentOptions
+  std::vector<int> fixedSegments;   ///< by layout edge, see IntervalAssignmentOptions
   /// Refuse the layout (throw) when balancing makes the segments of a curved layout
   /// edge (on a curve, turning by more than 20 degrees along it) more than this many
   /// times longer than its target size: the mesh boundary then cuts across the curve
@@ -53,7 +55,10 @@ struct QuadMeshOptions {
 struct BlockGrid {
   int block = -1, domain = -1;
   bool threeSided = false;
-  std::array<int, 2> size{0, 0};      ///< four-sided: segments along side 0 (and 2), side 1 (and 3)
+  PatternKind pattern = PatternKind::Grid;  ///< how it was meshed (block_pattern.hpp)
+  int corners = 4;
+  int patternIrregular = 0;  ///< interior vertices of valence != 4 its pattern added (its centres)
+  std::array<int, 2> size{0, 0};      ///< grid: segments along side 0 (and 2), side 1 (and 3)
   std::array<int, 3> spokes{0, 0, 0};  ///< three-sided: s_a, s_b, s_c
   int firstQuad = 0, quads = 0;        ///< its quads are [firstQuad, firstQuad + quads)
   double minScaledJacobianInterpolated = 0;  ///< after the interpolation
@@ -88,12 +93,16 @@ struct QuadMesh {
   int crossBlockUntangleMoves = 0;  ///< moves of the untangling across block sides (0: not needed)
   int slidVertices = 0;  ///< curve vertices the global smoothing moved along their curve
   int globalMinMoves = 0;  ///< moves of the minimum pass across block sides (before the mean smoothing)
+  /// Blocks given a more permissive pattern than their default (a corner cut, a ring
+  /// lens) because no interval assignment balanced them otherwise.
+  int patternConversions = 0;
   QuadMeshTimings timingsMs;
 };
 
 /// Throws std::invalid_argument for bad options or a malformed layout (the message
 /// names the block) and std::runtime_error when no balanced interval assignment
-/// exists or a quad is still inverted after smoothing (naming the block and where).
+/// exists even with corner cuts, or a quad is still inverted after smoothing (naming
+/// the block and where).
 QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options);
 
 }  // namespace crossquad

@@ -23,7 +23,8 @@
 // the block), when a few candidate centres (towards the corners, the split points and
 // the area centroid) are tried and the one with the best minimum scaled Jacobian of
 // the interpolated patches is kept. The block smoother (smoothing.hpp) then moves the
-// centre and spokes as it moves every other interior vertex.
+// centre and spokes as it moves every other interior vertex. The case N = 3 of
+// midpoint_patch.hpp, which does the work.
 #pragma once
 
 #include <array>

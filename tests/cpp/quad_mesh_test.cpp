@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "quad/quad_mesh.hpp"
+#include "quad/interval_assignment.hpp"
 #include "quad/transfinite_interpolation.hpp"
 #include "quad_test_layouts.hpp"
 
@@ -202,19 +203,32 @@ TEST(QuadMesh, ThreeSidedBlockConformsWithItsNeighbours) {
   EXPECT_EQ(m.quality.irregularInterior, 1);
 }
 
-TEST(QuadMesh, InfeasibleLayoutFailsClearly) {
-  QuadMeshOptions o;
-  o.size = 0.1;
-  EXPECT_THROW(
-      {
-        try {
-          meshBlocks(testing::infeasibleLayout(), o);
-        } catch (const std::runtime_error& e) {
-          EXPECT_NE(std::string(e.what()).find("interval assignment: infeasible"), std::string::npos);
-          throw;
-        }
-      },
-      std::runtime_error);
+TEST(QuadMesh, InfeasibleRingIsBrokenByACornerCut) {
+  // The ring of infeasibleLayout (block 1 wraps around block 0: e3 would need 0
+  // segments): the plain assignment names both blocks; with block 0 cut at a corner
+  // (a triangle there, its opposite sides free to differ) it balances.
+  const BlockLayout layout = testing::infeasibleLayout();
+  IntervalAssignmentOptions io;
+  io.size = 0.1;
+  try {
+    assignIntervals(layout, io);
+    ADD_FAILURE() << "the ring balanced without a corner cut";
+  } catch (const IntervalInfeasible& e) {
+    EXPECT_NE(std::string(e.what()).find("interval assignment: infeasible"), std::string::npos);
+    EXPECT_EQ(e.blocks, (std::vector<int>{0, 1}));
+  }
+  int balanced = 0;
+  for (int corner = 0; corner < 4; ++corner) {
+    std::vector<BlockPattern> patterns{cornerCutPattern(4, corner), defaultPattern(4)};
+    try {
+      const IntervalAssignment a = assignIntervals(layout, io, patterns);
+      ++balanced;
+      EXPECT_GE(a.edgeSegments[3], 1);
+      ASSERT_EQ(a.patternCounts[0].size(), patterns[0].variables.size());
+    } catch (const IntervalInfeasible&) {
+    }
+  }
+  EXPECT_GE(balanced, 1);
 }
 
 TEST(QuadMesh, ClockwiseBlockIsRejected) {

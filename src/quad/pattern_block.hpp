@@ -1,0 +1,25 @@
+// Meshing one block by its pattern (block_pattern.hpp): its sides split at the
+// counts of their parts, straight cuts between the split points, and every
+// sub-polygon meshed as a grid (one Coons patch) or a midpoint polygon
+// (midpoint_patch.hpp). The block smoother then treats every vertex it added (cut
+// and spoke points, centres, patch interiors) as an interior vertex of the block.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "quad/block_pattern.hpp"
+
+namespace crossquad {
+
+/// `sides`: the block's side chains, counter-clockwise (side k from corner k to corner
+/// k+1, sharing end vertices); `counts`: the interval assignment's count of every
+/// pattern variable. Appends vertices and counter-clockwise quads. Throws
+/// std::invalid_argument when the counts do not fit the sides or the pattern.
+void meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
+                      const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
+                      std::vector<std::array<int, 4>>& quads);
+
+}  // namespace crossquad

@@ -235,6 +235,11 @@ export interface CoreQuadMesh {
     block: number;
     domain: number;
     threeSided: boolean;
+    /** How the block was meshed: "grid", "midpoint", "lens", "corner-cut" or "ring-lens". */
+    pattern: string;
+    corners: number;
+    /** Interior vertices of valence other than 4 that its pattern added. */
+    patternIrregular: number;
     size0: number;
     size1: number;
     firstQuad: number;
@@ -243,6 +248,8 @@ export interface CoreQuadMesh {
     minScaledJacobian: number;
     smoothed: boolean;
   }[];
+  /** Blocks given a more permissive pattern than their default so that the interval assignment balances. */
+  patternConversions: number;
   warnings: string[];
   timingsMs: { intervals: number; discretise: number; interpolate: number; smooth: number; quality: number; total: number };
 }

@@ -342,6 +342,9 @@ val quadMeshObject(const crossquad::QuadMesh& q) {
     e.set("block", b.block);
     e.set("domain", b.domain);
     e.set("threeSided", b.threeSided);
+    e.set("pattern", std::string(patternKindName(b.pattern)));
+    e.set("corners", b.corners);
+    e.set("patternIrregular", b.patternIrregular);
     e.set("size0", b.size[0]);
     e.set("size1", b.size[1]);
     e.set("firstQuad", b.firstQuad);
@@ -352,6 +355,7 @@ val quadMeshObject(const crossquad::QuadMesh& q) {
     blocks.call<void>("push", e);
   }
   out.set("blockGrids", blocks);
+  out.set("patternConversions", q.patternConversions);
   val warnings = val::array();
   for (const auto& w : q.warnings) warnings.call<void>("push", w);
   out.set("warnings", warnings);

@@ -18,6 +18,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 /// The most corners a block may have: the patterns of the quad stage mesh 2 to 6.
 constexpr std::size_t kMaxBlockCorners = 6;
+/// A block side whose tangent turns by more than this (net, radians) is split by a
+/// field line across its face: a Coons patch of a side turning 225 degrees or more
+/// folds (a half annulus, 180 degrees, still meshes well).
+constexpr double kMaxSideTurn = 1.25 * kPi;
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -748,6 +752,35 @@ int LayoutGraph::splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2
   return splitEdgeAtPoint(e, k + 1);
 }
 
+std::vector<LayoutGraph::Seed> LayoutGraph::windingSideSeeds(const Face& f, std::set<int>& reject) const {
+  std::vector<Seed> seeds;
+  const Corners c = faceCorners(f);
+  const std::size_t m = f.half.size(), nc = c.at.size();
+  if (nc < 2) return seeds;
+  for (std::size_t ci = 0; ci < nc && seeds.empty(); ++ci) {
+    std::vector<int> run;
+    for (std::size_t k = c.at[ci]; k != c.at[(ci + 1) % nc]; k = (k + 1) % m) run.push_back(f.half[k]);
+    std::vector<Eigen::Vector2d> pts;
+    for (int hh : run) {
+      const Edge& e = edges_[hh / 2];
+      const std::size_t n = e.pts.size();
+      for (std::size_t i = pts.empty() ? 0 : 1; i < n; ++i) pts.push_back(hh % 2 == 0 ? e.pts[i] : e.pts[n - 1 - i]);
+    }
+    double turn = 0;
+    for (std::size_t i = 2; i < pts.size(); ++i) {
+      const Eigen::Vector2d a = pts[i - 1] - pts[i - 2], b = pts[i] - pts[i - 1];
+      if (a.squaredNorm() > 0 && b.squaredNorm() > 0) turn += std::atan2(cross2(a, b), a.dot(b));
+    }
+    if (std::abs(turn) <= kMaxSideTurn) continue;
+    seeds = runSeeds(run, opt_.repairCandidates);
+    // Only seeds in the middle half of the side: a line from near a corner would cut
+    // the corner off instead of the winding.
+    if (seeds.size() > 4) seeds = std::vector<Seed>(seeds.begin() + seeds.size() / 4, seeds.end() - seeds.size() / 4);
+    for (int hh : run) reject.insert(hh / 2);
+  }
+  return seeds;
+}
+
 bool LayoutGraph::repairWith(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject,
                              const std::string& what, std::vector<LayoutDefect>& defects, bool /*preferFar*/,
                              const std::vector<Eigen::Vector2d>& /*farFrom*/) {
@@ -875,7 +908,7 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
   for (int added = 0; streamline_ && added < opt.maxRepairLines;) {
     const std::vector<Face> fs = faces();
     bool done = false;
-    for (int pass = 0; pass < 4 && !done; ++pass)
+    for (int pass = 0; pass < 5 && !done; ++pass)
       for (const Face& f : fs) {
         if (f.exterior || f.polygon.empty() || f.mixedDomains) continue;
         const std::pair<int, int> key{*std::min_element(f.half.begin(), f.half.end()), static_cast<int>(f.half.size())};
@@ -971,6 +1004,15 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
                              f.polygon.front(), true});
           done = true;
           break;
+        }
+        if (pass == 4 && f.area > 0 && !f.usesBothSides) {
+          // A side that winds round (a spiral separatrix round a hole, a band round a
+          // glyph's bowl): no pattern's straight spokes or Coons patch can follow it,
+          // so a field line across the face from the middle of that side splits it.
+          seeds = windingSideSeeds(f, reject);
+          if (seeds.empty()) continue;
+          what = "face of domain " + std::to_string(f.domain) + " at " + pointText(f.polygon.front()) +
+                 " had a side turning by more than " + std::to_string(std::lround(kMaxSideTurn * 180 / kPi)) + " degrees";
         }
         if (seeds.empty()) continue;
         if (repairWith(seeds, f.domain, reject, what, defects, false, {})) {

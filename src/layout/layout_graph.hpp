@@ -134,6 +134,9 @@ class LayoutGraph {
   /// `lastResort`: the face is final (no repair line will be tried on it), so a
   /// step of two lines in one side may be taken as kinks too (see the .cpp).
   Corners faceCorners(const Face& f, bool lastResort = false) const;
+  /// Seeds in the middle of the first side of `f` (between two corners) that turns by
+  /// more than kMaxSideTurn, normals into the face; that side's edges go to `reject`.
+  std::vector<Seed> windingSideSeeds(const Face& f, std::set<int>& reject) const;
   /// Seeds along a closed run of half-edges (a curve no line reaches), normals to the left.
   std::vector<Seed> runSeeds(const std::vector<int>& run, int count) const;
   Hit firstHit(const std::vector<Eigen::Vector2d>& line, const std::set<int>& ignoreNear, double ignoreArc) const;

@@ -314,6 +314,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   for (int e = 0; e < nEdges; ++e) {
     if (!edgeUsed[e]) continue;
     minimum[e] = minimumSegments(layout.edges[e], options.maxTurnPerSegmentDeg);
+    if (e < static_cast<int>(options.minimumSegments.size())) minimum[e] = std::max(minimum[e], options.minimumSegments[e]);
     const int curve = layout.edges[e].curve;
     double h = sizeOf(options.curveSizes, curve);
     if (h == 0) h = edgeDomainSize[e];

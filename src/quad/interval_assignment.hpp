@@ -60,6 +60,8 @@ struct IntervalAssignmentOptions {
   double maxTurnPerSegmentDeg = 20.0;
   /// By layout edge: a segment count the edge must keep exactly (0 or absent: free).
   std::vector<int> fixedSegments;
+  /// By layout edge: a least segment count beside the turn bound (0 or absent: none).
+  std::vector<int> minimumSegments;
 };
 
 struct IntervalAssignment {

@@ -17,6 +17,24 @@ namespace {
 using Clock = std::chrono::steady_clock;
 /// Rings of quads around the poor ones that the minimum pass may move (step 4b).
 constexpr int kMinPassRings = 3;
+/// Rounds of more segments for blocks whose discretised boundary comes out clockwise
+/// (steps 1-2), and the most segments such a round asks of one edge: the fine counts
+/// run across the mesh along the chords they are part of.
+constexpr int kThinBlockRounds = 3;
+constexpr int kThinBlockMaxSegments = 400;
+
+/// The polygon of a block's sides as the layout has them (its edges' polylines).
+std::vector<Eigen::Vector2d> blockPolygon(const BlockLayout& layout, const Block& block) {
+  std::vector<Eigen::Vector2d> poly;
+  for (const BlockSide& side : block.sides)
+    for (std::size_t k = 0; k < side.edges.size(); ++k) {
+      const auto& p = layout.edges[side.edges[k]].polyline;
+      const bool rev = k < side.reversed.size() && side.reversed[k];
+      for (std::size_t q = 0; q + 1 < p.size(); ++q) poly.push_back(rev ? p[p.size() - 1 - q] : p[q]);
+    }
+  return poly;
+}
+
 /// Conflicting blocks tried per conversion step (each with its next patterns).
 constexpr int kConversionCandidates = 6;
 
@@ -197,34 +215,70 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   io.fixedSegments = options.fixedSegments;
   std::vector<BlockPattern> patterns;
   for (const Block& block : layout.blocks) patterns.push_back(defaultPattern(static_cast<int>(block.corners.size())));
-  std::vector<std::string> conversionWarnings;
-  const IntervalAssignment intervals =
-      assignWithPatterns(layout, io, patterns, mesh.patternConversions, conversionWarnings);
-  mesh.edgeSegments = intervals.edgeSegments;
-  mesh.warnings = conversionWarnings;
-  mesh.warnings.insert(mesh.warnings.end(), intervals.warnings.begin(), intervals.warnings.end());
-  mesh.timingsMs.intervals = msSince(t);
-  if (options.maxCoarsening > 0)
-    for (std::size_t e = 0; e < layout.edges.size(); ++e) {
-      const int n = intervals.edgeSegments[e];
-      const double target = intervals.edgeTarget[e];
-      if (n <= 0 || target < options.maxCoarsening || n * options.maxCoarsening >= target) continue;
-      const auto& p = layout.edges[e].polyline;
-      if (layout.edges[e].curve < 0 || layout.edges[e].tangentTurnDeg() <= 20.0) continue;
-      const Eigen::Vector2d mid = p[p.size() / 2];
-      std::ostringstream m;
-      m << "interval assignment: layout edge " << e << " near (" << mid.x() << ", " << mid.y() << ") gets " << n
-        << " segment(s) for " << target << " at the target size: the blocks it bounds cannot balance without quads "
-        << target / n << " times the size (more than " << options.maxCoarsening
-        << "), and its chords would cut across curve " << layout.edges[e].curve << "; the layout is refused";
-      throw std::runtime_error(m.str());
+  std::vector<std::string> thinWarnings;
+  // 1-2. Interval assignment, then the points on the edges, once, snapped onto the
+  // curves. A block whose discretised boundary comes out clockwise or of zero area
+  // (a thin curved strip between two nearly parallel lines, the aerofoil's slots:
+  // the chords of its two long sides cross) gets more segments on its edges, each
+  // chord at most as long as the block is wide, and the counts are solved again.
+  IntervalAssignment intervals;
+  EdgeDiscretisation disc;
+  std::vector<int> leastSegments(layout.edges.size(), 0);
+  for (int round = 0;; ++round) {
+    io.minimumSegments = leastSegments;
+    std::vector<std::string> conversionWarnings;
+    intervals = assignWithPatterns(layout, io, patterns, mesh.patternConversions, conversionWarnings);
+    mesh.edgeSegments = intervals.edgeSegments;
+    mesh.warnings = conversionWarnings;
+    mesh.warnings.insert(mesh.warnings.end(), intervals.warnings.begin(), intervals.warnings.end());
+    if (options.maxCoarsening > 0)
+      for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+        const int n = intervals.edgeSegments[e];
+        const double target = intervals.edgeTarget[e];
+        if (n <= 0 || target < options.maxCoarsening || n * options.maxCoarsening >= target) continue;
+        const auto& p = layout.edges[e].polyline;
+        if (layout.edges[e].curve < 0 || layout.edges[e].tangentTurnDeg() <= 20.0) continue;
+        const Eigen::Vector2d mid = p[p.size() / 2];
+        std::ostringstream m;
+        m << "interval assignment: layout edge " << e << " near (" << mid.x() << ", " << mid.y() << ") gets " << n
+          << " segment(s) for " << target << " at the target size: the blocks it bounds cannot balance without quads "
+          << target / n << " times the size (more than " << options.maxCoarsening
+          << "), and its chords would cut across curve " << layout.edges[e].curve << "; the layout is refused";
+        throw std::runtime_error(m.str());
+      }
+    disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves);
+    std::vector<int> flat;
+    for (int b = 0; b < static_cast<int>(layout.blocks.size()); ++b) {
+      std::vector<std::vector<int>> sides;
+      for (int s = 0; s < static_cast<int>(layout.blocks[b].sides.size()); ++s)
+        sides.push_back(blockSideVertices(layout, disc, b, s));
+      if (!(signedArea2(disc.points, sides) > 0)) flat.push_back(b);
     }
-
-  // 2. Points on the edges, once, snapped onto the curves.
-  t = Clock::now();
-  const EdgeDiscretisation disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves);
+    if (flat.empty() || round == kThinBlockRounds) break;
+    for (int b : flat) {
+      const std::vector<Eigen::Vector2d> poly = blockPolygon(layout, layout.blocks[b]);
+      double area = 0, perimeter = 0;
+      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        area += 0.5 * (poly[j].x() * poly[i].y() - poly[i].x() * poly[j].y());
+        perimeter += (poly[i] - poly[j]).norm();
+      }
+      const double width = perimeter > 0 ? 2 * std::abs(area) / perimeter : 0;
+      for (const BlockSide& side : layout.blocks[b].sides)
+        for (int e : side.edges) {
+          const double len = layout.edges[e].length();
+          int need = 2 * intervals.edgeSegments[e];
+          if (width > 0) need = std::max(need, static_cast<int>(std::ceil(len / width)));
+          leastSegments[e] = std::max(leastSegments[e], std::min(need, kThinBlockMaxSegments));
+        }
+    }
+    std::ostringstream m;
+    m << "quad mesh: " << flat.size() << " thin block(s) (first: block " << flat.front()
+      << ") came out clockwise with the counts of round " << round + 1 << "; their edges get more segments";
+    thinWarnings.push_back(m.str());
+  }
+  mesh.warnings.insert(mesh.warnings.begin(), thinWarnings.begin(), thinWarnings.end());
   mesh.vertices = disc.points;
-  mesh.timingsMs.discretise = msSince(t);
+  mesh.timingsMs.intervals = msSince(t);
   for (std::size_t e = 0; e < layout.edges.size(); ++e) {
     const std::string w = chordDeviation(layout.edges[e], intervals.edgeSegments[e]);
     if (!w.empty()) mesh.warnings.push_back("layout edge " + std::to_string(e) + " " + w);

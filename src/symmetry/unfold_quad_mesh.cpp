@@ -88,6 +88,8 @@ QuadMesh reflectOnce(const QuadMesh& q, const LayoutUnfoldStep& map, const Mirro
     out.smoothed = out.smoothed || g.smoothed;
     out.winslowIterations += g.winslowIterations;
     out.optimiserMoves += g.optimiserMoves;
+    out.patternIrregular += g.patternIrregular;  // each half's centres
+    if (out.pattern == PatternKind::Grid) out.pattern = g.pattern;
   };
   for (const BlockGrid& g : q.blockGrids) {
     if (g.block < 0 || g.block >= static_cast<int>(map.block.size())) continue;

@@ -82,6 +82,14 @@ export interface QuadReport {
   /** Added: the same figures per domain (by id), and what the interval assignment could not honour. */
   perDomain: Record<string, { quads: number; irregularInterior: number; inverted: number; minAngleDeg: MinMeanP5; scaledJacobian: MinMeanP5 }>;
   smoothedBlocks: number;
+  /**
+   * Added: per pattern (grid, midpoint, lens, corner-cut, ring-lens), the blocks meshed
+   * with it and the irregular interior vertices it added (its centres): those beyond the
+   * field's singularities are the corner cuts' and ring lenses'.
+   */
+  patterns: Record<string, { faces: number; irregular: number }>;
+  /** Added: blocks that took a more permissive pattern so that the interval assignment balances. */
+  patternConversions: number;
 }
 
 export interface OptionsReport {

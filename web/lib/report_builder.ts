@@ -131,7 +131,20 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
         ]),
       ),
       smoothedBlocks: quads.blockGrids.filter((b) => b.smoothed).length,
+      patterns: patternUses(quads.blockGrids),
+      patternConversions: quads.patternConversions,
     };
   }
   return report;
+}
+
+/** Blocks and added irregular vertices per pattern, keyed by pattern name. */
+function patternUses(grids: readonly { pattern: string; patternIrregular: number }[]): Record<string, { faces: number; irregular: number }> {
+  const uses: Record<string, { faces: number; irregular: number }> = {};
+  for (const g of grids) {
+    const u = (uses[g.pattern] ??= { faces: 0, irregular: 0 });
+    u.faces += 1;
+    u.irregular += g.patternIrregular;
+  }
+  return uses;
 }

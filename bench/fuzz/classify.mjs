@@ -236,7 +236,8 @@ function checkLayout(ctx, result, fail) {
   const gap = 1e-6 * ctx.diag;
   for (const b of L.blocks) {
     const k = b.corners.length;
-    if (!(k === 4 || (k === 3 && b.threeSided))) notFour++;
+    // Blocks of 2 to 6 corners are meshed by their patterns (src/quad/block_pattern.hpp).
+    if (!(k >= 2 && k <= 6)) notFour++;
     if (b.sides.length !== k) {
       fail(`layout: a block with ${k} corners has ${b.sides.length} sides`);
       continue;
@@ -262,7 +263,7 @@ function checkLayout(ctx, result, fail) {
     for (const c of b.corners) if (!(c >= 0 && c < nodes.length)) fail('layout: block corner out of range');
   }
   const unrepaired = (L.defects ?? []).filter((d) => !d.repaired).length;
-  if (notFour) fail(`layout: ${notFour} blocks that are neither four-sided nor flagged three-sided`);
+  if (notFour) fail(`layout: ${notFour} blocks with fewer than 2 or more than 6 corners (no pattern meshes them)`);
   if (open) fail(`layout: ${open} gaps between consecutive block-side edges`);
   if (negative) fail(`layout: ${negative} blocks of non-positive area (clockwise or degenerate)`);
   const curveUses = ctx.ref.curves.map((c) => c.uses.length);

@@ -193,7 +193,9 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
   LayoutGraph graph(h);
   graph.setLocalSize([&localSize](const Eigen::Vector2d& p) { return localSize(p); });
   std::vector<LayoutDefect> defects;
-  for (const auto& p : details.starts.problems) defects.push_back({p.what, p.where, false});
+  // A singularity with fewer or more exits than its valence still gets the lines it
+  // has: the faces around it then have other corner counts, which their patterns take.
+  for (const auto& p : details.starts.problems) defects.push_back({p.what + ": traced with the exits found", p.where, true});
 
   // Lines stopped by the length or step bound (limit cycles: gear12's lines wind
   // round the rim for ever) are cut where they first cross another line or their

@@ -1058,7 +1058,10 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
   for (std::size_t n = 0; n < nodes_.size(); ++n)
     if (find(static_cast<int>(n)) == static_cast<int>(n) && finalIndex_[n] < 0 &&
         nodes_[n].kind == LayoutNodeKind::FieldSingularity) {
-      defects.push_back({"singularity at " + pointText(nodes_[n].point) + " has no separatrix left", nodes_[n].point, false});
+      // Its lines merged with others (slivers, twins): the face around it is meshed by
+      // its pattern, whose own irregular vertex stands for it.
+      defects.push_back({"singularity at " + pointText(nodes_[n].point) + " has no separatrix left: the face around it is meshed without it",
+                         nodes_[n].point, true});
     }
 
   // Holes left: cycles of a domain running clockwise. The face around one is not
@@ -1092,9 +1095,12 @@ BlockLayout LayoutGraph::finish(const FaceOptions& opt, std::vector<LayoutDefect
       continue;
     }
     if (f.usesBothSides) {
-      defects.push_back({"face at " + pointText(where) + " is not simply connected (a line runs into it and back), refused",
-                         where, false});
-      continue;
+      // A line runs into the face and back (a bridge to a hole no other line
+      // reaches): cut open along it, the face is a disk whose boundary runs the line
+      // twice, once each way, and meshes as one (an annulus cut along a radius is a
+      // grid; the line's points are shared by the quads on its two sides).
+      defects.push_back({"face at " + pointText(where) + " is not simply connected (a line runs into it and back): meshed cut open along that line",
+                         where, true});
     }
     if (refused[i]) continue;
     const Corners c = faceCorners(f, true);

@@ -68,13 +68,14 @@ TEST(LayoutRealMeshes, QuarterCircleRectangle) { checkExample("rect_two_quarter_
 TEST(LayoutRealMeshes, TwoDomainsJoint) { checkExample("two_domains_shared_curve", LayoutMode::Joint); }
 TEST(LayoutRealMeshes, TwoDomainsSeparate) { checkExample("two_domains_shared_curve", LayoutMode::Separate); }
 TEST(LayoutRealMeshes, Disk) { checkExample("disk"); }
-// Known limitation: the aerofoil keeps faces that cannot be made blocks yet (the far-
-// field face with 7 corners, and element faces that a line runs into and back: the
-// repair lines from the element surfaces find no second connection), so the quad
-// stage refuses the layout, naming the unrepaired defects. This asserts that honest
-// refusal — when this starts to mesh, turn it into the full check,
+// The aerofoil on an old background triangulation (tests/data): every face is a block
+// now (the far-field face of 7 corners gives back its flattest, the element faces a
+// line runs into and back are cut open along it), so the layout has no unrepaired
+// defect. Known limitation: at this fine size the quad stage still folds a six-corner
+// midpoint block (straight spokes in a non-convex face) and says so, naming the
+// block. When this starts to mesh, turn it into the full check,
 // checkExample("aerofoil_3element").
-TEST(LayoutRealMeshes, Aerofoil3ElementIsRefusedNamingItsDefects) {
+TEST(LayoutRealMeshes, Aerofoil3ElementLayoutIsCompleteButAFoldIsRefused) {
   Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/aerofoil_3element.cqmesh"));
   p.solveField();
   p.findSingularities();
@@ -82,7 +83,7 @@ TEST(LayoutRealMeshes, Aerofoil3ElementIsRefusedNamingItsDefects) {
   std::ofstream("layout_real_aerofoil_3element.svg") << layoutSvg(l);
   int unrepaired = 0;
   for (const auto& x : l.defects) unrepaired += x.repaired ? 0 : 1;
-  EXPECT_GT(unrepaired, 0) << "the aerofoil now has no unrepaired defect: make this the full check";
+  EXPECT_EQ(unrepaired, 0);
   EXPECT_FALSE(l.blocks.empty());
   // The extra-corner repair stays bounded (one line per reflex corner, none on the
   // faces its own lines make): far below the 100 lines it may add.
@@ -93,7 +94,7 @@ TEST(LayoutRealMeshes, Aerofoil3ElementIsRefusedNamingItsDefects) {
     p.meshBlocks(qo);
     ADD_FAILURE() << "the aerofoil now meshes: make this the full check";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("unrepaired defect"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("inverted quad"), std::string::npos) << e.what();
   }
 }
 

@@ -1,10 +1,11 @@
 // An `arc` curve: circle arc from start_deg to end_deg, counter-clockwise as the
 // contract says (end_deg below start_deg wraps once: 270 -> 0 is the quarter
-// 270..360). A sweep of exactly 360 degrees is a full, closed circle. Evaluated exactly.
+// 270..360). A sweep of 360 degrees (to rounding, FULL_CIRCLE_RELATIVE) is a full,
+// closed circle, for any start angle. Evaluated exactly.
 
 import { GeometryError, type Vec2 } from './types.js';
 import type { CurveShape } from './curve_shape.js';
-import type { DensePoint, PieceImpl } from './piece.js';
+import { chordsFor, type DensePoint, type PieceImpl } from './piece.js';
 import { fmt } from './vec.js';
 
 /** Circle arc from angle a0 over signed sweep (radians); sweep < 0 runs clockwise. */
@@ -16,7 +17,7 @@ export function circleArcPiece(center: Vec2, radius: number, a0: number, sweep: 
   const a1 = a0 + sweep;
   const length = radius * Math.abs(sweep);
   const densePoints = (maxLen: number, maxTurn: number): DensePoint[] => {
-    const n = Math.min(100000, Math.ceil(Math.max(length / maxLen, Math.abs(sweep) / maxTurn, 1)));
+    const n = Math.min(100000, chordsFor(Math.max(length / maxLen, Math.abs(sweep) / maxTurn, 1)));
     const out: DensePoint[] = [];
     for (let i = 0; i <= n; i++) out.push({ p: pos(a0 + (sweep * i) / n), leaf: piece, u: i / n });
     return out;
@@ -42,6 +43,14 @@ export function circleArcPiece(center: Vec2, radius: number, a0: number, sweep: 
   return piece;
 }
 
+/**
+ * A sweep within this fraction of the angles' magnitude (at least 360) of +-360
+ * degrees is a full circle, and within it of 0 a zero sweep: end_deg - start_deg
+ * carries the rounding of both angles (172.151 -> 532.151 is 360.00000000000006), which
+ * grows with their magnitude, never with the radius or the position. Scale-free.
+ */
+export const FULL_CIRCLE_RELATIVE = 1e-9;
+
 export function buildArc(
   id: string,
   center: Vec2,
@@ -50,18 +59,27 @@ export function buildArc(
   endDeg: number,
 ): CurveShape {
   if (!(radius > 0)) throw new GeometryError('bad-arc', `arc "${id}" has radius ${fmt(radius)}; it must be > 0`);
+  const angles = `start_deg ${fmt(startDeg)}, end_deg ${fmt(endDeg)}`;
+  const slack = FULL_CIRCLE_RELATIVE * Math.max(360, Math.abs(startDeg), Math.abs(endDeg));
   let sweepDeg = endDeg - startDeg;
-  if (Math.abs(sweepDeg) > 360) {
+  if (Math.abs(sweepDeg) > 360 + slack) {
     throw new GeometryError(
       'bad-arc',
-      `arc "${id}" sweeps ${fmt(sweepDeg)} degrees (start_deg ${fmt(startDeg)}, end_deg ${fmt(endDeg)}); at most 360 is allowed`,
+      `arc "${id}" sweeps ${fmt(sweepDeg)} degrees (${angles}); at most 360 is allowed`,
     );
   }
+  // 360 within rounding, either way round, and a wrap that lands there, is the full circle.
+  if (Math.abs(Math.abs(sweepDeg) - 360) <= slack) sweepDeg = 360;
   if (sweepDeg < 0) sweepDeg += 360;
-  if (sweepDeg === 0) {
-    throw new GeometryError('bad-arc', `arc "${id}" has zero sweep (start_deg ${fmt(startDeg)}, end_deg ${fmt(endDeg)})`);
+  if (Math.abs(sweepDeg - 360) <= slack) sweepDeg = 360;
+  if (sweepDeg <= slack) {
+    throw new GeometryError('bad-arc', `arc "${id}" has zero sweep (${angles})`);
   }
   const closed = sweepDeg === 360;
-  const piece = circleArcPiece(center, radius, (startDeg * Math.PI) / 180, (sweepDeg * Math.PI) / 180);
+  // A start outside [0, 360) reduced into it first (% is exact): a large angle in radians
+  // loses digits. One inside is taken as it is, to the bit.
+  let start = startDeg % 360;
+  if (start < 0) start += 360;
+  const piece = circleArcPiece(center, radius, (start * Math.PI) / 180, (sweepDeg * Math.PI) / 180);
   return { type: 'arc', closed, pieces: [piece] };
 }

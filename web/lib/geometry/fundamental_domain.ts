@@ -199,19 +199,41 @@ function axisSegments(k: number, axes: readonly AxisLine[], crossings: AxisCross
 
 const areaTermOf = (c: NewCurve): number => c.pieces.reduce((s, p) => s + ((p as Partial<PieceImpl>).areaTerm ?? NaN), 0);
 
+/** Counter-clockwise angle from direction a to direction b, in [0, 2 pi). */
+function ccwAngle(a: Vec2, b: Vec2): number {
+  const t = Math.atan2(cross(a, b), dot(a, b));
+  return t < 0 ? t + 2 * Math.PI : t;
+}
+
 /**
  * Chain a domain's directed edges (kept curve parts in the direction that has the
  * domain on the left, axis segments along the axis) into loops: the outer loop
- * (positive area) first, the holes (negative) after.
+ * (positive area) first, the holes (negative) after. At a vertex two loops share (a
+ * pinch, pinch.ts) the loop goes on along the edge first clockwise from the one it
+ * arrives by: the edge bounding the same wedge of the domain.
  */
 function chainDomainLoops(name: string, curves: readonly NewCurve[], edges: readonly LoopCurve[]): Loop[] {
   const startOf = (e: LoopCurve): number => (e.reversed ? curves[e.curve]!.endVertex : curves[e.curve]!.startVertex);
   const endOf = (e: LoopCurve): number => (e.reversed ? curves[e.curve]!.startVertex : curves[e.curve]!.endVertex);
-  const outgoing = new Map<number, number>();
+  const tangent = (e: LoopCurve, atEnd: boolean): Vec2 => {
+    const ps = curves[e.curve]!.pieces;
+    return atEnd ? ps[ps.length - 1]!.evaluate(1).tangent : ps[0]!.evaluate(0).tangent;
+  };
+  /** Direction from the edge's end back into it, and from its start into it. */
+  const rayIn = (e: LoopCurve): Vec2 => {
+    const t = tangent(e, !e.reversed);
+    return e.reversed ? t : [-t[0], -t[1]];
+  };
+  const rayOut = (e: LoopCurve): Vec2 => {
+    const t = tangent(e, e.reversed);
+    return e.reversed ? [-t[0], -t[1]] : t;
+  };
+  const outgoing = new Map<number, number[]>();
   edges.forEach((e, i) => {
     if (curves[e.curve]!.closed) return;
-    if (outgoing.has(startOf(e))) throw new Error(`fundamentalDomain: domain "${name}" has two boundary curves leaving one vertex`);
-    outgoing.set(startOf(e), i);
+    const list = outgoing.get(startOf(e)) ?? [];
+    list.push(i);
+    outgoing.set(startOf(e), list);
   });
   const used = new Array<boolean>(edges.length).fill(false);
   const loops: { curves: LoopCurve[]; signedArea: number }[] = [];
@@ -224,7 +246,16 @@ function chainDomainLoops(name: string, curves: readonly NewCurve[], edges: read
       const e = edges[at]!;
       run.push(e);
       if (curves[e.curve]!.closed) break;
-      const next = outgoing.get(endOf(e));
+      const candidates = (outgoing.get(endOf(e)) ?? []).filter((k) => k === i || !used[k]);
+      let next = candidates[0];
+      if (candidates.length > 1) {
+        const back = rayIn(e);
+        let best = Infinity;
+        for (const k of candidates) {
+          const turn = ccwAngle(rayOut(edges[k]!), back);
+          if (turn > 0 && turn < best) [best, next] = [turn, k];
+        }
+      }
       if (next === undefined) throw new Error(`fundamentalDomain: a loop of domain "${name}" does not close after curve "${curves[e.curve]!.id}"`);
       if (next === i) break;
       if (used[next]) throw new Error(`fundamentalDomain: the loops of domain "${name}" do not chain`);

@@ -1,7 +1,10 @@
 // The geometry reader's entry point: raw JSON in, validated Geometry out
 // (CONTRACT.md section 1). Steps: shape-check the JSON, build every curve's exact
-// pieces, merge curve ends into vertices, resolve and chain each domain's loops,
-// then check the loops geometrically. Every fault is a GeometryError naming it.
+// pieces, merge curve ends into vertices, resolve and chain each domain's loops, split
+// loops at pinches (pinch.ts), then check the loops geometrically. Every fault is a
+// GeometryError naming it. Every length tolerance is relative to the input's extent
+// (the diagonal of its defining points), every other one is an angle: the same shape
+// at any scale reads the same.
 
 import {
   GeometryError,
@@ -12,6 +15,7 @@ import {
   type GeometryOptions,
   type GeometryVertex,
   type Loop,
+  type PinchMode,
   type Vec2,
 } from './types.js';
 import { buildCurve, rawExtent } from './build_curve.js';
@@ -21,12 +25,23 @@ import { denseCurvePoints, DENSE_LENGTH_FRACTION } from './dense_sampling.js';
 import { readInput, type RawDomain, type RawGeometry } from './read_input.js';
 import { validateGeometry } from './validate.js';
 import { mergeEndpoints } from './vertices.js';
+import { resolvePinches, type ReaderCurve } from './pinch.js';
 import { fmt } from './vec.js';
 
 /** Relative tolerance: points closer than this x the extent are one point. */
 export const RELATIVE_TOLERANCE = 1e-9;
 /** Closer than this x the extent counts as touching in the crossing checks. */
 const RELATIVE_TOUCH = 1e-8;
+
+const PINCH_MODES: readonly PinchMode[] = ['split', 'split-all', 'refuse'];
+
+function pinchMode(options: GeometryOptions | undefined): PinchMode {
+  const mode = options?.pinches ?? 'split';
+  if (!PINCH_MODES.includes(mode)) {
+    throw new GeometryError('syntax', `option pinches must be one of ${PINCH_MODES.map((m) => `"${m}"`).join(', ')}, got ${JSON.stringify(mode)}`);
+  }
+  return mode;
+}
 
 function cornerAngle(options: GeometryOptions | undefined): number {
   const deg = options?.cornerAngleDeg ?? 30;
@@ -105,6 +120,7 @@ const curveLength = (s: CurveShape): number => s.pieces.reduce((sum, p) => sum +
  */
 export function parseGeometry(json: unknown, options?: GeometryOptions): Geometry {
   const cornerRad = cornerAngle(options);
+  const mode = pinchMode(options);
   const raw = readInput(json);
   checkUniqueIds(raw);
   const extent = rawExtent(raw.curves);
@@ -133,35 +149,64 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
     ),
   );
   const maxLen = DENSE_LENGTH_FRACTION * extent;
-  const curveDense = shapes.map((s) => denseCurvePoints(s.pieces, maxLen));
+  const pinched = resolvePinches({
+    curves: shapes.map(
+      (s, i): ReaderCurve => ({
+        id: raw.curves[i]!.id,
+        type: s.type,
+        closed: s.closed,
+        pieces: s.pieces,
+        startVertex: table.startVertex[i]!,
+        endVertex: table.endVertex[i]!,
+        size: raw.curves[i]!.size,
+        sourceId: raw.curves[i]!.id,
+      }),
+    ),
+    vertexPoints: table.points,
+    domains: raw.domains.map((d, di) => ({ id: d.id, size: d.size, loops: chained[di]! })),
+    tol,
+    cornerRad,
+    maxChord: maxLen,
+    mode,
+  });
+  const readerCurves = pinched.curves;
+  const vertexPoints = pinched.vertexPoints;
+  const areaCurves: ChainCurve[] = readerCurves.map((c) => ({ ...c, areaTerm: c.pieces.reduce((sum, p) => sum + p.areaTerm, 0) }));
+  const curveDense = readerCurves.map((c) => denseCurvePoints(c.pieces, maxLen));
   const curvePoints = curveDense.map((pts) => pts.map((d) => d.p));
   validateGeometry({
-    curves: shapes.map((s, i) => ({ ...chainCurves[i]!, pieces: s.pieces })),
+    curves: readerCurves,
     curvePoints,
     curveDense,
-    vertexPoints: table.points,
-    domains: raw.domains.map((d, di) => ({ id: d.id, loops: chained[di]! })),
+    vertexPoints,
+    domains: pinched.domains.map((d) => ({ id: d.id, loops: d.loops })),
     eps: RELATIVE_TOUCH * extent,
+    pinchVertices: pinched.pinchVertices,
   });
 
-  const curves: Curve[] = shapes.map((s, i) => ({
-    id: raw.curves[i]!.id,
+  const curves: Curve[] = readerCurves.map((c, i) => ({
+    id: c.id,
     index: i,
-    type: s.type,
-    closed: s.closed,
-    pieces: s.pieces,
-    length: curveLength(s),
-    startVertex: table.startVertex[i]!,
-    endVertex: table.endVertex[i]!,
-    size: raw.curves[i]!.size,
+    type: c.type,
+    closed: c.closed,
+    pieces: c.pieces,
+    length: c.pieces.reduce((sum, p) => sum + p.length, 0),
+    startVertex: c.startVertex,
+    endVertex: c.endVertex,
+    size: c.size,
   }));
-  const vertices: GeometryVertex[] = table.points.map((point, index) => ({ index, point, curves: table.curves[index]! }));
-  const domains: Domain[] = raw.domains.map((d, index) => ({
+  const users: number[][] = vertexPoints.map(() => []);
+  curves.forEach((c, i) => {
+    users[c.startVertex]!.push(i);
+    if (c.endVertex !== c.startVertex) users[c.endVertex]!.push(i);
+  });
+  const vertices: GeometryVertex[] = vertexPoints.map((point, index) => ({ index, point, curves: users[index]! }));
+  const domains: Domain[] = pinched.domains.map((d, index) => ({
     id: d.id,
     index,
     size: d.size,
-    loops: chained[index]!.map(
-      (lcs, indexInDomain): Loop => ({ curves: lcs, signedArea: loopSignedArea(chainCurves, lcs), indexInDomain }),
+    loops: d.loops.map(
+      (lcs, indexInDomain): Loop => ({ curves: lcs, signedArea: loopSignedArea(areaCurves, lcs), indexInDomain }),
     ),
   }));
   const bbox = boundingBox(curvePoints);

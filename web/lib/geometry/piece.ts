@@ -15,6 +15,12 @@ export interface PieceImpl extends SmoothPiece {
   readonly totalTurn: number;
   /** Points from start to end (both included) with chords at most maxLen long and turning at most maxTurn. */
   densePoints(maxLen: number, maxTurn: number): DensePoint[];
+  /**
+   * A compound piece's parts, in order (see compoundPiece): their joints are the
+   * input's own points inside the piece (polyline vertices, spline points, svg segment
+   * ends), where a pinch may cut the piece exactly. Absent on a leaf piece.
+   */
+  readonly parts?: readonly PieceImpl[];
 }
 
 /** A sample of the dense sampling, with where it lies on the exact curve (for refinement). */
@@ -54,9 +60,20 @@ function uniformPoints(pos: (u: number) => Vec2, leaf: PieceImpl, n: number): De
   return out;
 }
 
+/**
+ * Relative slack of a chord count: a ratio within this above an integer is that
+ * integer. A semicircle needs exactly 60 chords of 3 degrees, but the same arc at
+ * another scale may turn one rounding step more, and 61 chords would move the dense
+ * samples (and the bounding box and diagonal they give) with the scale.
+ */
+export const CHORD_COUNT_SLACK = 1e-12;
+
+/** The chords `ratio` (length / max length, turn / max turn) asks for, stable under rounding. */
+export const chordsFor = (ratio: number): number => Math.ceil(ratio * (1 - CHORD_COUNT_SLACK));
+
 /** Chord count for a leaf piece so that chords respect both bounds. */
 function chordCount(length: number, turn: number, maxLen: number, maxTurn: number, safety: number): number {
-  const n = Math.ceil(safety * Math.max(length / maxLen, turn / maxTurn, 1));
+  const n = chordsFor(safety * Math.max(length / maxLen, turn / maxTurn, 1));
   return Math.min(n, 100000);
 }
 
@@ -174,6 +191,7 @@ export function compoundPiece(parts: readonly PieceImpl[]): PieceImpl {
     areaTerm: area,
     totalTurn: turn,
     knots,
+    parts,
     evaluate,
     densePoints: (maxLen, maxTurn) => {
       const out: DensePoint[] = [{ p: parts[0]!.start, leaf: parts[0]!, u: 0 }];

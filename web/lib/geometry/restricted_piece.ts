@@ -4,7 +4,7 @@
 // need not run with arc length.
 
 import type { SmoothPiece, Vec2 } from './types.js';
-import type { DensePoint, PieceImpl } from './piece.js';
+import { chordsFor, type DensePoint, type PieceImpl } from './piece.js';
 import { cross, turnAngle } from './vec.js';
 
 /** Chords of the fine sampling that measures a restricted piece (length, area term, turn). */
@@ -54,7 +54,7 @@ export function restrictPiece(piece: SmoothPiece, u0: number, u1: number, start:
     evaluate,
     densePoints: (maxLen, maxTurn) => {
       // Twice the bound: the parameter is not arc length. Knots are kept as samples.
-      const n = Math.min(100000, Math.ceil(2 * Math.max(length / maxLen, turn / maxTurn, 1)));
+      const n = Math.min(100000, chordsFor(2 * Math.max(length / maxLen, turn / maxTurn, 1)));
       const vs = [...Array.from({ length: n + 1 }, (_, i) => i / n), ...knots].sort((a, b) => a - b);
       const out: DensePoint[] = [];
       for (const v of vs) if (out.length === 0 || v > out[out.length - 1]!.u) out.push({ p: evaluate(v).point, leaf: restricted, u: v });

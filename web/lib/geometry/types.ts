@@ -32,7 +32,7 @@ export interface SmoothPiece {
 export type CurveType = 'line' | 'polyline' | 'spline' | 'arc' | 'svg';
 
 export interface Curve {
-  /** The id from the input JSON. */
+  /** The id from the input JSON ("<id>#1", "<id>#2", ... for the parts of a curve cut at a pinch). */
   readonly id: string;
   /** Position in `Geometry.curves`; the tag written on boundary edges. */
   readonly index: number;
@@ -77,6 +77,7 @@ export interface Loop {
 }
 
 export interface Domain {
+  /** The id from the input JSON ("<id>#2", ... for the further lobes of an outer loop split at a pinch). */
   readonly id: string;
   readonly index: number;
   /** loops[0] is the outer boundary, the others are holes. */
@@ -99,9 +100,25 @@ export interface Geometry {
   readonly diagonal: number;
 }
 
+/**
+ * What the reader does with pinches, loops touching themselves or each other at an
+ * isolated point that is a vertex of every passage through it (pinch.ts):
+ * - 'split' (default): cut the curves there and split the loops into simple loops (an
+ *   outer loop into lobes, one domain each: the first keeps the id, the others are
+ *   appended as "<id>#2", ...; a cut curve becomes "<id>#1", "<id>#2", ...); loops of a
+ *   domain may share such a vertex. A loop listed curve by curve that passes twice
+ *   through one of its own curve ends stays a 'self-intersection' error;
+ * - 'split-all': split that case too;
+ * - 'refuse': every touching is an error.
+ * Passages crossing at the point, or running on together, are always an error.
+ */
+export type PinchMode = 'split' | 'split-all' | 'refuse';
+
 export interface GeometryOptions {
   /** A polyline or svg path vertex is a corner where the turn exceeds this (degrees). Default 30. */
   cornerAngleDeg?: number;
+  /** Loops touching at isolated vertices (PinchMode). Default 'split'. */
+  pinches?: PinchMode;
 }
 
 /** Which kind of fault an input has; `GeometryError.kind`. */

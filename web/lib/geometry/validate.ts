@@ -1,7 +1,8 @@
 // Geometric validity of the chained loops: no crossings or touching (within a
 // curve, a loop, between a hole and its outer boundary, between holes, between
 // domains), every hole inside its outer loop and outside the other holes, and no
-// domain inside another. Works on a dense sampling; the first fault found is thrown.
+// domain inside another. Loops may share only the pinch vertices pinch.ts checked.
+// Works on a dense sampling; the first fault found is thrown.
 
 import { GeometryError, type LoopCurve, type Vec2 } from './types.js';
 import type { DensePoint, PieceImpl } from './piece.js';
@@ -31,6 +32,8 @@ export interface ValidationInput {
   readonly domains: readonly ValidationDomain[];
   /** Closer than this is touching. */
   readonly eps: number;
+  /** Vertices where loops of a domain may meet (pinch.ts checked that they only touch there). */
+  readonly pinchVertices?: ReadonlySet<number>;
 }
 
 interface Use {
@@ -114,12 +117,13 @@ function loopVertices(input: ValidationInput, loop: readonly LoopCurve[]): numbe
   });
 }
 
-/** A loop may pass a vertex once; two loops of a domain may not share one. */
+/** A loop may pass a vertex once; two loops of a domain may not share one, but at a pinch. */
 function checkVertexTouching(input: ValidationInput): void {
   input.domains.forEach((d) => {
     const owner = new Map<number, number>();
     d.loops.forEach((loop, li) => {
       for (const v of loopVertices(input, loop)) {
+        if (input.pinchVertices?.has(v)) continue;
         const prev = owner.get(v);
         const at = fmtPoint(input.vertexPoints[v]!);
         if (prev === li) {

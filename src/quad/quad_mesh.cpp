@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,6 +23,9 @@ constexpr int kMinPassRings = 3;
 /// run across the mesh along the chords they are part of.
 constexpr int kThinBlockRounds = 3;
 constexpr int kThinBlockMaxSegments = 400;
+/// Remeshes of folded blocks with their next pattern, at most (each moves one block
+/// up its ladder, so a block is remeshed at most twice).
+constexpr int kMaxFoldRemeshes = 6;
 
 /// The polygon of a block's sides as the layout has them (its edges' polylines).
 std::vector<Eigen::Vector2d> blockPolygon(const BlockLayout& layout, const Block& block) {
@@ -200,7 +204,18 @@ std::string chordDeviation(const LayoutEdge& edge, int segments) {
 
 }  // namespace
 
-QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
+namespace {
+
+/// A block still folded after every smoothing pass (meshWithPatterns).
+struct FoldedBlock : std::runtime_error {
+  FoldedBlock(const std::string& what, int b, Eigen::Vector2d at) : std::runtime_error(what), block(b), where(at) {}
+  int block;
+  Eigen::Vector2d where;
+};
+
+/// The quad stage with the blocks' patterns as given (conversions of the interval
+/// assignment are made in `patterns` too). Throws FoldedBlock for a block left folded.
+QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& options, std::vector<BlockPattern>& patterns) {
   const auto start = Clock::now();
   QuadMesh mesh;
 
@@ -213,8 +228,6 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   io.sizeTolerance = options.sizeTolerance;
   io.maxBranchNodes = options.maxBranchNodes;
   io.fixedSegments = options.fixedSegments;
-  std::vector<BlockPattern> patterns;
-  for (const Block& block : layout.blocks) patterns.push_back(defaultPattern(static_cast<int>(block.corners.size())));
   std::vector<std::string> thinWarnings;
   // 1-2. Interval assignment, then the points on the edges, once, snapped onto the
   // curves. A block whose discretised boundary comes out clockwise or of zero area
@@ -422,7 +435,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
         << patternKindName(grid.pattern) << " pattern) has " << inverted
         << " inverted quad(s) after smoothing; worst scaled Jacobian " << worstQ << " at (" << at.x() << ", "
         << at.y() << ")" << (so.enabled ? "" : " (smoothing disabled)");
-      if (options.refuseInverted) throw std::runtime_error(m.str());
+      if (options.refuseInverted) throw FoldedBlock(m.str(), b, at);
       mesh.warnings.push_back(m.str());
     }
   }
@@ -517,6 +530,42 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   mesh.timingsMs.quality = msSince(t);
   mesh.timingsMs.total = msSince(start);
   return mesh;
+}
+
+}  // namespace
+
+QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
+  // A block that stays folded whatever the smoothing does is meshed again with the
+  // next pattern of its ladder (nextPatterns: a corner cut at the corner nearest the
+  // fold, then the ring lens), the counts solved again: another topology puts its
+  // irregular vertices elsewhere, often where the face has room for them.
+  std::vector<BlockPattern> patterns;
+  for (const Block& block : layout.blocks) patterns.push_back(defaultPattern(static_cast<int>(block.corners.size())));
+  std::vector<std::string> remeshWarnings;
+  for (int remesh = 0;; ++remesh) {
+    try {
+      QuadMesh mesh = meshWithPatterns(layout, options, patterns);
+      mesh.foldRemeshes = remesh;
+      mesh.warnings.insert(mesh.warnings.begin(), remeshWarnings.begin(), remeshWarnings.end());
+      return mesh;
+    } catch (const FoldedBlock& folded) {
+      std::vector<BlockPattern> next = nextPatterns(layout, folded.block, patterns[folded.block]);
+      if (next.empty() || remesh >= kMaxFoldRemeshes) throw std::runtime_error(folded.what());
+      std::size_t pick = 0;  // a corner cut at the corner nearest the fold
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < next.size(); ++i) {
+        if (next[i].kind != PatternKind::CornerCut) continue;
+        const double d = (layout.nodes[layout.blocks[folded.block].corners[next[i].cutCorner]].point - folded.where).norm();
+        if (d < nearest) {
+          nearest = d;
+          pick = i;
+        }
+      }
+      remeshWarnings.push_back(std::string(folded.what()) + "; meshed again as a " + patternKindName(next[pick].kind) +
+                               " pattern");
+      patterns[folded.block] = next[pick];
+    }
+  }
 }
 
 }  // namespace crossquad

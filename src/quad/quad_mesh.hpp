@@ -96,6 +96,9 @@ struct QuadMesh {
   /// Blocks given a more permissive pattern than their default (a corner cut, a ring
   /// lens) because no interval assignment balanced them otherwise.
   int patternConversions = 0;
+  /// Times the quad stage ran again because a block stayed folded (with that block's
+  /// next pattern).
+  int foldRemeshes = 0;
   QuadMeshTimings timingsMs;
 };
 

@@ -6,5 +6,6 @@ export default defineConfig({
     // Only a true hang: a loaded 2-core machine may take minutes on a test that takes
     // seconds alone, and a test's timeout must never be what decides its outcome.
     testTimeout: 600_000,
+    hookTimeout: 600_000,
   },
 });

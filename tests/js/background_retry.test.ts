@@ -83,12 +83,13 @@ describe('retried runs', () => {
   let mesher: Mesher;
   beforeAll(async () => {
     mesher = await createMesher();
-  });
+  }, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
   it('a layout refused at the default size is meshed at the next sizes, and reported', () => {
-    // Fuzz star-s7-i153: a face with 5 corners at the default background size. (The
-    // aerofoil example was this case until the layout merged the twin lines of its
-    // slat's singularity pair.)
+    // Fuzz star-s7-i153: a face with 5 corners at the default background size (refused
+    // until faces of 2 to 6 corners got block patterns; the pattern block still folds
+    // there). (The aerofoil example was this case until the layout merged the twin
+    // lines of its slat's singularity pair.)
     const input = text('tests/regressions/retried/star-s7-i153.json');
     const first = defaultBackgroundSize(parseGeometry(input));
     const ladder = backgroundSizeLadder(first, BACKGROUND_RETRY_FACTORS.length, 0);
@@ -100,7 +101,7 @@ describe('retried runs', () => {
     }
     expect(refused).toBeInstanceOf(InternalError);
     expect((refused as InternalError).stage).toBe('quads');
-    expect((refused as InternalError).message).toMatch(/layout .* unrepaired defect/);
+    expect((refused as InternalError).message).toMatch(/^quad mesh: /);
     expect((refused as InternalError).partialReport?.retries).toEqual([]);
 
     const r = mesher.mesh(input);
@@ -117,7 +118,9 @@ describe('retried runs', () => {
   });
 
   it("a run that fails at every size throws the first attempt's error and lists the others", () => {
-    const input = text('tests/data/unmeshable_random_simple-s1-i91.json');
+    // Fuzz holes-s1-i5357 (a fold at one boundary point that no smoothing and no
+    // pattern of the block's ladder removes, at every background size).
+    const input = text('tests/data/unmeshable_holes-s1-i5357.json');
     let error: unknown;
     try {
       mesher.mesh(input);

@@ -4,18 +4,24 @@
 // numbers, empty input and a 100 MB input. Each goes through the public library
 // (a typed error whose kind and message name the fault) and through the CLI (exit 2,
 // the message on stderr, nothing on stdout).
+//
+// No wall-clock bound decides an outcome (a loaded machine may take minutes on what
+// takes a second alone): "refused at once" is checked on the work done before the
+// refusal (the input is never parsed, the points never read, the file never read).
 import { spawn } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 
 import { createMesher, GeometryError, isInputError, parseGeometry, type GeometryErrorKind, type Mesher } from '../../web/lib/index.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const cli = join(repo, 'bin/crossquad.mjs');
+/** Only a true hang: no answer after this long (ms), never a slow run. */
+const HANG_MS = 600_000;
 
 type P = [number, number];
 const line = (id: string, a: P, b: P) => ({ id, type: 'line', points: [a, b] });
@@ -123,8 +129,8 @@ let dir: string;
 beforeAll(async () => {
   mesher = await createMesher();
   dir = mkdtempSync(join(tmpdir(), 'crossquad-bad-input-'));
-});
-afterAll(() => rmSync(dir, { recursive: true, force: true }));
+}, HANG_MS);
+afterAll(() => rmSync(dir, { recursive: true, force: true }), HANG_MS);
 
 function thrown(f: () => unknown): unknown {
   try {
@@ -135,18 +141,17 @@ function thrown(f: () => unknown): unknown {
   return undefined;
 }
 
-function runCli(args: string[]): Promise<{ status: number | null; stdout: string; stderr: string; ms: number }> {
+function runCli(args: string[]): Promise<{ status: number | null; stdout: string; stderr: string }> {
   return new Promise((resolve) => {
-    const started = performance.now();
     const child = spawn(process.execPath, [cli, ...args], { cwd: repo });
     let stdout = '';
     let stderr = '';
     child.stdout.on('data', (d) => (stdout += d));
     child.stderr.on('data', (d) => (stderr += d));
-    const timer = setTimeout(() => child.kill('SIGKILL'), 60000);
+    const timer = setTimeout(() => child.kill('SIGKILL'), HANG_MS); // a hang guard only
     child.on('close', (status) => {
       clearTimeout(timer);
-      resolve({ status, stdout, stderr, ms: performance.now() - started });
+      resolve({ status, stdout, stderr });
     });
   });
 }
@@ -167,12 +172,18 @@ describe('bad input through the library', () => {
 
   it('a 100 MB input string is refused at once', () => {
     const huge = '{"name": "huge", "curves": [' + ' '.repeat(100 * 1024 * 1024) + ']}';
-    const started = performance.now();
-    const e = thrown(() => mesher.mesh(huge)) as GeometryError;
+    // "At once": refused on its length, before it is parsed.
+    const parse = vi.spyOn(JSON, 'parse');
+    let e: GeometryError;
+    try {
+      e = thrown(() => mesher.mesh(huge)) as GeometryError;
+      expect(parse.mock.calls.filter(([t]) => typeof t === 'string' && t.length >= huge.length).length, 'the 100 MB text was parsed').toBe(0);
+    } finally {
+      parse.mockRestore();
+    }
     expect(e).toBeInstanceOf(GeometryError);
     expect(e.kind).toBe('too-large');
     expect(e.message).toMatch(/MB/);
-    expect(performance.now() - started).toBeLessThan(5000);
   });
 
   it('a 100 MB geometry already parsed (millions of points) is refused without freezing', () => {
@@ -183,12 +194,20 @@ describe('bad input through the library', () => {
       points[i] = [Math.cos(a), Math.sin(a)];
     }
     points[n - 1] = points[0]!;
-    const started = performance.now();
-    const e = thrown(() => mesher.mesh({ curves: [{ id: 'ring', type: 'polyline', points }], domains: [{ id: 'd', loops: [['ring']] }] })) as GeometryError;
+    // "Without freezing": refused on the number of points, before they are read (a
+    // check that read them, or a mesh of them, would touch millions).
+    let read = 0;
+    const counted = new Proxy(points, {
+      get(target, key, receiver) {
+        if (typeof key === 'string' && /^\d+$/.test(key)) ++read;
+        return Reflect.get(target, key, receiver) as unknown;
+      },
+    });
+    const e = thrown(() => mesher.mesh({ curves: [{ id: 'ring', type: 'polyline', points: counted }], domains: [{ id: 'd', loops: [['ring']] }] })) as GeometryError;
     expect(e).toBeInstanceOf(GeometryError);
     expect(e.kind).toBe('too-large');
     expect(e.message).toContain('curve "ring"');
-    expect(performance.now() - started).toBeLessThan(10000);
+    expect(read, 'points read before the refusal').toBeLessThan(1000);
   });
 
   it('the mesher still works after every bad input', () => {
@@ -216,7 +235,9 @@ describe('bad input through the CLI', () => {
     expect(r.stdout).toBe('');
     expect(r.stderr).toMatch(/huge\.json/);
     expect(r.stderr).toMatch(/limit/);
-    expect(r.ms).toBeLessThan(20000);
+    // "At once": refused on the size of the file (the message gives it in bytes), not
+    // after reading or parsing it.
+    expect(r.stderr).toContain(String(statSync(file).size));
     rmSync(file);
   });
 

@@ -22,7 +22,7 @@ const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.
 const FIRST_ATTEMPT_REFUSED = 'tests/regressions/retried/star-s7-i153.json';
 
 function run(args: string[]): { status: number; stdout: string; stderr: string } {
-  const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 120000 });
+  const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 600_000 });
   return { status: r.status ?? -1, stdout: r.stdout, stderr: r.stderr };
 }
 
@@ -35,16 +35,16 @@ describe('crossquad mesh', () => {
     expect(report.quad.conforming).toBe(true);
     expect(report.retries.length).toBeGreaterThan(0);
     expect(report.retries[0].stage).toBe('quads');
-    expect(report.retries[0].error).toMatch(/layout/);
+    expect(report.retries[0].error).toMatch(/^quad mesh: /);
     expect(report.warnings[0]).toMatch(/^meshed with background size .* after \d+ failed attempt/);
     expect(r.stderr).toMatch(/warning: meshed with background size/);
     const first = run(['mesh', FIRST_ATTEMPT_REFUSED, '--retries', '0', '--report', '-']);
     expect(first.status).toBe(1);
     const refused = JSON.parse(first.stdout);
-    expect(refused.error.message).toMatch(/layout/);
+    expect(refused.error.message).toMatch(/^quad mesh: /);
     expect(refused.error.message).not.toMatch(/also failed/);
     expect(refused.retries).toEqual([]);
-    expect(first.stderr).toMatch(/internal error: .*layout/);
+    expect(first.stderr).toMatch(/internal error: quad mesh: /);
   });
 
   it('has the paper cases as examples', () => {

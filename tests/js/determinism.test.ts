@@ -33,7 +33,7 @@ describe('determinism', () => {
     const [a, b] = [await outputs(), await outputs()];
     expect(a.length).toBe(5);
     for (let k = 0; k < a.length; ++k) expect(a[k] === b[k], `output ${k} differs`).toBe(true);
-  }, 120000);
+  }, 600_000);
 
   it.each(['disk', 'plate_with_hole', 'symmetric_holes', 'two_domains_shared_curve', 'rect_two_quarter_circles_sym'])(
     '%s: native and WebAssembly builds give the same singularities and blocks',
@@ -73,6 +73,6 @@ describe('determinism', () => {
         session.dispose();
       }
     },
-    120000,
+    600_000,
   );
 });

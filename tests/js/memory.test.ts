@@ -21,7 +21,7 @@ describe('memory', () => {
     for (let i = 0; i < 1000; ++i) quads = mesher.mesh(disk, options).report.quad.quads;
     expect(quads).toBeGreaterThan(50);
     expect(heapBytes()).toBe(warm);
-  }, 300000);
+  }, 600_000);
 
   it('frees the session after a failed run too', async () => {
     const mesher = await createMesher();
@@ -34,7 +34,7 @@ describe('memory', () => {
       expect(() => mesher.mesh(bad, { size: 0.15, backgroundSize: 0.1, field: { method: 'nope' as 'newton' } })).toThrow(/normalisation/);
     }
     expect(heapBytes()).toBe(warm);
-  }, 300000);
+  }, 600_000);
 });
 
 describe('run control', () => {

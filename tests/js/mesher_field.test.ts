@@ -11,7 +11,7 @@ const example = (name: string): unknown => JSON.parse(readFileSync(new URL(`../.
 let mesher: Mesher;
 beforeAll(async () => {
   mesher = await createMesher();
-});
+}, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
 /** The field stages only (the layout and quads are tested elsewhere). */
 function fieldOf(name: string, options: MeshOptions = {}): PipelineRun {

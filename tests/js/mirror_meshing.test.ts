@@ -70,7 +70,7 @@ function blocksPerSide(r: MeshResult, axis: Axis): [number, number] {
 let mesher: Mesher;
 beforeAll(async () => {
   mesher = await createMesher();
-});
+}, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
 describe('mirror-symmetric inputs (issue 4)', () => {
   it('the multi-hole plate is meshed on its quarter and its layout and quads are exact mirror images', () => {

@@ -37,5 +37,5 @@ console.log(JSON.stringify({ triangles: r.report.triangulation.triangles, blocks
     const out = JSON.parse(execFileSync(process.execPath, ['app.mjs'], { cwd: dir, encoding: 'utf8' })) as { triangles: number; blocks: number };
     expect(out.triangles).toBeGreaterThan(1000);
     expect(out.blocks).toBe(1);
-  }, 120000);
+  }, 600_000);
 });

@@ -121,7 +121,7 @@ function mesh(name: string, options: MeshOptions = {}): MeshResult {
 
 beforeAll(async () => {
   mesher = await createMesher();
-});
+}, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
 describe('quad mesh through the pipeline (issue 5)', () => {
   it('meshes the unit square with h = 0.1 as a 10 x 10 grid of squares', () => {
@@ -286,11 +286,11 @@ describe('files written by the CLI (issue 5, outputs)', () => {
     const r = spawnSync(
       process.execPath,
       [cli, 'mesh', `examples/${file}`, '--report', join(dir, 'r.json'), '--out', join(dir, 'm.msh'), '--out', join(dir, 'm.vtk'), '--out', join(dir, 'm.svg'), '--out', join(dir, 'm.json')],
-      { cwd: repo, encoding: 'utf8', timeout: 120000 },
+      { cwd: repo, encoding: 'utf8', timeout: 600_000 },
     );
     expect(r.status, r.stderr).toBe(0);
     report = JSON.parse(readFileSync(join(dir, 'r.json'), 'utf8'));
-  });
+  }, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
   it('re-reads the .msh: node and quad counts, connectivity, physical groups', () => {
     const m = readMsh(readFileSync(join(dir, 'm.msh'), 'utf8'));
@@ -336,7 +336,7 @@ describe('files written by the CLI (issue 5, outputs)', () => {
       ctx.skip();
     }
     const out = join(dir, 'gmsh_roundtrip.msh');
-    const r = spawnSync('gmsh', [join(dir, 'm.msh'), '-0', '-format', 'msh41', '-o', out], { encoding: 'utf8', timeout: 60000 });
+    const r = spawnSync('gmsh', [join(dir, 'm.msh'), '-0', '-format', 'msh41', '-o', out], { encoding: 'utf8', timeout: 600_000 });
     expect(r.status, r.stdout + r.stderr).toBe(0);
     expect(r.stdout + r.stderr).not.toMatch(/Error/);
     const back = readMsh(readFileSync(out, 'utf8'));

@@ -202,7 +202,7 @@ describe('pinched inputs mesh', () => {
   let mesher: Mesher;
   beforeAll(async () => {
     mesher = await createMesher();
-  });
+  }, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
   it('the figure-eight polyline: valid quads covering both squares', () => {
     const r = mesher.mesh(eight());

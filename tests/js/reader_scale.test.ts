@@ -157,7 +157,7 @@ describe('the mesh does not depend on the scale', () => {
   let mesher: Mesher;
   beforeAll(async () => {
     mesher = await createMesher();
-  });
+  }, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
   it('the plate at 1e-6 and 1e6 meshes to as many quads as at 1', () => {
     const quads = (s: number): number => {

@@ -267,7 +267,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         sides.push_back(blockSideVertices(layout, disc, b, s));
       if (!(signedArea2(disc.points, sides) > 0)) flat.push_back(b);
     }
-    if (flat.empty() || round == kThinBlockRounds) break;
+    if (flat.empty()) break;
     for (int b : flat) {
       const std::vector<Eigen::Vector2d> poly = blockPolygon(layout, layout.blocks[b]);
       double area = 0, perimeter = 0;
@@ -275,6 +275,15 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         area += 0.5 * (poly[j].x() * poly[i].y() - poly[i].x() * poly[j].y());
         perimeter += (poly[i] - poly[j]).norm();
       }
+      std::ostringstream m;
+      m << "quad mesh: block " << b << " (domain " << layout.blocks[b].domain << ")";
+      // Clockwise as given: a malformed layout (the caller's). Counter-clockwise but
+      // still flat once discretised after the rounds: the partition's thin block.
+      if (!(area > 0))
+        throw std::invalid_argument(m.str() + " has its corners clockwise or zero area; blocks must be counter-clockwise");
+      if (round == kThinBlockRounds)
+        throw std::runtime_error(m.str() + " is a thin strip whose discretised sides cross whatever their counts (width " +
+                                 std::to_string(perimeter > 0 ? 2 * area / perimeter : 0) + "): a layout defect");
       const double width = perimeter > 0 ? 2 * std::abs(area) / perimeter : 0;
       for (const BlockSide& side : layout.blocks[b].sides)
         for (int e : side.edges) {

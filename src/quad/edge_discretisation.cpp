@@ -1,11 +1,16 @@
 #include "quad/edge_discretisation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 namespace crossquad {
 namespace {
+
+/// A snap onto the exact curve may move a point by at most this share of its spacing.
+constexpr double kMaxSnapShare = 0.25;
+
 
 // n - 1 points strictly inside the polyline at arc lengths k L / n, k = 1..n-1.
 void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, std::vector<Eigen::Vector2d>& out) {
@@ -80,6 +85,22 @@ EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<
   }
 
   if (snapToCurves) {
+    // The spacing at each point: its shortest segment along the edges it is on. A
+    // point of a chord of the background's curve samples lies within the chord's
+    // sagitta of its curve (under 2% of a chord turning 20 degrees), so a snap that
+    // moves it by more than kMaxSnapShare of that spacing found another part of the
+    // curve (the far side of a tight bend or a thin neck, which the closest point of
+    // the whole curve can be): such a snap is refused and the point stays on the
+    // chord, where it cannot fold a quad.
+    std::vector<double> spacing(d.points.size(), std::numeric_limits<double>::infinity());
+    for (int e = 0; e < nEdges; ++e) {
+      const std::vector<int>& ids = d.edgeVertices[e];
+      for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
+        const double len = (d.points[ids[k + 1]] - d.points[ids[k]]).norm();
+        spacing[ids[k]] = std::min(spacing[ids[k]], len);
+        spacing[ids[k + 1]] = std::min(spacing[ids[k + 1]], len);
+      }
+    }
     std::vector<int> which, curveOfPoint;
     std::vector<Eigen::Vector2d> pts;
     for (std::size_t v = 0; v < d.points.size(); ++v) {
@@ -96,6 +117,10 @@ EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<
         if (!std::isfinite(pts[k].x()) || !std::isfinite(pts[k].y()))
           throw std::runtime_error("edge discretisation: snapToCurves returned a non-finite point on curve " +
                                    std::to_string(curveOfPoint[k]));
+        if ((pts[k] - d.points[which[k]]).norm() > kMaxSnapShare * spacing[which[k]]) {
+          ++d.refusedSnaps;
+          continue;
+        }
         d.points[which[k]] = pts[k];
       }
     }

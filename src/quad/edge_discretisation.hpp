@@ -30,6 +30,7 @@ struct EdgeDiscretisation {
   std::vector<int> nodeVertex;           ///< per layout node: its point, -1 if no meshed edge touches it
   std::vector<std::vector<int>> edgeVertices;  ///< per layout edge, from `from` to `to`: n_e + 1 points
   int snappedPoints = 0;                 ///< points handed to the hook (0 without a hook)
+  int refusedSnaps = 0;                  ///< snaps refused as too far (the point stays on its chord)
 };
 
 /// `segments` per layout edge (0 = not meshed). Throws std::runtime_error when the

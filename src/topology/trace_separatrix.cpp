@@ -17,12 +17,15 @@ const char* traceEndName(TraceEnd end) {
     case TraceEnd::Singularity: return "singularity";
     case TraceEnd::LengthBound: return "length-bound";
     case TraceEnd::StepBound: return "step-bound";
+    case TraceEnd::SelfReturn: return "self-return";
     case TraceEnd::Degenerate: return "degenerate";
   }
   return "?";
 }
 
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -161,6 +164,43 @@ struct Tracer {
     for (int v = 0; v < mesh.vertexCount(); ++v)
       if (mesh.isCornerVertex(v)) cornerVertices.push_back(v);
     if (opt.singularitySnapLocal > 0 || opt.cornerSnapLocal > 0) triSize = triangleSizes(mesh);
+  }
+
+  /// After the point just appended: adds the last turn to `netTurn`; once that is a
+  /// full turn, the first time the end is within the gap of the line's earlier part
+  /// (more than a quarter of its length back), the line is closed onto it: the end
+  /// point is replaced by its foot there. True when it was.
+  bool selfReturn(TracedSeparatrix& line, double& netTurn, int t) const {
+    auto& p = line.polyline;
+    const std::size_t n = p.size();
+    if (n < 3) return false;
+    const Eigen::Vector2d a = p[n - 2] - p[n - 3], b = p[n - 1] - p[n - 2];
+    if (a.squaredNorm() > 0 && b.squaredNorm() > 0) netTurn += std::atan2(cross2(a, b), a.dot(b));
+    if (std::abs(netTurn) < 2 * kPi) return false;
+    const double gap = opt.selfReturnGapLocal * (t >= 0 && !triSize.empty() ? triSize[t] : 1.0);
+    const Eigen::Vector2d x = p[n - 1];
+    double arc = 0, bestD = gap;
+    std::size_t bestK = n;
+    Eigen::Vector2d bestFoot = x;
+    for (std::size_t k = 0; k + 1 < n - 1; ++k) {
+      const double len = (p[k + 1] - p[k]).norm();
+      if (arc + len > 0.75 * line.length) break;  // the recent part of the line
+      arc += len;
+      if (!(len > 0)) continue;
+      const double s = std::clamp((x - p[k]).dot(p[k + 1] - p[k]) / (len * len), 0.0, 1.0);
+      const Eigen::Vector2d foot = p[k] + s * (p[k + 1] - p[k]);
+      const double d = (x - foot).norm();
+      if (d < bestD) {
+        bestD = d;
+        bestK = k;
+        bestFoot = foot;
+      }
+    }
+    if (bestK == n) return false;
+    line.length += (bestFoot - x).norm();
+    p.push_back(bestFoot);
+    line.segmentDomain.push_back(line.segmentDomain.back());
+    return true;
   }
 
   double singularitySnapIn(int t) const {
@@ -335,6 +375,7 @@ struct Tracer {
     bool leftSource = sourceSingularity < 0;
     const Eigen::Vector2d source = st.origin;
     int steps = 0;
+    double netTurn = 0;   // signed turn of the polyline so far (radians)
     int entryLocal = -1;  // local index of the edge the line entered t by
     while (true) {
       const Tri tri(mesh, field, t);
@@ -400,6 +441,11 @@ struct Tracer {
         if (moved) {
           line.polyline.push_back(x);
           line.segmentDomain.push_back(domain);
+          if (opt.selfReturnGapLocal > 0 && selfReturn(line, netTurn, t)) {
+            line.end = TraceEnd::SelfReturn;
+            line.steps = steps;
+            return line;
+          }
         }
         entryLocal = -1;
         if (!leftSource && (x - source).norm() > 2 * singularitySnapIn(t)) leftSource = true;
@@ -590,7 +636,6 @@ TracedSeparatrices traceAllSeparatrices(const TriangleMesh& mesh, const Eigen::M
   // not yet bent by the snap (about two snap radii, at least a tiny length).
   const double reachAbs = std::max(2 * options.singularitySnap, 1e-9);
   const std::vector<double> triSize = options.singularitySnapLocal > 0 ? triangleSizes(mesh) : std::vector<double>{};
-  constexpr double kPi = 3.14159265358979323846;
   for (int i = 0; i < n; ++i) {
     if (done[i]) continue;
     done[i] = true;

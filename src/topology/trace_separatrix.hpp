@@ -14,6 +14,10 @@
 //     point: it ends exactly at that singularity (and the caller marks the
 //     separatrix leaving that singularity back along this line as used);
 //   - on an interface in separate mode (joint mode goes on into the next domain);
+//   - back on itself (with selfReturnGapLocal > 0): once its tangent has turned by a
+//     full turn (it went round a hole, where field lines close or spiral), at the
+//     first point within that gap of its own earlier part; it ends ON that part, so
+//     the layout makes a T-junction there instead of a spiral;
 //   - past the length bound or the step bound: reported, never an endless loop.
 #pragma once
 
@@ -35,6 +39,7 @@ enum class TraceEnd {
   Singularity,  ///< entered a singular region or passed within the snap radius
   LengthBound,  ///< longer than maxLength
   StepBound,    ///< more than maxSteps integration steps
+  SelfReturn,   ///< came back onto its own earlier part after a full turn (ends on it)
   Degenerate,   ///< could not leave its start (no triangle in the start direction)
 };
 const char* traceEndName(TraceEnd end);
@@ -58,6 +63,9 @@ struct TraceOptions {
   /// aerofoil: 0.0007 to 0.12) a radius of one mean h would swallow whole gaps.
   double singularitySnapLocal = 0;
   double cornerSnapLocal = 0;
+  /// > 0: a line whose tangent has turned by a full turn ends on its own earlier part
+  /// once it passes within this many local edge lengths of it (TraceEnd::SelfReturn).
+  double selfReturnGapLocal = 0;
 };
 
 /// Joint mode: where a line passes from one domain into another.

@@ -118,9 +118,10 @@ describe('retried runs', () => {
   });
 
   it("a run that fails at every size throws the first attempt's error and lists the others", () => {
-    // Fuzz holes-s1-i5357 (a fold at one boundary point that no smoothing and no
-    // pattern of the block's ladder removes, at every background size).
-    const input = text('tests/data/unmeshable_holes-s1-i5357.json');
+    // Fuzz short_edges-s1-i4732: at every background size the blocks along a short
+    // curved edge balance it to a quarter of its target count, and the quad stage
+    // refuses chords that would cut across the curve.
+    const input = text('tests/data/unmeshable_short_edges-s1-i4732.json');
     let error: unknown;
     try {
       mesher.mesh(input);

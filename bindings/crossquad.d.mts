@@ -142,6 +142,35 @@ export interface CoreSingularities {
 
 export type LayoutNodeKind = 'boundary-corner' | 'singularity' | 'crossing' | 'boundary-end' | 'interface-crossing';
 
+/** What a layout defect is (LayoutDefectKind in src/layout/block_layout.hpp), by the step that found it. */
+export type LayoutDefectKind =
+  | 'separatrix-start'
+  | 'twin-separatrix'
+  | 'limit-cycle-cut'
+  | 'degenerate-separatrix'
+  | 'stopped-separatrix'
+  | 'dangling-end'
+  | 'sliver'
+  | 'repair-line'
+  | 'lens'
+  | 'singularity-without-lines'
+  | 'not-simply-connected'
+  | 'mixed-domains'
+  | 'cut-open-face'
+  | 'weak-corners'
+  | 'corners-taken-back'
+  | 'too-few-corners'
+  | 'short-side';
+
+export interface CoreLayoutDefect {
+  kind: LayoutDefectKind;
+  /** The same in words, with where and how much. */
+  what: string;
+  x: number;
+  y: number;
+  repaired: boolean;
+}
+
 export interface CoreLayoutNode {
   x: number;
   y: number;
@@ -178,7 +207,7 @@ export interface CoreLayout {
   separatrices: { startNode: number; endNode: number; endReason: string }[];
   separatrixPoints: Float64Array;
   separatrixPointOffsets: Uint32Array;
-  defects: { what: string; x: number; y: number; repaired: boolean }[];
+  defects: CoreLayoutDefect[];
   threeSided: number;
   smallestBlockSide: number;
   h: number;

@@ -255,6 +255,7 @@ val layoutObject(const crossquad::BlockLayout& layout, const crossquad::BlockLay
   val defects = val::array();
   for (const auto& d : layout.defects) {
     val e = val::object();
+    e.set("kind", std::string(crossquad::layoutDefectKindName(d.kind)));
     e.set("what", d.what);
     e.set("x", d.where.x());
     e.set("y", d.where.y());

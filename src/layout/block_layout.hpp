@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "layout/plane_geometry.hpp"
+
 namespace crossquad {
 
 enum class LayoutNodeKind {
@@ -33,20 +35,16 @@ struct LayoutEdge {
   std::vector<Eigen::Vector2d> polyline;  ///< from the `from` point to the `to` point, inclusive
   int curve = -1;       ///< input curve index when the edge runs along a boundary / interface curve, else -1
   int separatrix = -1;  ///< the separatrix it is part of, else -1
-  double length() const {
-    double s = 0;
-    for (std::size_t i = 1; i < polyline.size(); ++i) s += (polyline[i] - polyline[i - 1]).norm();
-    return s;
-  }
+  double length() const { return plane::polylineLength(polyline); }
   /// The total turn of the polyline's tangent, absolute turns summed (degrees).
   double tangentTurnDeg() const {
     double turn = 0;
     for (std::size_t i = 2; i < polyline.size(); ++i) {
       const Eigen::Vector2d a = polyline[i - 1] - polyline[i - 2], b = polyline[i] - polyline[i - 1];
       if (a.squaredNorm() == 0 || b.squaredNorm() == 0) continue;
-      turn += std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+      turn += std::abs(plane::turnAngle(a, b));
     }
-    return turn * 180.0 / 3.14159265358979323846;
+    return plane::degrees(turn);
   }
 };
 
@@ -75,8 +73,59 @@ struct Separatrix {
   std::string endReason;  ///< "boundary", "singularity", "corner", "interface", "length-bound", ...
 };
 
+/// What kind of problem a LayoutDefect is, by the step of the layout stage that
+/// found it (in pipeline order). `what` says the same in words, with the numbers.
+enum class LayoutDefectKind {
+  // Separatrices, before the graph (build_block_layout, prepare_separatrices):
+  SeparatrixStart,       ///< a singularity or concave corner with other exits than its valence (traced with those found)
+  TwinSeparatrix,        ///< a separatrix traced from both of its singularities: the later one dropped
+  LimitCycleCut,         ///< a line stopped by the length or step bound, cut where it first crosses a line
+  DegenerateSeparatrix,  ///< a traced line of fewer than two points: dropped
+  StoppedSeparatrix,     ///< a line stopped by a bound that crosses nothing: a free end (unrepaired)
+  // Clean-up of the graph (layout_graph_cleanup):
+  DanglingEnd,  ///< a separatrix piece ending at no junction: removed back to its last one
+  Sliver,       ///< a face thinner than sliverWidth (or a tiny triangle): a separatrix edge removed
+  // Repairs (layout_graph_repairs):
+  RepairLine,  ///< a field line added (a curve no line reaches, a bridge, 5+ corners, a winding side)
+  Lens,        ///< a face of 2 corners between two lines: the longer separatrix edge removed
+  // Faces to blocks (layout_graph_blocks):
+  SingularityWithoutLines,  ///< a singularity whose lines all merged away: its face is meshed without it
+  NotSimplyConnected,       ///< a face round a hole no line reaches: refused (unrepaired)
+  MixedDomains,             ///< a face spanning several domains: refused (unrepaired)
+  CutOpenFace,              ///< a face a line runs into and back: meshed cut open along that line
+  WeakCorners,              ///< corners taken back as kinks or T-junctions (steps of a curve, weak or close corners)
+  CornersTakenBack,         ///< a face of more than 6 corners: the flattest taken back, meshed as a hexagon
+  TooFewCorners,            ///< a face of fewer than 2 corners: refused (unrepaired)
+  ShortSide,                ///< a block side shorter than half the local size (unrepaired)
+};
+
+/// The kind's name as the bindings and the report give it ("sliver", "repair-line", ...).
+inline const char* layoutDefectKindName(LayoutDefectKind kind) {
+  switch (kind) {
+    case LayoutDefectKind::SeparatrixStart: return "separatrix-start";
+    case LayoutDefectKind::TwinSeparatrix: return "twin-separatrix";
+    case LayoutDefectKind::LimitCycleCut: return "limit-cycle-cut";
+    case LayoutDefectKind::DegenerateSeparatrix: return "degenerate-separatrix";
+    case LayoutDefectKind::StoppedSeparatrix: return "stopped-separatrix";
+    case LayoutDefectKind::DanglingEnd: return "dangling-end";
+    case LayoutDefectKind::Sliver: return "sliver";
+    case LayoutDefectKind::RepairLine: return "repair-line";
+    case LayoutDefectKind::Lens: return "lens";
+    case LayoutDefectKind::SingularityWithoutLines: return "singularity-without-lines";
+    case LayoutDefectKind::NotSimplyConnected: return "not-simply-connected";
+    case LayoutDefectKind::MixedDomains: return "mixed-domains";
+    case LayoutDefectKind::CutOpenFace: return "cut-open-face";
+    case LayoutDefectKind::WeakCorners: return "weak-corners";
+    case LayoutDefectKind::CornersTakenBack: return "corners-taken-back";
+    case LayoutDefectKind::TooFewCorners: return "too-few-corners";
+    case LayoutDefectKind::ShortSide: return "short-side";
+  }
+  return "unknown";
+}
+
 /// Something the partition found wrong and what it did about it (never silent).
 struct LayoutDefect {
+  LayoutDefectKind kind;  ///< what it is, for grouping (the message varies with the numbers)
   std::string what;       ///< e.g. "face with 5 corners"
   Eigen::Vector2d where;  ///< a point near the defect
   bool repaired = false;

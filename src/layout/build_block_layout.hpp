@@ -2,7 +2,8 @@
 // starts (eq. 11 and concave corners), tracing (3.2), the planar graph of boundary
 // curves, interfaces and separatrices with all their crossings, its faces as blocks,
 // and the clean-up that numerics make necessary. Every tolerance is relative to h,
-// the mean edge length of the background triangulation, and explained below.
+// the mean edge length of the background triangulation, and explained below (the
+// options) or in layout_tolerances.hpp (the fixed ones inside the steps).
 #pragma once
 
 #include <string>

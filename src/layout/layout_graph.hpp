@@ -2,6 +2,16 @@
 // (boundary / interface chains and separatrix pieces), the crossings between
 // separatrices, and the clean-up and face walk that turn it into a BlockLayout.
 // Used by buildBlockLayout; separately testable on hand-made polylines.
+//
+// Its methods are implemented by step, one file each:
+//   layout_graph.cpp               finish(): the steps below in order
+//   layout_graph_construction.cpp  nodes, edges, crossings between lines, lines split into edges
+//   layout_graph_cleanup.cpp       contraction of short edges, dangling ends, slivers
+//   layout_graph_faces.cpp         directions at nodes, the face walk
+//   layout_graph_corners.cpp       which nodes of a face are block corners
+//   layout_graph_repairs.cpp       repairs that add field lines (and remove lenses)
+//   layout_graph_blocks.cpp        the final faces as blocks
+// Tolerances: layout_tolerances.hpp.
 #pragma once
 
 #include <functional>
@@ -77,8 +87,8 @@ class LayoutGraph {
   void addLine(const Line& line);
 
   /// Clean-up (contract short edges, prune dangling separatrix pieces, remove
-  /// separatrix edges of sliver faces), then faces, corners and blocks. Problems are
-  /// appended to `defects`.
+  /// separatrix edges of sliver faces), the repairs that add field lines (with
+  /// setStreamline), then faces, corners and blocks. Problems are appended to `defects`.
   BlockLayout finish(const FaceOptions& options, std::vector<LayoutDefect>& defects);
   /// The index in the finished layout of a node given to addNode (-1 if gone).
   int finalNode(int n) const;
@@ -122,18 +132,73 @@ class LayoutGraph {
     int node = -1;                  ///< an existing node, or ...
     int edge = -1, edgeIndex = -1;  ///< ... the polyline point edgeIndex of edge
   };
+  /// The repairs that add lines, in the order they are tried on the faces of a round
+  /// (layout_graph_repairs.cpp).
+  enum class RepairPass { Hole, Bridge, ReflexCorner, Lens, WindingSide };
+  /// What one face offers a repair line: seeds, the edges the line must not end on,
+  /// and the defect's message.
+  struct RepairAttempt {
+    std::vector<Seed> seeds;
+    std::set<int> reject;
+    std::string what;
+  };
+  /// Kept over the rounds of repairs.
+  struct RepairState {
+    std::set<std::pair<int, int>> hopeless;  ///< faces no seed repairs: (first half, size)
+    std::set<int> cornerUsed;                ///< nodes (find()) that already got a corner line
+    std::set<int> cornerLineSeps;            ///< separatrix ids of the corner lines
+  };
 
+  // Construction (layout_graph_construction.cpp).
   int find(int n) const;
   double size(int n) const;
   double sizeAt(const Eigen::Vector2d& p) const { return localSize_ ? localSize_(p) : h_; }
+
+  // Clean-up (layout_graph_cleanup.cpp): contract, prune, slivers, in that order.
+  void cleanUp(std::vector<LayoutDefect>& defects);
   void contract(double nodeMerge);
+  void contractShortEdges(double nodeMerge);
+  void dropTinyLoops(double nodeMerge);
+  void dropDoubledEdges(double nodeMerge);
   void pruneDangling(std::vector<LayoutDefect>& defects);
+  void removeSlivers(std::vector<LayoutDefect>& defects);
+  /// The separatrix edge to remove from the first sliver among `fs` (-1: none), and
+  /// where that sliver is.
+  int sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where) const;
+
+  // The face walk (layout_graph_faces.cpp).
   std::vector<Face> faces() const;
+  /// The half-edge cycles of the faces, walked with the edges at each node sorted by angle.
+  std::vector<std::vector<int>> faceCycles() const;
+  Face measureFace(std::vector<int> half) const;
   Eigen::Vector2d halfDirection(int half) const;
   int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
+  /// The local size along the face, weighted by edge length (h for an empty face).
+  double meanSizeAlong(const Face& f) const;
+  /// Arc length of the face's half-edges k0, k0 + 1, ... up to k1 (excluded), cyclically.
+  double runLength(const Face& f, std::size_t k0, std::size_t k1) const;
+
+  // Face corners (layout_graph_corners.cpp).
   /// `lastResort`: the face is final (no repair line will be tried on it), so a
   /// step of two lines in one side may be taken as kinks too (see the .cpp).
   Corners faceCorners(const Face& f, bool lastResort = false) const;
+  Corners measureCorners(const Face& f) const;
+  void takeBackCurveSteps(const Face& f, bool lastResort, Corners& c) const;
+  void takeBackWeakCorners(Corners& c) const;
+  void takeBackShortFifthSide(const Face& f, Corners& c) const;
+  void takeBackCornerClusters(const Face& f, Corners& c) const;
+
+  // Repairs that add field lines (layout_graph_repairs.cpp).
+  void addRepairLines(std::vector<LayoutDefect>& defects);
+  /// One repair on the faces as they are: true when the graph changed.
+  bool repairOneFace(RepairState& state, std::vector<LayoutDefect>& defects);
+  /// The seeds a pass offers face `f` (false: the pass does not apply to it).
+  bool holeRepair(const Face& f, RepairAttempt& a) const;
+  bool bridgeRepair(const Face& f, RepairAttempt& a) const;
+  bool reflexCornerRepair(const Face& f, const RepairState& state, RepairAttempt& a) const;
+  bool windingSideRepair(const Face& f, RepairAttempt& a) const;
+  /// A lens face loses its longer separatrix edge: true when it did.
+  bool removeLens(const Face& f, std::vector<LayoutDefect>& defects);
   /// Seeds in the middle of the first side of `f` (between two corners) that turns by
   /// more than kMaxSideTurn, normals into the face; that side's edges go to `reject`.
   std::vector<Seed> windingSideSeeds(const Face& f, std::set<int>& reject) const;
@@ -146,10 +211,23 @@ class LayoutGraph {
   /// Traces from the best seed and inserts the line up to where it meets the graph;
   /// false when no seed gives a line that meets an edge outside `reject`.
   bool repairWith(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject,
-                  const std::string& what, std::vector<LayoutDefect>& defects, bool preferFar,
-                  const std::vector<Eigen::Vector2d>& farFrom);
+                  const std::string& what, std::vector<LayoutDefect>& defects);
+  /// The seed whose line meets the graph first (-1: none), that line and its hit.
+  int bestRepairSeed(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject, Hit& best,
+                     std::vector<Eigen::Vector2d>& bestLine) const;
 
-  void removeSlivers(std::vector<LayoutDefect>& defects);
+  // Faces to blocks (layout_graph_blocks.cpp).
+  BlockLayout extractBlocks(std::vector<LayoutDefect>& defects);
+  /// The live nodes and edges into `layout` (finalIndex_): per graph edge, its index there.
+  std::vector<int> exportGraph(BlockLayout& layout);
+  void reportLoneSingularities(std::vector<LayoutDefect>& defects) const;
+  /// Per face: refused because it is the smallest face round a hole of its domain.
+  std::vector<bool> refuseFacesAroundHoles(const std::vector<Face>& fs, std::vector<LayoutDefect>& defects) const;
+  /// The corners of a face of more than kMaxBlockCorners less its flattest ones.
+  std::vector<std::size_t> capCorners(const Face& f, const Corners& c, std::vector<LayoutDefect>& defects) const;
+  Block assembleBlock(const Face& f, const std::vector<std::size_t>& at, const std::vector<int>& edgeIndex) const;
+  void reportShortSide(const Face& f, const Block& b, const std::vector<std::size_t>& at, const BlockLayout& layout,
+                       std::vector<LayoutDefect>& defects) const;
 
   double h_;
   LocalSize localSize_;

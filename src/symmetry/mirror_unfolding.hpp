@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "layout/plane_geometry.hpp"
 #include "mesh/triangle_mesh.hpp"
 
 namespace crossquad {
@@ -39,10 +40,7 @@ struct MirrorAxis {
   }
   Eigen::Vector2d reflectDirection(const Eigen::Vector2d& d) const { return 2 * d.dot(direction) * direction - d; }
   /// Signed distance of p from the axis (positive on the left of `direction`).
-  double offset(const Eigen::Vector2d& p) const {
-    const Eigen::Vector2d r = p - point;
-    return direction.x() * r.y() - direction.y() * r.x();
-  }
+  double offset(const Eigen::Vector2d& p) const { return plane::cross2(direction, p - point); }
   /// The foot of p on the axis.
   Eigen::Vector2d project(const Eigen::Vector2d& p) const { return point + (p - point).dot(direction) * direction; }
   /// The representation vector (cos 4t, sin 4t) of the reflected cross: a direction

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "layout/plane_geometry.hpp"
+
 namespace crossquad {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<Eigen::Vector2d> reflected(const std::vector<Eigen::Vector2d>& pts, const MirrorAxis& axis) {
   std::vector<Eigen::Vector2d> out;
@@ -234,7 +234,7 @@ BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, cons
   }
 
   // Blocks: merged with their image across a right-angled axis side, else both kept.
-  const double sinTol = std::sin(o.rightAngleToleranceDeg * kPi / 180);
+  const double sinTol = std::sin(plane::radians(o.rightAngleToleranceDeg));
   std::vector<bool> deadEdge(r.edges.size(), false);
   auto imageBlock = [&](const Block& b) {
     const std::size_t n = b.corners.size();

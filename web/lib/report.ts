@@ -68,6 +68,11 @@ export interface LayoutReport {
   defects: number;
   unrepairedDefects: number;
   smallestBlockSideOverH: number;
+  /**
+   * Added: the defects counted per kind (the core's LayoutDefectKind: 'sliver',
+   * 'repair-line', 'weak-corners', ...), repaired or not; kinds that did not occur are absent.
+   */
+  defectsByKind: Record<string, number>;
 }
 
 export interface QuadReport {

@@ -31,17 +31,21 @@ function warningsOf(run: PipelineRun): string[] {
         `boundary loop ${loop.loop} of domain "${geometry.domains[loop.domain]?.id}" is under-resolved: the field winds ` +
           `${loop.discreteWinding} times along it, the geometry says ${loop.geometricWinding}; use a smaller --background-size`,
       );
-  // One line per kind of defect (a layout may repair dozens of slivers): the count
-  // and the first location; the full list is in the .json output.
-  const byKind = new Map<string, { count: number; x: number; y: number }>();
+  // One line per kind of defect, repaired or not (a layout may repair dozens of
+  // slivers): the count, the first one's location and message; the full list is in
+  // the .json output.
+  const byKind = new Map<string, { count: number; what: string; x: number; y: number }>();
   for (const d of layout?.defects ?? []) {
-    const kind = `${d.what.replace(/\(?-?\d[\d.e+-]*,\s*-?\d[\d.e+-]*\)?/g, '').replace(/\s+/g, ' ').trim()}${d.repaired ? ' (repaired)' : ''}`;
+    const kind = `${d.kind}${d.repaired ? ' (repaired)' : ''}`;
     const entry = byKind.get(kind);
     if (entry) entry.count++;
-    else byKind.set(kind, { count: 1, x: d.x, y: d.y });
+    else byKind.set(kind, { count: 1, what: d.what, x: d.x, y: d.y });
   }
   for (const [kind, e] of byKind)
-    warnings.push(`layout: ${e.count > 1 ? `${e.count} x ` : ''}${kind}, ${e.count > 1 ? 'first ' : ''}near (${e.x.toPrecision(4)}, ${e.y.toPrecision(4)})`);
+    warnings.push(
+      `layout: ${e.count > 1 ? `${e.count} x ` : ''}${kind}, ${e.count > 1 ? 'first ' : ''}near ` +
+        `(${e.x.toPrecision(4)}, ${e.y.toPrecision(4)}): ${e.what}`,
+    );
   for (const w of quads?.warnings ?? []) warnings.push(`quads: ${w}`);
   return warnings;
 }
@@ -112,6 +116,7 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
       defects: layout.defects.length,
       unrepairedDefects: layout.defects.filter((d) => !d.repaired).length,
       smallestBlockSideOverH: layout.smallestBlockSide / layout.h,
+      defectsByKind: defectCounts(layout.defects),
     };
   if (quads) {
     const q = quads.quality;
@@ -147,4 +152,11 @@ function patternUses(grids: readonly { pattern: string; patternIrregular: number
     u.irregular += g.patternIrregular;
   }
   return uses;
+}
+
+/** How many defects of each kind the layout has, keyed by kind name. */
+function defectCounts(defects: readonly { kind: string }[]): Record<string, number> {
+  const counts: Record<string, number> = {};
+  for (const d of defects) counts[d.kind] = (counts[d.kind] ?? 0) + 1;
+  return counts;
 }

@@ -1,0 +1,121 @@
+// LayoutGraph, faces: the direction of each half-edge at its origin, the faces as
+// the cycles of half-edges that turn most clockwise at every node (the face on the
+// left of each), and their measures.
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "layout/layout_graph.hpp"
+#include "layout/layout_tolerances.hpp"
+#include "layout/plane_geometry.hpp"
+
+namespace crossquad {
+
+Eigen::Vector2d LayoutGraph::halfDirection(int half) const {
+  const double reach = opt_.tangentReach * size(halfOrigin(half));
+  const Edge& e = edges_[half / 2];
+  const bool forward = half % 2 == 0;
+  const std::size_t n = e.pts.size();
+  auto at = [&](std::size_t i) -> const Eigen::Vector2d& { return forward ? e.pts[i] : e.pts[n - 1 - i]; };
+  const double r = std::min(reach, layout_tol::kTangentReachMaxFraction * plane::polylineLength(e.pts));
+  const Eigen::Vector2d o = at(0);
+  double s = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double len = (at(i) - at(i - 1)).norm();
+    if (s + len >= r && len > 0) {
+      const Eigen::Vector2d p = at(i - 1) + (r - s) / len * (at(i) - at(i - 1));
+      const Eigen::Vector2d d = p - o;
+      if (d.norm() > 0) return d.normalized();
+    }
+    s += len;
+  }
+  const Eigen::Vector2d d = at(n - 1) - o;
+  return d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0);
+}
+
+std::vector<LayoutGraph::Face> LayoutGraph::faces() const {
+  std::vector<Face> result;
+  for (std::vector<int>& cycle : faceCycles()) result.push_back(measureFace(std::move(cycle)));
+  return result;
+}
+
+std::vector<std::vector<int>> LayoutGraph::faceCycles() const {
+  const int H = static_cast<int>(edges_.size()) * 2;
+  // The half-edges leaving each node, sorted by angle.
+  std::vector<std::vector<std::pair<double, int>>> out(nodes_.size());
+  std::vector<Eigen::Vector2d> dir(H);
+  for (int hh = 0; hh < H; ++hh) {
+    if (!edges_[hh / 2].alive) continue;
+    dir[hh] = halfDirection(hh);
+    const int origin = hh % 2 == 0 ? edges_[hh / 2].from : edges_[hh / 2].to;
+    out[origin].push_back({std::atan2(dir[hh].y(), dir[hh].x()), hh});
+  }
+  std::vector<int> pos(H, -1);
+  for (auto& list : out) {
+    std::sort(list.begin(), list.end());
+    for (std::size_t i = 0; i < list.size(); ++i) pos[list[i].second] = static_cast<int>(i);
+  }
+  auto head = [&](int hh) { return hh % 2 == 0 ? edges_[hh / 2].to : edges_[hh / 2].from; };
+  // After arriving at a node, leave by the half-edge next clockwise from the way back.
+  auto next = [&](int hh) {
+    const int v = head(hh), twin = hh ^ 1;
+    const auto& list = out[v];
+    const int p = pos[twin];
+    return list[(p + static_cast<int>(list.size()) - 1) % list.size()].second;
+  };
+  std::vector<bool> seen(H, false);
+  std::vector<std::vector<int>> cycles;
+  for (int start = 0; start < H; ++start) {
+    if (!edges_[start / 2].alive || seen[start]) continue;
+    std::vector<int> half;
+    int hh = start;
+    for (int guard = 0; guard <= H && !seen[hh]; ++guard) {
+      seen[hh] = true;
+      half.push_back(hh);
+      hh = next(hh);
+    }
+    cycles.push_back(std::move(half));
+  }
+  return cycles;
+}
+
+LayoutGraph::Face LayoutGraph::measureFace(std::vector<int> half) const {
+  Face f;
+  f.half = std::move(half);
+  std::set<int> doms;
+  std::set<int> used;
+  for (int x : f.half) {
+    const Edge& e = edges_[x / 2];
+    const int dom = x % 2 == 0 ? e.left : e.right;
+    doms.insert(dom);
+    if (!used.insert(x / 2).second) f.usesBothSides = true;
+    const std::size_t n = e.pts.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) f.polygon.push_back(x % 2 == 0 ? e.pts[i] : e.pts[n - 1 - i]);
+    f.perimeter += plane::polylineLength(e.pts);
+  }
+  f.area = plane::signedArea(f.polygon);
+  f.exterior = doms.count(-1) > 0;
+  f.mixedDomains = doms.size() > 1;
+  f.domain = *doms.rbegin();
+  return f;
+}
+
+double LayoutGraph::meanSizeAlong(const Face& f) const {
+  double weighted = 0, perimeter = 0;
+  for (int hh : f.half) {
+    const Edge& e = edges_[hh / 2];
+    const double l = plane::polylineLength(e.pts);
+    weighted += l * 0.5 * (size(e.from) + size(e.to));
+    perimeter += l;
+  }
+  return perimeter > 0 ? weighted / perimeter : h_;
+}
+
+double LayoutGraph::runLength(const Face& f, std::size_t k0, std::size_t k1) const {
+  const std::size_t m = f.half.size();
+  double len = 0;
+  for (std::size_t k = k0; k != k1; k = (k + 1) % m) len += plane::polylineLength(edges_[f.half[k] / 2].pts);
+  return len;
+}
+
+}  // namespace crossquad

@@ -94,7 +94,7 @@ enum class LayoutDefectKind {
   MixedDomains,             ///< a face spanning several domains: refused (unrepaired)
   CutOpenFace,              ///< a face a line runs into and back: meshed cut open along that line
   WeakCorners,              ///< corners taken back as kinks or T-junctions (steps of a curve, weak or close corners)
-  CornersTakenBack,         ///< a face of more than 6 corners: the flattest taken back, meshed as a hexagon
+  CornersTakenBack,         ///< a face of more than 6 corners (the flattest taken back) or with a reflex corner (taken back)
   TooFewCorners,            ///< a face of fewer than 2 corners: refused (unrepaired)
   ShortSide,                ///< a block side shorter than half the local size (unrepaired)
 };

@@ -68,6 +68,7 @@ TraceOptions separatrixTraceOptions(const LayoutOptions& options, double h) {
   trace.cornerSnap = options.cornerSnap * h;
   trace.singularitySnapLocal = options.singularitySnap;
   trace.cornerSnapLocal = options.cornerSnap;
+  trace.selfReturnGapLocal = options.selfReturnGap;
   return trace;
 }
 
@@ -76,6 +77,7 @@ TraceOptions separatrixTraceOptions(const LayoutOptions& options, double h) {
 TraceOptions repairTraceOptions(const TraceOptions& trace, const TriangleMesh& mesh) {
   TraceOptions repairTrace = trace;
   repairTrace.joint = false;
+  repairTrace.selfReturnGapLocal = 0;  // repair lines end where they first meet the graph
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   for (int v = 0; v < mesh.vertexCount(); ++v) {
     lo = lo.cwiseMin(mesh.point(v));
@@ -145,6 +147,9 @@ std::vector<LayoutGraph::Line> separatrixLines(const BlockLayoutDetails& details
     const Eigen::Vector2d endPoint = tl.polyline.back();
     switch (tl.end) {
       case TraceEnd::Singularity: line.endNode = singularityNode[tl.endSingularity]; break;
+      case TraceEnd::SelfReturn:  // ends on its own earlier part: a T-junction there
+        line.endNode = graph.addNode(endPoint, LayoutNodeKind::Crossing, 4, -1);
+        break;
       case TraceEnd::Corner: line.endNode = vertexNodes.at(tl.endVertex, LayoutNodeKind::BoundaryCorner); break;
       case TraceEnd::Boundary:
       case TraceEnd::Interface:

@@ -32,6 +32,13 @@ struct LayoutOptions {
   /// A line meeting the boundary within this of a corner ends at the corner (in h):
   /// a block side shorter than h/2 next to the corner would be a sliver.
   double cornerSnap = 0.5;
+  /// A separatrix whose tangent has turned a full turn (round a hole, where field
+  /// lines close or spiral) ends on its own earlier part once it passes within this
+  /// of it (in local h): a T-junction there instead of a spiral whose bands are
+  /// blocks a fraction of h wide winding round the hole (the glyphs 6, 9, a, e).
+  /// 3 local h: the pitch of the spirals the converged field gives on those glyphs;
+  /// the connecting piece is a block side like any short one. 0 disables it.
+  double selfReturnGap = 3.0;
   /// Graph edges shorter than this are contracted (in h): two crossings, a crossing
   /// and a line end, or two line ends on the boundary closer than h/2 become one node,
   /// which is what merges nearly coincident lines and keeps every block side >= h/2.

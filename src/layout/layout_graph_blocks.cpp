@@ -136,10 +136,25 @@ std::vector<std::size_t> LayoutGraph::capCorners(const Face& f, const Corners& c
   // (|angle - 180| smallest; they become kinks of a side, as a T-junction does) until
   // kMaxBlockCorners are left: a hexagon's centre of valence 6 is the worst vertex a
   // pattern adds, and the taken-back corners keep two quads each.
-  std::vector<std::size_t> at = c.at;
-  if (at.size() <= layout_tol::kMaxBlockCorners) return at;
   const double pi = plane::kPi;
-  std::vector<std::size_t> byTurn = at;
+  std::vector<std::size_t> at;
+  // A reflex corner (a concave corner no line left) cannot be a block corner: the one
+  // quad there would take its whole angle, an inverted quad whatever the smoothing
+  // does. Given back as a kink of a side, it gets two quads of half its angle each.
+  std::vector<std::size_t> reflex;
+  for (std::size_t k : c.at) (c.angle[k] >= pi + opt_.cornerAngle ? reflex : at).push_back(k);
+  if (!reflex.empty()) {
+    std::ostringstream what;
+    what << "had " << reflex.size() << " reflex corner(s) (";
+    for (std::size_t i = 0; i < reflex.size(); ++i) what << (i ? ", " : "") << std::lround(plane::degrees(c.angle[reflex[i]])) << " degrees";
+    what << "): taken back as kinks of a side, two quads each";
+    const Eigen::Vector2d where = f.polygon.front();
+    defects.push_back({LayoutDefectKind::CornersTakenBack,
+                       "face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " " + what.str(), where,
+                       true});
+  }
+  if (at.size() <= layout_tol::kMaxBlockCorners) return at;
+  std::vector<std::size_t> byTurn = at;  // reflex ones are gone already
   std::sort(byTurn.begin(), byTurn.end(),
             [&](std::size_t x, std::size_t y) { return std::abs(c.angle[x] - pi) < std::abs(c.angle[y] - pi); });
   byTurn.resize(at.size() - layout_tol::kMaxBlockCorners);

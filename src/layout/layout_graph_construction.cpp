@@ -150,7 +150,14 @@ void LayoutGraph::addLineCrossings(std::vector<Line>& lines) {
         const double tc = std::clamp(t, 0.0, 1.0), uc = std::clamp(u, 0.0, 1.0);
         const Eigen::Vector2d x = a0 + tc * (a1 - a0);
         int nodeA = -1, nodeB = -1;
-        const bool endA = lineEnd(LA, x, same, nodeA), endB = lineEnd(LB, x, same, nodeB);
+        bool endA = lineEnd(LA, x, same, nodeA), endB = lineEnd(LB, x, same, nodeB);
+        if (A.line == B.line) {
+          // A line that came back onto its own earlier part (TraceEnd::SelfReturn):
+          // the point is an end only on the line's first or last segment.
+          const int last = static_cast<int>(LA.points.size()) - 2;
+          endA = endA && (A.index == 0 || A.index == last);
+          endB = endB && (B.index == 0 || B.index == last);
+        }
         if (endA && endB) {
           // Lines from or to the same point: nothing, or the same point twice (merged
           // by the contraction, being 0 apart).

@@ -59,7 +59,9 @@ TEST(LayoutDefectKinds, EveryKindHasADistinctName) {
 TEST(LayoutDefectKinds, KindsMatchMessagesOnRealMeshes) {
   const std::map<std::string, std::vector<LayoutDefectKind>> expected = {
       {"symmetric_holes", {LayoutDefectKind::Sliver, LayoutDefectKind::WeakCorners}},
-      {"gear12", {LayoutDefectKind::LimitCycleCut}},
+      // gear12's lines round the rim end on themselves after a full turn (TraceEnd::
+      // SelfReturn) before any length bound, so no limit-cycle cut is left there.
+      {"gear12", {LayoutDefectKind::Sliver}},
       {"short_edges-s1-i7", {LayoutDefectKind::WeakCorners, LayoutDefectKind::Sliver}},
       {"arcs_splines-s1-i12", {LayoutDefectKind::RepairLine, LayoutDefectKind::Lens}},
       {"aerofoil_3element",

@@ -100,3 +100,27 @@ TEST(LayoutRealMeshes, Aerofoil3ElementLayoutIsCompleteButAFoldIsRefused) {
 
 }  // namespace
 }  // namespace crossquad
+
+namespace crossquad {
+namespace {
+
+// gear12's separatrices from the concave tooth corners wind round the rim (the field
+// lines there close or spiral): each ends on its own earlier part after a full turn,
+// a T-junction, instead of running to the length bound and being cut there.
+TEST(LayoutRealMeshes, Gear12LinesRoundTheRimEndOnThemselves) {
+  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/gear12.cqmesh"));
+  p.solveField();
+  p.findSingularities();
+  const BlockLayout& l = p.buildLayout();
+  int selfReturn = 0, bounded = 0;
+  for (const Separatrix& s : l.separatrices) {
+    selfReturn += s.endReason.rfind("self-return", 0) == 0;
+    bounded += s.endReason.rfind("length-bound", 0) == 0 || s.endReason.rfind("step-bound", 0) == 0;
+  }
+  EXPECT_GT(selfReturn, 0);
+  EXPECT_EQ(bounded, 0);
+  for (const LayoutDefect& d : l.defects) EXPECT_TRUE(d.repaired) << d.what;
+}
+
+}  // namespace
+}  // namespace crossquad

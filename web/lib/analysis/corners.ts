@@ -20,9 +20,17 @@ interface DirectedPiece {
   startPoint: Vec2;
 }
 
+/**
+ * The smooth pieces of a loop in running order, or in the opposite order when
+ * `reverseLoop` (the curves taken last to first, each run the other way). The order is
+ * reversed once, here: reversing the finished list as well (as an earlier version did)
+ * put every piece back in its forward place with flipped tangents, and a clockwise
+ * L-shape got five concave corners instead of one.
+ */
 function directedPieces(geometry: Geometry, loop: Loop, reverseLoop: boolean): DirectedPiece[] {
   const pieces: DirectedPiece[] = [];
-  for (const use of loop.curves) {
+  const uses = reverseLoop ? [...loop.curves].reverse() : loop.curves;
+  for (const use of uses) {
     const curve = geometry.curves[use.curve]!;
     const reversed = use.reversed !== reverseLoop;
     const ordered = reversed ? [...curve.pieces].reverse() : curve.pieces;
@@ -33,7 +41,6 @@ function directedPieces(geometry: Geometry, loop: Loop, reverseLoop: boolean): D
       pieces.push({ startTangent: flip(a.tangent), endTangent: flip(b.tangent), startPoint: a.point });
     }
   }
-  if (reverseLoop) pieces.reverse();
   return pieces;
 }
 

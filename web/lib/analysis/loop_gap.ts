@@ -3,6 +3,17 @@
 // exact curves. The layout merges separatrices closer than about half a background
 // edge, so a gap narrower than the background size loses the lines inside it: the
 // default background size is kept below it (mesher.ts).
+//
+// Loops of a domain may share a vertex (a pinch, web/lib/geometry/pinch.ts: a hole
+// whose apex touches the outer boundary). There the distance between the loops goes
+// to zero by construction, like the two sides of a corner: that is no narrow gap, and
+// counting it would drop the default background size to its floor (diagonal / 400)
+// and make such inputs slow. Pairs of points that both lie near a vertex the two loops
+// share are left out (pinchRadius); what is measured is the gap between the loops
+// away from the pinch. The two sides of a pinch wedge of angle theta are
+// pinchRadius * sin(theta) apart where they leave that neighbourhood: with the default
+// radius of 2 * reach, a wedge of 30 degrees or more is no gap, a narrower one is a gap
+// of about 2 * reach * sin(theta) (a sliver does need a finer background), never zero.
 import type { Geometry, Vec2 } from '../geometry/types.js';
 import { evaluateAt } from '../triangulation/sample_curves.js';
 
@@ -31,15 +42,43 @@ function pointSegment(p: Vec2, a: Vec2, b: Vec2): { d: number; q: Vec2 } {
   return { d: Math.hypot(p[0] - q[0], p[1] - q[1]), q };
 }
 
+/** The geometry vertices two loops both pass through (pinches), per pair of loops "i,j" (i < j). */
+function sharedVertices(geometry: Geometry, loops: Geometry['domains'][number]['loops']): Map<string, Vec2[]> {
+  const sets = loops.map((loop) => {
+    const vs = new Set<number>();
+    for (const lc of loop.curves) {
+      const c = geometry.curves[lc.curve]!;
+      vs.add(c.startVertex);
+      vs.add(c.endVertex);
+    }
+    return vs;
+  });
+  const out = new Map<string, Vec2[]>();
+  for (let i = 0; i < sets.length; ++i)
+    for (let j = i + 1; j < sets.length; ++j) {
+      const shared = [...sets[i]!].filter((v) => sets[j]!.has(v)).map((v) => geometry.vertices[v]!.point);
+      if (shared.length > 0) out.set(`${i},${j}`, shared);
+    }
+  return out;
+}
+
 /**
  * The narrowest loop-to-loop gap narrower than `reach`, or undefined. Curves are
  * sampled at `perPiece` points per piece (polyline pieces are straight: exact; arcs
- * and splines: a gap is overestimated by at most the chord sag).
+ * and splines: a gap is overestimated by at most the chord sag). A pair of points
+ * both within `pinchRadius` of a vertex their two loops share (a pinch) is no gap
+ * (see the file comment); default 2 * reach.
  */
-export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 64): LoopGap | undefined {
+export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 64, pinchRadius = 2 * reach): LoopGap | undefined {
   let best: LoopGap | undefined;
   for (const [d, domain] of geometry.domains.entries()) {
     if (domain.loops.length < 2) continue;
+    const pinches = sharedVertices(geometry, domain.loops);
+    const nearPinch = (la: number, lb: number, p: Vec2, q: Vec2): boolean => {
+      const shared = pinches.get(la < lb ? `${la},${lb}` : `${lb},${la}`);
+      if (shared === undefined) return false;
+      return shared.some((v) => Math.hypot(p[0] - v[0], p[1] - v[1]) < pinchRadius && Math.hypot(q[0] - v[0], q[1] - v[1]) < pinchRadius);
+    };
     // At most about 200,000 points per domain (a huge polyline is sampled at its vertices).
     let pieces = 0;
     for (const loop of domain.loops) for (const lc of loop.curves) pieces += geometry.curves[lc.curve]!.pieces.length;
@@ -67,7 +106,7 @@ export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 6
             for (const s of cells.get(`${cx + dx},${cy + dy}`) ?? []) {
               if (s.loop === li) continue;
               const { d: dist, q } = pointSegment(p, s.a, s.b);
-              if (dist < reach && (best === undefined || dist < best.width))
+              if (dist < reach && (best === undefined || dist < best.width) && !nearPinch(li, s.loop, p, q))
                 best = { width: dist, at: [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2], domain: d };
             }
       }

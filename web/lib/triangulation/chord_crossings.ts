@@ -135,7 +135,7 @@ export function resolveChordCrossings(
     const splits = new Map<number, { k: number; t: number }[]>();
     for (const i of chosen) {
       const c = ch.curve[i]!;
-      const t = splitParameter(boundary.curves[c]!, ch.t0[i]!, ch.t1[i]!, false, false);
+      const t = splitParameter(boundary.curves[c]!, ch.t0[i]!, ch.t1[i]!, false, false, geometry.curves[c]!);
       let list = splits.get(c);
       if (!list) splits.set(c, (list = []));
       list.push({ k: ch.pos[i]!, t });

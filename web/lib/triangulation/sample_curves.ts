@@ -199,8 +199,69 @@ function samplePiece(
   }
   const placed: number[] = [];
   for (let q = 0; q < idx.length; q++) placed.push(interp(u, idx[q]!));
-  const us = includeKnots(placed, piece.knots ?? []);
+  // Closeness measured between the exact points: where the parameter is degenerate (a
+  // Bezier control point on its end point, at a tight bend of an icon outline) a
+  // parameter gap says nothing about the distance.
+  const at = (x: number): readonly [number, number] => {
+    const p = piece.evaluate(x).point;
+    return [p[0] * scale, p[1] * scale];
+  };
+  const distance = (a: number, b: number): number => {
+    const p = at(a), q = at(b);
+    return Math.hypot(q[0] - p[0], q[1] - p[1]);
+  };
+  const knots = piece.knots ?? [];
+  const us = dropCoincidentSamples(includeKnots(placed, knots, distance), knots, distance, Math.max(0, minCount - 1));
   return { us, table: { u, s, length: s[m]! } };
+}
+
+/**
+ * Samples closer than this (normalised units) to a neighbour are dropped. Such pairs
+ * come from a degenerate parameter (a vanishing derivative at a tight bend packs many
+ * parameter values onto almost one point): on the 2^-32 snap grid they can become one
+ * position under two point ids, a zero-length chord whose neighbours "touch" and that
+ * no split can separate (chords below MIN_SPLIT, 2e-9, are not split). Well above the
+ * snap step (2.3e-10), far below any sample spacing the sizes ask for (h >= 1e-6).
+ */
+export const MIN_SAMPLE_GAP = 1e-8;
+
+/**
+ * The interior samples `us` of a piece without those within MIN_SAMPLE_GAP of the
+ * previous kept one, of the piece's end, or of a knot (knots and the piece ends are
+ * always kept). At least `keep` samples stay (a closed curve of one or two pieces
+ * needs its minimum count).
+ */
+export function dropCoincidentSamples(
+  us: readonly number[],
+  knots: readonly number[],
+  distance: (a: number, b: number) => number,
+  keep = 0,
+): number[] {
+  const fixed = new Set(knots);
+  const out: number[] = [];
+  let last = 0; // the last kept parameter (0: the piece start)
+  let lastFixed = true;
+  let dropped = 0;
+  const canDrop = (): boolean => us.length - dropped - 1 >= keep;
+  for (const u of us) {
+    const isFixed = fixed.has(u);
+    if (distance(last, u) < MIN_SAMPLE_GAP) {
+      if (!isFixed && canDrop()) {
+        dropped++;
+        continue;
+      }
+      if (isFixed && !lastFixed && canDrop()) {
+        out.pop();
+        dropped++;
+      }
+    }
+    out.push(u);
+    last = u;
+    lastFixed = isFixed;
+  }
+  // The piece end is kept: drop an ordinary sample just before it.
+  if (out.length > 0 && !lastFixed && distance(last, 1) < MIN_SAMPLE_GAP && canDrop()) out.pop();
+  return out;
 }
 
 /**
@@ -208,9 +269,16 @@ function samplePiece(
  * sample: the nearest sample moves onto it when it is within 10% of the gap (so no
  * gap grows by more than 10%: samples are placed at 0.9 of the allowed tangent turn,
  * and stay within it), else the knot is added. Without this a polyline vertex turning
- * less than the corner angle would be cut off by a chord.
+ * less than the corner angle would be cut off by a chord. `distance` measures the
+ * gaps (default: in the parameter; the sampler passes the distance between the exact
+ * points, since next to a vanishing derivative a sample a fair parameter step from the
+ * knot may lie on the knot's point).
  */
-export function includeKnots(us: readonly number[], knots: readonly number[]): number[] {
+export function includeKnots(
+  us: readonly number[],
+  knots: readonly number[],
+  distance: (a: number, b: number) => number = (a, b) => Math.abs(b - a),
+): number[] {
   const all = [0, ...us, 1];
   for (const k of knots) {
     if (!(k > 0 && k < 1)) continue;
@@ -218,9 +286,11 @@ export function includeKnots(us: readonly number[], knots: readonly number[]): n
     while (i < all.length - 1 && all[i]! < k) i++;
     const prev = all[i - 1]!, next = all[i]!;
     if (next === k || prev === k) continue;
-    const gap = next - prev;
-    if (i < all.length - 1 && next - k < 0.1 * gap) all[i] = k;
-    else if (i - 1 > 0 && k - prev < 0.1 * gap) all[i - 1] = k;
+    const toPrev = distance(prev, k);
+    const toNext = distance(k, next);
+    const gap = toPrev + toNext;
+    if (i < all.length - 1 && toNext < 0.1 * gap) all[i] = k;
+    else if (i - 1 > 0 && toPrev < 0.1 * gap) all[i - 1] = k;
     else all.splice(i, 0, k);
   }
   return all.slice(1, -1);
@@ -315,13 +385,15 @@ export function sampleCurves(
 }
 
 /** Parameter t of a split of the chord (t0, t1) of a curve: the arc-length midpoint, or a
- * power-of-two distance from a sharp corner at one end. */
+ * power-of-two distance from a sharp corner at one end. With the curve, the split point
+ * is checked on the exact curve (splitOnCurve). */
 export function splitParameter(
   sampling: CurveSampling,
   t0: number,
   t1: number,
   sharpStart: boolean,
   sharpEnd: boolean,
+  curve?: Curve,
 ): number {
   const k = Math.min(sampling.tables.length - 1, Math.floor(t0));
   const table = sampling.tables[k]!;
@@ -338,7 +410,39 @@ export function splitParameter(
   const u0 = t0 - k;
   const u1 = Math.min(1, t1 - k);
   if (!(u > u0 && u < u1)) u = 0.5 * (u0 + u1);
+  if (curve !== undefined && len > 0) u = splitOnCurve(curve.pieces[k]!, u0, u1, u, (s - s0) / len);
   return k + u;
+}
+
+/**
+ * The split u of the chord (u0, u1) of a piece, checked on the exact curve: the table
+ * interpolates u linearly between its entries, which next to a vanishing derivative
+ * (a Bezier control point on its end point) can put the point almost onto a chord end
+ * (on the 2^-32 snap grid: onto it, a zero-length chord that no split separates). When
+ * the point's share of the distance from the ends, |P - P0| / (|P - P0| + |P - P1|), is
+ * more than a quarter off the wanted `share` (arc-length share; the two agree closely
+ * on a chord that turns by at most maxTurn), it is found by bisection.
+ */
+export function splitOnCurve(piece: Curve['pieces'][number], u0: number, u1: number, u: number, share: number): number {
+  const p0 = piece.evaluate(u0).point;
+  const p1 = piece.evaluate(u1).point;
+  const shareAt = (x: number): number => {
+    const p = piece.evaluate(x).point;
+    const a = Math.hypot(p[0] - p0[0], p[1] - p0[1]);
+    const b = Math.hypot(p[0] - p1[0], p[1] - p1[1]);
+    return a + b > 0 ? a / (a + b) : 0.5;
+  };
+  if (Math.abs(shareAt(u) - share) <= 0.25 * Math.min(share, 1 - share)) return u;
+  let lo = u0;
+  let hi = u1;
+  for (let i = 0; i < 64; i++) {
+    const mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
+    if (shareAt(mid) < share) lo = mid;
+    else hi = mid;
+  }
+  const r = 0.5 * (lo + hi);
+  return r > u0 && r < u1 ? r : u;
 }
 
 /** Insert split samples: splits maps curve index -> list of (position k of the chord, t). */

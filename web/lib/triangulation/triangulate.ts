@@ -102,6 +102,7 @@ export function triangulate(geometry: Geometry, options: TriangulationOptions): 
           chords.t1[c]!,
           isSharpAnywhere(ctx, chords.a[c]!),
           isSharpAnywhere(ctx, chords.b[c]!),
+          geometry.curves[ci]!,
         );
         let list = splits.get(ci);
         if (!list) splits.set(ci, (list = []));

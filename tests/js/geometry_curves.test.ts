@@ -166,3 +166,29 @@ describe('spline', () => {
     expect(g.domains[0]!.loops[0]!.signedArea).toBeLessThan(Math.PI + 0.05);
   });
 });
+
+describe('svg cubic whose control point sits on its end point', () => {
+  it('has the tangent of its second derivative there, not a finite-difference guess', () => {
+    // M 0 0 C 0 0 1 1 2 0 Z...: the first control point is the start, so d1(0) = 0 and
+    // the curve leaves (0, 0) along d2(0) = 6 (c2 - p0) = (6, 6); at the end, with c2 on
+    // it, it arrives along -d2(1).
+    const g = parseGeometry({
+      curves: [
+        { id: 'a', type: 'svg', d: 'M 0 0 C 0 0 1 1 2 0' },
+        { id: 'b', type: 'svg', d: 'M 2 0 C 2 -1 0 -1 0 0' },
+      ],
+      domains: [{ id: 'd', loops: [['a', 'b']] }],
+    } as never);
+    const a = g.curves.find((c: Curve) => c.id === 'a')!;
+    expectVec(a.pieces[0]!.evaluate(0).tangent, [Math.SQRT1_2, Math.SQRT1_2], 12);
+    const b = parseGeometry({
+      curves: [
+        { id: 'a', type: 'svg', d: 'M 0 0 C 1 1 2 0 2 0' },
+        { id: 'b', type: 'svg', d: 'M 2 0 C 2 -1 0 -1 0 0' },
+      ],
+      domains: [{ id: 'd', loops: [['a', 'b']] }],
+    } as never).curves.find((c: Curve) => c.id === 'a')!;
+    // d2(1) = 6 (c1 - 2 c2 + p3) = 6 ((1, 1) - (4, 0) + (2, 0)) = (-6, 6): arriving along (1, -1) / sqrt 2.
+    expectVec(b.pieces[0]!.evaluate(1).tangent, [Math.SQRT1_2, -Math.SQRT1_2], 12);
+  });
+});

@@ -103,9 +103,20 @@ export function makeParamPiece(c: ParamCurve, q: QuadratureOptions = { quad: 16,
     const d = c.d1(u);
     const speed = norm(d);
     // A vanishing derivative (a Bezier control point on its end point) has no
-    // tangent of its own: take the direction of the curve through u instead.
+    // tangent of its own. At an end the curve leaves (u = 0) or reaches (u = 1) the
+    // point along its second derivative, pos(u) ~ pos(0) + d2 u^2 / 2, so the tangent
+    // is +d2 there and -d2 at u = 1; a finite difference of 1e-7 in u is below the
+    // rounding of the coordinates there and gave noise (35 degrees off on an icon).
+    // Inside the piece (a cusp) the direction of the curve through u, over a step
+    // well above rounding.
     if (!(speed > 1e-12 * Math.max(length, 1e-300))) {
-      const du = 1e-7;
+      const d2 = c.d2(u);
+      const n2 = norm(d2);
+      if ((u <= 0 || u >= 1) && n2 > 0) {
+        const sign = u >= 1 ? -1 : 1;
+        return { point, tangent: [(sign * d2[0]) / n2, (sign * d2[1]) / n2], curvature: 0 };
+      }
+      const du = 1e-4;
       const t = normalize(sub(c.pos(Math.min(1, u + du)), c.pos(Math.max(0, u - du))));
       return { point, tangent: t, curvature: 0 };
     }

@@ -1,5 +1,6 @@
 #include "quad/edge_discretisation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -92,15 +93,37 @@ EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<
     // curve (the far side of a tight bend or a thin neck, which the closest point of
     // the whole curve can be): such a snap is refused and the point stays on the
     // chord, where it cannot fold a quad.
+    // The reference is the larger of that spacing and the longest background chord
+    // of the edge: a legitimate snap moves a point by a fraction of the chord it lies
+    // on, however short its mesh segments (a tiny layout edge next to a corner).
     std::vector<double> spacing(d.points.size(), std::numeric_limits<double>::infinity());
+    std::vector<double> chord(d.points.size(), 0.0);
     for (int e = 0; e < nEdges; ++e) {
       const std::vector<int>& ids = d.edgeVertices[e];
+      double longest = 0;
+      const auto& poly = layout.edges[e].polyline;
+      for (std::size_t q = 1; q < poly.size(); ++q) longest = std::max(longest, (poly[q] - poly[q - 1]).norm());
       for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
         const double len = (d.points[ids[k + 1]] - d.points[ids[k]]).norm();
         spacing[ids[k]] = std::min(spacing[ids[k]], len);
         spacing[ids[k + 1]] = std::min(spacing[ids[k + 1]], len);
       }
+      for (int v : ids) chord[v] = std::max(chord[v], longest);
     }
+    // And never below the median segment of the whole mesh: a point by a tiny layout
+    // edge (a corner's neighbour, 1e-4 long) may move by a sagitta of its curve's
+    // chords, which is no jump; a jump across a bend or a neck is a background edge
+    // or more.
+    std::vector<double> all;
+    for (int e = 0; e < nEdges; ++e)
+      for (std::size_t k = 0; k + 1 < d.edgeVertices[e].size(); ++k)
+        all.push_back((d.points[d.edgeVertices[e][k + 1]] - d.points[d.edgeVertices[e][k]]).norm());
+    double median = 0;
+    if (!all.empty()) {
+      std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+      median = all[all.size() / 2];
+    }
+    for (std::size_t v = 0; v < spacing.size(); ++v) spacing[v] = std::max({spacing[v], chord[v], median});
     std::vector<int> which, curveOfPoint;
     std::vector<Eigen::Vector2d> pts;
     for (std::size_t v = 0; v < d.points.size(); ++v) {

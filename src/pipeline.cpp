@@ -10,6 +10,11 @@
 
 namespace crossquad {
 
+namespace {
+/// Remeshes with finer curved edges when the cover check finds area missing.
+constexpr int kCurveRefineRounds = 2;
+}  // namespace
+
 Pipeline::Pipeline(const TriangleMeshInput& input) : mesh_(input), summary_(summarizeMesh(mesh_)) {}
 
 Pipeline::Pipeline(const TriangleMeshInput& fundamental, const std::vector<MirrorAxis>& axes)
@@ -90,7 +95,22 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
     throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
                              " unrepaired defect(s), meshing it would leave holes: " + refused.str());
   QuadMesh mesh = fundamental_ ? meshFundamentalBlocks(options) : crossquad::meshBlocks(l, options);
-  const std::vector<std::string> problems = checkQuadMeshCoversDomains(mesh_, mesh);
+  std::vector<std::string> problems = checkQuadMeshCoversDomains(mesh_, mesh);
+  // A mesh that misses area along curves (balancing coarsened a curved edge: the small
+  // inner domains of multi-domain inputs, icons) is meshed again with twice the
+  // segments on the curve edges whose chords leave their curve, twice at most.
+  for (int round = 0; !problems.empty() && !fundamental_ && round < kCurveRefineRounds; ++round) {
+    QuadMeshOptions refined = options;
+    refined.minimumSegments = curvedEdgesToRefine(l, mesh);
+    if (refined.minimumSegments.empty()) break;
+    QuadMesh again = crossquad::meshBlocks(l, refined);
+    std::vector<std::string> againProblems = checkQuadMeshCoversDomains(mesh_, again);
+    again.warnings.insert(again.warnings.begin(),
+                          "quad mesh: the mesh missed area along curves (" + problems.front() +
+                              "); meshed again with twice the segments on the curve edges whose chords leave their curve");
+    mesh = std::move(again);
+    problems = std::move(againProblems);
+  }
   if (!problems.empty()) {
     std::string all;
     for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;

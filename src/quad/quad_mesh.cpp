@@ -228,6 +228,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   io.sizeTolerance = options.sizeTolerance;
   io.maxBranchNodes = options.maxBranchNodes;
   io.fixedSegments = options.fixedSegments;
+  io.minimumSegments = options.minimumSegments;
   std::vector<std::string> thinWarnings;
   // 1-2. Interval assignment, then the points on the edges, once, snapped onto the
   // curves. A block whose discretised boundary comes out clockwise or of zero area
@@ -237,6 +238,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   IntervalAssignment intervals;
   EdgeDiscretisation disc;
   std::vector<int> leastSegments(layout.edges.size(), 0);
+  for (std::size_t e = 0; e < leastSegments.size() && e < options.minimumSegments.size(); ++e)
+    leastSegments[e] = options.minimumSegments[e];
   for (int round = 0;; ++round) {
     io.minimumSegments = leastSegments;
     std::vector<std::string> conversionWarnings;
@@ -575,6 +578,16 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       patterns[folded.block] = next[pick];
     }
   }
+}
+
+std::vector<int> curvedEdgesToRefine(const BlockLayout& layout, const QuadMesh& mesh) {
+  std::vector<int> least;
+  for (std::size_t e = 0; e < layout.edges.size() && e < mesh.edgeSegments.size(); ++e) {
+    if (chordDeviation(layout.edges[e], mesh.edgeSegments[e]).empty()) continue;
+    if (least.empty()) least.assign(layout.edges.size(), 0);
+    least[e] = 2 * mesh.edgeSegments[e];
+  }
+  return least;
 }
 
 }  // namespace crossquad

@@ -34,6 +34,7 @@ struct QuadMeshOptions {
   std::vector<double> domainSizes;  ///< by domain index; 0 or absent = unset
   double sizeTolerance = 0.3;       ///< see IntervalAssignmentOptions
   std::vector<int> fixedSegments;   ///< by layout edge, see IntervalAssignmentOptions
+  std::vector<int> minimumSegments; ///< by layout edge: least counts (see curvedEdgesToRefine)
   /// Refuse the layout (throw) when balancing makes the segments of a curved layout
   /// edge (on a curve, turning by more than 20 degrees along it) more than this many
   /// times longer than its target size: the mesh boundary then cuts across the curve
@@ -107,5 +108,11 @@ struct QuadMesh {
 /// exists even with corner cuts, or a quad is still inverted after smoothing (naming
 /// the block and where).
 QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options);
+
+/// Least segment counts by layout edge for meshing `layout` again when its mesh
+/// `mesh` loses area along curves: every curve edge whose chords pass farther from
+/// the curve than a chord turning by 27 degrees would (the warning of meshBlocks) gets
+/// twice its count; empty when there is none.
+std::vector<int> curvedEdgesToRefine(const BlockLayout& layout, const QuadMesh& mesh);
 
 }  // namespace crossquad

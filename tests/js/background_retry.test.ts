@@ -86,11 +86,12 @@ describe('retried runs', () => {
   }, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
   it('a layout refused at the default size is meshed at the next sizes, and reported', () => {
-    // Fuzz star-s7-i153: a face with 5 corners at the default background size (refused
-    // until faces of 2 to 6 corners got block patterns; the pattern block still folds
-    // there). (The aerofoil example was this case until the layout merged the twin
-    // lines of its slat's singularity pair.)
-    const input = text('tests/regressions/retried/star-s7-i153.json');
+    // Fuzz arcs_splines-s1-i1038: at the default background size a curved edge is
+    // balanced to a quarter of its count, which the quad stage refuses. (star-s7-i153,
+    // a face with 5 corners, was this case until block patterns meshed it at the first
+    // attempt; the aerofoil example before that, until the layout merged the twin lines
+    // of its slat's singularity pair.)
+    const input = text('tests/regressions/retried/arcs_splines-s1-i1038.json');
     const first = defaultBackgroundSize(parseGeometry(input));
     const ladder = backgroundSizeLadder(first, BACKGROUND_RETRY_FACTORS.length, 0);
     let refused: unknown;

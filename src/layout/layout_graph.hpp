@@ -171,7 +171,15 @@ class LayoutGraph {
   /// The half-edge cycles of the faces, walked with the edges at each node sorted by angle.
   std::vector<std::vector<int>> faceCycles() const;
   Face measureFace(std::vector<int> half) const;
-  Eigen::Vector2d halfDirection(int half) const;
+  /// The direction of a half-edge at its origin, measured reachScale x tangentReach
+  /// local h along it (at most kTangentReachMaxFraction of the edge).
+  Eigen::Vector2d halfDirection(int half, double reachScale = 1) const;
+  /// Sorts (angle, half-edge) pairs of one node by the angle of each half-edge,
+  /// measured further along where two are nearly equal (writes the angles).
+  void sortByDirection(std::vector<std::pair<double, int>>& list) const;
+  /// Moves the lines measured inside a boundary node's outside sector to the domain
+  /// side of the nearer boundary half-edge (the list is cyclic, counter-clockwise).
+  void keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const;
   int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
   /// The local size along the face, weighted by edge length (h for an empty face).
   double meanSizeAlong(const Face& f) const;

@@ -11,8 +11,8 @@
 
 namespace crossquad {
 
-Eigen::Vector2d LayoutGraph::halfDirection(int half) const {
-  const double reach = opt_.tangentReach * size(halfOrigin(half));
+Eigen::Vector2d LayoutGraph::halfDirection(int half, double reachScale) const {
+  const double reach = reachScale * opt_.tangentReach * size(halfOrigin(half));
   const Edge& e = edges_[half / 2];
   const bool forward = half % 2 == 0;
   const std::size_t n = e.pts.size();
@@ -33,6 +33,80 @@ Eigen::Vector2d LayoutGraph::halfDirection(int half) const {
   return d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0);
 }
 
+void LayoutGraph::sortByDirection(std::vector<std::pair<double, int>>& list) const {
+  // Two lines that leave a node almost along each other (a singularity merged onto a
+  // boundary node a fraction of h away: every line's first leg runs back to where the
+  // singularity was) are told apart further along, where they have separated; an
+  // order taken from nearly equal angles would swap them and wind the face walk
+  // round the wrong faces.
+  for (double scale = 1;; scale *= 2) {
+    for (auto& [angle, hh] : list) {
+      const Eigen::Vector2d d = halfDirection(hh, scale);
+      angle = std::atan2(d.y(), d.x());
+    }
+    std::sort(list.begin(), list.end());
+    if (list.size() < 2 || scale >= layout_tol::kTangentReachMaxScale) break;
+    double smallestGap = 2 * plane::kPi - (list.back().first - list.front().first);
+    for (std::size_t i = 1; i < list.size(); ++i) smallestGap = std::min(smallestGap, list[i].first - list[i - 1].first);
+    if (smallestGap >= layout_tol::kDirectionTieRad) break;
+  }
+  keepLinesOutOfExteriorSectors(list);
+}
+
+void LayoutGraph::keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const {
+  // At a node on a boundary curve, the sector from a boundary half-edge with the
+  // outside on its left, counter-clockwise to the next boundary half-edge, is outside
+  // the domains: no line can leave the node into it. One measured there had its last
+  // leg cut the corner of the node it was merged onto (a singularity snapped onto a
+  // boundary node, the leg running along a boundary chord, a hair outside it): it
+  // belongs on the domain side of the nearer of the two boundary half-edges.
+  const std::size_t n = list.size();
+  if (n < 3) return;
+  auto leftDomain = [&](int hh) { return hh % 2 == 0 ? edges_[hh / 2].left : edges_[hh / 2].right; };
+  auto rightDomain = [&](int hh) { return hh % 2 == 0 ? edges_[hh / 2].right : edges_[hh / 2].left; };
+  auto onCurve = [&](int hh) { return edges_[hh / 2].curve >= 0; };
+  auto ccw = [](double from, double to) { return std::fmod(to - from + 4 * plane::kPi, 2 * plane::kPi); };
+  std::vector<char> moved(n, 0);
+  std::vector<std::vector<std::pair<double, int>>> before(n), after(n);  // placed just CW of / CCW of entry i
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int start = list[i].second;
+    if (!onCurve(start) || leftDomain(start) != -1) continue;
+    std::size_t end = i;
+    std::vector<std::size_t> inside;
+    for (std::size_t k = 1; k < n; ++k) {
+      const std::size_t j = (i + k) % n;
+      if (onCurve(list[j].second)) {
+        end = j;
+        break;
+      }
+      inside.push_back(j);
+    }
+    if (end == i || inside.empty() || rightDomain(list[end].second) != -1) continue;
+    const double gap = ccw(list[i].first, list[end].first);
+    for (std::size_t j : inside) {
+      const double d = ccw(list[i].first, list[j].first);
+      (d < 0.5 * gap ? before[i] : after[end]).push_back({d, list[j].second});
+      moved[j] = 1;
+      any = true;
+    }
+  }
+  if (!any) return;
+  std::vector<std::pair<double, int>> order;
+  auto byDistanceFromStartDescending = [](auto& v) {
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (moved[i]) continue;
+    byDistanceFromStartDescending(before[i]);
+    for (const auto& m : before[i]) order.push_back({list[i].first, m.second});
+    order.push_back(list[i]);
+    byDistanceFromStartDescending(after[i]);
+    for (const auto& m : after[i]) order.push_back({list[i].first, m.second});
+  }
+  list.swap(order);
+}
+
 std::vector<LayoutGraph::Face> LayoutGraph::faces() const {
   std::vector<Face> result;
   for (std::vector<int>& cycle : faceCycles()) result.push_back(measureFace(std::move(cycle)));
@@ -43,16 +117,14 @@ std::vector<std::vector<int>> LayoutGraph::faceCycles() const {
   const int H = static_cast<int>(edges_.size()) * 2;
   // The half-edges leaving each node, sorted by angle.
   std::vector<std::vector<std::pair<double, int>>> out(nodes_.size());
-  std::vector<Eigen::Vector2d> dir(H);
   for (int hh = 0; hh < H; ++hh) {
     if (!edges_[hh / 2].alive) continue;
-    dir[hh] = halfDirection(hh);
     const int origin = hh % 2 == 0 ? edges_[hh / 2].from : edges_[hh / 2].to;
-    out[origin].push_back({std::atan2(dir[hh].y(), dir[hh].x()), hh});
+    out[origin].push_back({0.0, hh});
   }
   std::vector<int> pos(H, -1);
   for (auto& list : out) {
-    std::sort(list.begin(), list.end());
+    sortByDirection(list);
     for (std::size_t i = 0; i < list.size(); ++i) pos[list[i].second] = static_cast<int>(i);
   }
   auto head = [&](int hh) { return hh % 2 == 0 ? edges_[hh / 2].to : edges_[hh / 2].from; };

@@ -83,6 +83,15 @@ inline constexpr double kCycleSelfGap = 2;
 /// (LayoutOptions::tangentReach is the distance, in local h): on a short edge, the
 /// middle, before the far end's own turn.
 inline constexpr double kTangentReachMaxFraction = 0.5;
+/// Two half-edges leaving a node within this angle (radians, 20 degrees) are
+/// ordered by their directions further along (the reach doubled, up to
+/// kTangentReachMaxScale times). Lines of a sound layout meet at 45 degrees or more
+/// (72 at a valence-5 point, 90 at a crossing); closer ones have usually not yet
+/// separated: a singularity merged onto a boundary node a fraction of h away, whose
+/// lines' first legs all run back to where it was (cfd/dfg_cylinder: 9 degrees
+/// between a line along the cylinder and one leaving it, in the wrong order).
+inline constexpr double kDirectionTieRad = 0.35;
+inline constexpr double kTangentReachMaxScale = 8;
 /// A face with three corners and a perimeter below this (in local h along the face:
 /// sides of 1.5 local h on average, three lines crossing almost at one point near a
 /// singularity) is no block: meshed, it is a corner of one or two quads that adds an

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "quad/block_pattern.hpp"
+#include "quad/foldover_free_untangling.hpp"
 #include "quad/interval_assignment.hpp"
 #include "quad/pattern_block.hpp"
 #include "quad/transfinite_interpolation.hpp"
@@ -387,6 +388,14 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         const PatchOptimisation u = untangleAndSmooth(mesh.vertices, blockQuads, freeVertices, so);
         q = u.minAfter;
         grid.optimiserMoves = u.moves;
+        if (q <= 0) {
+          // Still folded: the global barrier untangler moves the whole interior at once.
+          const FoldoverFreeResult g = untangleFoldoverFree(mesh.vertices, blockQuads, freeVertices);
+          if (g.applied) {
+            grid.foldoverFreeUntangled = g.untangled;
+            q = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+          }
+        }
         if (q < so.optimiseBelowScaledJacobian) {
           const PatchOptimisation r = optimiseMinScaledJacobian(mesh.vertices, blockQuads, freeVertices, so);
           grid.optimiserMoves += r.moves;
@@ -413,6 +422,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     if (!folded.empty()) {
       const CrossBlockUntangling u = untangleAcrossBlocks(mesh.vertices, mesh.quads, onCurve, so);
       mesh.crossBlockUntangleMoves = u.moves;
+      mesh.crossBlockFoldoverFreeRuns = u.foldoverFreeRuns;
       for (BlockGrid& grid : mesh.blockGrids)
         grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
       int rescued = 0;

@@ -67,6 +67,9 @@ struct BlockGrid {
   bool smoothed = false;
   int winslowIterations = 0;  ///< 0 when Winslow was not run or not kept
   int optimiserMoves = 0;
+  /// Its own smoothing left it folded and the global barrier untangler unfolded it
+  /// (foldover_free_untangling.hpp).
+  bool foldoverFreeUntangled = false;
 };
 
 /// A mesh edge along a boundary or interface curve (for the .msh 1D elements).
@@ -92,6 +95,7 @@ struct QuadMesh {
   std::vector<std::string> warnings;
   int globalSmoothingSweeps = 0, globalSmoothingMoves = 0;  ///< the final global smoothing
   int crossBlockUntangleMoves = 0;  ///< moves of the untangling across block sides (0: not needed)
+  int crossBlockFoldoverFreeRuns = 0;  ///< rounds of it in which the global barrier untangler was kept
   int slidVertices = 0;  ///< curve vertices the global smoothing moved along their curve
   int globalMinMoves = 0;  ///< moves of the minimum pass across block sides (before the mean smoothing)
   /// Blocks given a more permissive pattern than their default (a corner cut, a ring

@@ -6,6 +6,7 @@
 
 #include "layout/polyline_distance.hpp"
 #include "quad/corner_gradient.hpp"
+#include "quad/foldover_free_untangling.hpp"
 #include "quad/quad_quality.hpp"
 #include "quad/vertex_star.hpp"
 
@@ -605,7 +606,17 @@ CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& position
     result.freeVertices = static_cast<int>(around.freeVertices.size());
     const PatchOptimisation u = untangleAndSmooth(positions, around.quads, around.freeVertices, options);
     result.moves += u.moves;
-    if (u.minAfter < options.optimiseBelowScaledJacobian)
+    double q = u.minAfter;
+    if (q <= 0) {
+      // The vertex-by-vertex untangler stalls where a fold needs many vertices to
+      // move together: the global barrier method moves them all at once.
+      const FoldoverFreeResult g = untangleFoldoverFree(positions, around.quads, around.freeVertices);
+      if (g.applied) {
+        ++result.foldoverFreeRuns;
+        q = minScaledJacobian(positions, around.quads);
+      }
+    }
+    if (q < options.optimiseBelowScaledJacobian)
       result.moves += optimiseMinScaledJacobian(positions, around.quads, around.freeVertices, options).moves;
     inverted = quadsBelow(positions, quads, 0.0, true);
     result.invertedAfter = static_cast<int>(inverted.size());

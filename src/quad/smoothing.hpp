@@ -128,13 +128,16 @@ struct CrossBlockUntangling {
   int freeVertices = 0;  ///< vertices moved in it (off the curves)
   int moves = 0;
   int invertedBefore = 0, invertedAfter = 0;
+  int foldoverFreeRuns = 0;  ///< rounds in which the global barrier untangler was kept
 };
 
 /// Untangles the inverted quads of a whole conforming mesh, moving every vertex not
 /// flagged `fixed` (the curves) within `rings` quad rings of an inverted quad: first 2
 /// rings, then 4, then 8 while some quad is still inverted; each round is
-/// untangleAndSmooth then optimiseMinScaledJacobian on the quads around the free
-/// vertices. Like them it never inverts a valid quad. For blocks that their own
+/// untangleAndSmooth, then where it leaves a fold the global barrier untangler
+/// (untangleFoldoverFree, foldover_free_untangling.hpp), then optimiseMinScaledJacobian
+/// on the quads around the free vertices. It never ends with more inverted quads than it
+/// started with (the barrier untangler's result is kept only when it has fewer). For blocks that their own
 /// interior cannot unfold (the block's sides bend into it).
 CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
                                           const std::vector<std::array<int, 4>>& quads,

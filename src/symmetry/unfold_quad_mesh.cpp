@@ -88,6 +88,7 @@ QuadMesh reflectOnce(const QuadMesh& q, const LayoutUnfoldStep& map, const Mirro
     out.smoothed = out.smoothed || g.smoothed;
     out.winslowIterations += g.winslowIterations;
     out.optimiserMoves += g.optimiserMoves;
+    out.foldoverFreeUntangled = out.foldoverFreeUntangled || g.foldoverFreeUntangled;
     out.patternIrregular += g.patternIrregular;  // each half's centres
     if (out.pattern == PatternKind::Grid) out.pattern = g.pattern;
   };
@@ -135,6 +136,7 @@ QuadMesh reflectOnce(const QuadMesh& q, const LayoutUnfoldStep& map, const Mirro
   r.globalSmoothingSweeps = q.globalSmoothingSweeps;
   r.globalSmoothingMoves = 2 * q.globalSmoothingMoves;
   r.crossBlockUntangleMoves = 2 * q.crossBlockUntangleMoves;
+  r.crossBlockFoldoverFreeRuns = q.crossBlockFoldoverFreeRuns;
   r.slidVertices = 2 * q.slidVertices;
   r.globalMinMoves = 2 * q.globalMinMoves;
   r.timingsMs = q.timingsMs;

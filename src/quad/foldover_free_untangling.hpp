@@ -1,0 +1,63 @@
+// Untangling of a quad patch with a fixed boundary by the regularised barrier of
+// Garanzha, Kaporin, Kudryavtseva, Protais, Ray, Sokolov, "Foldover-free maps in 50
+// lines of code" (ACM TOG 40(4), 2021), applied to quad corners.
+//
+// Every corner of every quad is an element: its Jacobian J maps a reference right
+// angle (legs the quad's mean side lengths, so a thin quad keeps its aspect ratio)
+// onto the corner's two edges. The energy is
+//     sum over corners of  w [ (1 - theta) |J|^2 / chi(det J, eps) + theta (1 + det^2 J) / chi(det J, eps) ],
+//     chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2,
+// a shape term (the inverse of the corner's mean ratio) and an area term. For
+// eps > 0 it is finite for every position, inverted corners included, so a
+// quasi-Newton method (L-BFGS) moves all free vertices together; eps is lowered after
+// each minimisation by the paper's rule, and as eps -> 0 the energy becomes a barrier
+// that keeps every corner valid. Unlike a vertex-by-vertex untangler
+// (untangleAndSmooth in smoothing.hpp) it does not stall when a fold can only be
+// undone by moving many vertices at once (a ring-lens block in a non-convex face).
+//
+// The reference areas are scaled so that they add up to the patch's area (the sum of
+// the signed quad areas, which moving the interior vertices does not change): then
+// det J = 1 is reachable on average, as the method assumes.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "quad/lbfgs_minimiser.hpp"
+
+namespace crossquad {
+
+struct FoldoverFreeOptions {
+  double theta = 1.0 / 128.0;  ///< weight of the area term (the paper's value)
+  int outerIterations = 30;    ///< minimisations, each at one eps
+  LbfgsOptions inner{200, 7, 1e-5, 40, 1e-4, 1e-10};
+  /// Stops once nothing is inverted and one minimisation changed the energy by less
+  /// than this fraction.
+  double energyTolerance = 1e-4;
+  /// Stops, folded, when the smallest corner det has not risen by this fraction of
+  /// its size over `stallIterations` minimisations (no valid position within reach:
+  /// a fixed boundary that no interior can fit).
+  double stallTolerance = 1e-3;
+  int stallIterations = 5;
+};
+
+struct FoldoverFreeResult {
+  int invertedBefore = 0, invertedAfter = 0;  ///< quads with a corner of det <= 0
+  double minDetBefore = 0, minDetAfter = 0;   ///< smallest normalised corner det
+  int outerIterations = 0, innerIterations = 0;
+  bool untangled = false;  ///< no quad of the patch inverted at the end
+  bool applied = false;    ///< positions were changed (only when fewer quads are inverted)
+};
+
+/// Moves `freeVertices` of `positions` to untangle `quads` (counter-clockwise, global
+/// indices; every quad touching a free vertex must be among them). The positions are
+/// kept only when the result has fewer inverted quads than the start (otherwise they
+/// are restored).
+FoldoverFreeResult untangleFoldoverFree(std::vector<Eigen::Vector2d>& positions,
+                                        const std::vector<std::array<int, 4>>& quads,
+                                        const std::vector<int>& freeVertices,
+                                        const FoldoverFreeOptions& options = {});
+
+}  // namespace crossquad

@@ -248,6 +248,11 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     mesh.edgeSegments = intervals.edgeSegments;
     mesh.warnings = conversionWarnings;
     mesh.warnings.insert(mesh.warnings.end(), intervals.warnings.begin(), intervals.warnings.end());
+    // A curved edge that balancing left far coarser than its target (its chords would
+    // cut across the curve) gets at least its target count and the counts are solved
+    // again (the pattern ladder absorbs what that unbalances); refused
+    // only when it is still that coarse after the rounds.
+    bool coarse = false;
     if (options.maxCoarsening > 0)
       for (std::size_t e = 0; e < layout.edges.size(); ++e) {
         const int n = intervals.edgeSegments[e];
@@ -260,9 +265,13 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         m << "interval assignment: layout edge " << e << " near (" << mid.x() << ", " << mid.y() << ") gets " << n
           << " segment(s) for " << target << " at the target size: the blocks it bounds cannot balance without quads "
           << target / n << " times the size (more than " << options.maxCoarsening
-          << "), and its chords would cut across curve " << layout.edges[e].curve << "; the layout is refused";
-        throw std::runtime_error(m.str());
+          << "), and its chords would cut across curve " << layout.edges[e].curve;
+        if (round == kThinBlockRounds) throw std::runtime_error(m.str() + "; the layout is refused");
+        thinWarnings.push_back(m.str() + ": it gets at least its target count");
+        leastSegments[e] = std::max(leastSegments[e], std::min(static_cast<int>(std::ceil(target)), kThinBlockMaxSegments));
+        coarse = true;
       }
+    if (coarse) continue;
     disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves);
     std::vector<int> flat;
     for (int b = 0; b < static_cast<int>(layout.blocks.size()); ++b) {

@@ -35,14 +35,14 @@ struct QuadMeshOptions {
   double sizeTolerance = 0.3;       ///< see IntervalAssignmentOptions
   std::vector<int> fixedSegments;   ///< by layout edge, see IntervalAssignmentOptions
   std::vector<int> minimumSegments; ///< by layout edge: least counts (see curvedEdgesToRefine)
-  /// Refuse the layout (throw) when balancing makes the segments of a curved layout
-  /// edge (on a curve, turning by more than 20 degrees along it) more than this many
-  /// times longer than its target size: the mesh boundary then cuts across the curve
-  /// (fuzz arcs_splines-s7-i39: an arc of 29 target segments cut into 5, 0.5% of the
-  /// area lost). A caller can try another layout (the front end retries on another
-  /// background triangulation). A straight edge so coarsened is only a warning (the
-  /// quads along it are long, the mesh is still exact). Edges of fewer than this many
-  /// target segments are never refused. 0 disables the check.
+  /// A curved layout edge (on a curve, turning by more than 20 degrees along it)
+  /// that balancing makes more than this many times coarser than its target gets at
+  /// least its target count, and the counts are solved again (the mesh boundary
+  /// would otherwise cut across the curve: fuzz arcs_splines-s7-i39, an arc of 29
+  /// target segments cut into 5, 0.5% of the area lost). Still that coarse after the
+  /// thin-block rounds, the layout is refused (throw). A straight edge so coarsened
+  /// is only a warning (the quads along it are long, the mesh is still exact). Edges
+  /// of fewer than this many target segments are left alone. 0 disables it.
   double maxCoarsening = 4.0;
   int maxBranchNodes = 20000;
   SnapToCurves snapToCurves;        ///< optional: every point placed on a curve, then those the smoothing slid

@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { beforeAll, describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it, vi } from 'vitest';
 
 import {
   BACKGROUND_RETRY_FACTORS,
@@ -18,6 +18,7 @@ import {
 import { createMesher, GeometryError, InputError, InternalError, type Mesher } from '../../web/lib/index.js';
 import { defaultBackgroundSize } from '../../web/lib/mesher.js';
 import { parseGeometry } from '../../web/lib/geometry/parse_geometry.js';
+import { PipelineRun } from '../../web/lib/pipeline_run.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const text = (path: string): string => readFileSync(join(repo, path), 'utf8');
@@ -86,12 +87,12 @@ describe('retried runs', () => {
   }, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
   it('a layout refused at the default size is meshed at the next sizes, and reported', () => {
-    // Fuzz arcs_splines-s1-i1038: at the default background size a curved edge is
-    // balanced to a quarter of its count, which the quad stage refuses. (star-s7-i153,
-    // a face with 5 corners, was this case until block patterns meshed it at the first
-    // attempt; the aerofoil example before that, until the layout merged the twin lines
-    // of its slat's singularity pair.)
-    const input = text('tests/regressions/retried/arcs_splines-s1-i1038.json');
+    // Fuzz random_simple-s2-i1324: at the default background size a ring-lens block
+    // keeps 2 inverted quads that no untangler removes. (arcs_splines-s1-i1038 was this
+    // case until a curved edge balanced far below its count got its count back;
+    // star-s7-i153 until faces of 5 corners got block patterns; the aerofoil example
+    // until the layout merged the twin lines of its slat's singularity pair.)
+    const input = text('tests/regressions/retried/random_simple-s2-i1324.json');
     const first = defaultBackgroundSize(parseGeometry(input));
     const ladder = backgroundSizeLadder(first, BACKGROUND_RETRY_FACTORS.length, 0);
     let refused: unknown;
@@ -119,35 +120,51 @@ describe('retried runs', () => {
   });
 
   it("a run that fails at every size throws the first attempt's error and lists the others", () => {
-    // Fuzz short_edges-s1-i4732: at every background size the blocks along a short
-    // curved edge balance it to a quarter of its target count, and the quad stage
-    // refuses chords that would cut across the curve.
-    const input = text('tests/data/unmeshable_short_edges-s1-i4732.json');
+    // No input of the corpus or of the fuzz families is known to fail at every size
+    // (short_edges-s1-i4732, this test's input until session 9, meshes at the first
+    // attempt since a curved edge balanced far below its count gets its count back),
+    // so the quad stage is made to fail: the real triangulation, field and layout run,
+    // the retry loop and its report are what is tested.
+    // An input without a mirror axis: a symmetric one is also tried whole at each size.
+    const input = text('examples/rect_two_quarter_circles_asym_13.json');
+    const meshBlocks = vi.spyOn(PipelineRun.prototype, 'meshBlocks').mockImplementation(function (this: PipelineRun) {
+      throw new Error(`quad mesh: refused on purpose at background size ${this.options.backgroundSize}`);
+    });
     let error: unknown;
+    let calls = 0;
     try {
       mesher.mesh(input);
     } catch (e) {
       error = e;
+    } finally {
+      calls = meshBlocks.mock.calls.length;
+      meshBlocks.mockRestore();
     }
+    expect(calls).toBe(1 + BACKGROUND_RETRY_FACTORS.length);
     expect(error).toBeInstanceOf(InternalError);
     const e = error as InternalError;
-    expect(e.message).toMatch(/^quad mesh: .* \(also failed on 12 other background size\(s\): /);
+    const first = defaultBackgroundSize(parseGeometry(input));
+    expect(e.message).toMatch(new RegExp(`^quad mesh: refused on purpose at background size ${first} \\(also failed on 12 other background size\\(s\\): `));
     expect(e.stage).toBe('quads');
     expect(e.partialReport?.retries).toHaveLength(12);
     expect(e.partialReport?.error?.message).toBe(e.message);
     // The partial results are the first attempt's (the requested background size).
-    expect(e.partialReport?.options.backgroundSize).toBe(defaultBackgroundSize(parseGeometry(input)));
+    expect(e.partialReport?.options.backgroundSize).toBe(first);
+    expect(e.partialReport?.layout?.blocks).toBeGreaterThan(0);
+    // And a real run afterwards is not affected.
+    expect(mesher.mesh(input).report.quad.inverted).toBe(0);
   });
 
-  it('a curved layout edge balanced to quads 5.8 times the size is refused, then retried', () => {
-    // Fuzz arcs_splines-s7-i39: before QuadMeshOptions::maxCoarsening it meshed with an
-    // arc of 29 target segments cut into 5 (0.5% of the area lost, flagged by the harness).
-    const input = text('tests/regressions/retried/arcs_splines-s7-i39.json');
-    expect(() => mesher.mesh(input, { retries: 0 })).toThrow(/gets 5 segment\(s\) for 29\.2.* chords would cut across curve/);
-    const r = mesher.mesh(input);
-    expect(r.report.retries.length).toBeGreaterThan(0);
-    expect(r.report.retries[0]!.error).toMatch(/cannot balance/);
+  it('a curved layout edge balanced far below its count gets its count back at the first attempt', () => {
+    // Fuzz arcs_splines-s7-i39: an arc of 29.2 target segments was balanced to 5
+    // (0.5% of the area lost, flagged by the harness), then refused and retried; now
+    // the edge gets at least its target count and the counts are solved again.
+    const input = text('tests/regressions/arcs_splines-s7-i39.json');
+    const r = mesher.mesh(input, { retries: 0 });
+    expect(r.report.retries).toEqual([]);
+    expect(r.report.warnings.some((w) => /gets 5 segment\(s\) for 29\.2.*it gets at least its target count/.test(w))).toBe(true);
     expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
   });
 
   it('input errors are not retried', () => {

@@ -88,7 +88,7 @@ export function runCrossquad(mesher, text, size, repeat = runs) {
   }
   const q = result.quads;
   const m = measureMesh(q.positions, q.quads);
-  return { ...m, wallMs: median(times), blocks: result.report.layout.blocks, singularities: result.report.singularities.valence3 + result.report.singularities.valence5, result };
+  return { ...m, wallMs: median(times), blocks: result.report.layout.blocks, singularities: result.report.singularities.valence3 + result.report.singularities.valence5, irregularMinimum: result.report.quad.irregularMinimum, result };
 }
 
 /**
@@ -123,9 +123,9 @@ function markdown(rows, gmshVersion) {
   const out = [
     `# crossquad vs Gmsh ${gmshVersion}`,
     '',
-    `Same geometry, same target size h (Gmsh subdivision at 2h), both meshes measured by bench/quality.mjs (CONTRACT.md section 3). Wall time: median of ${runs} runs; crossquad = whole WebAssembly pipeline in Node (triangulation included), Gmsh = the \`gmsh -2\` process. "x" = Gmsh time / crossquad time.`,
+    `Same geometry, same target size h (Gmsh subdivision at 2h), both meshes measured by bench/quality.mjs (CONTRACT.md section 3). Wall time: median of ${runs} runs; crossquad = whole WebAssembly pipeline in Node (triangulation included), Gmsh = the \`gmsh -2\` process. "x" = Gmsh time / crossquad time. "irregular (minimum)": irregular interior vertices, and in brackets the Poincare-Hopf minimum of the geometry (report.quad.irregularMinimum).`,
     '',
-    '| example | tool | quads | tri | irregular | angle min | angle mean | angle p5 | SJ min | SJ mean | SJ p5 | ms | x |',
+    '| example | tool | quads | tri | irregular (minimum) | angle min | angle mean | angle p5 | SJ min | SJ mean | SJ p5 | ms | x |',
     '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
   ];
   for (const row of rows) {
@@ -135,8 +135,9 @@ function markdown(rows, gmshVersion) {
         continue;
       }
       const ratio = tool === 'crossquad' || row.tools.crossquad.error ? '' : (m.wallMs / row.tools.crossquad.wallMs).toFixed(1);
+      const minimum = row.tools.crossquad.irregularMinimum;
       out.push(
-        `| ${row.label} | ${tool} | ${m.quads} | ${m.triangles} | ${m.irregularInterior} | ${f1(m.minAngleDeg.min)} | ${f1(m.minAngleDeg.mean)} | ${f1(m.minAngleDeg.p5)} | ${f3(m.scaledJacobian.min)} | ${f3(m.scaledJacobian.mean)} | ${f3(m.scaledJacobian.p5)} | ${m.wallMs.toFixed(0)} | ${ratio} |`,
+        `| ${row.label} | ${tool} | ${m.quads} | ${m.triangles} | ${m.irregularInterior}${minimum === undefined ? '' : ` (${minimum})`} | ${f1(m.minAngleDeg.min)} | ${f1(m.minAngleDeg.mean)} | ${f1(m.minAngleDeg.p5)} | ${f3(m.scaledJacobian.min)} | ${f3(m.scaledJacobian.mean)} | ${f3(m.scaledJacobian.p5)} | ${m.wallMs.toFixed(0)} | ${ratio} |`,
       );
     }
   }

@@ -77,59 +77,10 @@ export function corpusFiles(families = FAMILIES, filter) {
   return out;
 }
 
-/**
- * The C0 corners of every domain with their interior angle (degrees), each loop run
- * with the domain on its left (outer counter-clockwise, holes clockwise); joints that
- * turn less than 1 degree are smooth. (Written here rather than taken from the
- * library's findGeometricCorners, whose angles are wrong on a loop it has to reverse:
- * it reverses the pieces within each curve twice.)
- */
-export function domainCorners(g) {
-  const out = [];
-  for (const [di, domain] of g.domains.entries()) {
-    for (const loop of domain.loops) {
-      const wantCcw = loop.indexInDomain === 0;
-      const reverseLoop = loop.signedArea > 0 !== wantCcw;
-      const uses = reverseLoop ? [...loop.curves].reverse() : loop.curves;
-      const pieces = [];
-      for (const use of uses) {
-        const curve = g.curves[use.curve];
-        const backwards = use.reversed !== reverseLoop;
-        const ordered = backwards ? [...curve.pieces].reverse() : curve.pieces;
-        for (const piece of ordered) {
-          const a = piece.evaluate(backwards ? 1 : 0), b = piece.evaluate(backwards ? 0 : 1);
-          const flip = (t) => (backwards ? [-t[0], -t[1]] : t);
-          pieces.push({ start: flip(a.tangent), end: flip(b.tangent), point: a.point });
-        }
-      }
-      for (let i = 0; i < pieces.length; i++) {
-        const inc = pieces[(i + pieces.length - 1) % pieces.length].end, outg = pieces[i].start;
-        const turn = (Math.atan2(inc[0] * outg[1] - inc[1] * outg[0], inc[0] * outg[0] + inc[1] * outg[1]) * 180) / Math.PI;
-        if (Math.abs(turn) < 1) continue;
-        out.push({ domain: di, point: pieces[i].point, angleDeg: 180 - turn });
-      }
-    }
-  }
-  return out;
-}
-
-/**
- * The Poincare-Hopf minimum of irregular interior vertices: per domain,
- * S = 4 chi - sum over corners (2 - q), q = max(1, round(angle / 90 deg)) quads at the
- * corner, chi = 2 - (number of loops); each valence-3 or -5 vertex contributes +-1, so at
- * least |S| irregular vertices when every corner gets its q quads; summed over the
- * domains.
- */
-export function irregularMinimum(lib, geometryJson) {
+/** The Poincare-Hopf minimum of a geometry JSON the mesher did not mesh (the library's count). */
+function irregularMinimumOf(lib, geometryJson) {
   const g = lib.parseGeometry(geometryJson);
-  const corners = domainCorners(g);
-  let total = 0;
-  g.domains.forEach((d, di) => {
-    let s = 4 * (2 - d.loops.length);
-    for (const c of corners) if (c.domain === di) s -= 2 - Math.max(1, Math.round(c.angleDeg / 90));
-    total += Math.abs(s);
-  });
-  return total;
+  return lib.irregularMinimum(g, lib.findGeometricCorners(g));
 }
 
 function errorStatus(lib, e) {
@@ -209,7 +160,7 @@ function runShape(lib, mesher, file, options) {
   }
   if (rec.irregularMinimum === undefined) {
     try {
-      rec.irregularMinimum = irregularMinimum(lib, geometry);
+      rec.irregularMinimum = irregularMinimumOf(lib, geometry);
     } catch {
       rec.irregularMinimum = undefined; // the input does not parse: nothing to count
     }

@@ -13,6 +13,7 @@ export { fundamentalDomain } from './geometry/fundamental_domain.js';
 export type { FundamentalDomain } from './geometry/fundamental_domain.js';
 export { findGeometricCorners } from './analysis/corners.js';
 export type { GeometricCorner } from './analysis/corners.js';
+export { irregularMinimum, quadsAtCorner } from './analysis/irregular_minimum.js';
 export { InputError, InternalError, isInputError } from './errors.js';
 export type * from './report.js';
 export { triangulationSvg } from './io/svg.js';

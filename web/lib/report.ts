@@ -80,6 +80,12 @@ export interface QuadReport {
   triangles: number;
   vertices: number;
   irregularInterior: number;
+  /**
+   * Added: the Poincare-Hopf minimum of irregularInterior (analysis/irregular_minimum.ts:
+   * per domain |4 x Euler characteristic - sum over corners of (2 - round(angle / 90))|,
+   * summed): irregularInterior - irregularMinimum is what the partition spent beyond it.
+   */
+  irregularMinimum: number;
   inverted: number;
   conforming: boolean;
   minAngleDeg: MinMeanP5;

@@ -1,5 +1,6 @@
 // Builds the report (CONTRACT.md section 3) from whatever stages of a run exist, so
 // that a failed run still reports the stages before the failure.
+import { irregularMinimum } from './analysis/irregular_minimum.js';
 import type { PipelineRun } from './pipeline_run.js';
 import type { Report } from './report.js';
 
@@ -125,6 +126,7 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
       triangles: q.triangles,
       vertices: q.vertices,
       irregularInterior: q.irregularInterior,
+      irregularMinimum: irregularMinimum(geometry, corners),
       inverted: q.inverted,
       conforming: q.conforming,
       minAngleDeg: q.minAngleDeg,

@@ -71,6 +71,25 @@ export function goldenMinimum(f: (x: number) => number, a: number, b: number, it
   return best;
 }
 
+/**
+ * On a straight piece (no turn: a line, or a polyline segment) the nearest point of
+ * the parameter range [ua, ub] in closed form, the projection onto its chord, instead
+ * of 60 golden-section steps (each an evaluate() and its allocations: most of the
+ * mirror search's time on polygons). The distance is measured at the returned
+ * parameter, so it is exact for it whatever the parametrisation.
+ */
+function footOnStraightPiece(piece: SmoothPiece, p: Vec2, ua: number, ub: number): [number, number] {
+  const a = piece.evaluate(ua).point;
+  const b = piece.evaluate(ub).point;
+  const ex = b[0] - a[0];
+  const ey = b[1] - a[1];
+  const len2 = ex * ex + ey * ey;
+  const t = len2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2)) : 0;
+  const u = ua + t * (ub - ua);
+  const q = piece.evaluate(u).point;
+  return [u, (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2];
+}
+
 /** A squared-distance bound whose square root stays <= d despite rounding (-Infinity: none). */
 const squaredBelow = (d: number): number => (d >= 0 ? (d * (1 - 1e-12)) ** 2 : -Infinity);
 
@@ -112,10 +131,13 @@ export function footOnCurve(index: CurveIndex, p: Vec2, reach: number, iteration
     const ua = i > 0 && s.piece[i - 1] === k ? s.u[i - 1]! : s.u[i]!;
     const ub = i + 1 < n && s.piece[i + 1] === k ? s.u[i + 1]! : s.u[i]!;
     const piece = curve.pieces[k]!;
-    const [u, d2] = goldenMinimum((x) => {
-      const q = piece.evaluate(x).point;
-      return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
-    }, ua, ub, iterations, squaredBelow(enough));
+    const [u, d2] =
+      pieceTurn(piece) === 0
+        ? footOnStraightPiece(piece, p, ua, ub)
+        : goldenMinimum((x) => {
+            const q = piece.evaluate(x).point;
+            return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+          }, ua, ub, iterations, squaredBelow(enough));
     const d = Math.sqrt(d2);
     if (best === undefined || d < best.distance) best = { piece: k, u, distance: d };
     if (d <= enough) return best;

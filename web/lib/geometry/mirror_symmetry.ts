@@ -14,7 +14,7 @@ import type { Curve, Geometry, SmoothPiece, Vec2 } from './types.js';
 import { angleMod180, axisOfAngle, reflectPoint, type AxisLine } from './axis_line.js';
 import { areaMoments, type AreaMoments } from './area_moments.js';
 import { axisCrossings } from './axis_crossings.js';
-import { footOnCurve, sampleCurve, type CurveIndex } from './curve_foot.js';
+import { footOnCurve, pieceTurn, sampleCurve, type CurveIndex } from './curve_foot.js';
 import { KNOT_MIN_TURN } from './piece.js';
 import { PointGrid } from './point_grid.js';
 import { cross, dot, sub, turnAngle } from './vec.js';
@@ -249,7 +249,23 @@ function reflectsOnto(ctx: SymmetryContext, axis: AxisLine, i: number, j: number
   const target = ctx.indexes[j]!;
   const iterations = tol > ctx.tol ? 30 : 60;
   const onTarget = (p: Vec2): boolean => (footOnCurve(target, reflectPoint(axis, p), ctx.reach, iterations, tol)?.distance ?? Infinity) <= tol;
+  // A straight piece onto a straight curve: the distance to a segment is convex along
+  // a segment, so the piece's two ends within tol put all of it within tol (a polygon's
+  // sides need 2 tests each, not every sample and midpoint).
+  const targetStraight = target.curve.pieces.length === 1 && pieceTurn(target.curve.pieces[0]!) === 0;
+  const straight = curve.pieces.map((p) => targetStraight && pieceTurn(p) === 0);
   for (let k = 0; k < s.points.length; k += stride) {
+    const piece = s.piece[k]!;
+    if (straight[piece]) {
+      // Its first and last samples (k may be inside it at a stride), then past it.
+      let first = k;
+      let last = k;
+      while (first > 0 && s.piece[first - 1] === piece) --first;
+      while (last + 1 < s.points.length && s.piece[last + 1] === piece) ++last;
+      if (!onTarget(s.points[first]!) || !onTarget(s.points[last]!)) return false;
+      k = last + 1 - stride;
+      continue;
+    }
     if (!onTarget(s.points[k]!)) return false;
     if (k + 1 < s.points.length && s.piece[k] === s.piece[k + 1]) {
       const mid = curve.pieces[s.piece[k]!]!.evaluate(0.5 * (s.u[k]! + s.u[k + 1]!)).point;

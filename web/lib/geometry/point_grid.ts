@@ -4,6 +4,9 @@
 
 import type { Vec2 } from './types.js';
 
+/** Cells per axis on either side of the origin's cell. */
+const CELL_RANGE = 1 << 14;
+
 /** Uniform grid of points for nearest-point queries (far points are clamped into edge cells). */
 export class PointGrid {
   private readonly cells = new Map<number, number[]>();
@@ -19,52 +22,75 @@ export class PointGrid {
       else this.cells.set(key, [i]);
     });
   }
+  // Cell indices clamped to [-2^14, 2^14) so that a key stays below 2^30: a small
+  // integer for V8, whose Map hashes it without allocating (keys above 2^31 are heap
+  // numbers: the search spent more time collecting them than measuring distances).
   private index(x: number, axis: 0 | 1): number {
     const i = Math.floor((x - this.origin[axis]) / this.cell);
-    return Number.isFinite(i) ? Math.max(-(1 << 20), Math.min(1 << 20, i)) : 0;
+    return Number.isFinite(i) ? Math.max(-CELL_RANGE, Math.min(CELL_RANGE - 1, i)) : 0;
   }
   private key(ix: number, iy: number): number {
-    return (ix + (1 << 20)) * (1 << 22) + (iy + (1 << 20));
+    return (ix + CELL_RANGE) * (2 * CELL_RANGE) + (iy + CELL_RANGE);
   }
   /**
-   * The points within `reach` of p, scanning the cells around p's cell: with
-   * `nearestOnly` the index of the nearest (-1 if none), else all of them. Two grids
-   * with the same origin and cell scan the same cells, so a point one grid finds
-   * another finds too (the curve matching of the axis search relies on it). One loop
-   * for both queries, without a callback: this is the innermost loop of the search.
+   * The points within `reach` of p, scanning the cells around p's cell. Two grids with
+   * the same origin and cell scan the same cells, so a point one grid finds another
+   * finds too (the curve matching of the axis search relies on it).
    */
-  private scan(p: Vec2, reach: number, nearestOnly: boolean, out: number[]): number {
+  private scan(p: Vec2, reach: number, out: number[]): void {
     const r = Math.min(64, Math.ceil(reach / this.cell));
     const ix = this.index(p[0], 0);
     const iy = this.index(p[1], 1);
-    let best = -1;
-    let bestD = reach;
     for (let dx = -r; dx <= r; dx++) {
       for (let dy = -r; dy <= r; dy++) {
         const list = this.cells.get(this.key(ix + dx, iy + dy));
         if (list === undefined) continue;
         for (const i of list) {
           const q = this.points[i]!;
-          const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
-          if (d > reach) continue;
-          if (!nearestOnly) out.push(i);
-          else if (d <= bestD) {
-            bestD = d;
-            best = i;
+          if (Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach) out.push(i);
+        }
+      }
+    }
+  }
+  /**
+   * Index of the nearest point within `reach`, or -1; of equally near points the one
+   * of smallest index (so the answer does not depend on the order cells are visited).
+   * The cells are visited ring by ring outwards from p's cell, and the search stops
+   * once the next ring cannot hold a nearer point: a query whose answer is a sample
+   * next to it looks at 9 cells, not the (2 reach / cell + 1)^2 of the whole reach.
+   */
+  nearest(p: Vec2, reach: number): number {
+    const r = Math.min(64, Math.ceil(reach / this.cell));
+    const ix = this.index(p[0], 0);
+    const iy = this.index(p[1], 1);
+    let best = -1;
+    let bestD = reach;
+    for (let ring = 0; ring <= r; ring++) {
+      // A point of a cell in ring `ring` is at least `ring` - 1 cells from p.
+      if (best >= 0 && bestD < (ring - 1) * this.cell) break;
+      for (let dx = -ring; dx <= ring; dx++) {
+        // Ring cells only: the whole row at the top and bottom, the two ends between.
+        const step = dx === -ring || dx === ring ? 1 : 2 * ring;
+        for (let dy = -ring; dy <= ring; dy += step || 1) {
+          const list = this.cells.get(this.key(ix + dx, iy + dy));
+          if (list === undefined) continue;
+          for (const i of list) {
+            const q = this.points[i]!;
+            const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
+            if (d < bestD || (d === bestD && (best < 0 || i < best))) {
+              bestD = d;
+              best = i;
+            }
           }
         }
       }
     }
     return best;
   }
-  /** Index of the nearest point within `reach`, or -1. */
-  nearest(p: Vec2, reach: number): number {
-    return this.scan(p, reach, true, []);
-  }
   /** Indices of every point within `reach` of p (unordered). */
   within(p: Vec2, reach: number): number[] {
     const out: number[] = [];
-    this.scan(p, reach, false, out);
+    this.scan(p, reach, out);
     return out;
   }
 }

@@ -31,8 +31,12 @@ namespace crossquad {
 
 struct FoldoverFreeOptions {
   double theta = 1.0 / 128.0;  ///< weight of the area term (the paper's value)
-  int outerIterations = 30;    ///< minimisations, each at one eps
-  LbfgsOptions inner{200, 7, 1e-5, 40, 1e-4, 1e-10};
+  /// Minimisations, each at one eps. A patch that a valid position exists for is
+  /// untangled in 2 to 4 (the tests' scrambled grids); the bound is for the others,
+  /// which the fold ladder then remeshes with another pattern (every one of its
+  /// attempts runs this again, so a hopeless patch must not cost much).
+  int outerIterations = 12;
+  LbfgsOptions inner{150, 7, 1e-5, 40, 1e-4, 1e-10};
   /// Stops once nothing is inverted and one minimisation changed the energy by less
   /// than this fraction.
   double energyTolerance = 1e-4;
@@ -40,7 +44,7 @@ struct FoldoverFreeOptions {
   /// its size over `stallIterations` minimisations (no valid position within reach:
   /// a fixed boundary that no interior can fit).
   double stallTolerance = 1e-3;
-  int stallIterations = 5;
+  int stallIterations = 3;
 };
 
 struct FoldoverFreeResult {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "layout/plane_geometry.hpp"
 #include "quad/block_pattern.hpp"
 #include "quad/foldover_free_untangling.hpp"
 #include "quad/interval_assignment.hpp"
@@ -300,9 +301,16 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       const double width = perimeter > 0 ? 2 * std::abs(area) / perimeter : 0;
       for (const BlockSide& side : layout.blocks[b].sides)
         for (int e : side.edges) {
+          // Chords of a side bend in by their sagitta c^2 theta / (8 len) on an edge of
+          // length len turning by theta; at most half the width keeps the two sides'
+          // chords apart: c <= sqrt(4 w len / theta), sqrt(len theta / (4 w)) chords.
+          // (Not len / w: for the aerofoil's slot, 0.07 long and 0.0005 wide, that is
+          // 143 chords, which the chains of blocks carried across the whole far field:
+          // 24,708 quads of mean quality 0.2 instead of 1,400.)
           const double len = layout.edges[e].length();
+          const double turn = plane::radians(layout.edges[e].tangentTurnDeg());
           int need = 2 * intervals.edgeSegments[e];
-          if (width > 0) need = std::max(need, static_cast<int>(std::ceil(len / width)));
+          if (width > 0 && turn > 0) need = std::max(need, static_cast<int>(std::ceil(std::sqrt(len * turn / (4 * width)))));
           leastSegments[e] = std::max(leastSegments[e], std::min(need, kThinBlockMaxSegments));
         }
     }

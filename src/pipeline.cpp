@@ -95,7 +95,9 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
     throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
                              " unrepaired defect(s), meshing it would leave holes: " + refused.str());
   QuadMesh mesh = fundamental_ ? meshFundamentalBlocks(options) : crossquad::meshBlocks(l, options);
-  std::vector<std::string> problems = checkQuadMeshCoversDomains(mesh_, mesh);
+  QuadCoverOptions cover;
+  cover.size = options.size;
+  std::vector<std::string> problems = checkQuadMeshCoversDomains(mesh_, mesh, cover);
   // A mesh that misses area along curves (balancing coarsened a curved edge: the small
   // inner domains of multi-domain inputs, icons) is meshed again with twice the
   // segments on the curve edges whose chords leave their curve, twice at most.
@@ -104,7 +106,7 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
     refined.minimumSegments = curvedEdgesToRefine(l, mesh);
     if (refined.minimumSegments.empty()) break;
     QuadMesh again = crossquad::meshBlocks(l, refined);
-    std::vector<std::string> againProblems = checkQuadMeshCoversDomains(mesh_, again);
+    std::vector<std::string> againProblems = checkQuadMeshCoversDomains(mesh_, again, cover);
     again.warnings.insert(again.warnings.begin(),
                           "quad mesh: the mesh missed area along curves (" + problems.front() +
                               "); meshed again with twice the segments on the curve edges whose chords leave their curve");

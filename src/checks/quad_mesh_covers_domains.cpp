@@ -28,7 +28,11 @@ constexpr std::size_t kMaxReported = 5;
 /// L^2 theta / 12 (a circular arc of chord L turning by theta: sagitta L theta / 8,
 /// area 2/3 L sagitta), theta the larger turn to the neighbouring segment of the
 /// same curve at either end (0 at curve ends: corners are not curvature).
-double chordBound(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 3>>& segments) {
+/// With `chord` > 0, the same for chords of that length on the curves the segments
+/// follow: h^2 theta / 12 per segment (a segment of length l turning by theta holds
+/// l / h chords of length h, each turning by theta h / l).
+double chordBound(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 3>>& segments,
+                  double chord = 0) {
   // segments: (a, b, curve). Neighbours per (vertex, curve).
   std::unordered_map<std::uint64_t, std::vector<int>> at;
   auto vk = [](int v, int c) { return (static_cast<std::uint64_t>(v) << 32) | static_cast<std::uint32_t>(c); };
@@ -46,7 +50,7 @@ double chordBound(const std::vector<Eigen::Vector2d>& x, const std::vector<std::
   double sum = 0;
   for (const auto& s : segments) {
     const double theta = std::max(turnAt(s[0], s[2]), turnAt(s[1], s[2]));
-    sum += (x[s[0]] - x[s[1]]).squaredNorm() * theta / 12;
+    sum += (chord > 0 ? chord * chord : (x[s[0]] - x[s[1]]).squaredNorm()) * theta / 12;
   }
   return sum;
 }
@@ -111,9 +115,13 @@ std::vector<std::string> checkQuadMeshCoversDomains(const TriangleMesh& backgrou
     if (background.isConstrainedEdge(e))
       triangleSegments.push_back({background.edge(e)[0], background.edge(e)[1], background.edgeCurve(e)});
   const double bound = chordBound(q.vertices, quadSegments) + chordBound(background.points(), triangleSegments);
+  // What chords of the requested size would cost (the background's curves at chord
+  // `size`): a coarse mesh of a curved domain may be off by that much and be right.
+  const double requested = options.size > 0 ? chordBound(background.points(), triangleSegments, options.size) : 0;
   for (int d = 0; d < background.domainCount(); ++d) {
     const double expected = triangleArea[d];
-    const double tolerance = std::min(options.relativeAreaTolerance * std::abs(expected),
+    const double tolerance = std::min(std::max(options.relativeAreaTolerance * std::abs(expected),
+                                               options.chordBoundFactor * requested),
                                       options.chordBoundFactor * bound + 1e-9 * std::abs(expected));
     if (std::abs(quadArea[d] - expected) > tolerance) {
       std::ostringstream s;

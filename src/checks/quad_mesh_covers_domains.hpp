@@ -14,13 +14,16 @@ namespace crossquad {
 
 struct QuadCoverOptions {
   /// Largest allowed relative difference between the quad area and the
-  /// triangulation area of a domain, whatever the chord bound. Both put their
-  /// boundary points on the exact curves, so they differ only by chord (sagitta)
-  /// errors, which the chord bound below measures. Not 1%: a coarse mesh of a curved
-  /// domain differs by more and is right (a ring round a hole of radius 1.26 at size
-  /// 0.34: 2.1%, 0.11 of its chord bound; the small inner domains of multi-domain
-  /// inputs: 1.0%); a missing block leaves free edges, caught by the edge check.
-  double relativeAreaTolerance = 0.05;
+  /// triangulation area of a domain, unless chords of the requested `size` would
+  /// differ by more (chordBoundFactor times their chord bound): both meshes put their
+  /// boundary points on the exact curves, so they differ by chord (sagitta) errors;
+  /// a missing or doubled block is a few percent or more, and a curved edge that
+  /// balancing left far coarser than the size asks for loses area beyond both (fuzz
+  /// star-s1-i1872: 1.5%, refused; the ring round a hole of radius 1.26 at size 0.34,
+  /// thin-s2-i1391: 2.1%, within 3 times its chord bound at that size, kept).
+  double relativeAreaTolerance = 0.01;
+  /// The requested quad size (0: unknown, the relative bound alone).
+  double size = 0;
   /// The difference must also stay below this many times the chord bound of the two
   /// boundaries (the area between a chord and its arc, L^2 theta / 12 per segment
   /// turning by theta, summed over both meshes' curve segments): a block reaching
@@ -33,7 +36,8 @@ struct QuadCoverOptions {
 ///  - a mesh edge used by one quad that is not on a boundary or interface curve
 ///    (a hole or hanging node inside the domain);
 ///  - a domain whose quad area differs from its triangulation area by more than
-///    the chord bound (or 5%).
+///    the chord bound of the two boundaries, or than both 1% and the chord bound of
+///    the requested size.
 std::vector<std::string> checkQuadMeshCoversDomains(const TriangleMesh& background, const QuadMesh& quads,
                                                     const QuadCoverOptions& options = {});
 

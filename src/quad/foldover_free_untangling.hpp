@@ -33,10 +33,11 @@ struct FoldoverFreeOptions {
   double theta = 1.0 / 128.0;  ///< weight of the area term (the paper's value)
   /// Minimisations, each at one eps. A patch that a valid position exists for is
   /// untangled in 2 to 4 (the tests' scrambled grids); the bound is for the others,
-  /// which the fold ladder then remeshes with another pattern (every one of its
-  /// attempts runs this again, so a hopeless patch must not cost much).
-  int outerIterations = 12;
-  LbfgsOptions inner{150, 7, 1e-5, 40, 1e-4, 1e-10};
+  /// which the fold ladder then remeshes with another pattern; the stall test below
+  /// ends most of those early (12 minimisations of 150 steps were too few for fuzz
+  /// corners-s2-i537's ring lens).
+  int outerIterations = 30;
+  LbfgsOptions inner{200, 7, 1e-5, 40, 1e-4, 1e-10};
   /// Stops once nothing is inverted and one minimisation changed the energy by less
   /// than this fraction.
   double energyTolerance = 1e-4;
@@ -44,7 +45,7 @@ struct FoldoverFreeOptions {
   /// its size over `stallIterations` minimisations (no valid position within reach:
   /// a fixed boundary that no interior can fit).
   double stallTolerance = 1e-3;
-  int stallIterations = 3;
+  int stallIterations = 5;
 };
 
 struct FoldoverFreeResult {

@@ -63,7 +63,7 @@ export function ensureGmsh() {
 }
 
 /** @param {number[]} xs */
-const median = (xs) => {
+export const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
   return s.length % 2 ? s[(s.length - 1) / 2] : 0.5 * (s[s.length / 2 - 1] + s[s.length / 2]);
 };

@@ -31,12 +31,6 @@ const argValue = (/** @type {string} */ name) => {
   return i >= 0 ? args[i + 1] : undefined;
 };
 
-/** @param {number[]} xs */
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length === 0 ? NaN : s.length % 2 ? s[(s.length - 1) / 2] : 0.5 * (s[s.length / 2 - 1] + s[s.length / 2]);
-};
-
 /** The child: times its own import, load and calls (milliseconds from its start). */
 async function child(file, warm) {
   const t0 = performance.now();
@@ -85,6 +79,8 @@ async function main() {
   const warm = Number(argValue('--warm') ?? 5);
   const only = argValue('--only')?.split(',');
   const jsonOut = argValue('--json') ?? join(repo, 'bench', 'results', 'latency.json');
+  // Imported here, not at the top: the child measures its own first import of dist/.
+  const { median } = await import('./compare.mjs');
   const { geometryToGeo } = await import('./gmsh_geo.mjs');
   const { parseGeometry, resolveMeshOptions } = await import('../dist/lib/index.js');
   const gmshes = [['gmsh', gmshVersion('gmsh')]];

@@ -181,6 +181,8 @@ class LayoutGraph {
   /// side of the nearer boundary half-edge (the list is cyclic, counter-clockwise).
   void keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const;
   int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
+  /// The domain on the left of a half-edge (-1: outside); its twin's is on its right.
+  int halfLeftDomain(int half) const { return half % 2 == 0 ? edges_[half / 2].left : edges_[half / 2].right; }
   /// The local size along the face, weighted by edge length (h for an empty face).
   double meanSizeAlong(const Face& f) const;
   /// Arc length of the face's half-edges k0, k0 + 1, ... up to k1 (excluded), cyclically.

@@ -62,8 +62,6 @@ void LayoutGraph::keepLinesOutOfExteriorSectors(std::vector<std::pair<double, in
   // belongs on the domain side of the nearer of the two boundary half-edges.
   const std::size_t n = list.size();
   if (n < 3) return;
-  auto leftDomain = [&](int hh) { return hh % 2 == 0 ? edges_[hh / 2].left : edges_[hh / 2].right; };
-  auto rightDomain = [&](int hh) { return hh % 2 == 0 ? edges_[hh / 2].right : edges_[hh / 2].left; };
   auto onCurve = [&](int hh) { return edges_[hh / 2].curve >= 0; };
   auto ccw = [](double from, double to) { return std::fmod(to - from + 4 * plane::kPi, 2 * plane::kPi); };
   std::vector<char> moved(n, 0);
@@ -71,7 +69,7 @@ void LayoutGraph::keepLinesOutOfExteriorSectors(std::vector<std::pair<double, in
   bool any = false;
   for (std::size_t i = 0; i < n; ++i) {
     const int start = list[i].second;
-    if (!onCurve(start) || leftDomain(start) != -1) continue;
+    if (!onCurve(start) || halfLeftDomain(start) != -1) continue;
     std::size_t end = i;
     std::vector<std::size_t> inside;
     for (std::size_t k = 1; k < n; ++k) {
@@ -82,7 +80,7 @@ void LayoutGraph::keepLinesOutOfExteriorSectors(std::vector<std::pair<double, in
       }
       inside.push_back(j);
     }
-    if (end == i || inside.empty() || rightDomain(list[end].second) != -1) continue;
+    if (end == i || inside.empty() || halfLeftDomain(list[end].second ^ 1) != -1) continue;
     const double gap = ccw(list[i].first, list[end].first);
     for (std::size_t j : inside) {
       const double d = ccw(list[i].first, list[j].first);
@@ -158,8 +156,7 @@ LayoutGraph::Face LayoutGraph::measureFace(std::vector<int> half) const {
   std::set<int> used;
   for (int x : f.half) {
     const Edge& e = edges_[x / 2];
-    const int dom = x % 2 == 0 ? e.left : e.right;
-    doms.insert(dom);
+    doms.insert(halfLeftDomain(x));
     if (!used.insert(x / 2).second) f.usesBothSides = true;
     const std::size_t n = e.pts.size();
     for (std::size_t i = 0; i + 1 < n; ++i) f.polygon.push_back(x % 2 == 0 ? e.pts[i] : e.pts[n - 1 - i]);

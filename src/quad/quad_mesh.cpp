@@ -9,7 +9,6 @@
 
 #include "layout/plane_geometry.hpp"
 #include "quad/block_pattern.hpp"
-#include "quad/foldover_free_untangling.hpp"
 #include "quad/interval_assignment.hpp"
 #include "quad/pattern_block.hpp"
 #include "quad/transfinite_interpolation.hpp"
@@ -402,22 +401,10 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         for (int v = firstNewVertex[b]; v < firstNewVertex[b + 1]; ++v) freeVertices.push_back(v);
         const std::vector<std::array<int, 4>> blockQuads(mesh.quads.begin() + grid.firstQuad,
                                                          mesh.quads.begin() + grid.firstQuad + grid.quads);
-        const PatchOptimisation u = untangleAndSmooth(mesh.vertices, blockQuads, freeVertices, so);
+        const PatchUntangling u = untangleThenOptimise(mesh.vertices, blockQuads, freeVertices, so);
         q = u.minAfter;
         grid.optimiserMoves = u.moves;
-        if (q <= 0) {
-          // Still folded: the global barrier untangler moves the whole interior at once.
-          const FoldoverFreeResult g = untangleFoldoverFree(mesh.vertices, blockQuads, freeVertices);
-          if (g.applied) {
-            grid.foldoverFreeUntangled = g.untangled;
-            q = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
-          }
-        }
-        if (q < so.optimiseBelowScaledJacobian) {
-          const PatchOptimisation r = optimiseMinScaledJacobian(mesh.vertices, blockQuads, freeVertices, so);
-          grid.optimiserMoves += r.moves;
-          q = r.minAfter;
-        }
+        grid.foldoverFreeUntangled = u.barrierApplied && u.barrierUntangled;
       }
     }
     grid.minScaledJacobian = q;

@@ -284,6 +284,29 @@ PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
   return result;
 }
 
+PatchUntangling untangleThenOptimise(std::vector<Eigen::Vector2d>& positions,
+                                     const std::vector<std::array<int, 4>>& quads,
+                                     const std::vector<int>& freeVertices, const SmoothingOptions& options) {
+  PatchUntangling result;
+  const PatchOptimisation u = untangleAndSmooth(positions, quads, freeVertices, options);
+  result.moves = u.moves;
+  result.minAfter = u.minAfter;
+  if (result.minAfter <= 0) {
+    const FoldoverFreeResult g = untangleFoldoverFree(positions, quads, freeVertices);
+    if (g.applied) {
+      result.barrierApplied = true;
+      result.barrierUntangled = g.untangled;
+      result.minAfter = minScaledJacobian(positions, quads);
+    }
+  }
+  if (result.minAfter < options.optimiseBelowScaledJacobian) {
+    const PatchOptimisation r = optimiseMinScaledJacobian(positions, quads, freeVertices, options);
+    result.moves += r.moves;
+    result.minAfter = r.minAfter;
+  }
+  return result;
+}
+
 PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positions,
                                             const std::vector<std::array<int, 4>>& quads,
                                             const std::vector<int>& freeVertices, const SmoothingOptions& options) {
@@ -604,20 +627,9 @@ CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& position
     const Neighbourhood around = neighbourhood(quads, vertexQuads, inverted, rings, fixed);
     if (around.freeVertices.empty()) break;
     result.freeVertices = static_cast<int>(around.freeVertices.size());
-    const PatchOptimisation u = untangleAndSmooth(positions, around.quads, around.freeVertices, options);
+    const PatchUntangling u = untangleThenOptimise(positions, around.quads, around.freeVertices, options);
     result.moves += u.moves;
-    double q = u.minAfter;
-    if (q <= 0) {
-      // The vertex-by-vertex untangler stalls where a fold needs many vertices to
-      // move together: the global barrier method moves them all at once.
-      const FoldoverFreeResult g = untangleFoldoverFree(positions, around.quads, around.freeVertices);
-      if (g.applied) {
-        ++result.foldoverFreeRuns;
-        q = minScaledJacobian(positions, around.quads);
-      }
-    }
-    if (q < options.optimiseBelowScaledJacobian)
-      result.moves += optimiseMinScaledJacobian(positions, around.quads, around.freeVertices, options).moves;
+    result.foldoverFreeRuns += u.barrierApplied;
     inverted = quadsBelow(positions, quads, 0.0, true);
     result.invertedAfter = static_cast<int>(inverted.size());
   }

@@ -105,6 +105,22 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
                                             const std::vector<std::array<int, 4>>& quads,
                                             const std::vector<int>& freeVertices, const SmoothingOptions& options);
 
+struct PatchUntangling {
+  double minAfter = 0;  ///< minimum scaled Jacobian over the patch at the end
+  int moves = 0;        ///< of the vertex-by-vertex untangler and the minimum optimiser
+  bool barrierApplied = false;    ///< the global barrier untangler's result was kept
+  bool barrierUntangled = false;  ///< ... and left no quad of the patch inverted
+};
+
+/// The untangling sequence of a folded or poor patch: untangleAndSmooth; where it
+/// leaves a fold, the global barrier untangler (untangleFoldoverFree,
+/// foldover_free_untangling.hpp: the vertex-by-vertex one stalls where a fold needs
+/// many vertices to move together); then, below optimiseBelowScaledJacobian,
+/// optimiseMinScaledJacobian. Used per block and across block sides.
+PatchUntangling untangleThenOptimise(std::vector<Eigen::Vector2d>& positions,
+                                     const std::vector<std::array<int, 4>>& quads,
+                                     const std::vector<int>& freeVertices, const SmoothingOptions& options);
+
 /// Final global smoothing of the whole mesh, keeping its structure (connectivity)
 /// and its curves (only `freeVertices` move: the vertices off every boundary and
 /// interface curve, block corners and separatrix vertices included, so that the

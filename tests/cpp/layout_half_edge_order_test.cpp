@@ -38,32 +38,50 @@ double blockArea(const BlockLayout& layout, const Block& b) {
   return plane::signedArea(polygon);
 }
 
-/// The square [0, 4]^2 (one domain, corners and the two ends of a line as nodes on
-/// its boundary) split by a line from (2, 0) to (2, 4) whose points are `line`.
+/// The square [0, 4]^2 of one domain, with boundary nodes at its corners and at
+/// (2, 0), (4, 1) and (2, 4), where the lines of a test end.
+struct Square {
+  LayoutGraph graph;
+  int bottom = -1, right = -1, top = -1;  ///< the nodes (2, 0), (4, 1), (2, 4)
+  explicit Square(double h) : graph(h) {
+    LayoutGraph& g = graph;
+    const int c0 = g.addNode({0, 0}, LayoutNodeKind::BoundaryCorner, 4, -1);
+    bottom = g.addNode({2, 0}, LayoutNodeKind::BoundaryEnd, 4, -1);
+    const int c1 = g.addNode({4, 0}, LayoutNodeKind::BoundaryCorner, 4, -1);
+    right = g.addNode({4, 1}, LayoutNodeKind::BoundaryEnd, 4, -1);
+    const int c2 = g.addNode({4, 4}, LayoutNodeKind::BoundaryCorner, 4, -1);
+    top = g.addNode({2, 4}, LayoutNodeKind::BoundaryEnd, 4, -1);
+    const int c3 = g.addNode({0, 4}, LayoutNodeKind::BoundaryCorner, 4, -1);
+    // Counter-clockwise: the domain (0) on the left, the outside (-1) on the right.
+    g.addEdge(c0, bottom, {{0, 0}, {1, 0}, {2, 0}}, 0, -1, 0, -1);
+    g.addEdge(bottom, c1, {{2, 0}, {3, 0}, {4, 0}}, 0, -1, 0, -1);
+    g.addEdge(c1, right, {{4, 0}, {4, 1}}, 0, -1, 0, -1);
+    g.addEdge(right, c2, {{4, 1}, {4, 2.5}, {4, 4}}, 0, -1, 0, -1);
+    g.addEdge(c2, top, {{4, 4}, {3, 4}, {2, 4}}, 0, -1, 0, -1);
+    g.addEdge(top, c3, {{2, 4}, {1, 4}, {0, 4}}, 0, -1, 0, -1);
+    g.addEdge(c3, c0, {{0, 4}, {0, 2}, {0, 0}}, 0, -1, 0, -1);
+  }
+  /// A line of the domain through `points`, from node `from` to node `to`.
+  void addLine(const std::vector<Eigen::Vector2d>& points, int from, int to, int separatrix) {
+    LayoutGraph::Line l;
+    l.points = points;
+    l.segmentDomain.assign(points.size() - 1, 0);
+    l.startNode = from;
+    l.endNode = to;
+    l.separatrix = separatrix;
+    graph.addLine(l);
+  }
+  BlockLayout finish() {
+    std::vector<LayoutDefect> defects;
+    return graph.finish(options(), defects);
+  }
+};
+
+/// The square split by a line from (2, 0) to (2, 4) whose points are `line`.
 BlockLayout splitSquare(const std::vector<Eigen::Vector2d>& line, double h) {
-  LayoutGraph g(h);
-  const int c0 = g.addNode({0, 0}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  const int b = g.addNode({2, 0}, LayoutNodeKind::BoundaryEnd, 4, -1);
-  const int c1 = g.addNode({4, 0}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  const int c2 = g.addNode({4, 4}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  const int t = g.addNode({2, 4}, LayoutNodeKind::BoundaryEnd, 4, -1);
-  const int c3 = g.addNode({0, 4}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  // Counter-clockwise: the domain (0) on the left, the outside (-1) on the right.
-  g.addEdge(c0, b, {{0, 0}, {1, 0}, {2, 0}}, 0, -1, 0, -1);
-  g.addEdge(b, c1, {{2, 0}, {3, 0}, {4, 0}}, 0, -1, 0, -1);
-  g.addEdge(c1, c2, {{4, 0}, {4, 2}, {4, 4}}, 0, -1, 0, -1);
-  g.addEdge(c2, t, {{4, 4}, {3, 4}, {2, 4}}, 0, -1, 0, -1);
-  g.addEdge(t, c3, {{2, 4}, {1, 4}, {0, 4}}, 0, -1, 0, -1);
-  g.addEdge(c3, c0, {{0, 4}, {0, 2}, {0, 0}}, 0, -1, 0, -1);
-  LayoutGraph::Line l;
-  l.points = line;
-  l.segmentDomain.assign(line.size() - 1, 0);
-  l.startNode = b;
-  l.endNode = t;
-  l.separatrix = 0;
-  g.addLine(l);
-  std::vector<LayoutDefect> defects;
-  return g.finish(options(), defects);
+  Square square(h);
+  square.addLine(line, square.bottom, square.top, 0);
+  return square.finish();
 }
 
 void expectTwoHalves(const BlockLayout& layout) {
@@ -94,35 +112,10 @@ TEST(LayoutHalfEdgeOrder, TwoLinesLeavingANodeAlmostTogetherAreOrderedWhereTheyS
   // Measured at the base reach (0.5 along) "right" is counter-clockwise of "up"; they
   // cross nowhere, and further along "up" is the counter-clockwise one: that order
   // gives the three faces, the other winds the walk round one.
-  LayoutGraph g(1.0);
-  const int c0 = g.addNode({0, 0}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  const int b = g.addNode({2, 0}, LayoutNodeKind::BoundaryEnd, 4, -1);
-  const int c1 = g.addNode({4, 0}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  const int r = g.addNode({4, 1}, LayoutNodeKind::BoundaryEnd, 4, -1);
-  const int c2 = g.addNode({4, 4}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  const int t = g.addNode({2, 4}, LayoutNodeKind::BoundaryEnd, 4, -1);
-  const int c3 = g.addNode({0, 4}, LayoutNodeKind::BoundaryCorner, 4, -1);
-  g.addEdge(c0, b, {{0, 0}, {1, 0}, {2, 0}}, 0, -1, 0, -1);
-  g.addEdge(b, c1, {{2, 0}, {3, 0}, {4, 0}}, 0, -1, 0, -1);
-  g.addEdge(c1, r, {{4, 0}, {4, 1}}, 0, -1, 0, -1);
-  g.addEdge(r, c2, {{4, 1}, {4, 2.5}, {4, 4}}, 0, -1, 0, -1);
-  g.addEdge(c2, t, {{4, 4}, {3, 4}, {2, 4}}, 0, -1, 0, -1);
-  g.addEdge(t, c3, {{2, 4}, {1, 4}, {0, 4}}, 0, -1, 0, -1);
-  g.addEdge(c3, c0, {{0, 4}, {0, 2}, {0, 0}}, 0, -1, 0, -1);
-  LayoutGraph::Line up, right;
-  up.points = {{2, 0}, {2.5, 0.3}, {2.4, 1.0}, {2, 4}};
-  right.points = {{2, 0}, {2.45, 0.32}, {3.0, 0.5}, {4, 1}};
-  for (LayoutGraph::Line* l : {&up, &right}) l->segmentDomain.assign(l->points.size() - 1, 0);
-  up.startNode = b;
-  up.endNode = t;
-  up.separatrix = 0;
-  right.startNode = b;
-  right.endNode = r;
-  right.separatrix = 1;
-  g.addLine(up);
-  g.addLine(right);
-  std::vector<LayoutDefect> defects;
-  const BlockLayout layout = g.finish(options(), defects);
+  Square square(1.0);
+  square.addLine({{2, 0}, {2.5, 0.3}, {2.4, 1.0}, {2, 4}}, square.bottom, square.top, 0);    // up
+  square.addLine({{2, 0}, {2.45, 0.32}, {3.0, 0.5}, {4, 1}}, square.bottom, square.right, 1);  // right
+  const BlockLayout layout = square.finish();
   ASSERT_EQ(layout.blocks.size(), 3u);
   double total = 0;
   for (const Block& blk : layout.blocks) {

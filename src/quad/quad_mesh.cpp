@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "layout/plane_geometry.hpp"
+#include "quad/arclength_polyline.hpp"
 #include "quad/block_pattern.hpp"
 #include "quad/interval_assignment.hpp"
 #include "quad/pattern_block.hpp"
@@ -368,6 +370,23 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   // 4. Smoothing where the interpolation folds or is poor, then the inversion check.
   t = Clock::now();
   const SmoothingOptions& so = options.smoothing;
+  // The vertices inside a layout edge on a curve that bounds one block side only (a
+  // boundary, not an interface of the joint mesh) belong to that block alone: its
+  // Winslow smoothing may slide them along the curve.
+  const std::vector<int> sideUses = blockSideUses(layout);
+  std::vector<std::unique_ptr<ArclengthPolyline>> edgeArcs(layout.edges.size());
+  std::vector<const ArclengthPolyline*> slideArcOf(mesh.vertices.size(), nullptr);
+  std::vector<int> slideCurveOf(mesh.vertices.size(), -1);
+  if (so.slideAlongCurves)
+    for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+      const std::vector<int>& ev = disc.edgeVertices[e];
+      if (layout.edges[e].curve < 0 || sideUses[e] != 1 || ev.size() < 3) continue;
+      edgeArcs[e] = std::make_unique<ArclengthPolyline>(layout.edges[e].polyline);
+      for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
+        slideArcOf[ev[k]] = edgeArcs[e].get();
+        slideCurveOf[ev[k]] = layout.edges[e].curve;
+      }
+    }
   for (int b = 0; b < nBlocks; ++b) {
     BlockGrid& grid = mesh.blockGrids[b];
     double q = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
@@ -379,11 +398,30 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         std::vector<Eigen::Vector2d> pts(p.grid.size());
         for (std::size_t k = 0; k < pts.size(); ++k) pts[k] = mesh.vertices[p.grid[k]];
         const int invertedTfi = countInverted(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
-        const int iterations = winslowSmooth(pts, p.M, p.N, so);
+        std::vector<const ArclengthPolyline*> slide(pts.size(), nullptr);
+        bool slides = false;
+        for (std::size_t k = 0; k < pts.size(); ++k)
+          if ((slide[k] = slideArcOf[p.grid[k]])) slides = true;
+        const int iterations = winslowSmooth(pts, p.M, p.N, so, slides ? slide : std::vector<const ArclengthPolyline*>{});
         std::vector<Eigen::Vector2d> saved(pts.size());
         for (std::size_t k = 0; k < pts.size(); ++k) {
           saved[k] = mesh.vertices[p.grid[k]];
           mesh.vertices[p.grid[k]] = pts[k];
+        }
+        if (slides && options.snapToCurves) {
+          // Back onto the exact curves (the polyline is a chord between its vertices).
+          std::vector<int> slid, slidCurve;
+          std::vector<Eigen::Vector2d> slidPoints;
+          for (std::size_t k = 0; k < pts.size(); ++k)
+            if (slide[k] && pts[k] != saved[k]) {
+              slid.push_back(p.grid[k]);
+              slidCurve.push_back(slideCurveOf[p.grid[k]]);
+              slidPoints.push_back(pts[k]);
+            }
+          if (!slid.empty()) {
+            options.snapToCurves(slidCurve, slidPoints);
+            for (std::size_t i = 0; i < slid.size(); ++i) mesh.vertices[slid[i]] = slidPoints[i];
+          }
         }
         const double qw = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
         const int invertedW = countInverted(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
@@ -538,7 +576,6 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   t = Clock::now();
   mesh.vertexCurve.assign(mesh.vertices.size(), -1);
   std::copy(disc.pointCurve.begin(), disc.pointCurve.end(), mesh.vertexCurve.begin());
-  const std::vector<int> sideUses = blockSideUses(layout);
   std::vector<std::array<int, 2>> expectedBoundary;
   for (std::size_t e = 0; e < layout.edges.size(); ++e) {
     const std::vector<int>& ev = disc.edgeVertices[e];

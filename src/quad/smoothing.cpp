@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "layout/polyline_distance.hpp"
+#include "quad/arclength_polyline.hpp"
 #include "quad/corner_gradient.hpp"
 #include "quad/foldover_free_untangling.hpp"
 #include "quad/quad_quality.hpp"
@@ -12,14 +13,57 @@
 
 namespace crossquad {
 
-int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const SmoothingOptions& options) {
+int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const SmoothingOptions& options,
+                  const std::vector<const ArclengthPolyline*>& slideAlong) {
   if (M < 2 || N < 2) return 0;
-  auto at = [&](int i, int j) -> Eigen::Vector2d& { return grid[static_cast<std::size_t>(j) * (M + 1) + i]; };
+  auto index = [&](int i, int j) { return static_cast<std::size_t>(j) * (M + 1) + i; };
+  auto at = [&](int i, int j) -> Eigen::Vector2d& { return grid[index(i, j)]; };
   double spacing = 0;
   for (int i = 0; i < M; ++i) spacing += (at(i + 1, 0) - at(i, 0)).norm() + (at(i + 1, N) - at(i, N)).norm();
   for (int j = 0; j < N; ++j) spacing += (at(0, j + 1) - at(0, j)).norm() + (at(M, j + 1) - at(M, j)).norm();
   spacing /= 2.0 * (M + N);
   const double stop = options.winslowTolerance * spacing;
+
+  // The sliding boundary nodes: each with the node one step inside (whose foot on the
+  // curve it moves towards: grid lines meet the curve at right angles) and its two
+  // neighbours along the side (it stays in the middle of the arc between them, so the
+  // order along the curve never changes and no side segment shrinks below a quarter
+  // of the arc it shares with its neighbour).
+  struct Slider {
+    std::size_t node, inward, prev, next;
+    const ArclengthPolyline* along;
+    double s;
+  };
+  std::vector<Slider> sliders;
+  if (!slideAlong.empty()) {
+    auto add = [&](int i, int j, int ii, int ij, int pi, int pj, int ni, int nj) {
+      const ArclengthPolyline* along = slideAlong[index(i, j)];
+      if (along) sliders.push_back({index(i, j), index(ii, ij), index(pi, pj), index(ni, nj), along, along->closestLength(at(i, j))});
+    };
+    for (int i = 1; i < M; ++i) {
+      add(i, 0, i, 1, i - 1, 0, i + 1, 0);
+      add(i, N, i, N - 1, i - 1, N, i + 1, N);
+    }
+    for (int j = 1; j < N; ++j) {
+      add(0, j, 1, j, 0, j - 1, 0, j + 1);
+      add(M, j, M - 1, j, M, j - 1, M, j + 1);
+    }
+  }
+  // Arc length of a neighbour on a slider's curve: its own when it slides on the same
+  // curve, else measured (a fixed node: an end of the curve's edge).
+  std::vector<double> sOf(grid.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<const ArclengthPolyline*> alongOf(grid.size(), nullptr);
+  for (const Slider& sl : sliders) {
+    sOf[sl.node] = sl.s;
+    alongOf[sl.node] = sl.along;
+  }
+  std::vector<std::array<double, 2>> fixedEnds(sliders.size());
+  for (std::size_t k = 0; k < sliders.size(); ++k) {
+    const Slider& sl = sliders[k];
+    fixedEnds[k] = {alongOf[sl.prev] == sl.along ? 0.0 : sl.along->closestLength(grid[sl.prev]),
+                    alongOf[sl.next] == sl.along ? 0.0 : sl.along->closestLength(grid[sl.next])};
+  }
+
   int it = 0;
   for (; it < options.winslowIterations; ++it) {
     double maxMove = 0;
@@ -38,6 +82,20 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
         maxMove = std::max(maxMove, (next - at(i, j)).norm());
         at(i, j) = next;
       }
+    for (std::size_t k = 0; k < sliders.size(); ++k) {
+      Slider& sl = sliders[k];
+      const double sp = alongOf[sl.prev] == sl.along ? sOf[sl.prev] : fixedEnds[k][0];
+      const double sn = alongOf[sl.next] == sl.along ? sOf[sl.next] : fixedEnds[k][1];
+      const double lo = std::min(sp, sn), hi = std::max(sp, sn), margin = 0.25 * (hi - lo);
+      const double target = std::clamp(sl.along->closestLength(grid[sl.inward]), lo + margin, hi - margin);
+      // Half a step: the interior follows the boundary over the next sweep, and a full
+      // step overshoots where the inward node itself moves towards the foot.
+      sl.s += 0.5 * (target - sl.s);
+      sOf[sl.node] = sl.s;
+      const Eigen::Vector2d p = sl.along->at(sl.s);
+      maxMove = std::max(maxMove, (p - grid[sl.node]).norm());
+      grid[sl.node] = p;
+    }
     if (maxMove < stop) {
       ++it;
       break;

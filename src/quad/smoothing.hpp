@@ -31,6 +31,8 @@
 
 namespace crossquad {
 
+class ArclengthPolyline;
+
 struct SmoothingOptions {
   bool enabled = true;
   /// A block whose minimum scaled Jacobian after interpolation is below this is smoothed.
@@ -77,9 +79,19 @@ struct SmoothingOptions {
   bool slideAlongCurves = true;
 };
 
-/// Structured grid, node (i, j) at j (M + 1) + i; the boundary nodes are not moved.
-/// Returns the number of iterations made.
-int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const SmoothingOptions& options);
+/// Structured grid, node (i, j) at j (M + 1) + i. Returns the number of iterations made.
+///
+/// The boundary nodes are not moved, except those given a curve in `slideAlong` (empty,
+/// or one entry per grid node; nullptr = fixed): each of those slides along its curve
+/// towards the foot of the node one step inside, so that the grid lines meet the curve
+/// at right angles (orthogonality at the boundary by sliding, Thompson, Warsi, Mastin
+/// ch. 6), keeping its order between its neighbours. Uniform arc length on the two
+/// long sides of a bent band (a glyph's stroke) pairs points that are not opposite
+/// (the outer side of a bend is longer): with the sides fixed the interior inherits
+/// that shear (glyph 's': 80 quads at scaled Jacobian 0.18). The sliding nodes end on
+/// the polyline, not on the exact curve: the caller snaps them.
+int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const SmoothingOptions& options,
+                  const std::vector<const ArclengthPolyline*>& slideAlong = {});
 
 struct PatchOptimisation {
   double minBefore = 0, minAfter = 0;  ///< minimum scaled Jacobian over the patch

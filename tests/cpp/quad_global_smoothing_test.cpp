@@ -42,9 +42,11 @@ TEST(GlobalSmoothing, SlidingAlongCurvesRaisesTheMeanAndKeepsVerticesOnTheirEdge
 
 TEST(GlobalSmoothing, MinimumPassRaisesTheMinimumAcrossBlockSides) {
   // The slotted block: its worst quads sit against block sides that the per-block
-  // smoothing cannot move (measured: min 0.475 -> 0.553, p5 0.558 -> 0.751).
+  // smoothing cannot move (measured: min 0.335 -> 0.407, p5 0.519 -> 0.650). Without
+  // sliding along the curves: the per-block Winslow smoothing that slides its curve
+  // vertices takes most of what this pass would gain.
   const BlockLayout layout = testing::slottedBlockLayout();
-  const QuadMesh without = run(layout, false, true), with = run(layout, true, true);
+  const QuadMesh without = run(layout, false, false), with = run(layout, true, false);
   std::printf("[figures] slotted SJ min / p5 %.4f / %.4f without the minimum pass, %.4f / %.4f with it (%d moves)\n",
               without.quality.scaledJacobian.min, without.quality.scaledJacobian.p5, with.quality.scaledJacobian.min,
               with.quality.scaledJacobian.p5, with.globalMinMoves);
@@ -54,6 +56,28 @@ TEST(GlobalSmoothing, MinimumPassRaisesTheMinimumAcrossBlockSides) {
   EXPECT_GT(with.quality.scaledJacobian.p5, without.quality.scaledJacobian.p5 + 0.1);
   EXPECT_EQ(with.quality.inverted, 0);
   EXPECT_TRUE(with.quality.conforming);
+}
+
+TEST(GlobalSmoothing, WinslowSlidingAlongTheCurvesUnshearsABentBand) {
+  // The S-shaped band: arc length pairs points of its two long sides that are pi w
+  // apart along the band at its middle, and with the sides fixed every smoothing keeps
+  // that shear. Sliding the side vertices towards the feet of the grid lines (the
+  // per-block Winslow smoothing, slideAlongCurves) takes it out.
+  const BlockLayout layout = testing::sBandLayout(0.2, 24);
+  const QuadMesh fixed = run(layout, true, false), sliding = run(layout, true, true);
+  std::printf("[figures] S band SJ min %.4f / p5 %.4f fixed sides, %.4f / %.4f sliding (%d quads)\n",
+              fixed.quality.scaledJacobian.min, fixed.quality.scaledJacobian.p5, sliding.quality.scaledJacobian.min,
+              sliding.quality.scaledJacobian.p5, static_cast<int>(sliding.quads.size()));
+  EXPECT_LT(fixed.quality.scaledJacobian.min, 0.5);
+  EXPECT_GT(sliding.quality.scaledJacobian.min, 0.8);
+  EXPECT_GT(sliding.quality.scaledJacobian.p5, fixed.quality.scaledJacobian.p5 + 0.2);
+  EXPECT_EQ(sliding.quality.inverted, 0);
+  EXPECT_TRUE(sliding.quality.conforming);
+  EXPECT_TRUE(sliding.blockGrids[0].smoothed);
+  // The side vertices stay on their sides, in order (no side segment reversed).
+  for (const CurveSegment& s : sliding.curveSegments)
+    for (int v : s.vertices)
+      EXPECT_LT(pointToPolyline(sliding.vertices[v], layout.edges[s.layoutEdge].polyline), 1e-12) << "vertex " << v;
 }
 
 TEST(GlobalSmoothing, MeanPassStopsWhenASweepGainsLittle) {

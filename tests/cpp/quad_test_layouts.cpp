@@ -1,5 +1,6 @@
 #include "quad_test_layouts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -172,6 +173,34 @@ BlockLayout sectorLayout(double angleDeg, int arcPieces) {
   const int o = lb.node(0, 0), a = lb.node(1, 0), b = lb.node(std::cos(t), std::sin(t));
   const int e0 = lb.line(o, a, 0), e1 = lb.arc(a, b, {0, 0}, arcPieces, 1), e2 = lb.line(b, o, 2);
   lb.block(0, {o, a, b}, {{e0}, {e1}, {e2}});
+  return lb.layout;
+}
+
+BlockLayout sBandLayout(double w, int pieces) {
+  // Side q: radius 1 - w over the first bend, 1 + w under the second; side p the
+  // other way round. Both from the left end to the right end.
+  auto side = [&](double r1, double r2) {
+    std::vector<Eigen::Vector2d> pts;
+    for (int k = 1; k < pieces; ++k) {
+      const double t = kPi * (1.0 - static_cast<double>(k) / pieces);
+      pts.emplace_back(r1 * std::cos(t), r1 * std::sin(t));
+    }
+    pts.emplace_back(1.0 - w * (r1 < 1 ? 1 : -1), 0.0);
+    for (int k = 1; k < pieces; ++k) {
+      const double t = kPi * (1.0 + static_cast<double>(k) / pieces);
+      pts.emplace_back(2.0 + r2 * std::cos(t), r2 * std::sin(t));
+    }
+    return pts;
+  };
+  LayoutBuilder lb;
+  const int q0 = lb.node(-(1 - w), 0), q1 = lb.node(3 + w, 0), p1 = lb.node(3 - w, 0), p0 = lb.node(-(1 + w), 0);
+  const int eq = lb.polyline(q0, q1, side(1 - w, 1 + w), 0);
+  const int eEnd = lb.line(q1, p1, 1);
+  std::vector<Eigen::Vector2d> back = side(1 + w, 1 - w);
+  std::reverse(back.begin(), back.end());
+  const int ep = lb.polyline(p1, p0, back, 2);
+  const int eStart = lb.line(p0, q0, 3);
+  lb.block(0, {q0, q1, p1, p0}, {{eq}, {eEnd}, {ep}, {eStart}});
   return lb.layout;
 }
 

@@ -47,6 +47,12 @@ BlockLayout slottedBlockLayout(double depth = 1.4, double y0 = 0.9, double width
 /// The circular sector of radius 1 and angle `angleDeg` at the origin: a three-sided
 /// block (two straight sides, curves 0 and 2, and the arc, curve 1).
 BlockLayout sectorLayout(double angleDeg = 45.0, int arcPieces = 8);
+/// A band of half width w along an S (two half circles of radius 1, centres (0, 0) and
+/// (2, 0), over the first and under the second), one four-sided block: its long
+/// sides (curves 0 and 2, `pieces` chords per half circle) have the same length, but
+/// the outer side of each bend is the longer, so points at the same arc length on
+/// the two are not opposite each other (by pi w at the middle).
+BlockLayout sBandLayout(double w = 0.2, int pieces = 24);
 /// Two blocks whose constraints force an edge count to 0: no balanced assignment.
 BlockLayout infeasibleLayout();
 

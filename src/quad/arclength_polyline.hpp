@@ -1,0 +1,29 @@
+// A polyline measured by arc length: the point at a given length along it, and the
+// length at which it comes closest to a point. What a vertex sliding along a curve
+// needs (the sliding Winslow smoothing, winslow_sliding.hpp): its position is one
+// number, kept between its neighbours' along the curve, so it cannot pass them.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace crossquad {
+
+class ArclengthPolyline {
+ public:
+  /// `points` must outlive this object (it is not copied).
+  explicit ArclengthPolyline(const std::vector<Eigen::Vector2d>& points);
+
+  double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
+  /// The point at arc length s (clamped to [0, length()]).
+  Eigen::Vector2d at(double s) const;
+  /// The arc length of the point of the polyline closest to p (the first such point).
+  double closestLength(const Eigen::Vector2d& p) const;
+
+ private:
+  const std::vector<Eigen::Vector2d>& points_;
+  std::vector<double> cumulative_;  ///< arc length at each point
+};
+
+}  // namespace crossquad

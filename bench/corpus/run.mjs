@@ -127,6 +127,8 @@ function runShape(lib, mesher, file, options) {
     irregular: undefined,
     irregularMinimum: undefined,
     sjMin: undefined,
+    belowFloor: undefined,
+    floorWorst: undefined,
     ms: 0,
   };
   let result;
@@ -148,6 +150,10 @@ function runShape(lib, mesher, file, options) {
     rec.quads = q.quads;
     rec.irregular = q.irregularInterior;
     rec.sjMin = q.scaledJacobian?.min;
+    // The quality floor (issue 17 item 7): 0.3, or 0.9 sin(angle) at a corner sharper than 17 degrees.
+    const floor = lib.checkQualityFloor(result.quads, result.corners);
+    rec.belowFloor = floor.below;
+    if (floor.worst) rec.floorWorst = { sj: floor.worst.scaledJacobian, floor: floor.worst.floor, at: floor.worst.at };
     if (typeof q.irregularMinimum === 'number') rec.irregularMinimum = q.irregularMinimum;
     const faults = [];
     if (!(q.quads > 0)) faults.push('no quads');
@@ -194,16 +200,17 @@ export function summarise(records) {
       maxExcess: excess.length ? Math.max(...excess) : undefined,
       sjMin: sj.length ? Math.min(...sj) : undefined,
       below03: sj.filter((x) => x < SJ_LOW).length,
+      belowFloor: valid.filter((r) => r.belowFloor > 0).length,
       seconds: rs.reduce((s, r) => s + r.ms, 0) / 1000,
     };
   });
 }
 
 export function tableMarkdown(rows) {
-  const head = '| family | shapes | valid | invalid | clear error | internal error | first attempt (of valid) | irregular beyond minimum, mean / max | SJ min | SJ < 0.3 | time (s) |';
-  const sep = '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |';
+  const head = '| family | shapes | valid | invalid | clear error | internal error | first attempt (of valid) | irregular beyond minimum, mean / max | SJ min | SJ < 0.3 | below the floor | time (s) |';
+  const sep = '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |';
   const lines = rows.map((r) =>
-    `| ${r.family} | ${r.count} | ${r.valid} | ${r.invalid} | ${r.clearError}${r.expectedErrors ? ` (${r.expectedErrors} expected)` : ''} | ${r.internalError} | ${r.firstAttempt} (${pct(r.firstAttempt, r.valid)}) | ${f2(r.meanExcess)} / ${r.maxExcess ?? '-'} | ${f3(r.sjMin)} | ${r.below03} | ${r.seconds.toFixed(1)} |`,
+    `| ${r.family} | ${r.count} | ${r.valid} | ${r.invalid} | ${r.clearError}${r.expectedErrors ? ` (${r.expectedErrors} expected)` : ''} | ${r.internalError} | ${r.firstAttempt} (${pct(r.firstAttempt, r.valid)}) | ${f2(r.meanExcess)} / ${r.maxExcess ?? '-'} | ${f3(r.sjMin)} | ${r.below03} | ${r.belowFloor ?? '-'} | ${r.seconds.toFixed(1)} |`,
   );
   return [head, sep, ...lines].join('\n');
 }
@@ -226,7 +233,7 @@ function markdown(records, rows, meta) {
   const b = meta.build ?? {};
   out.push(`Build: commit ${b.commit ?? '?'}${b.uncommittedMesherFiles ? ` with ${b.uncommittedMesherFiles} uncommitted file(s) under src/, bindings/, web/lib/` : ''}; crossquad.wasm sha256 ${b.wasm?.sha256 ?? '?'}... (${b.wasm?.modified ?? '?'}).`);
   out.push('Statuses: valid (mesh, no inverted quad, conforming), invalid (a mesh with inverted quads or not conforming), clear error (GeometryError / InputError), internal error (anything else).');
-  out.push('"first attempt": valid at the first background size (report.retries empty). "irregular beyond minimum": irregular interior vertices minus the Poincare-Hopf minimum, over the valid shapes.');
+  out.push('"first attempt": valid at the first background size (report.retries empty). "irregular beyond minimum": irregular interior vertices minus the Poincare-Hopf minimum, over the valid shapes. "SJ < 0.3": valid meshes whose minimum scaled Jacobian is below 0.3; "below the floor": valid meshes with a quad below the quality floor (0.3, or 0.9 sin(angle) for a quad at an input corner sharper than 17 degrees: checkQualityFloor).');
   out.push('');
   out.push(tableMarkdown(rows));
   out.push('');
@@ -235,6 +242,15 @@ function markdown(records, rows, meta) {
   out.push('| shape | status | SJ min | irregular (minimum) | ms | message |');
   out.push('| --- | --- | ---: | ---: | ---: | --- |');
   for (const r of worst(records)) out.push(`| ${r.file} | ${r.status}${r.expect ? ' (expected)' : ''} | ${f3(r.sjMin)} | ${r.irregular ?? '-'} (${r.irregularMinimum ?? '-'}) | ${r.ms} | ${(r.message || '').replace(/\|/g, '\\|').replace(/\n/g, ' ')} |`);
+  out.push('');
+  out.push('## Every valid mesh below the quality floor');
+  out.push('');
+  out.push('| shape | SJ min | quads below | furthest below: SJ / floor at |');
+  out.push('| --- | ---: | ---: | --- |');
+  for (const r of records.filter((x) => x.status === 'valid' && x.belowFloor > 0).sort((a, b) => (a.sjMin ?? 0) - (b.sjMin ?? 0))) {
+    const w = r.floorWorst;
+    out.push(`| ${r.file} | ${f3(r.sjMin)} | ${r.belowFloor} | ${w ? `${f3(w.sj)} / ${f3(w.floor)} at (${w.at.map((c) => c.toFixed(3)).join(', ')})` : '-'} |`);
+  }
   out.push('');
   out.push('## Every shape that did not mesh valid at the first attempt');
   out.push('');

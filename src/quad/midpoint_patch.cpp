@@ -49,7 +49,7 @@ MidpointPatch buildAround(const Eigen::Vector2d& centre, const std::vector<std::
         slice(sides[k], 0, splitAt[k]), reversed(out.spokes[k]), out.spokes[prev],
         slice(sides[prev], splitAt[prev], static_cast<int>(sides[prev].size()) - 1)};
     const std::size_t before = quads.size();
-    meshQuadPatch(patchSides, positions, quads);
+    out.grids.push_back(meshQuadPatch(patchSides, positions, quads));
     out.patchQuads[k] = static_cast<int>(quads.size() - before);
   }
   return out;

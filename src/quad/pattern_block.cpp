@@ -32,7 +32,10 @@ std::vector<int> straightChain(int a, int b, int segments, std::vector<Eigen::Ve
 /// The ring (corner grids and strips, t layers) and the lens inside it.
 void meshRingLensBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
                        const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
-                       std::vector<std::array<int, 4>>& quads) {
+                       std::vector<std::array<int, 4>>& quads, std::vector<QuadPatch>* grids) {
+  auto keep = [&](QuadPatch p) {
+    if (grids) grids->push_back(std::move(p));
+  };
   const int n = pattern.corners;
   const int t = counts[pattern.ringVariable];
   std::vector<int> inner(n);
@@ -63,12 +66,12 @@ void meshRingLensBlock(const BlockPattern& pattern, const std::vector<std::vecto
   for (int i = 0; i < n; ++i) {
     const int prev = (i + n - 1) % n;
     const int len = static_cast<int>(sides[i].size()) - 1, lenPrev = static_cast<int>(sides[prev].size()) - 1;
-    meshQuadPatch({sliceChain(sides[i], 0, t), radialStart[i], reversedChain(radialEnd[prev]),
-                   sliceChain(sides[prev], lenPrev - t, lenPrev)},
-                  positions, quads);
-    meshQuadPatch({sliceChain(sides[i], t, len - t), radialEnd[i], reversedChain(innerSide[i]),
-                   reversedChain(radialStart[i])},
-                  positions, quads);
+    keep(meshQuadPatch({sliceChain(sides[i], 0, t), radialStart[i], reversedChain(radialEnd[prev]),
+                        sliceChain(sides[prev], lenPrev - t, lenPrev)},
+                       positions, quads));
+    keep(meshQuadPatch({sliceChain(sides[i], t, len - t), radialEnd[i], reversedChain(innerSide[i]),
+                        reversedChain(radialStart[i])},
+                       positions, quads));
   }
   // The lens on the inner chains.
   std::vector<std::vector<int>> lensSides(2);
@@ -81,18 +84,18 @@ void meshRingLensBlock(const BlockPattern& pattern, const std::vector<std::vecto
   const BlockPattern lens = defaultPattern(2);
   const std::vector<int> lensCounts(counts.begin() + pattern.lensFirstVariable,
                                     counts.begin() + pattern.lensFirstVariable + static_cast<long>(lens.variables.size()));
-  meshPatternBlock(lens, lensSides, lensCounts, positions, quads);
+  meshPatternBlock(lens, lensSides, lensCounts, positions, quads, grids);
 }
 
 }  // namespace
 
 void meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
                       const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
-                      std::vector<std::array<int, 4>>& quads) {
+                      std::vector<std::array<int, 4>>& quads, std::vector<QuadPatch>* grids) {
   if (pattern.kind == PatternKind::RingLens) {
     if (static_cast<int>(sides.size()) != pattern.corners || counts.size() != pattern.variables.size())
       throw std::invalid_argument("meshPatternBlock: the sides or counts do not match the pattern");
-    meshRingLensBlock(pattern, sides, counts, positions, quads);
+    meshRingLensBlock(pattern, sides, counts, positions, quads, grids);
     return;
   }
   if (static_cast<int>(sides.size()) != pattern.corners || counts.size() != pattern.variables.size())
@@ -144,11 +147,13 @@ void meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector
       polySides.push_back(std::move(c));
     }
     if (poly.grid) {
-      meshQuadPatch({polySides[0], polySides[1], polySides[2], polySides[3]}, positions, quads);
+      QuadPatch p = meshQuadPatch({polySides[0], polySides[1], polySides[2], polySides[3]}, positions, quads);
+      if (grids) grids->push_back(std::move(p));
     } else {
       std::vector<int> spokes;
       for (int s : poly.spokes) spokes.push_back(counts[s]);
-      meshMidpointPatch(polySides, spokes, positions, quads);
+      MidpointPatch m = meshMidpointPatch(polySides, spokes, positions, quads);
+      if (grids) grids->insert(grids->end(), m.grids.begin(), m.grids.end());
     }
   }
 }

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "quad/block_pattern.hpp"
+#include "quad/transfinite_interpolation.hpp"
 
 namespace crossquad {
 
@@ -18,8 +19,11 @@ namespace crossquad {
 /// k+1, sharing end vertices); `counts`: the interval assignment's count of every
 /// pattern variable. Appends vertices and counter-clockwise quads. Throws
 /// std::invalid_argument when the counts do not fit the sides or the pattern.
+/// `grids` (optional) receives every structured sub-grid made (the grid polygons,
+/// the midpoint patches' corner patches, the ring's corner grids and strips), for
+/// the block smoother's Winslow pass over each.
 void meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
                       const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
-                      std::vector<std::array<int, 4>>& quads);
+                      std::vector<std::array<int, 4>>& quads, std::vector<QuadPatch>* grids = nullptr);
 
 }  // namespace crossquad

@@ -143,13 +143,6 @@ IntervalAssignment assignWithPatterns(const BlockLayout& layout, const IntervalA
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-int countInverted(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads, int first,
-                  int count) {
-  int n = 0;
-  for (int k = first; k < first + count; ++k) n += quadScaledJacobian(x, quads[k]) <= 0;
-  return n;
-}
-
 // Twice the signed area of the closed polygon through the block's side vertices.
 double signedArea2(const std::vector<Eigen::Vector2d>& x, const std::vector<std::vector<int>>& sides) {
   double a = 0;
@@ -208,6 +201,100 @@ std::string chordDeviation(const LayoutEdge& edge, int segments) {
 }  // namespace
 
 namespace {
+
+/// What the per-block Winslow pass compares before and after (winslowImproves).
+struct BlockQualityStats {
+  double min = 1, sum = 0;
+  int inverted = 0, poor = 0;  ///< scaled Jacobian <= 0, and below the smoothing threshold
+};
+
+BlockQualityStats blockQualityStats(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
+                                    int first, int count, double poorBelow) {
+  BlockQualityStats s;
+  for (int k = first; k < first + count; ++k) {
+    const double q = quadScaledJacobian(x, quads[k]);
+    s.min = std::min(s.min, q);
+    s.sum += q;
+    if (q <= 0) ++s.inverted;
+    if (q < poorBelow) ++s.poor;
+  }
+  return s;
+}
+
+/// Winslow's result is kept when it unfolds quads (a folded block: fewer inverted,
+/// the better start for untangling), or when it raises the block's minimum without
+/// leaving more quads poor or lowering the sum: the minimum alone let it trade one
+/// bad quad for seventy slightly less bad ones (icon soundcloud, a pattern block).
+bool winslowImproves(const BlockQualityStats& before, const BlockQualityStats& after) {
+  if (before.inverted > 0)
+    return after.inverted < before.inverted || (after.inverted == before.inverted && after.min > before.min);
+  return after.min > before.min && after.poor <= before.poor && after.sum >= before.sum;
+}
+
+/// Lexicographic: fewer inverted quads, then a higher minimum, then fewer poor quads.
+bool betterBlock(const BlockQualityStats& a, const BlockQualityStats& b) {
+  if (a.inverted != b.inverted) return a.inverted < b.inverted;
+  if (a.min != b.min) return a.min > b.min;
+  return a.poor < b.poor;
+}
+
+/// One block's smoothing as done (step 4 of meshBlocks).
+struct BlockSmoothing {
+  BlockQualityStats stats;
+  int winslowIterations = 0, moves = 0;
+  bool barrierUntangled = false;
+};
+
+/// Winslow smoothing over each structured grid of a block (a pattern block's
+/// sub-grids in turn, their cuts and spokes fixed), the vertices inside its
+/// single-block curve edges sliding along them (`slideArcOf`, by vertex) and then
+/// snapped onto the exact curves. Each grid's result is kept only when the block gets
+/// better (winslowImproves), else its vertices go back. Returns the iterations of
+/// the kept grids.
+int winslowBlockGrids(std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
+                      const BlockGrid& grid, const std::vector<QuadPatch>& grids,
+                      const std::vector<const ArclengthPolyline*>& slideArcOf, const std::vector<int>& slideCurveOf,
+                      const QuadMeshOptions& options) {
+  const SmoothingOptions& so = options.smoothing;
+  BlockQualityStats before = blockQualityStats(x, quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
+  int iterations = 0;
+  for (const QuadPatch& p : grids) {
+    std::vector<Eigen::Vector2d> pts(p.grid.size());
+    std::vector<const ArclengthPolyline*> slide(pts.size(), nullptr);
+    bool slides = false;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      pts[k] = x[p.grid[k]];
+      if ((slide[k] = slideArcOf[p.grid[k]])) slides = true;
+    }
+    const int it = winslowSmooth(pts, p.M, p.N, so, slides ? slide : std::vector<const ArclengthPolyline*>{});
+    std::vector<std::pair<int, Eigen::Vector2d>> saved;
+    std::vector<int> slid, slidCurve;
+    std::vector<Eigen::Vector2d> slidPoints;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (pts[k] == x[p.grid[k]]) continue;
+      saved.emplace_back(p.grid[k], x[p.grid[k]]);
+      x[p.grid[k]] = pts[k];
+      if (slide[k]) {
+        slid.push_back(p.grid[k]);
+        slidCurve.push_back(slideCurveOf[p.grid[k]]);
+        slidPoints.push_back(pts[k]);
+      }
+    }
+    if (!slid.empty() && options.snapToCurves) {
+      // Back onto the exact curves (the polyline is a chord between its vertices).
+      options.snapToCurves(slidCurve, slidPoints);
+      for (std::size_t i = 0; i < slid.size(); ++i) x[slid[i]] = slidPoints[i];
+    }
+    const BlockQualityStats after = blockQualityStats(x, quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
+    if (winslowImproves(before, after)) {
+      before = after;
+      iterations += it;
+    } else {
+      for (auto r = saved.rbegin(); r != saved.rend(); ++r) x[r->first] = r->second;
+    }
+  }
+  return iterations;
+}
 
 /// A block still folded after every smoothing pass (meshWithPatterns).
 struct FoldedBlock : std::runtime_error {
@@ -331,7 +418,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   // 3. Blocks: Coons patches.
   t = Clock::now();
   const int nBlocks = static_cast<int>(layout.blocks.size());
-  std::vector<QuadPatch> patches(nBlocks);
+  std::vector<std::vector<QuadPatch>> patches(nBlocks);  ///< each block's structured (sub-)grids
   std::vector<int> firstNewVertex(nBlocks + 1, 0);
   mesh.blockGrids.resize(nBlocks);
   for (int b = 0; b < nBlocks; ++b) {
@@ -354,11 +441,11 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     firstNewVertex[b] = static_cast<int>(mesh.vertices.size());
     grid.firstQuad = static_cast<int>(mesh.quads.size());
     if (patterns[b].kind == PatternKind::Grid) {
-      patches[b] = meshQuadPatch({sides[0], sides[1], sides[2], sides[3]}, mesh.vertices, mesh.quads);
-      grid.size = {patches[b].M, patches[b].N};
+      patches[b] = {meshQuadPatch({sides[0], sides[1], sides[2], sides[3]}, mesh.vertices, mesh.quads)};
+      grid.size = {patches[b][0].M, patches[b][0].N};
     } else {
       grid.spokes = intervals.spokeSegments[b];
-      meshPatternBlock(patterns[b], sides, intervals.patternCounts[b], mesh.vertices, mesh.quads);
+      meshPatternBlock(patterns[b], sides, intervals.patternCounts[b], mesh.vertices, mesh.quads, &patches[b]);
     }
     grid.quads = static_cast<int>(mesh.quads.size()) - grid.firstQuad;
     mesh.quadBlock.insert(mesh.quadBlock.end(), grid.quads, b);
@@ -393,57 +480,55 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     grid.minScaledJacobianInterpolated = q;
     if (so.enabled && q < so.smoothBelowScaledJacobian) {
       grid.smoothed = true;
-      if (grid.pattern == PatternKind::Grid) {
-        const QuadPatch& p = patches[b];
-        std::vector<Eigen::Vector2d> pts(p.grid.size());
-        for (std::size_t k = 0; k < pts.size(); ++k) pts[k] = mesh.vertices[p.grid[k]];
-        const int invertedTfi = countInverted(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
-        std::vector<const ArclengthPolyline*> slide(pts.size(), nullptr);
-        bool slides = false;
-        for (std::size_t k = 0; k < pts.size(); ++k)
-          if ((slide[k] = slideArcOf[p.grid[k]])) slides = true;
-        const int iterations = winslowSmooth(pts, p.M, p.N, so, slides ? slide : std::vector<const ArclengthPolyline*>{});
-        std::vector<Eigen::Vector2d> saved(pts.size());
-        for (std::size_t k = 0; k < pts.size(); ++k) {
-          saved[k] = mesh.vertices[p.grid[k]];
-          mesh.vertices[p.grid[k]] = pts[k];
+      std::vector<int> freeVertices;
+      for (int v = firstNewVertex[b]; v < firstNewVertex[b + 1]; ++v) freeVertices.push_back(v);
+      const std::vector<std::array<int, 4>> blockQuads(mesh.quads.begin() + grid.firstQuad,
+                                                       mesh.quads.begin() + grid.firstQuad + grid.quads);
+      // The untangling and minimum optimisation after Winslow (or without it).
+      auto optimise = [&]() {
+        BlockSmoothing r;
+        r.stats = blockQualityStats(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
+        if (r.stats.min < so.optimiseBelowScaledJacobian) {
+          const PatchUntangling u = untangleThenOptimise(mesh.vertices, blockQuads, freeVertices, so);
+          r.moves = u.moves;
+          r.barrierUntangled = u.barrierApplied && u.barrierUntangled;
+          r.stats = blockQualityStats(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
         }
-        if (slides && options.snapToCurves) {
-          // Back onto the exact curves (the polyline is a chord between its vertices).
-          std::vector<int> slid, slidCurve;
-          std::vector<Eigen::Vector2d> slidPoints;
-          for (std::size_t k = 0; k < pts.size(); ++k)
-            if (slide[k] && pts[k] != saved[k]) {
-              slid.push_back(p.grid[k]);
-              slidCurve.push_back(slideCurveOf[p.grid[k]]);
-              slidPoints.push_back(pts[k]);
-            }
-          if (!slid.empty()) {
-            options.snapToCurves(slidCurve, slidPoints);
-            for (std::size_t i = 0; i < slid.size(); ++i) mesh.vertices[slid[i]] = slidPoints[i];
-          }
-        }
-        const double qw = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
-        const int invertedW = countInverted(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
-        // Keep Winslow (not monotone) when it improves the block's minimum or, for a
-        // folded block, leaves fewer inverted quads: the better start for untangling.
-        if (qw > q || (q <= 0 && invertedW < invertedTfi)) {
-          q = qw;
-          grid.winslowIterations = iterations;
-        } else {
-          for (std::size_t k = 0; k < pts.size(); ++k) mesh.vertices[p.grid[k]] = saved[k];
-        }
+        return r;
+      };
+      std::vector<int> blockVertices;
+      for (const auto& quad : blockQuads) blockVertices.insert(blockVertices.end(), quad.begin(), quad.end());
+      std::sort(blockVertices.begin(), blockVertices.end());
+      blockVertices.erase(std::unique(blockVertices.begin(), blockVertices.end()), blockVertices.end());
+      auto positionsOf = [&]() {
+        std::vector<Eigen::Vector2d> x;
+        for (int v : blockVertices) x.push_back(mesh.vertices[v]);
+        return x;
+      };
+      auto restore = [&](const std::vector<Eigen::Vector2d>& x) {
+        for (std::size_t k = 0; k < blockVertices.size(); ++k) mesh.vertices[blockVertices[k]] = x[k];
+      };
+      const std::vector<Eigen::Vector2d> interpolated = positionsOf();
+      const int iterations = winslowBlockGrids(mesh.vertices, mesh.quads, grid, patches[b], slideArcOf, slideCurveOf,
+                                               options);
+      BlockSmoothing chosen = optimise();
+      chosen.winslowIterations = iterations;
+      // A pattern block's sub-grids are smoothed each with its cuts and spokes fixed,
+      // which the optimisation after it may then undo badly (icon soundcloud: 26 quads
+      // below 0.3 with it, 5 without): there both are run and the better is kept.
+      if (iterations > 0 && grid.pattern != PatternKind::Grid) {
+        const std::vector<Eigen::Vector2d> withWinslow = positionsOf();
+        restore(interpolated);
+        const BlockSmoothing without = optimise();
+        if (betterBlock(chosen.stats, without.stats))
+          restore(withWinslow);
+        else
+          chosen = without;
       }
-      if (q < so.optimiseBelowScaledJacobian) {
-        std::vector<int> freeVertices;
-        for (int v = firstNewVertex[b]; v < firstNewVertex[b + 1]; ++v) freeVertices.push_back(v);
-        const std::vector<std::array<int, 4>> blockQuads(mesh.quads.begin() + grid.firstQuad,
-                                                         mesh.quads.begin() + grid.firstQuad + grid.quads);
-        const PatchUntangling u = untangleThenOptimise(mesh.vertices, blockQuads, freeVertices, so);
-        q = u.minAfter;
-        grid.optimiserMoves = u.moves;
-        grid.foldoverFreeUntangled = u.barrierApplied && u.barrierUntangled;
-      }
+      q = chosen.stats.min;
+      grid.winslowIterations = chosen.winslowIterations;
+      grid.optimiserMoves = chosen.moves;
+      grid.foldoverFreeUntangled = chosen.barrierUntangled;
     }
     grid.minScaledJacobian = q;
   }

@@ -14,6 +14,8 @@ export type { FundamentalDomain } from './geometry/fundamental_domain.js';
 export { findGeometricCorners } from './analysis/corners.js';
 export type { GeometricCorner } from './analysis/corners.js';
 export { irregularMinimum, quadsAtCorner } from './analysis/irregular_minimum.js';
+export { checkQualityFloor, quadFloors, QUALITY_FLOOR, SHARP_CORNER_DEG } from './analysis/quality_floor.js';
+export type { QualityFloorCheck } from './analysis/quality_floor.js';
 export { InputError, InternalError, isInputError } from './errors.js';
 export type * from './report.js';
 export { triangulationSvg } from './io/svg.js';

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -172,14 +173,21 @@ class LayoutGraph {
   std::vector<std::vector<int>> faceCycles() const;
   Face measureFace(std::vector<int> half) const;
   /// The direction of a half-edge at its origin, measured reachScale x tangentReach
-  /// local h along it (at most kTangentReachMaxFraction of the edge).
-  Eigen::Vector2d halfDirection(int half, double reachScale = 1) const;
+  /// local h along it (at most maxReach, and at most kTangentReachMaxFraction of the edge).
+  Eigen::Vector2d halfDirection(int half, double reachScale = 1,
+                                double maxReach = std::numeric_limits<double>::infinity()) const;
   /// Sorts (angle, half-edge) pairs of one node by the angle of each half-edge,
   /// measured further along where two are nearly equal (writes the angles).
   void sortByDirection(std::vector<std::pair<double, int>>& list) const;
   /// Moves the lines measured inside a boundary node's outside sector to the domain
   /// side of the nearer boundary half-edge (the list is cyclic, counter-clockwise).
   void keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const;
+  /// Swaps two neighbours of the cyclic order whose first halves cross each other an
+  /// odd number of times past where the sort measured them (reachScale, maxReach as
+  /// for halfDirection): a crossing merged onto the node, their order after it is
+  /// the one the faces see.
+  void swapLinesThatCrossNearTheNode(std::vector<std::pair<double, int>>& list, double reachScale,
+                                     double maxReach) const;
   int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
   /// The domain on the left of a half-edge (-1: outside); its twin's is on its right.
   int halfLeftDomain(int half) const { return half % 2 == 0 ? edges_[half / 2].left : edges_[half / 2].right; }

@@ -3,6 +3,7 @@
 // left of each), and their measures.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "layout/layout_graph.hpp"
@@ -11,8 +12,8 @@
 
 namespace crossquad {
 
-Eigen::Vector2d LayoutGraph::halfDirection(int half, double reachScale) const {
-  const double reach = reachScale * opt_.tangentReach * size(halfOrigin(half));
+Eigen::Vector2d LayoutGraph::halfDirection(int half, double reachScale, double maxReach) const {
+  const double reach = std::min(reachScale * opt_.tangentReach * size(halfOrigin(half)), maxReach);
   const Edge& e = edges_[half / 2];
   const bool forward = half % 2 == 0;
   const std::size_t n = e.pts.size();
@@ -39,9 +40,19 @@ void LayoutGraph::sortByDirection(std::vector<std::pair<double, int>>& list) con
   // singularity was) are told apart further along, where they have separated; an
   // order taken from nearly equal angles would swap them and wind the face walk
   // round the wrong faces.
-  for (double scale = 1;; scale *= 2) {
+  //
+  // All at one reach: each line's capped at half its own length, a short edge would be
+  // measured near the node and a long one far out, where it may have turned (fuzz
+  // holes-s1-i191: a line along a hole's side and a 0.013 edge to the hole's corner, 7
+  // degrees apart at the node; at 8 times the reach the long line's chord had turned
+  // past the short edge, the two swapped and a face ran round both sides of them).
+  double commonReach = std::numeric_limits<double>::infinity();
+  for (const auto& entry : list)
+    commonReach = std::min(commonReach, layout_tol::kTangentReachMaxFraction * plane::polylineLength(edges_[entry.second / 2].pts));
+  double scale = 1;
+  for (;; scale *= 2) {
     for (auto& [angle, hh] : list) {
-      const Eigen::Vector2d d = halfDirection(hh, scale);
+      const Eigen::Vector2d d = halfDirection(hh, scale, scale > 1 ? commonReach : std::numeric_limits<double>::infinity());
       angle = std::atan2(d.y(), d.x());
     }
     std::sort(list.begin(), list.end());
@@ -50,7 +61,79 @@ void LayoutGraph::sortByDirection(std::vector<std::pair<double, int>>& list) con
     for (std::size_t i = 1; i < list.size(); ++i) smallestGap = std::min(smallestGap, list[i].first - list[i - 1].first);
     if (smallestGap >= layout_tol::kDirectionTieRad) break;
   }
+  swapLinesThatCrossNearTheNode(list, scale, scale > 1 ? commonReach : std::numeric_limits<double>::infinity());
   keepLinesOutOfExteriorSectors(list);
+}
+
+void LayoutGraph::swapLinesThatCrossNearTheNode(std::vector<std::pair<double, int>>& list, double scale,
+                                                 double maxReach) const {
+  // Two lines from a node that cross each other just after it, with no node at the
+  // crossing (it was within the merge distance of this node and contracted onto it):
+  // measured before the crossing their order is the wrong one for the rest of their
+  // length, and the face walk winds through the node several times (fuzz
+  // holes-s1-i1784: two lines from a hole's concave corner, 26 degrees apart at the
+  // node, crossing 0.0015 from it, just past where they were measured; a six-cornered
+  // face visiting the corner three times, folded ring-lens quads). Their first halves
+  // are compared: an odd number of proper crossings, all beyond the points where both
+  // directions were measured, swaps the two. (A crossing before those points is
+  // already in the measured order: gear12's two lines crossing on their first legs.)
+  const std::size_t n = list.size();
+  if (n < 3) return;  // two lines have one cyclic order
+  struct Half {
+    std::vector<Eigen::Vector2d> pts;  ///< from the node to half the edge's length
+    std::vector<double> at;            ///< arc length at each point
+    double measuredAt = 0;             ///< where the sort measured its direction
+  };
+  auto firstHalf = [&](int hh) {
+    const Edge& e = edges_[hh / 2];
+    const std::size_t m = e.pts.size();
+    Half h;
+    const double length = plane::polylineLength(e.pts);
+    h.measuredAt = std::min({scale * opt_.tangentReach * size(halfOrigin(hh)), maxReach,
+                             layout_tol::kTangentReachMaxFraction * length});
+    double s = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Eigen::Vector2d& q = hh % 2 == 0 ? e.pts[i] : e.pts[m - 1 - i];
+      if (!h.pts.empty()) s += (q - h.pts.back()).norm();
+      h.pts.push_back(q);
+      h.at.push_back(s);
+      if (s >= 0.5 * length) break;
+    }
+    return h;
+  };
+  // +1: an odd number of crossings, all past both measuring points; 0 otherwise.
+  auto crossedAfterMeasuring = [&](int h1, int h2) {
+    const Half a = firstHalf(h1), b = firstHalf(h2);
+    int crossings = 0;
+    bool allAfter = true;
+    for (std::size_t i = 0; i + 1 < a.pts.size(); ++i)
+      for (std::size_t j = 0; j + 1 < b.pts.size(); ++j) {
+        if (!plane::segmentsCrossProperly(a.pts[i], a.pts[i + 1], b.pts[j], b.pts[j + 1])) continue;
+        ++crossings;
+        const Eigen::Vector2d ra = a.pts[i + 1] - a.pts[i], rb = b.pts[j + 1] - b.pts[j];
+        const double ta = plane::cross2(b.pts[j] - a.pts[i], rb) / plane::cross2(ra, rb);
+        const double tb = plane::cross2(b.pts[j] - a.pts[i], ra) / plane::cross2(ra, rb);
+        const double sa = a.at[i] + ta * ra.norm(), sb = b.at[j] + tb * rb.norm();
+        if (sa <= a.measuredAt || sb <= b.measuredAt) allAfter = false;
+      }
+    return crossings % 2 == 1 && allAfter;
+  };
+  // One pass over the measured order (the parity is a property of the two lines,
+  // whatever their order: checking again after a swap would swap them back); a line
+  // swapped with its clockwise neighbour is not swapped again with the next.
+  std::vector<char> done(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    if (done[i] || done[j]) continue;
+    // Lines only: a line along a curved boundary may cross the boundary's chords
+    // back and forth by rounding, which says nothing about their order.
+    if (edges_[list[i].second / 2].curve >= 0 || edges_[list[j].second / 2].curve >= 0) continue;
+    // The two ends of one loop (a line round a rim back to its start) are one line.
+    if (list[i].second / 2 == list[j].second / 2) continue;
+    if (!crossedAfterMeasuring(list[i].second, list[j].second)) continue;
+    std::swap(list[i].second, list[j].second);
+    done[i] = done[j] = 1;
+  }
 }
 
 void LayoutGraph::keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const {

@@ -55,6 +55,15 @@ inline double signedArea(const std::vector<Eigen::Vector2d>& polygon) {
   return area;
 }
 
+/// Whether the segments [a, b] and [c, d] cross at one point inside both (touching
+/// at an end, or collinear overlap, is no crossing).
+inline bool segmentsCrossProperly(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                                  const Eigen::Vector2d& d) {
+  const double d1 = cross2(d - c, a - c), d2 = cross2(d - c, b - c);
+  const double d3 = cross2(b - a, c - a), d4 = cross2(b - a, d - a);
+  return d1 * d2 < 0 && d3 * d4 < 0;
+}
+
 /// Whether p lies inside the closed polygon (even-odd rule, by a ray in +x).
 inline bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
   bool in = false;

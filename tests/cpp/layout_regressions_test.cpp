@@ -3,7 +3,9 @@
 // at the size the command line uses for them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "io/mesh_input_file.hpp"
 #include "pipeline.hpp"
@@ -48,6 +50,31 @@ TEST(LayoutRegressions, ShortEdgesStepIsNoReflexBlockCorner) {
 // the repair line from that corner, like a face with 5.
 TEST(LayoutRegressions, FourCornerFaceWithReflexCornerGetsALine) {
   expectRepairedLayoutMeshes("arcs_splines-s1-i12.cqmesh", "had 4 corners: added a field line", 0.06705162340775936);
+}
+
+// holes-s1-i191: a singularity 0.013 from a hole's corner, one of its lines running
+// along the hole's side 0.0015 from it. At the singularity that line and the short
+// edge to the corner leave 7 degrees apart; measured each at 8 times the reach capped
+// by its own length, the long line's chord had turned past the short edge and the two
+// swapped: a face ran round both sides of them, was "cut open" into six corners and
+// its ring-lens quads folded at every attempt of the first background size. Measured
+// at one common reach, the order is right and every face is simply connected.
+TEST(LayoutRegressions, LinesNearlyAlongEachOtherAreOrderedAtOneReach) {
+  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/holes-s1-i191.cqmesh"));
+  p.solveField();
+  p.findSingularities();
+  const BlockLayout& l = p.buildLayout();
+  for (const auto& x : l.defects) EXPECT_NE(x.kind, LayoutDefectKind::CutOpenFace) << x.what;
+  for (const Block& b : l.blocks) {
+    std::vector<int> corners = b.corners;
+    std::sort(corners.begin(), corners.end());
+    EXPECT_EQ(std::adjacent_find(corners.begin(), corners.end()), corners.end()) << "a block visits a node twice";
+  }
+  QuadMeshOptions qo;
+  qo.size = 0.03535789994234384;  // the command line's default for this geometry
+  const QuadMesh& q = p.meshBlocks(qo);
+  EXPECT_EQ(q.quality.inverted, 0);
+  EXPECT_TRUE(q.quality.conforming);
 }
 
 }  // namespace

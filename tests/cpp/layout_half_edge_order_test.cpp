@@ -5,9 +5,12 @@
 //    the outside sector and the walk merges a block with the outside (cover check:
 //    area missing, fuzz holes-s2-i1919);
 //  - two lines that leave a node within a few degrees and separate further along
-//    (cfd/dfg_cylinder: a ten-cornered face, then inverted quads).
+//    (cfd/dfg_cylinder: a ten-cornered face, then inverted quads);
+//  - two lines that cross just past where they are measured, no node at the crossing
+//    (fuzz holes-s1-i1784: a face through one node three times).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -71,9 +74,9 @@ struct Square {
     l.separatrix = separatrix;
     graph.addLine(l);
   }
-  BlockLayout finish() {
+  BlockLayout finish(const LayoutGraph::FaceOptions& fo = options()) {
     std::vector<LayoutDefect> defects;
-    return graph.finish(options(), defects);
+    return graph.finish(fo, defects);
   }
 };
 
@@ -119,6 +122,32 @@ TEST(LayoutHalfEdgeOrder, TwoLinesLeavingANodeAlmostTogetherAreOrderedWhereTheyS
   ASSERT_EQ(layout.blocks.size(), 3u);
   double total = 0;
   for (const Block& blk : layout.blocks) {
+    const double a = blockArea(layout, blk);
+    EXPECT_GT(a, 0.5);
+    total += a;
+  }
+  EXPECT_NEAR(total, 16.0, 1e-9);
+}
+
+TEST(LayoutHalfEdgeOrder, TwoLinesCrossingJustPastWhereTheyAreMeasuredAreSwapped) {
+  // Both leave (2, 0); measured 0.1 along, "up" points at 51 degrees and "right" at 90,
+  // but 0.15 from the node (a crossing merged onto it, in the layouts this was seen
+  // in: fuzz holes-s1-i1784) they cross, and for the rest of their length "right" is
+  // the clockwise one. In the measured order the walk winds a face through the node
+  // twice; swapped, the square has its three blocks.
+  Square square(1.0);
+  square.addLine({{2, 0}, {2.08, 0.1}, {1.95, 0.25}, {2, 4}}, square.bottom, square.top, 0);   // up
+  square.addLine({{2, 0}, {2.0, 0.1}, {2.15, 0.22}, {4, 1}}, square.bottom, square.right, 1);  // right
+  LayoutGraph::FaceOptions fo = options();
+  fo.tangentReach = 0.1;
+  fo.nodeMerge = 0.05;
+  const BlockLayout layout = square.finish(fo);
+  ASSERT_EQ(layout.blocks.size(), 3u);
+  double total = 0;
+  for (const Block& blk : layout.blocks) {
+    std::vector<int> corners = blk.corners;
+    std::sort(corners.begin(), corners.end());
+    EXPECT_EQ(std::adjacent_find(corners.begin(), corners.end()), corners.end()) << "a block visits a node twice";
     const double a = blockArea(layout, blk);
     EXPECT_GT(a, 0.5);
     total += a;

@@ -97,7 +97,11 @@ void LayoutGraph::contractShortEdges(double nodeMerge) {
 }
 
 void LayoutGraph::dropTinyLoops(double nodeMerge) {
-  // Tiny loops left by the contraction.
+  // Tiny loops left by the contraction; and a line's loop that encloses nothing (out
+  // to a point and back along the same chord, [A, B, A]: the contraction of the two
+  // ends of a line traced out and back), whatever its length. Its inside is a face of
+  // no area, which extraction took for a hole no line reaches and refused (fuzz seed
+  // 1 at the first background size: 11 cases, holes-s1-i5555 among them).
   for (Edge& e : edges_) {
     if (!e.alive) continue;
     e.from = find(e.from);
@@ -106,6 +110,8 @@ void LayoutGraph::dropTinyLoops(double nodeMerge) {
     double extent = 0;
     for (const auto& p : e.pts) extent = std::max(extent, (p - nodes_[e.from].point).norm());
     if (extent < nodeMerge * size(e.from)) e.alive = false;
+    const bool enclosesNothing = std::abs(plane::signedArea(e.pts)) <= layout_tol::kFlatLoopArea * extent * extent;
+    if (e.curve < 0 && enclosesNothing) e.alive = false;
   }
 }
 

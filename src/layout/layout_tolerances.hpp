@@ -137,5 +137,10 @@ inline constexpr double kRepairAlongLine = 0.25;
 /// Length bound of a repair line, in bounding-box diagonals of the mesh: a field line
 /// across the domain is shorter; one that winds round for ever is stopped.
 inline constexpr double kRepairTraceLength = 2;
+/// A line's loop (an edge from a node back to it) whose enclosed area is at most this
+/// times the square of its extent encloses nothing (out and back along one chord): it
+/// is dropped (dropTinyLoops). A real loop round something, a circle of radius r, has
+/// pi r^2 against (2r)^2: 0.79.
+inline constexpr double kFlatLoopArea = 1e-3;
 
 }  // namespace crossquad::layout_tol

@@ -1,6 +1,7 @@
 #include "quad/arclength_polyline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace crossquad {
@@ -39,6 +40,30 @@ double ArclengthPolyline::closestLength(const Eigen::Vector2d& p) const {
     }
   }
   return bestS;
+}
+
+double ArclengthPolyline::chordDeviation(double a, double b) const {
+  if (a > b) std::swap(a, b);
+  const Eigen::Vector2d p = at(a), q = at(b);
+  const Eigen::Vector2d d = q - p;
+  const double l2 = d.squaredNorm();
+  double worst = 0;
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (cumulative_[i] <= a || cumulative_[i] >= b) continue;
+    const double t = l2 > 0 ? std::clamp((points_[i] - p).dot(d) / l2, 0.0, 1.0) : 0.0;
+    worst = std::max(worst, (points_[i] - (p + t * d)).norm());
+  }
+  return worst;
+}
+
+std::vector<double> ArclengthPolyline::sharpTurns(double degrees) const {
+  std::vector<double> out;
+  const double cosLimit = std::cos(degrees * 3.14159265358979323846 / 180);
+  for (std::size_t i = 1; i + 1 < points_.size(); ++i) {
+    const Eigen::Vector2d a = points_[i] - points_[i - 1], b = points_[i + 1] - points_[i];
+    if (a.norm() > 0 && b.norm() > 0 && a.dot(b) < cosLimit * a.norm() * b.norm()) out.push_back(cumulative_[i]);
+  }
+  return out;
 }
 
 }  // namespace crossquad

@@ -20,6 +20,12 @@ class ArclengthPolyline {
   Eigen::Vector2d at(double s) const;
   /// The arc length of the point of the polyline closest to p (the first such point).
   double closestLength(const Eigen::Vector2d& p) const;
+  /// How far the polyline between arc lengths a and b strays from the chord joining
+  /// its points there (the largest distance of its vertices in between).
+  double chordDeviation(double a, double b) const;
+  /// The arc lengths of the inner vertices where the polyline turns by more than
+  /// `degrees` (a step of a stepped outline, a kink below the corner threshold).
+  std::vector<double> sharpTurns(double degrees) const;
 
  private:
   const std::vector<Eigen::Vector2d>& points_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "layout/polyline_distance.hpp"
 #include "quad/arclength_polyline.hpp"
@@ -12,6 +13,11 @@
 #include "quad/vertex_star.hpp"
 
 namespace crossquad {
+
+namespace {
+/// Polyline turns sharper than this are features a sliding node does not pass.
+constexpr double kSlideSharpTurnDeg = 30;
+}  // namespace
 
 int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const SmoothingOptions& options,
                   const std::vector<const ArclengthPolyline*>& slideAlong) {
@@ -33,6 +39,7 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
     std::size_t node, inward, prev, next;
     const ArclengthPolyline* along;
     double s;
+    double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
   };
   std::vector<Slider> sliders;
   if (!slideAlong.empty()) {
@@ -57,11 +64,50 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
     sOf[sl.node] = sl.s;
     alongOf[sl.node] = sl.along;
   }
+  // A fixed neighbour is an end of the slider's edge. On a closed edge (a loop from a
+  // node back to it: a ring of an icon) both ends are the same point, at arc length 0
+  // and at the full length: the one on the slider's side is meant (taking 0 for both
+  // sent the last vertex before the end back across the whole loop: icon audi, an
+  // interior vertex on top of a curve vertex, scaled Jacobian 0.017).
+  auto endLength = [&](const Slider& sl, std::size_t neighbour) {
+    const double s = sl.along->closestLength(grid[neighbour]);
+    const double length = sl.along->length();
+    const bool closed = (sl.along->at(0) - sl.along->at(length)).norm() <= 1e-12 * std::max(1.0, length);
+    if (!closed || std::min(s, length - s) > 1e-9 * length) return s;
+    return sl.s > 0.5 * length ? length : 0.0;
+  };
   std::vector<std::array<double, 2>> fixedEnds(sliders.size());
   for (std::size_t k = 0; k < sliders.size(); ++k) {
     const Slider& sl = sliders[k];
-    fixedEnds[k] = {alongOf[sl.prev] == sl.along ? 0.0 : sl.along->closestLength(grid[sl.prev]),
-                    alongOf[sl.next] == sl.along ? 0.0 : sl.along->closestLength(grid[sl.next])};
+    fixedEnds[k] = {alongOf[sl.prev] == sl.along ? 0.0 : endLength(sl, sl.prev),
+                    alongOf[sl.next] == sl.along ? 0.0 : endLength(sl, sl.next)};
+  }
+  // A slide may not take the mesh boundary further from the curve than it was: the
+  // chords next to a sliding node stay within the largest deviation of the chords of
+  // its curve before smoothing (else the nodes bunch where the grid lines meet a
+  // curved side and the long chords left elsewhere cut into the domain: fuzz
+  // short_edges-s1-i3508 lost 0.8% of its area).
+  // Nor may a node pass a sharp turn of its polyline (a step of a stepped outline,
+  // below the corner threshold but a feature of the curve): the chord across it would
+  // cut the step off (fuzz short_edges-s1-i8494, 0.5% of the area). A node on one
+  // stays.
+  std::map<const ArclengthPolyline*, std::vector<double>> sharp;
+  for (Slider& sl : sliders) {
+    auto it = sharp.find(sl.along);
+    if (it == sharp.end()) it = sharp.emplace(sl.along, sl.along->sharpTurns(kSlideSharpTurnDeg)).first;
+    const double tol = 1e-9 * std::max(1.0, sl.along->length());
+    for (double t : it->second) {
+      if (t <= sl.s + tol) sl.low = std::max(sl.low, t);
+      if (t >= sl.s - tol) sl.high = std::min(sl.high, t);
+    }
+  }
+  std::map<const ArclengthPolyline*, double> allowedDeviation;
+  for (std::size_t k = 0; k < sliders.size(); ++k) {
+    const Slider& sl = sliders[k];
+    const double sp = alongOf[sl.prev] == sl.along ? sOf[sl.prev] : fixedEnds[k][0];
+    double& allowed = allowedDeviation[sl.along];
+    allowed = std::max(allowed, sl.along->chordDeviation(sp, sl.s));
+    if (alongOf[sl.next] != sl.along) allowed = std::max(allowed, sl.along->chordDeviation(sl.s, fixedEnds[k][1]));
   }
 
   int it = 0;
@@ -87,10 +133,14 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
       const double sp = alongOf[sl.prev] == sl.along ? sOf[sl.prev] : fixedEnds[k][0];
       const double sn = alongOf[sl.next] == sl.along ? sOf[sl.next] : fixedEnds[k][1];
       const double lo = std::min(sp, sn), hi = std::max(sp, sn), margin = 0.25 * (hi - lo);
-      const double target = std::clamp(sl.along->closestLength(grid[sl.inward]), lo + margin, hi - margin);
+      double target = std::clamp(sl.along->closestLength(grid[sl.inward]), lo + margin, hi - margin);
+      target = std::clamp(target, sl.low, sl.high);
       // Half a step: the interior follows the boundary over the next sweep, and a full
       // step overshoots where the inward node itself moves towards the foot.
-      sl.s += 0.5 * (target - sl.s);
+      const double step = sl.s + 0.5 * (target - sl.s);
+      const double allowed = allowedDeviation[sl.along] * (1 + 1e-9);
+      if (sl.along->chordDeviation(sp, step) > allowed || sl.along->chordDeviation(step, sn) > allowed) continue;
+      sl.s = step;
       sOf[sl.node] = sl.s;
       const Eigen::Vector2d p = sl.along->at(sl.s);
       maxMove = std::max(maxMove, (p - grid[sl.node]).norm());

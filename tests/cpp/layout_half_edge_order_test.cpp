@@ -1,5 +1,5 @@
 // The rotation order of the edges at a layout node (layout_graph_faces.cpp): the face
-// walk is only as right as that order. Two failure modes seen on real shapes:
+// walk is only as right as that order. Three failure modes seen on real shapes:
 //  - a line whose first leg runs a hair outside the boundary (its end was merged onto
 //    a boundary node, the leg along a boundary chord): measured there, it sorts into
 //    the outside sector and the walk merges a block with the outside (cover check:
@@ -8,6 +8,7 @@
 //    (cfd/dfg_cylinder: a ten-cornered face, then inverted quads);
 //  - two lines that cross just past where they are measured, no node at the crossing
 //    (fuzz holes-s1-i1784: a face through one node three times).
+// And one of the clean-up: a line out and back along one chord, a loop of no area.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -153,4 +154,18 @@ TEST(LayoutHalfEdgeOrder, TwoLinesCrossingJustPastWhereTheyAreMeasuredAreSwapped
     total += a;
   }
   EXPECT_NEAR(total, 16.0, 1e-9);
+}
+
+TEST(LayoutHalfEdgeOrder, ALineOutAndBackAlongOneChordIsDropped) {
+  // A line's loop [A, B, A] (two ends of a line traced out and back, contracted onto
+  // one node) encloses nothing: kept, its inside was a face of no area that extraction
+  // took for a hole no line reaches, refusing the square round it (fuzz holes-s1-i5555
+  // and ten more cases of seed 1 at the first background size).
+  Square square(1.0);
+  square.addLine({{2, 0}, {2, 1.5}, {2, 0}}, square.bottom, square.bottom, 0);
+  std::vector<LayoutDefect> defects;
+  const BlockLayout layout = square.graph.finish(options(), defects);
+  for (const LayoutDefect& d : defects) EXPECT_TRUE(d.repaired) << d.what;
+  ASSERT_EQ(layout.blocks.size(), 1u);
+  EXPECT_NEAR(blockArea(layout, layout.blocks[0]), 16.0, 1e-9);
 }

@@ -101,7 +101,7 @@ void LayoutGraph::swapLinesThatCrossNearTheNode(std::vector<std::pair<double, in
     }
     return h;
   };
-  // +1: an odd number of crossings, all past both measuring points; 0 otherwise.
+  // True for an odd number of crossings, all past both measuring points.
   auto crossedAfterMeasuring = [&](int h1, int h2) {
     const Half a = firstHalf(h1), b = firstHalf(h2);
     int crossings = 0;
@@ -111,8 +111,8 @@ void LayoutGraph::swapLinesThatCrossNearTheNode(std::vector<std::pair<double, in
         if (!plane::segmentsCrossProperly(a.pts[i], a.pts[i + 1], b.pts[j], b.pts[j + 1])) continue;
         ++crossings;
         const Eigen::Vector2d ra = a.pts[i + 1] - a.pts[i], rb = b.pts[j + 1] - b.pts[j];
-        const double ta = plane::cross2(b.pts[j] - a.pts[i], rb) / plane::cross2(ra, rb);
-        const double tb = plane::cross2(b.pts[j] - a.pts[i], ra) / plane::cross2(ra, rb);
+        double ta = 0, tb = 0;
+        plane::lineIntersection(a.pts[i], ra, b.pts[j], rb, 0.0, ta, tb);  // not parallel: they cross properly
         const double sa = a.at[i] + ta * ra.norm(), sb = b.at[j] + tb * rb.norm();
         if (sa <= a.measuredAt || sb <= b.measuredAt) allAfter = false;
       }

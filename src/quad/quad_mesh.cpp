@@ -245,6 +245,22 @@ struct BlockSmoothing {
   bool barrierUntangled = false;
 };
 
+/// Puts the vertices `slid` along their layout edges' polylines back onto the exact
+/// curves (a polyline is a chord between its vertices); `curveOf` by vertex. Nothing
+/// without the hook.
+void snapSlidVertices(const QuadMeshOptions& options, std::vector<Eigen::Vector2d>& x, const std::vector<int>& slid,
+                      const std::vector<int>& curveOf) {
+  if (slid.empty() || !options.snapToCurves) return;
+  std::vector<int> curves;
+  std::vector<Eigen::Vector2d> points;
+  for (int v : slid) {
+    curves.push_back(curveOf[v]);
+    points.push_back(x[v]);
+  }
+  options.snapToCurves(curves, points);
+  for (std::size_t i = 0; i < slid.size(); ++i) x[slid[i]] = points[i];
+}
+
 /// Winslow smoothing over each structured grid of a block (a pattern block's
 /// sub-grids in turn, their cuts and spokes fixed), the vertices inside its
 /// single-block curve edges sliding along them (`slideArcOf`, by vertex) and then
@@ -268,23 +284,14 @@ int winslowBlockGrids(std::vector<Eigen::Vector2d>& x, const std::vector<std::ar
     }
     const int it = winslowSmooth(pts, p.M, p.N, so, slides ? slide : std::vector<const ArclengthPolyline*>{});
     std::vector<std::pair<int, Eigen::Vector2d>> saved;
-    std::vector<int> slid, slidCurve;
-    std::vector<Eigen::Vector2d> slidPoints;
+    std::vector<int> slid;
     for (std::size_t k = 0; k < pts.size(); ++k) {
       if (pts[k] == x[p.grid[k]]) continue;
       saved.emplace_back(p.grid[k], x[p.grid[k]]);
       x[p.grid[k]] = pts[k];
-      if (slide[k]) {
-        slid.push_back(p.grid[k]);
-        slidCurve.push_back(slideCurveOf[p.grid[k]]);
-        slidPoints.push_back(pts[k]);
-      }
+      if (slide[k]) slid.push_back(p.grid[k]);
     }
-    if (!slid.empty() && options.snapToCurves) {
-      // Back onto the exact curves (the polyline is a chord between its vertices).
-      options.snapToCurves(slidCurve, slidPoints);
-      for (std::size_t i = 0; i < slid.size(); ++i) x[slid[i]] = slidPoints[i];
-    }
+    snapSlidVertices(options, x, slid, slideCurveOf);
     const BlockQualityStats after = blockQualityStats(x, quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
     if (winslowImproves(before, after)) {
       before = after;
@@ -626,19 +633,10 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
                                 .moves;
     const std::vector<Eigen::Vector2d> before = mesh.vertices;
     const PatchOptimisation g = smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so, slideAlong);
-    // Back onto the exact curves (the polyline is a chord between its vertices).
-    std::vector<int> slid, slidCurve;
-    std::vector<Eigen::Vector2d> slidPoints;
+    std::vector<int> slid;
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-      if (slideCurve[v] >= 0 && mesh.vertices[v] != before[v]) {
-        slid.push_back(static_cast<int>(v));
-        slidCurve.push_back(slideCurve[v]);
-        slidPoints.push_back(mesh.vertices[v]);
-      }
-    if (!slid.empty() && options.snapToCurves) {
-      options.snapToCurves(slidCurve, slidPoints);
-      for (std::size_t i = 0; i < slid.size(); ++i) mesh.vertices[slid[i]] = slidPoints[i];
-    }
+      if (slideCurve[v] >= 0 && mesh.vertices[v] != before[v]) slid.push_back(static_cast<int>(v));
+    snapSlidVertices(options, mesh.vertices, slid, slideCurve);
     mesh.slidVertices = static_cast<int>(slid.size());
     // The snap moves a vertex by a chord's sagitta; should it fold a quad (never seen),
     // the smoothing is done again without sliding.

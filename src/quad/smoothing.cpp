@@ -40,6 +40,7 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
     const ArclengthPolyline* along;
     double s;
     double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
+    double allowedDeviation = 0;  ///< the largest chord deviation from its curve it may leave
   };
   std::vector<Slider> sliders;
   if (!slideAlong.empty()) {
@@ -56,19 +57,18 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
       add(M, j, M - 1, j, M, j - 1, M, j + 1);
     }
   }
-  // Arc length of a neighbour on a slider's curve: its own when it slides on the same
-  // curve, else measured (a fixed node: an end of the curve's edge).
-  std::vector<double> sOf(grid.size(), std::numeric_limits<double>::quiet_NaN());
-  std::vector<const ArclengthPolyline*> alongOf(grid.size(), nullptr);
-  for (const Slider& sl : sliders) {
-    sOf[sl.node] = sl.s;
-    alongOf[sl.node] = sl.along;
-  }
-  // A fixed neighbour is an end of the slider's edge. On a closed edge (a loop from a
-  // node back to it: a ring of an icon) both ends are the same point, at arc length 0
-  // and at the full length: the one on the slider's side is meant (taking 0 for both
-  // sent the last vertex before the end back across the whole loop: icon audi, an
-  // interior vertex on top of a curve vertex, scaled Jacobian 0.017).
+  // A neighbour of a slider on the same curve slides too (its arc length is its
+  // slider's); any other is a fixed node, an end of the slider's edge, measured once.
+  std::vector<int> sliderAt(grid.size(), -1);
+  for (std::size_t k = 0; k < sliders.size(); ++k) sliderAt[sliders[k].node] = static_cast<int>(k);
+  auto slidesWith = [&](const Slider& sl, std::size_t neighbour) {
+    return sliderAt[neighbour] >= 0 && sliders[sliderAt[neighbour]].along == sl.along;
+  };
+  // On a closed edge (a loop from a node back to it: a ring of an icon) both ends are
+  // the same point, at arc length 0 and at the full length: the one on the slider's
+  // side is meant (taking 0 for both sent the last vertex before the end back across
+  // the whole loop: icon audi, an interior vertex on top of a curve vertex, scaled
+  // Jacobian 0.017).
   auto endLength = [&](const Slider& sl, std::size_t neighbour) {
     const double s = sl.along->closestLength(grid[neighbour]);
     const double length = sl.along->length();
@@ -79,9 +79,15 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
   std::vector<std::array<double, 2>> fixedEnds(sliders.size());
   for (std::size_t k = 0; k < sliders.size(); ++k) {
     const Slider& sl = sliders[k];
-    fixedEnds[k] = {alongOf[sl.prev] == sl.along ? 0.0 : endLength(sl, sl.prev),
-                    alongOf[sl.next] == sl.along ? 0.0 : endLength(sl, sl.next)};
+    fixedEnds[k] = {slidesWith(sl, sl.prev) ? 0.0 : endLength(sl, sl.prev),
+                    slidesWith(sl, sl.next) ? 0.0 : endLength(sl, sl.next)};
   }
+  // Arc lengths of slider k's two neighbours along its curve, as they are now.
+  auto neighbourLengths = [&](std::size_t k) -> std::array<double, 2> {
+    const Slider& sl = sliders[k];
+    return {slidesWith(sl, sl.prev) ? sliders[sliderAt[sl.prev]].s : fixedEnds[k][0],
+            slidesWith(sl, sl.next) ? sliders[sliderAt[sl.next]].s : fixedEnds[k][1]};
+  };
   // A slide may not take the mesh boundary further from the curve than it was: the
   // chords next to a sliding node stay within the largest deviation of the chords of
   // its curve before smoothing (else the nodes bunch where the grid lines meet a
@@ -92,7 +98,9 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
   // cut the step off (fuzz short_edges-s1-i8494, 0.5% of the area). A node on one
   // stays.
   std::map<const ArclengthPolyline*, std::vector<double>> sharp;
-  for (Slider& sl : sliders) {
+  std::map<const ArclengthPolyline*, double> deviationOf;
+  for (std::size_t k = 0; k < sliders.size(); ++k) {
+    Slider& sl = sliders[k];
     auto it = sharp.find(sl.along);
     if (it == sharp.end()) it = sharp.emplace(sl.along, sl.along->sharpTurns(kSlideSharpTurnDeg)).first;
     const double tol = 1e-9 * std::max(1.0, sl.along->length());
@@ -100,15 +108,12 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
       if (t <= sl.s + tol) sl.low = std::max(sl.low, t);
       if (t >= sl.s - tol) sl.high = std::min(sl.high, t);
     }
+    const auto [sp, sn] = neighbourLengths(k);
+    double& deviation = deviationOf[sl.along];
+    deviation = std::max(deviation, sl.along->chordDeviation(sp, sl.s));
+    if (!slidesWith(sl, sl.next)) deviation = std::max(deviation, sl.along->chordDeviation(sl.s, sn));
   }
-  std::map<const ArclengthPolyline*, double> allowedDeviation;
-  for (std::size_t k = 0; k < sliders.size(); ++k) {
-    const Slider& sl = sliders[k];
-    const double sp = alongOf[sl.prev] == sl.along ? sOf[sl.prev] : fixedEnds[k][0];
-    double& allowed = allowedDeviation[sl.along];
-    allowed = std::max(allowed, sl.along->chordDeviation(sp, sl.s));
-    if (alongOf[sl.next] != sl.along) allowed = std::max(allowed, sl.along->chordDeviation(sl.s, fixedEnds[k][1]));
-  }
+  for (Slider& sl : sliders) sl.allowedDeviation = deviationOf[sl.along] * (1 + 1e-9);
 
   int it = 0;
   for (; it < options.winslowIterations; ++it) {
@@ -130,18 +135,17 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
       }
     for (std::size_t k = 0; k < sliders.size(); ++k) {
       Slider& sl = sliders[k];
-      const double sp = alongOf[sl.prev] == sl.along ? sOf[sl.prev] : fixedEnds[k][0];
-      const double sn = alongOf[sl.next] == sl.along ? sOf[sl.next] : fixedEnds[k][1];
+      const auto [sp, sn] = neighbourLengths(k);
       const double lo = std::min(sp, sn), hi = std::max(sp, sn), margin = 0.25 * (hi - lo);
       double target = std::clamp(sl.along->closestLength(grid[sl.inward]), lo + margin, hi - margin);
       target = std::clamp(target, sl.low, sl.high);
       // Half a step: the interior follows the boundary over the next sweep, and a full
       // step overshoots where the inward node itself moves towards the foot.
       const double step = sl.s + 0.5 * (target - sl.s);
-      const double allowed = allowedDeviation[sl.along] * (1 + 1e-9);
-      if (sl.along->chordDeviation(sp, step) > allowed || sl.along->chordDeviation(step, sn) > allowed) continue;
+      if (sl.along->chordDeviation(sp, step) > sl.allowedDeviation ||
+          sl.along->chordDeviation(step, sn) > sl.allowedDeviation)
+        continue;
       sl.s = step;
-      sOf[sl.node] = sl.s;
       const Eigen::Vector2d p = sl.along->at(sl.s);
       maxMove = std::max(maxMove, (p - grid[sl.node]).norm());
       grid[sl.node] = p;

@@ -99,6 +99,21 @@ void expectTwoHalves(const BlockLayout& layout) {
   EXPECT_NEAR(total, 16.0, 1e-9);
 }
 
+/// The square in three blocks, none visiting a node twice, each larger than 0.5.
+void expectThreeBlocks(const BlockLayout& layout) {
+  ASSERT_EQ(layout.blocks.size(), 3u);
+  double total = 0;
+  for (const Block& blk : layout.blocks) {
+    std::vector<int> corners = blk.corners;
+    std::sort(corners.begin(), corners.end());
+    EXPECT_EQ(std::adjacent_find(corners.begin(), corners.end()), corners.end()) << "a block visits a node twice";
+    const double a = blockArea(layout, blk);
+    EXPECT_GT(a, 0.5);
+    total += a;
+  }
+  EXPECT_NEAR(total, 16.0, 1e-9);
+}
+
 }  // namespace
 
 TEST(LayoutHalfEdgeOrder, ALineStartingAHairOutsideTheBoundaryStaysInTheDomain) {
@@ -119,15 +134,7 @@ TEST(LayoutHalfEdgeOrder, TwoLinesLeavingANodeAlmostTogetherAreOrderedWhereTheyS
   Square square(1.0);
   square.addLine({{2, 0}, {2.5, 0.3}, {2.4, 1.0}, {2, 4}}, square.bottom, square.top, 0);    // up
   square.addLine({{2, 0}, {2.45, 0.32}, {3.0, 0.5}, {4, 1}}, square.bottom, square.right, 1);  // right
-  const BlockLayout layout = square.finish();
-  ASSERT_EQ(layout.blocks.size(), 3u);
-  double total = 0;
-  for (const Block& blk : layout.blocks) {
-    const double a = blockArea(layout, blk);
-    EXPECT_GT(a, 0.5);
-    total += a;
-  }
-  EXPECT_NEAR(total, 16.0, 1e-9);
+  expectThreeBlocks(square.finish());
 }
 
 TEST(LayoutHalfEdgeOrder, TwoLinesCrossingJustPastWhereTheyAreMeasuredAreSwapped) {
@@ -142,18 +149,7 @@ TEST(LayoutHalfEdgeOrder, TwoLinesCrossingJustPastWhereTheyAreMeasuredAreSwapped
   LayoutGraph::FaceOptions fo = options();
   fo.tangentReach = 0.1;
   fo.nodeMerge = 0.05;
-  const BlockLayout layout = square.finish(fo);
-  ASSERT_EQ(layout.blocks.size(), 3u);
-  double total = 0;
-  for (const Block& blk : layout.blocks) {
-    std::vector<int> corners = blk.corners;
-    std::sort(corners.begin(), corners.end());
-    EXPECT_EQ(std::adjacent_find(corners.begin(), corners.end()), corners.end()) << "a block visits a node twice";
-    const double a = blockArea(layout, blk);
-    EXPECT_GT(a, 0.5);
-    total += a;
-  }
-  EXPECT_NEAR(total, 16.0, 1e-9);
+  expectThreeBlocks(square.finish(fo));
 }
 
 TEST(LayoutHalfEdgeOrder, ALineOutAndBackAlongOneChordIsDropped) {

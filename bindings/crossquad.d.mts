@@ -151,6 +151,7 @@ export type LayoutDefectKind =
   | 'stopped-separatrix'
   | 'dangling-end'
   | 'sliver'
+  | 'crossing'
   | 'repair-line'
   | 'lens'
   | 'singularity-without-lines'

@@ -85,6 +85,7 @@ enum class LayoutDefectKind {
   // Clean-up of the graph (layout_graph_cleanup):
   DanglingEnd,  ///< a separatrix piece ending at no junction: removed back to its last one
   Sliver,       ///< a face thinner than sliverWidth (or a tiny triangle): a separatrix edge removed
+  Crossing,     ///< two edges crossing with no node (a merge moved a line's end): a node put there
   // Repairs (layout_graph_repairs):
   RepairLine,  ///< a field line added (a curve no line reaches, a bridge, 5+ corners, a winding side)
   Lens,        ///< a face of 2 corners between two lines: the longer separatrix edge removed
@@ -109,6 +110,7 @@ inline const char* layoutDefectKindName(LayoutDefectKind kind) {
     case LayoutDefectKind::StoppedSeparatrix: return "stopped-separatrix";
     case LayoutDefectKind::DanglingEnd: return "dangling-end";
     case LayoutDefectKind::Sliver: return "sliver";
+    case LayoutDefectKind::Crossing: return "crossing";
     case LayoutDefectKind::RepairLine: return "repair-line";
     case LayoutDefectKind::Lens: return "lens";
     case LayoutDefectKind::SingularityWithoutLines: return "singularity-without-lines";

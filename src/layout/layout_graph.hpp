@@ -162,6 +162,13 @@ class LayoutGraph {
   void dropTinyLoops(double nodeMerge);
   void dropDoubledEdges(double nodeMerge);
   void pruneDangling(std::vector<LayoutDefect>& defects);
+  // Planarisation (layout_graph_planarise.cpp).
+  /// Puts a node at every proper crossing of two live edges (not two curves), one at
+  /// a time: the number put.
+  int planarise(std::vector<LayoutDefect>& defects);
+  /// Splits edge e at parameter t of its segment k (the point p) with `node` as the
+  /// new end and start: the index of the second part.
+  int splitEdgeAtNode(int e, int k, double t, const Eigen::Vector2d& p, int node);
   void removeSlivers(std::vector<LayoutDefect>& defects);
   /// The separatrix edge to remove from the first sliver among `fs` (-1: none), and
   /// where that sliver is.
@@ -182,12 +189,10 @@ class LayoutGraph {
   /// Moves the lines measured inside a boundary node's outside sector to the domain
   /// side of the nearer boundary half-edge (the list is cyclic, counter-clockwise).
   void keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const;
-  /// Swaps two neighbours of the cyclic order whose first halves cross each other an
-  /// odd number of times past where the sort measured them (reachScale, maxReach as
-  /// for halfDirection): a crossing merged onto the node, their order after it is
-  /// the one the faces see.
-  void swapLinesThatCrossNearTheNode(std::vector<std::pair<double, int>>& list, double reachScale,
-                                     double maxReach) const;
+  /// Where the first halves of two lines from the node cross, measures every
+  /// half-edge again just beyond the farthest such crossing (where it leaves the disk
+  /// round the node) and sorts by that: the order the rest of the graph sees.
+  void orderBeyondCrossings(std::vector<std::pair<double, int>>& list) const;
   int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
   /// The domain on the left of a half-edge (-1: outside); its twin's is on its right.
   int halfLeftDomain(int half) const { return half % 2 == 0 ? edges_[half / 2].left : edges_[half / 2].right; }

@@ -41,6 +41,9 @@ bool onCurve(LayoutNodeKind k) {
 
 void LayoutGraph::cleanUp(std::vector<LayoutDefect>& defects) {
   contract(opt_.nodeMerge);
+  // The contraction moves the ends of edges, which can make two of them cross: nodes
+  // there, merged again where they are close to one.
+  if (planarise(defects) > 0) contract(opt_.nodeMerge);
   pruneDangling(defects);
   removeSlivers(defects);
 }

@@ -61,79 +61,74 @@ void LayoutGraph::sortByDirection(std::vector<std::pair<double, int>>& list) con
     for (std::size_t i = 1; i < list.size(); ++i) smallestGap = std::min(smallestGap, list[i].first - list[i - 1].first);
     if (smallestGap >= layout_tol::kDirectionTieRad) break;
   }
-  swapLinesThatCrossNearTheNode(list, scale, scale > 1 ? commonReach : std::numeric_limits<double>::infinity());
+  orderBeyondCrossings(list);
   keepLinesOutOfExteriorSectors(list);
 }
 
-void LayoutGraph::swapLinesThatCrossNearTheNode(std::vector<std::pair<double, int>>& list, double scale,
-                                                 double maxReach) const {
-  // Two lines from a node that cross each other just after it, with no node at the
-  // crossing (it was within the merge distance of this node and contracted onto it):
-  // measured before the crossing their order is the wrong one for the rest of their
-  // length, and the face walk winds through the node several times (fuzz
-  // holes-s1-i1784: two lines from a hole's concave corner, 26 degrees apart at the
-  // node, crossing 0.0015 from it, just past where they were measured; a six-cornered
-  // face visiting the corner three times, folded ring-lens quads). Their first halves
-  // are compared: an odd number of proper crossings, all beyond the points where both
-  // directions were measured, swaps the two. (A crossing before those points is
-  // already in the measured order: gear12's two lines crossing on their first legs.)
+void LayoutGraph::orderBeyondCrossings(std::vector<std::pair<double, int>>& list) const {
+  // Lines from a node that cross each other near it, with no node at the crossing
+  // (it was within the merge distance and contracted onto this node; or a line's
+  // first leg runs back to where its start was before a merge and hooks across its
+  // neighbours), are in the wrong order where the sort measured them: the face walk
+  // then winds through the node several times, a face that uses a line on both sides
+  // (fuzz holes-s1-i1784: two lines 26 degrees apart crossing 0.0015 from the node;
+  // holes-s1-i9821: a line whose first leg hooks back 0.005 across two others, a face
+  // cut open along a bridge, folded quads). The order the rest of the graph sees is
+  // the one beyond the crossings: every half-edge is measured again where it first
+  // leaves the disk round the node just past the farthest crossing of two lines' first
+  // halves. (Two lines crossing twice keep their order; crossing once, they swap.)
   const std::size_t n = list.size();
   if (n < 3) return;  // two lines have one cyclic order
-  struct Half {
-    std::vector<Eigen::Vector2d> pts;  ///< from the node to half the edge's length
-    std::vector<double> at;            ///< arc length at each point
-    double measuredAt = 0;             ///< where the sort measured its direction
-  };
+  const Eigen::Vector2d o = nodes_[halfOrigin(list.front().second)].point;
   auto firstHalf = [&](int hh) {
     const Edge& e = edges_[hh / 2];
     const std::size_t m = e.pts.size();
-    Half h;
     const double length = plane::polylineLength(e.pts);
-    h.measuredAt = std::min({scale * opt_.tangentReach * size(halfOrigin(hh)), maxReach,
-                             layout_tol::kTangentReachMaxFraction * length});
+    std::vector<Eigen::Vector2d> pts;
     double s = 0;
     for (std::size_t i = 0; i < m; ++i) {
       const Eigen::Vector2d& q = hh % 2 == 0 ? e.pts[i] : e.pts[m - 1 - i];
-      if (!h.pts.empty()) s += (q - h.pts.back()).norm();
-      h.pts.push_back(q);
-      h.at.push_back(s);
+      if (!pts.empty()) s += (q - pts.back()).norm();
+      pts.push_back(q);
       if (s >= 0.5 * length) break;
     }
-    return h;
+    return pts;
   };
-  // True for an odd number of crossings, all past both measuring points.
-  auto crossedAfterMeasuring = [&](int h1, int h2) {
-    const Half a = firstHalf(h1), b = firstHalf(h2);
-    int crossings = 0;
-    bool allAfter = true;
-    for (std::size_t i = 0; i + 1 < a.pts.size(); ++i)
-      for (std::size_t j = 0; j + 1 < b.pts.size(); ++j) {
-        if (!plane::segmentsCrossProperly(a.pts[i], a.pts[i + 1], b.pts[j], b.pts[j + 1])) continue;
-        ++crossings;
-        const Eigen::Vector2d ra = a.pts[i + 1] - a.pts[i], rb = b.pts[j + 1] - b.pts[j];
-        double ta = 0, tb = 0;
-        plane::lineIntersection(a.pts[i], ra, b.pts[j], rb, 0.0, ta, tb);  // not parallel: they cross properly
-        const double sa = a.at[i] + ta * ra.norm(), sb = b.at[j] + tb * rb.norm();
-        if (sa <= a.measuredAt || sb <= b.measuredAt) allAfter = false;
-      }
-    return crossings % 2 == 1 && allAfter;
-  };
-  // One pass over the measured order (the parity is a property of the two lines,
-  // whatever their order: checking again after a swap would swap them back); a line
-  // swapped with its clockwise neighbour is not swapped again with the next.
-  std::vector<char> done(n, 0);
+  std::vector<std::vector<Eigen::Vector2d>> halves(n);
+  for (std::size_t i = 0; i < n; ++i) halves[i] = firstHalf(list[i].second);
+  double farthest = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      // Lines only: a line along a curved boundary may cross the boundary's chords
+      // back and forth by rounding, which says nothing about their order. The two ends
+      // of one loop (a line round a rim back to its start) are one line.
+      if (edges_[list[i].second / 2].curve >= 0 || edges_[list[j].second / 2].curve >= 0) continue;
+      if (list[i].second / 2 == list[j].second / 2) continue;
+      const auto& a = halves[i];
+      const auto& b = halves[j];
+      for (std::size_t p = 0; p + 1 < a.size(); ++p)
+        for (std::size_t q = 0; q + 1 < b.size(); ++q) {
+          if (!plane::segmentsCrossProperly(a[p], a[p + 1], b[q], b[q + 1])) continue;
+          double t = 0, u = 0;
+          plane::lineIntersection(a[p], a[p + 1] - a[p], b[q], b[q + 1] - b[q], 0.0, t, u);  // they cross properly
+          farthest = std::max(farthest, (a[p] + t * (a[p + 1] - a[p]) - o).norm());
+        }
+    }
+  if (!(farthest > 0)) return;
+  const double radius = layout_tol::kBeyondCrossings * farthest;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % n;
-    if (done[i] || done[j]) continue;
-    // Lines only: a line along a curved boundary may cross the boundary's chords
-    // back and forth by rounding, which says nothing about their order.
-    if (edges_[list[i].second / 2].curve >= 0 || edges_[list[j].second / 2].curve >= 0) continue;
-    // The two ends of one loop (a line round a rim back to its start) are one line.
-    if (list[i].second / 2 == list[j].second / 2) continue;
-    if (!crossedAfterMeasuring(list[i].second, list[j].second)) continue;
-    std::swap(list[i].second, list[j].second);
-    done[i] = done[j] = 1;
+    const auto& a = halves[i];
+    Eigen::Vector2d exit = a.back();
+    for (std::size_t p = 0; p + 1 < a.size(); ++p) {
+      const double d0 = (a[p] - o).norm(), d1 = (a[p + 1] - o).norm();
+      if (d1 < radius) continue;
+      exit = a[p] + (d1 > d0 ? std::clamp((radius - d0) / (d1 - d0), 0.0, 1.0) : 0.0) * (a[p + 1] - a[p]);
+      break;
+    }
+    const Eigen::Vector2d d = exit - o;
+    if (d.norm() > 0) list[i].first = std::atan2(d.y(), d.x());
   }
+  std::sort(list.begin(), list.end());
 }
 
 void LayoutGraph::keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const {

@@ -134,6 +134,12 @@ inline constexpr double kRepairSeedReach = 0.5;
 /// (in local h at the seed: a separatrix from a singularity that exists) adds nothing
 /// but a lens: that seed is skipped.
 inline constexpr double kRepairAlongLine = 0.25;
+/// Crossings of two edges without a node made nodes in one clean-up at most (a
+/// bound on the work; a layout has a handful).
+inline constexpr int kPlanariseMaxCrossings = 64;
+/// Lines from a node that cross near it are ordered where they leave the disk of
+/// this many times the distance of their farthest crossing (orderBeyondCrossings).
+inline constexpr double kBeyondCrossings = 1.25;
 /// Length bound of a repair line, in bounding-box diagonals of the mesh: a field line
 /// across the domain is shorter; one that winds round for ever is stopped.
 inline constexpr double kRepairTraceLength = 2;

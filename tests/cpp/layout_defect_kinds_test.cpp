@@ -27,6 +27,7 @@ const std::map<LayoutDefectKind, std::string>& kindPhrases() {
       {LayoutDefectKind::StoppedSeparatrix, "stopped by the"},
       {LayoutDefectKind::DanglingEnd, "dangling end of separatrix"},
       {LayoutDefectKind::Sliver, "sliver face at"},
+      {LayoutDefectKind::Crossing, "crossing(s) of two edges with no node there"},
       {LayoutDefectKind::RepairLine, ": added a field line from"},
       {LayoutDefectKind::Lens, "(a lens between two lines)"},
       {LayoutDefectKind::SingularityWithoutLines, "has no separatrix left"},
@@ -34,7 +35,7 @@ const std::map<LayoutDefectKind, std::string>& kindPhrases() {
       {LayoutDefectKind::MixedDomains, "spans several domains"},
       {LayoutDefectKind::CutOpenFace, "meshed cut open along that line"},
       {LayoutDefectKind::WeakCorners, "taken as"},
-      {LayoutDefectKind::CornersTakenBack, "taken back as kinks of a side, meshed as a hexagon"},
+      {LayoutDefectKind::CornersTakenBack, "taken back as kinks of a side"},
       {LayoutDefectKind::TooFewCorners, "corner(s) (width"},
       {LayoutDefectKind::ShortSide, "(sliver)"},
   };

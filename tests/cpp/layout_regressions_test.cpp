@@ -59,8 +59,11 @@ TEST(LayoutRegressions, FourCornerFaceWithReflexCornerGetsALine) {
 // swapped: a face ran round both sides of them, was "cut open" into six corners and
 // its ring-lens quads folded at every attempt of the first background size. Measured
 // at one common reach, the order is right and every face is simply connected.
-TEST(LayoutRegressions, LinesNearlyAlongEachOtherAreOrderedAtOneReach) {
-  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/holes-s1-i191.cqmesh"));
+/// The layout of tests/data/`file` has no face cut open and no block visiting a node
+/// twice, and it meshes at `size` (the command line's default for the geometry)
+/// without an inverted quad. Returns the layout's defects.
+std::vector<LayoutDefect> expectSimplyConnectedFacesMesh(const std::string& file, double size) {
+  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/" + file));
   p.solveField();
   p.findSingularities();
   const BlockLayout& l = p.buildLayout();
@@ -71,10 +74,38 @@ TEST(LayoutRegressions, LinesNearlyAlongEachOtherAreOrderedAtOneReach) {
     EXPECT_EQ(std::adjacent_find(corners.begin(), corners.end()), corners.end()) << "a block visits a node twice";
   }
   QuadMeshOptions qo;
-  qo.size = 0.03535789994234384;  // the command line's default for this geometry
+  qo.size = size;
   const QuadMesh& q = p.meshBlocks(qo);
   EXPECT_EQ(q.quality.inverted, 0);
   EXPECT_TRUE(q.quality.conforming);
+  return l.defects;
+}
+
+bool hasDefect(const std::vector<LayoutDefect>& defects, LayoutDefectKind kind) {
+  return std::any_of(defects.begin(), defects.end(), [&](const LayoutDefect& d) { return d.kind == kind; });
+}
+
+TEST(LayoutRegressions, LinesNearlyAlongEachOtherAreOrderedAtOneReach) {
+  expectSimplyConnectedFacesMesh("holes-s1-i191.cqmesh", 0.03535789994234384);
+}
+
+// holes-s1-i9821: a line from a node on a small circular hole whose first leg hooks
+// back 0.005 (where its start was before a merge) across the two lines leaving the
+// node next to it, crossing one 0.008 from the node. Measured at the reach, it sat
+// two places off in the node's order: a face used the line on both sides, was cut
+// open into six corners and its quads folded. Measured beyond the crossings (or with
+// a node put at the crossing), every face is simply connected.
+TEST(LayoutRegressions, ALineHookingAcrossItsNeighboursIsOrderedBeyondTheCrossings) {
+  expectSimplyConnectedFacesMesh("holes-s1-i9821.cqmesh", 0.018353267504120477);
+}
+
+// star-s1-i738: a line from a singularity passes the star's concave corner 0.0014
+// outside it, crossing both boundary edges there without a node. The face walk on
+// that graph made a six-cornered face visiting the singularity three times; with
+// nodes at the two crossings, merged onto the corner, the line runs through it.
+TEST(LayoutRegressions, ALinePassingACornerOutsideIsMadeToRunThroughIt) {
+  const std::vector<LayoutDefect> defects = expectSimplyConnectedFacesMesh("star-s1-i738.cqmesh", 0.07254702640780086);
+  EXPECT_TRUE(hasDefect(defects, LayoutDefectKind::Crossing));
 }
 
 }  // namespace

@@ -1,0 +1,110 @@
+// LayoutGraph, planarisation: two edges that cross with no node at the crossing get
+// one there. The graph is planar when it is built (every crossing of two traced
+// lines is a node), but contracting a short edge moves the end of every edge at the
+// merged node, and the first leg of a line can then cut across a neighbour (a
+// singularity merged onto a boundary node: its lines' first legs run back to where
+// it was), or a line can pass a boundary corner a hair outside it. The face walk on
+// a graph that is not planar makes faces that visit a node several times and use
+// a line on both sides: cut open and meshed, their quads fold (20 of the 28 fuzz
+// cases of seed 1 that failed at the first attempt, session 11). The new nodes are
+// usually within the merge distance of a node, and the contraction after the
+// planarisation merges them there: a line that passed a corner then runs through it.
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "layout/layout_graph.hpp"
+#include "layout/layout_tolerances.hpp"
+#include "layout/plane_geometry.hpp"
+#include "layout/point_text.hpp"
+
+namespace crossquad {
+
+namespace {
+
+/// Where the segment [a0, a1] of one edge properly crosses the segment [b0, b1] of
+/// another: the parameters along each.
+struct SegmentCrossing {
+  int edgeA = -1, segA = -1, edgeB = -1, segB = -1;
+  double tA = 0, tB = 0;
+  Eigen::Vector2d point{0, 0};
+};
+
+}  // namespace
+
+int LayoutGraph::splitEdgeAtNode(int e, int k, double t, const Eigen::Vector2d& p, int node) {
+  // The crossing point becomes a polyline point of e (unless it is one already), and
+  // e is split there with `node` as the end of its first part and the start of its
+  // second.
+  std::size_t index = static_cast<std::size_t>(k) + 1;
+  if (t <= 0) index = static_cast<std::size_t>(k);
+  else if (t < 1) edges_[e].pts.insert(edges_[e].pts.begin() + k + 1, p);
+  Edge second = edges_[e];
+  second.from = node;
+  second.pts.assign(edges_[e].pts.begin() + static_cast<std::ptrdiff_t>(index), edges_[e].pts.end());
+  second.pts.front() = nodes_[node].point;
+  edges_[e].pts.resize(index + 1);
+  edges_[e].pts.back() = nodes_[node].point;
+  edges_[e].to = node;
+  edges_.push_back(std::move(second));
+  return static_cast<int>(edges_.size()) - 1;
+}
+
+int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
+  int added = 0;
+  Eigen::Vector2d first{0, 0};
+  for (int round = 0; round < layout_tol::kPlanariseMaxCrossings; ++round) {
+    // The first proper crossing of two live edges (boxes first: most pairs are far).
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> box(edges_.size());
+    for (std::size_t k = 0; k < edges_.size(); ++k) {
+      if (!edges_[k].alive || edges_[k].pts.empty()) continue;
+      Eigen::Vector2d lo = edges_[k].pts.front(), hi = lo;
+      for (const auto& p : edges_[k].pts) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      box[k] = {lo, hi};
+    }
+    SegmentCrossing found;
+    for (std::size_t x = 0; x < edges_.size() && found.edgeA < 0; ++x) {
+      const Edge& a = edges_[x];
+      if (!a.alive) continue;
+      for (std::size_t y = x + 1; y < edges_.size() && found.edgeA < 0; ++y) {
+        const Edge& b = edges_[y];
+        if (!b.alive) continue;
+        // Two curves meet only at their nodes; chords of two curved curves that pass
+        // near each other may cross by rounding, which says nothing.
+        if (a.curve >= 0 && b.curve >= 0) continue;
+        if ((box[x].first.array() > box[y].second.array()).any() || (box[y].first.array() > box[x].second.array()).any())
+          continue;
+        for (std::size_t p = 0; p + 1 < a.pts.size() && found.edgeA < 0; ++p)
+          for (std::size_t q = 0; q + 1 < b.pts.size(); ++q) {
+            if (!plane::segmentsCrossProperly(a.pts[p], a.pts[p + 1], b.pts[q], b.pts[q + 1])) continue;
+            double t = 0, u = 0;
+            plane::lineIntersection(a.pts[p], a.pts[p + 1] - a.pts[p], b.pts[q], b.pts[q + 1] - b.pts[q], 0.0, t, u);
+            found = {static_cast<int>(x), static_cast<int>(p), static_cast<int>(y), static_cast<int>(q), t, u,
+                     a.pts[p] + t * (a.pts[p + 1] - a.pts[p])};
+            break;
+          }
+      }
+    }
+    if (found.edgeA < 0) break;
+    // On a curve, the node is a point of the boundary where a line ends.
+    const bool onCurve = edges_[found.edgeA].curve >= 0 || edges_[found.edgeB].curve >= 0;
+    const int node = addNode(found.point, onCurve ? LayoutNodeKind::BoundaryEnd : LayoutNodeKind::Crossing, 4, -1);
+    splitEdgeAtNode(found.edgeA, found.segA, found.tA, found.point, node);
+    splitEdgeAtNode(found.edgeB, found.segB, found.tB, found.point, node);
+    if (added++ == 0) first = found.point;
+  }
+  if (added > 0)
+    defects.push_back({LayoutDefectKind::Crossing,
+                       std::to_string(added) +
+                           " crossing(s) of two edges with no node there (a node merge moved a line's end across "
+                           "another): nodes put at the crossings, the first at " +
+                           pointText(first),
+                       first, true});
+  return added;
+}
+
+}  // namespace crossquad

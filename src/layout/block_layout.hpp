@@ -22,6 +22,11 @@ enum class LayoutNodeKind {
   InterfaceCrossing ///< joint mode: a separatrix crosses an interface curve
 };
 
+/// A node of that kind lies on a boundary or interface curve.
+inline bool isOnCurve(LayoutNodeKind k) {
+  return k == LayoutNodeKind::BoundaryCorner || k == LayoutNodeKind::BoundaryEnd || k == LayoutNodeKind::InterfaceCrossing;
+}
+
 struct LayoutNode {
   Eigen::Vector2d point;
   LayoutNodeKind kind = LayoutNodeKind::BoundaryCorner;

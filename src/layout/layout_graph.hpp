@@ -169,6 +169,11 @@ class LayoutGraph {
   /// Splits edge e at parameter t of its segment k (the point p) with `node` as the
   /// new end and start: the index of the second part.
   int splitEdgeAtNode(int e, int k, double t, const Eigen::Vector2d& p, int node);
+  /// The domain containing p (winding numbers of the curve edges), -1 outside all.
+  int domainAt(const Eigen::Vector2d& p) const;
+  /// A line piece at a node in `made`, between two nodes on curves, whose middle is
+  /// outside its domain: removed when outside all, else given the domain it is in.
+  void relabelLinesBetweenCurves(const std::set<int>& made, std::vector<LayoutDefect>& defects);
   void removeSlivers(std::vector<LayoutDefect>& defects);
   /// The separatrix edge to remove from the first sliver among `fs` (-1: none), and
   /// where that sliver is.

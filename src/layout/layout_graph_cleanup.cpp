@@ -33,9 +33,6 @@ int priority(LayoutNodeKind k) {
   return 0;
 }
 
-bool onCurve(LayoutNodeKind k) {
-  return k == LayoutNodeKind::BoundaryCorner || k == LayoutNodeKind::BoundaryEnd || k == LayoutNodeKind::InterfaceCrossing;
-}
 
 }  // namespace
 
@@ -72,7 +69,7 @@ void LayoutGraph::contractShortEdges(double nodeMerge) {
       // notch): merging its ends would reroute the boundary and cut the spike off the
       // domain (fuzz short_edges-s1-i7180: 0.003 across, the spike lost with its
       // area). It is left for the sliver removal, which deletes the edge instead.
-      if (e.curve < 0 && onCurve(nodes_[a].kind) && onCurve(nodes_[b].kind)) continue;
+      if (e.curve < 0 && isOnCurve(nodes_[a].kind) && isOnCurve(nodes_[b].kind)) continue;
       // Relative to the local size (the smaller of the two ends: a graded mesh).
       const double len = plane::polylineLength(e.pts) / (nodeMerge * std::min(size(a), size(b)));
       if (len < bestRatio) {

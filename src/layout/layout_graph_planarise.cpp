@@ -10,6 +10,8 @@
 // usually within the merge distance of a node, and the contraction after the
 // planarisation merges them there: a line that passed a corner then runs through it.
 #include <algorithm>
+#include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +56,7 @@ int LayoutGraph::splitEdgeAtNode(int e, int k, double t, const Eigen::Vector2d& 
 int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
   int added = 0;
   Eigen::Vector2d first{0, 0};
+  std::set<int> made;
   for (int round = 0; round < layout_tol::kPlanariseMaxCrossings; ++round) {
     // The first proper crossing of two live edges (boxes first: most pairs are far).
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> box(edges_.size());
@@ -93,10 +96,12 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
     // On a curve, the node is a point of the boundary where a line ends.
     const bool onCurve = edges_[found.edgeA].curve >= 0 || edges_[found.edgeB].curve >= 0;
     const int node = addNode(found.point, onCurve ? LayoutNodeKind::BoundaryEnd : LayoutNodeKind::Crossing, 4, -1);
+    made.insert(node);
     splitEdgeAtNode(found.edgeA, found.segA, found.tA, found.point, node);
     splitEdgeAtNode(found.edgeB, found.segB, found.tB, found.point, node);
     if (added++ == 0) first = found.point;
   }
+  if (added > 0) relabelLinesBetweenCurves(made, defects);
   if (added > 0)
     defects.push_back({LayoutDefectKind::Crossing,
                        std::to_string(added) +
@@ -105,6 +110,69 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
                            pointText(first),
                        first, true});
   return added;
+}
+
+int LayoutGraph::domainAt(const Eigen::Vector2d& p) const {
+  // Winding numbers of the domains' boundaries, each curve edge counted forward for
+  // the domain on its left and backward for the one on its right (an outer loop is
+  // counter-clockwise, a hole's clockwise, round the domain they bound).
+  std::map<int, int> winding;
+  for (const Edge& e : edges_) {
+    if (!e.alive || e.curve < 0 || e.left == e.right) continue;
+    for (std::size_t i = 0; i + 1 < e.pts.size(); ++i) {
+      const Eigen::Vector2d& a = e.pts[i];
+      const Eigen::Vector2d& b = e.pts[i + 1];
+      int w = 0;  // +1: [a, b] crosses the ray from p to +x upwards with p on its left
+      if (a.y() <= p.y() && b.y() > p.y() && plane::cross2(b - a, p - a) > 0) w = 1;
+      else if (a.y() > p.y() && b.y() <= p.y() && plane::cross2(b - a, p - a) < 0) w = -1;
+      if (w == 0) continue;
+      if (e.left >= 0) winding[e.left] += w;
+      if (e.right >= 0) winding[e.right] -= w;
+    }
+  }
+  for (const auto& [domain, w] : winding)
+    if (w != 0) return domain;
+  return -1;
+}
+
+void LayoutGraph::relabelLinesBetweenCurves(const std::set<int>& made, std::vector<LayoutDefect>& defects) {
+  // A line that crossed a curve and came back (the pieces at the nodes `made`) (past a boundary corner, a hair
+  // outside) now has a piece between two nodes on curves outside its domain: outside
+  // every domain it goes (the line ends at the curve on both sides); in another
+  // domain (across an interface) it is that domain's.
+  int dropped = 0;
+  Eigen::Vector2d where{0, 0};
+  for (Edge& e : edges_) {
+    if (!e.alive || e.curve >= 0 || e.pts.size() < 2) continue;
+    if (!made.count(e.from) && !made.count(e.to)) continue;
+    if (!isOnCurve(nodes_[find(e.from)].kind) || !isOnCurve(nodes_[find(e.to)].kind)) continue;
+    const double half = 0.5 * plane::polylineLength(e.pts);
+    Eigen::Vector2d mid = e.pts.front();
+    double s = 0;
+    for (std::size_t i = 0; i + 1 < e.pts.size(); ++i) {
+      const double len = (e.pts[i + 1] - e.pts[i]).norm();
+      if (s + len >= half && len > 0) {
+        mid = e.pts[i] + (half - s) / len * (e.pts[i + 1] - e.pts[i]);
+        break;
+      }
+      s += len;
+    }
+    const int d = domainAt(mid);
+    if (d == e.left && d == e.right) continue;
+    if (d < 0) {
+      e.alive = false;
+      if (dropped++ == 0) where = mid;
+    } else {
+      e.left = e.right = d;
+    }
+  }
+  if (dropped > 0)
+    defects.push_back({LayoutDefectKind::Crossing,
+                       std::to_string(dropped) +
+                           " crossing(s) of two edges with no node there bounded a line's piece outside the "
+                           "domains (it passed a boundary corner outside): removed, the first at " +
+                           pointText(where),
+                       where, true});
 }
 
 }  // namespace crossquad

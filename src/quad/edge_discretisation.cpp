@@ -1,5 +1,7 @@
 #include "quad/edge_discretisation.hpp"
 
+#include "quad/polyline_kinks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,21 +15,42 @@ namespace {
 constexpr double kMaxSnapShare = 0.25;
 
 
-// n - 1 points strictly inside the polyline at arc lengths k L / n, k = 1..n-1.
-void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, std::vector<Eigen::Vector2d>& out) {
+// n - 1 points strictly inside the polyline at arc lengths k L / n, k = 1..n-1; with
+// `pinKinks` (an edge on a curve), the point nearest each kink of the polyline moves
+// onto it (by at most half a segment, keeping the order): a chord across a kink cuts
+// it off, and the mesh lost that area (fuzz multi_domain-s1-i9499: a 0.65 chord over
+// an interface's 3.7 degree kink, 0.0034 of the domain's area moved to its neighbour;
+// short_edges-s1-i8494 and -i6667 likewise on the outer boundary).
+void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKinks, std::vector<Eigen::Vector2d>& out) {
   double total = 0;
   for (std::size_t q = 1; q < poly.size(); ++q) total += (poly[q] - poly[q - 1]).norm();
+  std::vector<double> s(n + 1);
+  for (int k = 0; k <= n; ++k) s[k] = total * k / n;
+  if (pinKinks && n > 1) {
+    std::vector<char> pinned(n + 1, 0);
+    pinned[0] = pinned[n] = 1;
+    for (const PolylineKink& pk : polylineKinks(poly)) {
+      const double kink = pk.arcLength;
+      const int k = std::clamp(static_cast<int>(std::floor(kink / total * n)), 0, n - 1);  // s[k] <= kink <= s[k + 1]
+      if ((k >= 1 && s[k] == kink) || (k + 1 <= n - 1 && s[k + 1] == kink)) continue;  // a point is there
+      int pick = kink - s[k] <= s[k + 1] - kink ? k : k + 1;
+      if (pinned[pick]) pick = pick == k ? k + 1 : k;
+      if (pinned[pick] || !(s[pick - 1] < kink && kink < s[pick + 1])) continue;
+      s[pick] = kink;
+      pinned[pick] = 1;
+    }
+  }
+  // The points at those arc lengths, in one walk along the polyline (s ascends).
   std::size_t seg = 1;
   double segStart = 0;
   for (int k = 1; k < n; ++k) {
-    const double want = total * k / n;
-    while (seg + 1 < poly.size() && segStart + (poly[seg] - poly[seg - 1]).norm() < want) {
+    while (seg + 1 < poly.size() && segStart + (poly[seg] - poly[seg - 1]).norm() < s[k]) {
       segStart += (poly[seg] - poly[seg - 1]).norm();
       ++seg;
     }
     const double len = (poly[seg] - poly[seg - 1]).norm();
-    const double s = len > 0 ? std::min(1.0, std::max(0.0, (want - segStart) / len)) : 0.0;
-    out.push_back(poly[seg - 1] + s * (poly[seg] - poly[seg - 1]));
+    const double t = len > 0 ? std::clamp((s[k] - segStart) / len, 0.0, 1.0) : 0.0;
+    out.push_back(poly[seg - 1] + t * (poly[seg] - poly[seg - 1]));
   }
 }
 
@@ -73,7 +96,7 @@ EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<
     if (n <= 0) continue;
     const LayoutEdge& edge = layout.edges[e];
     inner.clear();
-    interiorPoints(edge.polyline, n, inner);
+    interiorPoints(edge.polyline, n, edge.curve >= 0, inner);
     std::vector<int>& ids = d.edgeVertices[e];
     ids.reserve(n + 1);
     ids.push_back(d.nodeVertex[edge.from]);

@@ -13,6 +13,7 @@
 #include "quad/block_pattern.hpp"
 #include "quad/interval_assignment.hpp"
 #include "quad/pattern_block.hpp"
+#include "quad/polyline_kinks.hpp"
 #include "quad/transfinite_interpolation.hpp"
 
 namespace crossquad {
@@ -202,6 +203,20 @@ std::string chordDeviation(const LayoutEdge& edge, int segments) {
 
 namespace {
 
+/// Per vertex of a curve edge (`ev`, its vertex indices): 1 where it sits on a kink
+/// of the edge's polyline (the discretisation put it there: polyline_kinks.hpp). Such
+/// a vertex does not slide: a chord across the kink would cut it off.
+std::vector<char> onKinks(const LayoutEdge& edge, const std::vector<int>& ev, const std::vector<Eigen::Vector2d>& x) {
+  std::vector<char> pinned(ev.size(), 0);
+  const std::vector<PolylineKink> kinks = polylineKinks(edge.polyline);
+  if (kinks.empty()) return pinned;
+  const double tol = 1e-9 * std::max(1.0, edge.length());
+  for (std::size_t k = 0; k < ev.size(); ++k)
+    for (const PolylineKink& kink : kinks)
+      if ((x[ev[k]] - edge.polyline[kink.index]).norm() <= tol) pinned[k] = 1;
+  return pinned;
+}
+
 /// What the per-block Winslow pass compares before and after (winslowImproves).
 struct BlockQualityStats {
   double min = 1, sum = 0;
@@ -337,6 +352,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   std::vector<int> leastSegments(layout.edges.size(), 0);
   for (std::size_t e = 0; e < leastSegments.size() && e < options.minimumSegments.size(); ++e)
     leastSegments[e] = options.minimumSegments[e];
+  std::vector<int> kinkCount(layout.edges.size(), 0);
+  for (std::size_t e = 0; e < layout.edges.size(); ++e)
+    if (layout.edges[e].curve >= 0) kinkCount[e] = static_cast<int>(polylineKinks(layout.edges[e].polyline).size());
   for (int round = 0;; ++round) {
     io.minimumSegments = leastSegments;
     std::vector<std::string> conversionWarnings;
@@ -367,6 +385,18 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         leastSegments[e] = std::max(leastSegments[e], std::min(static_cast<int>(std::ceil(target)), kThinBlockMaxSegments));
         coarse = true;
       }
+    // An edge along a polyline with kinks needs a point on each (the discretisation
+    // pins the nearest to it; a chord across a kink cuts it off: fuzz short_edges-s1-
+    // i6667, one segment of 21 h over a kink 0.2 h from it): one segment more than it
+    // has kinks, up to its target count.
+    for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+      const int n = intervals.edgeSegments[e];
+      if (n <= 0 || kinkCount[e] == 0) continue;
+      const int need = std::min(kinkCount[e] + 1, std::max(1, static_cast<int>(std::ceil(intervals.edgeTarget[e]))));
+      if (n >= need || leastSegments[e] >= need) continue;
+      leastSegments[e] = need;
+      coarse = true;
+    }
     if (coarse) continue;
     disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves);
     std::vector<int> flat;
@@ -476,7 +506,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       const std::vector<int>& ev = disc.edgeVertices[e];
       if (layout.edges[e].curve < 0 || sideUses[e] != 1 || ev.size() < 3) continue;
       edgeArcs[e] = std::make_unique<ArclengthPolyline>(layout.edges[e].polyline);
+      const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices);
       for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
+        if (pinned[k]) continue;
         slideArcOf[ev[k]] = edgeArcs[e].get();
         slideCurveOf[ev[k]] = layout.edges[e].curve;
       }
@@ -612,7 +644,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       for (std::size_t e = 0; e < layout.edges.size(); ++e) {
         const std::vector<int>& ev = disc.edgeVertices[e];
         if (layout.edges[e].curve < 0 || ev.size() < 3) continue;
+        const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices);
         for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
+          if (pinned[k]) continue;
           freeVertices.push_back(ev[k]);
           slideAlong.push_back(&layout.edges[e].polyline);
           slideCurve[ev[k]] = layout.edges[e].curve;

@@ -43,5 +43,39 @@ TEST(EdgeDiscretisation, SnapsOntoTheCurveButRefusesAJumpAcrossIt) {
   EXPECT_EQ(moved, 8);  // the bottom side's 9 interior points but the refused one (the corners are on two curves: not snapped)
 }
 
+// The bottom side of the unit square bent 4.6 degrees at (0.55, -0.02), below any
+// corner angle, its two straight pieces sampled every 0.05: uniform in arc length, no
+// point of 4 segments falls on the kink and the chord from 0.5 to 0.75 cuts it off.
+BlockLayout squareWithKinkedBottom(int curve) {
+  BlockLayout layout = testing::unitSquareLayout();
+  std::vector<Eigen::Vector2d> bottom;
+  const Eigen::Vector2d kink(0.55, -0.02);
+  for (int i = 0; i <= 11; ++i) bottom.push_back(kink * i / 11.0);
+  for (int i = 1; i <= 9; ++i) bottom.push_back(kink + (Eigen::Vector2d(1, 0) - kink) * i / 9.0);
+  layout.edges[0].polyline = bottom;
+  layout.edges[0].curve = curve;
+  return layout;
+}
+
+int pointsAt(const EdgeDiscretisation& d, int edge, const Eigen::Vector2d& p) {
+  int n = 0;
+  for (int v : d.edgeVertices[edge]) n += (d.points[v] - p).norm() < 1e-12;
+  return n;
+}
+
+TEST(EdgeDiscretisation, APointOfACurveEdgeIsPutOnAKinkOfItsPolyline) {
+  const std::vector<int> segments(4, 4);
+  const Eigen::Vector2d kink(0.55, -0.02);
+  const EdgeDiscretisation onCurve = discretiseEdges(squareWithKinkedBottom(0), segments);
+  EXPECT_EQ(pointsAt(onCurve, 0, kink), 1);
+  ASSERT_EQ(onCurve.edgeVertices[0].size(), 5u);
+  for (std::size_t k = 1; k < 5; ++k)  // still in order along the side
+    EXPECT_GT(onCurve.points[onCurve.edgeVertices[0][k]].x(), onCurve.points[onCurve.edgeVertices[0][k - 1]].x());
+  // A line (no curve) keeps its uniform points: its polyline is a traced field line,
+  // whose vertices are steps of the tracer.
+  const EdgeDiscretisation line = discretiseEdges(squareWithKinkedBottom(-1), segments);
+  EXPECT_EQ(pointsAt(line, 0, kink), 0);
+}
+
 }  // namespace
 }  // namespace crossquad

@@ -56,7 +56,7 @@ TEST(LayoutDefectKinds, EveryKindHasADistinctName) {
 
 // Meshes of tests/data with kinds of defect each is known to have (slivers of nearly
 // coincident lines, gear12's limit cycles, a step of a curve taken back, a repair line
-// from a reflex corner and a lens, the aerofoil's bridge and its face of 7+ corners).
+// from a reflex corner and a lens, the aerofoil's crossings and its weak corner).
 TEST(LayoutDefectKinds, KindsMatchMessagesOnRealMeshes) {
   const std::map<std::string, std::vector<LayoutDefectKind>> expected = {
       {"symmetric_holes", {LayoutDefectKind::Sliver, LayoutDefectKind::WeakCorners}},
@@ -65,8 +65,10 @@ TEST(LayoutDefectKinds, KindsMatchMessagesOnRealMeshes) {
       {"gear12", {LayoutDefectKind::Sliver}},
       {"short_edges-s1-i7", {LayoutDefectKind::WeakCorners, LayoutDefectKind::Sliver}},
       {"arcs_splines-s1-i12", {LayoutDefectKind::RepairLine, LayoutDefectKind::Lens}},
+      // The aerofoil's lines pass the trailing edges a hair outside (crossings made
+      // nodes, the pieces outside removed); its far field has a corner at a step.
       {"aerofoil_3element",
-       {LayoutDefectKind::DanglingEnd, LayoutDefectKind::CutOpenFace, LayoutDefectKind::CornersTakenBack}},
+       {LayoutDefectKind::DanglingEnd, LayoutDefectKind::Crossing, LayoutDefectKind::Lens, LayoutDefectKind::WeakCorners}},
   };
   for (const auto& [name, kinds] : expected) {
     Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/" + name + ".cqmesh"));

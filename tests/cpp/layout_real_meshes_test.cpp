@@ -69,13 +69,13 @@ TEST(LayoutRealMeshes, TwoDomainsJoint) { checkExample("two_domains_shared_curve
 TEST(LayoutRealMeshes, TwoDomainsSeparate) { checkExample("two_domains_shared_curve", LayoutMode::Separate); }
 TEST(LayoutRealMeshes, Disk) { checkExample("disk"); }
 // The aerofoil on an old background triangulation (tests/data): every face is a block
-// now (the far-field face of 7 corners gives back its flattest, the element faces a
-// line runs into and back are cut open along it), so the layout has no unrepaired
-// defect. Known limitation: at this fine size the quad stage still folds a six-corner
-// midpoint block (straight spokes in a non-convex face) and says so, naming the
-// block. When this starts to mesh, turn it into the full check,
-// checkExample("aerofoil_3element").
-TEST(LayoutRealMeshes, Aerofoil3ElementLayoutIsCompleteButAFoldIsRefused) {
+// (the far-field face of 7 corners gives back its flattest), so the layout has no
+// unrepaired defect, and it meshes at this fine size without a fold. Until session 11
+// the lines passing the elements' trailing edges a hair outside them, crossing both
+// boundary edges there with no node, made faces "cut open" along them, and a
+// six-corner block folded: planarising the graph (a node at each crossing, the
+// piece outside the domain removed) took them out.
+TEST(LayoutRealMeshes, Aerofoil3ElementLayoutIsCompleteAndMeshesWithoutAFold) {
   Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/aerofoil_3element.cqmesh"));
   p.solveField();
   p.findSingularities();
@@ -90,12 +90,11 @@ TEST(LayoutRealMeshes, Aerofoil3ElementLayoutIsCompleteButAFoldIsRefused) {
   EXPECT_LT(static_cast<int>(l.separatrices.size()) - static_cast<int>(p.layoutDetails().traced.lines.size()), 20);
   QuadMeshOptions qo;
   qo.size = p.layoutDetails().h;
-  try {
-    p.meshBlocks(qo);
-    ADD_FAILURE() << "the aerofoil now meshes: make this the full check";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("inverted quad"), std::string::npos) << e.what();
-  }
+  for (const auto& x : l.defects) EXPECT_NE(x.kind, LayoutDefectKind::CutOpenFace) << x.what;
+  const QuadMesh& q = p.meshBlocks(qo);
+  EXPECT_GT(q.quality.quads, 0);
+  EXPECT_EQ(q.quality.inverted, 0);
+  EXPECT_TRUE(q.quality.conforming);
 }
 
 }  // namespace

@@ -1,0 +1,32 @@
+#include "quad/polyline_kinks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crossquad {
+
+std::vector<PolylineKink> polylineKinks(const std::vector<Eigen::Vector2d>& poly) {
+  const std::size_t m = poly.size();
+  std::vector<double> turn(m, 0.0), at(m, 0.0);
+  for (std::size_t i = 1; i < m; ++i) at[i] = at[i - 1] + (poly[i] - poly[i - 1]).norm();
+  for (std::size_t i = 1; i + 1 < m; ++i) {
+    const Eigen::Vector2d u = poly[i] - poly[i - 1], v = poly[i + 1] - poly[i];
+    if (u.squaredNorm() > 0 && v.squaredNorm() > 0)
+      turn[i] = std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v))) * 180 / 3.14159265358979323846;
+  }
+  // Straight just before i (after j): the turn there is small against i's (j's).
+  auto straightBefore = [&](std::size_t i) { return turn[i - 1] <= kKinkIsolation * turn[i]; };
+  auto straightAfter = [&](std::size_t j) { return turn[j + 1] <= kKinkIsolation * turn[j]; };
+  std::vector<PolylineKink> kinks;
+  for (std::size_t i = 1; i + 1 < m; ++i) {
+    if (turn[i] < kKinkTurnDeg) continue;
+    const bool alone = straightBefore(i) && straightAfter(i);
+    const bool firstOfPair = i + 2 < m && turn[i + 1] >= kKinkTurnDeg && straightBefore(i) && straightAfter(i + 1);
+    const bool secondOfPair = i >= 2 && turn[i - 1] >= kKinkTurnDeg && straightBefore(i - 1) && straightAfter(i);
+    if (alone || firstOfPair || secondOfPair) kinks.push_back({i, at[i], turn[i]});
+  }
+  std::sort(kinks.begin(), kinks.end(), [](const PolylineKink& a, const PolylineKink& b) { return a.turnDeg > b.turnDeg; });
+  return kinks;
+}
+
+}  // namespace crossquad

@@ -196,8 +196,9 @@ class LayoutGraph {
   void keepLinesOutOfExteriorSectors(std::vector<std::pair<double, int>>& list) const;
   /// Where the first halves of two lines from the node cross, measures every
   /// half-edge again just beyond the farthest such crossing (where it leaves the disk
-  /// round the node) and sorts by that: the order the rest of the graph sees.
-  void orderBeyondCrossings(std::vector<std::pair<double, int>>& list) const;
+  /// round the node, at least minRadius from it) and sorts by that: the order the
+  /// rest of the graph sees.
+  void orderBeyondCrossings(std::vector<std::pair<double, int>>& list, double minRadius) const;
   int halfOrigin(int half) const { return half % 2 == 0 ? edges_[half / 2].from : edges_[half / 2].to; }
   /// The domain on the left of a half-edge (-1: outside); its twin's is on its right.
   int halfLeftDomain(int half) const { return half % 2 == 0 ? edges_[half / 2].left : edges_[half / 2].right; }

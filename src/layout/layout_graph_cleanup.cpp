@@ -39,8 +39,9 @@ int priority(LayoutNodeKind k) {
 void LayoutGraph::cleanUp(std::vector<LayoutDefect>& defects) {
   contract(opt_.nodeMerge);
   // The contraction moves the ends of edges, which can make two of them cross: nodes
-  // there, merged again where they are close to one.
-  if (planarise(defects) > 0) contract(opt_.nodeMerge);
+  // there, merged again where they are close to one (which moves ends again: a few
+  // rounds).
+  for (int round = 0; round < layout_tol::kPlanariseRounds && planarise(defects) > 0; ++round) contract(opt_.nodeMerge);
   pruneDangling(defects);
   removeSlivers(defects);
 }

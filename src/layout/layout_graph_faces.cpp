@@ -61,11 +61,14 @@ void LayoutGraph::sortByDirection(std::vector<std::pair<double, int>>& list) con
     for (std::size_t i = 1; i < list.size(); ++i) smallestGap = std::min(smallestGap, list[i].first - list[i - 1].first);
     if (smallestGap >= layout_tol::kDirectionTieRad) break;
   }
-  orderBeyondCrossings(list);
+  // Not nearer than the sort measured (which told nearly coincident lines apart).
+  if (list.size() >= 3)
+      orderBeyondCrossings(list, std::min(scale * opt_.tangentReach * size(halfOrigin(list.front().second)),
+                                        scale > 1 ? commonReach : std::numeric_limits<double>::infinity()));
   keepLinesOutOfExteriorSectors(list);
 }
 
-void LayoutGraph::orderBeyondCrossings(std::vector<std::pair<double, int>>& list) const {
+void LayoutGraph::orderBeyondCrossings(std::vector<std::pair<double, int>>& list, double minRadius) const {
   // Lines from a node that cross each other near it, with no node at the crossing
   // (it was within the merge distance and contracted onto this node; or a line's
   // first leg runs back to where its start was before a merge and hooks across its
@@ -76,7 +79,8 @@ void LayoutGraph::orderBeyondCrossings(std::vector<std::pair<double, int>>& list
   // cut open along a bridge, folded quads). The order the rest of the graph sees is
   // the one beyond the crossings: every half-edge is measured again where it first
   // leaves the disk round the node just past the farthest crossing of two lines' first
-  // halves. (Two lines crossing twice keep their order; crossing once, they swap.)
+  // halves, and not nearer than `minRadius`. (Two lines crossing twice keep their
+  // order; crossing once, they swap.)
   const std::size_t n = list.size();
   if (n < 3) return;  // two lines have one cyclic order
   const Eigen::Vector2d o = nodes_[halfOrigin(list.front().second)].point;
@@ -115,7 +119,7 @@ void LayoutGraph::orderBeyondCrossings(std::vector<std::pair<double, int>>& list
         }
     }
   if (!(farthest > 0)) return;
-  const double radius = layout_tol::kBeyondCrossings * farthest;
+  const double radius = std::max(layout_tol::kBeyondCrossings * farthest, minRadius);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& a = halves[i];
     Eigen::Vector2d exit = a.back();

@@ -39,9 +39,10 @@ int LayoutGraph::splitEdgeAtNode(int e, int k, double t, const Eigen::Vector2d& 
   // The crossing point becomes a polyline point of e (unless it is one already), and
   // e is split there with `node` as the end of its first part and the start of its
   // second.
+  // Within kSplitSnap of a polyline point, the split is there (no near-duplicate point).
   std::size_t index = static_cast<std::size_t>(k) + 1;
-  if (t <= 0) index = static_cast<std::size_t>(k);
-  else if (t < 1) edges_[e].pts.insert(edges_[e].pts.begin() + k + 1, p);
+  if (t <= layout_tol::kSplitSnap) index = static_cast<std::size_t>(k);
+  else if (t < 1 - layout_tol::kSplitSnap) edges_[e].pts.insert(edges_[e].pts.begin() + k + 1, p);
   Edge second = edges_[e];
   second.from = node;
   second.pts.assign(edges_[e].pts.begin() + static_cast<std::ptrdiff_t>(index), edges_[e].pts.end());
@@ -57,6 +58,7 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
   int added = 0;
   Eigen::Vector2d first{0, 0};
   std::set<int> made;
+  std::set<std::pair<int, int>> skip;
   for (int round = 0; round < layout_tol::kPlanariseMaxCrossings; ++round) {
     // The first proper crossing of two live edges (boxes first: most pairs are far).
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> box(edges_.size());
@@ -79,6 +81,7 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
         // Two curves meet only at their nodes; chords of two curved curves that pass
         // near each other may cross by rounding, which says nothing.
         if (a.curve >= 0 && b.curve >= 0) continue;
+        if (skip.count({static_cast<int>(x), static_cast<int>(y)})) continue;
         if ((box[x].first.array() > box[y].second.array()).any() || (box[y].first.array() > box[x].second.array()).any())
           continue;
         for (std::size_t p = 0; p + 1 < a.pts.size() && found.edgeA < 0; ++p)
@@ -93,12 +96,32 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
       }
     }
     if (found.edgeA < 0) break;
-    // On a curve, the node is a point of the boundary where a line ends.
-    const bool onCurve = edges_[found.edgeA].curve >= 0 || edges_[found.edgeB].curve >= 0;
-    const int node = addNode(found.point, onCurve ? LayoutNodeKind::BoundaryEnd : LayoutNodeKind::Crossing, 4, -1);
+    // A crossing at an end of one edge (within kSplitSnap of it) is at that node: the
+    // other edge goes through it.
+    auto endNode = [&](int e, int segment, double t) {
+      const Edge& x = edges_[e];
+      if (segment == 0 && t <= layout_tol::kSplitSnap) return x.from;
+      if (segment + 2 == static_cast<int>(x.pts.size()) && t >= 1 - layout_tol::kSplitSnap) return x.to;
+      return -1;
+    };
+    const int endA = endNode(found.edgeA, found.segA, found.tA), endB = endNode(found.edgeB, found.segB, found.tB);
+    if (endA >= 0 && endB >= 0) {
+      skip.insert({found.edgeA, found.edgeB});  // two ends that nearly meet: the contraction's business
+      continue;
+    }
+    int node = endA >= 0 ? endA : endB;
+    if (node < 0) {
+      // On a curve, the node is a point of the boundary where a line ends (or crosses
+      // an interface, a curve with a domain on both sides).
+      const Edge& curve = edges_[edges_[found.edgeA].curve >= 0 ? found.edgeA : found.edgeB];
+      LayoutNodeKind kind = LayoutNodeKind::Crossing;
+      if (curve.curve >= 0)
+        kind = curve.left >= 0 && curve.right >= 0 ? LayoutNodeKind::InterfaceCrossing : LayoutNodeKind::BoundaryEnd;
+      node = addNode(found.point, kind, 4, -1);
+    }
     made.insert(node);
-    splitEdgeAtNode(found.edgeA, found.segA, found.tA, found.point, node);
-    splitEdgeAtNode(found.edgeB, found.segB, found.tB, found.point, node);
+    if (endA < 0) splitEdgeAtNode(found.edgeA, found.segA, found.tA, found.point, node);
+    if (endB < 0) splitEdgeAtNode(found.edgeB, found.segB, found.tB, found.point, node);
     if (added++ == 0) first = found.point;
   }
   if (added > 0) relabelLinesBetweenCurves(made, defects);
@@ -107,7 +130,8 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
                        std::to_string(added) +
                            " crossing(s) of two edges with no node there (a node merge moved a line's end across "
                            "another): nodes put at the crossings, the first at " +
-                           pointText(first),
+                           pointText(first) +
+                           (added == layout_tol::kPlanariseMaxCrossings ? " (the bound on them reached: more may be left)" : ""),
                        first, true});
   return added;
 }
@@ -136,10 +160,10 @@ int LayoutGraph::domainAt(const Eigen::Vector2d& p) const {
 }
 
 void LayoutGraph::relabelLinesBetweenCurves(const std::set<int>& made, std::vector<LayoutDefect>& defects) {
-  // A line that crossed a curve and came back (the pieces at the nodes `made`) (past a boundary corner, a hair
-  // outside) now has a piece between two nodes on curves outside its domain: outside
-  // every domain it goes (the line ends at the curve on both sides); in another
-  // domain (across an interface) it is that domain's.
+  // A line that crossed a curve and came back (past a boundary corner, a hair
+  // outside) has a piece between two of the nodes `made`, on curves, outside its
+  // domain: outside every domain it goes (the line ends at the curve on both sides);
+  // in another domain (across an interface) it is that domain's.
   int dropped = 0;
   Eigen::Vector2d where{0, 0};
   for (Edge& e : edges_) {
@@ -158,7 +182,7 @@ void LayoutGraph::relabelLinesBetweenCurves(const std::set<int>& made, std::vect
       s += len;
     }
     const int d = domainAt(mid);
-    if (d == e.left && d == e.right) continue;
+    if (d >= 0 && d == e.left && d == e.right) continue;
     if (d < 0) {
       e.alive = false;
       if (dropped++ == 0) where = mid;

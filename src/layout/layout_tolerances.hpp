@@ -137,6 +137,8 @@ inline constexpr double kRepairAlongLine = 0.25;
 /// Crossings of two edges without a node made nodes in one clean-up at most (a
 /// bound on the work; a layout has a handful).
 inline constexpr int kPlanariseMaxCrossings = 64;
+/// Rounds of planarising and contracting again in one clean-up.
+inline constexpr int kPlanariseRounds = 3;
 /// Lines from a node that cross near it are ordered where they leave the disk of
 /// this many times the distance of their farthest crossing (orderBeyondCrossings).
 inline constexpr double kBeyondCrossings = 1.25;

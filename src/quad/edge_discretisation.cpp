@@ -15,9 +15,13 @@ namespace {
 constexpr double kMaxSnapShare = 0.25;
 
 
+/// A point moved onto a kink keeps at least this share of a segment from its neighbours.
+constexpr double kMinPinnedGap = 0.25;
+
 // n - 1 points strictly inside the polyline at arc lengths k L / n, k = 1..n-1; with
 // `pinKinks` (an edge on a curve), the point nearest each kink of the polyline moves
-// onto it (by at most half a segment, keeping the order): a chord across a kink cuts
+// onto it (the other neighbour of the kink when that one is taken; never closer than
+// kMinPinnedGap of a segment to the points beside it): a chord across a kink cuts
 // it off, and the mesh lost that area (fuzz multi_domain-s1-i9499: a 0.65 chord over
 // an interface's 3.7 degree kink, 0.0034 of the domain's area moved to its neighbour;
 // short_edges-s1-i8494 and -i6667 likewise on the outer boundary).
@@ -35,7 +39,10 @@ void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKin
       if ((k >= 1 && s[k] == kink) || (k + 1 <= n - 1 && s[k + 1] == kink)) continue;  // a point is there
       int pick = kink - s[k] <= s[k + 1] - kink ? k : k + 1;
       if (pinned[pick]) pick = pick == k ? k + 1 : k;
-      if (pinned[pick] || !(s[pick - 1] < kink && kink < s[pick + 1])) continue;
+      // Not so close to a neighbour that the segment between them all but vanishes
+      // (a kink next to the edge's end cuts off next to nothing).
+      const double gap = kMinPinnedGap * total / n;
+      if (pinned[pick] || !(s[pick - 1] + gap <= kink && kink + gap <= s[pick + 1])) continue;
       s[pick] = kink;
       pinned[pick] = 1;
     }

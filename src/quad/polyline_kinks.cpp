@@ -7,11 +7,14 @@ namespace crossquad {
 
 std::vector<PolylineKink> polylineKinks(const std::vector<Eigen::Vector2d>& poly) {
   const std::size_t m = poly.size();
+  if (m < 3) return {};
   std::vector<double> turn(m, 0.0), at(m, 0.0);
   for (std::size_t i = 1; i < m; ++i) at[i] = at[i - 1] + (poly[i] - poly[i - 1]).norm();
+  // Segments shorter than this (near-duplicate vertices) turn at random: no kink there.
+  const double tiny = 1e-9 * at[m - 1];
   for (std::size_t i = 1; i + 1 < m; ++i) {
     const Eigen::Vector2d u = poly[i] - poly[i - 1], v = poly[i + 1] - poly[i];
-    if (u.squaredNorm() > 0 && v.squaredNorm() > 0)
+    if (u.norm() > tiny && v.norm() > tiny)
       turn[i] = std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v))) * 180 / 3.14159265358979323846;
   }
   // Straight just before i (after j): the turn there is small against i's (j's).

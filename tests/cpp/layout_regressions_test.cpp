@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/mesh_input_file.hpp"
+#include "layout/plane_geometry.hpp"
 #include "pipeline.hpp"
 
 namespace crossquad {
@@ -106,6 +107,43 @@ TEST(LayoutRegressions, ALineHookingAcrossItsNeighboursIsOrderedBeyondTheCrossin
 TEST(LayoutRegressions, ALinePassingACornerOutsideIsMadeToRunThroughIt) {
   const std::vector<LayoutDefect> defects = expectSimplyConnectedFacesMesh("star-s1-i738.cqmesh", 0.07254702640780086);
   EXPECT_TRUE(hasDefect(defects, LayoutDefectKind::Crossing));
+}
+
+// multi_domain-s1-i9499: three strips; strip 0 is bounded by four straight curves and
+// the interface "cut1", a polyline bent 3.7 degrees at (-0.7988, 7.0330). The interval
+// balance gave the interface's upper part 0.65-long segments, and uniform in arc
+// length no point fell on the bend: the chord across it moved 0.0034 of strip 0's
+// area to its neighbour (the fuzz area check flagged it). With a point pinned on the
+// kink, strip 0's quads cover its polygon exactly.
+TEST(LayoutRegressions, AKinkOfAnInterfacePolylineIsAMeshVertex) {
+  Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/multi_domain-s1-i9499.cqmesh"));
+  p.solveField();
+  p.findSingularities();
+  p.buildLayout();
+  QuadMeshOptions qo;
+  qo.size = 0.18470570798462052;  // the command line's default for this geometry
+  const QuadMesh& q = p.meshBlocks(qo);
+  ASSERT_EQ(q.quality.inverted, 0);
+  const Eigen::Vector2d kink(-0.7988026870111851, 7.032986483081331);
+  int atKink = 0;
+  for (const Eigen::Vector2d& v : q.vertices) atKink += (v - kink).norm() < 1e-9;
+  EXPECT_EQ(atKink, 1);
+  // Strip 0: x from cut1 to 2.750340355147129, y from 5.476034697240544 to 8.589938268922118.
+  const std::vector<Eigen::Vector2d> strip0 = {{-0.722352573447473, 5.476034697240544},
+                                               {2.750340355147129, 5.476034697240544},
+                                               {2.750340355147129, 8.589938268922118},
+                                               {-0.7742777504451226, 8.589938268922118},
+                                               kink};
+  double area = 0;
+  for (std::size_t k = 0; k < q.quads.size(); ++k) {
+    if (q.quadDomain[k] != 0) continue;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector2d& a = q.vertices[q.quads[k][c]];
+      const Eigen::Vector2d& b = q.vertices[q.quads[k][(c + 1) % 4]];
+      area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+    }
+  }
+  EXPECT_NEAR(area, plane::signedArea(strip0), 1e-9);
 }
 
 }  // namespace

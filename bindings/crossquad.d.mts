@@ -288,6 +288,8 @@ export interface QuadMeshCoreOptions {
   size: number;
   curveSizes?: Float64Array;
   domainSizes?: Float64Array;
+  /** x, y pairs: where the exact curves bend without a corner (knots of their smooth pieces); the mesh puts a point on each where it can. */
+  kinkPoints?: Float64Array;
 }
 
 /** One background mesh and every stage's result on it. Call delete() when done. */

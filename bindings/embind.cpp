@@ -499,7 +499,7 @@ class CoreSession {
     });
   }
 
-  /// options: {size, curveSizes?, domainSizes?}; snapToCurves(curves: Int32Array,
+  /// options: {size, curveSizes?, domainSizes?, kinkPoints?}; snapToCurves(curves: Int32Array,
   /// points: Float64Array) => Float64Array is called once with every point placed on
   /// a boundary or interface curve and returns them moved onto the exact curves.
   val meshBlocks(val options, val snapToCurves) {
@@ -509,6 +509,12 @@ class CoreSession {
       if (!(o.size > 0)) throw std::invalid_argument("quad mesh: size must be positive");
       if (!options["curveSizes"].isUndefined()) o.curveSizes = arrayField<double>(options, "curveSizes");
       if (!options["domainSizes"].isUndefined()) o.domainSizes = arrayField<double>(options, "domainSizes");
+      if (!options["kinkPoints"].isUndefined()) {
+        const std::vector<double> xy = arrayField<double>(options, "kinkPoints");
+        if (xy.size() % 2 != 0) throw std::invalid_argument("quad mesh: kinkPoints must hold x, y pairs");
+        o.kinkPoints.emplace();
+        for (std::size_t i = 0; i + 1 < xy.size(); i += 2) o.kinkPoints->emplace_back(xy[i], xy[i + 1]);
+      }
       if (snapToCurves.typeOf().as<std::string>() == "function") {
         o.snapToCurves = [&](const std::vector<int>& curveOfPoint, std::vector<Eigen::Vector2d>& points) {
           std::vector<double> flat(2 * points.size());

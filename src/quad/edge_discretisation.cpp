@@ -25,7 +25,8 @@ constexpr double kMinPinnedGap = 0.25;
 // it off, and the mesh lost that area (fuzz multi_domain-s1-i9499: a 0.65 chord over
 // an interface's 3.7 degree kink, 0.0034 of the domain's area moved to its neighbour;
 // short_edges-s1-i8494 and -i6667 likewise on the outer boundary).
-void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKinks, std::vector<Eigen::Vector2d>& out) {
+void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKinks, const KnownKinks* known,
+                    std::vector<Eigen::Vector2d>& out) {
   double total = 0;
   for (std::size_t q = 1; q < poly.size(); ++q) total += (poly[q] - poly[q - 1]).norm();
   std::vector<double> s(n + 1);
@@ -33,7 +34,7 @@ void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKin
   if (pinKinks && n > 1) {
     std::vector<char> pinned(n + 1, 0);
     pinned[0] = pinned[n] = 1;
-    for (const PolylineKink& pk : polylineKinks(poly)) {
+    for (const PolylineKink& pk : polylineKinks(poly, known)) {
       const double kink = pk.arcLength;
       const int k = std::clamp(static_cast<int>(std::floor(kink / total * n)), 0, n - 1);  // s[k] <= kink <= s[k + 1]
       if ((k >= 1 && s[k] == kink) || (k + 1 <= n - 1 && s[k + 1] == kink)) continue;  // a point is there
@@ -64,7 +65,7 @@ void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKin
 }  // namespace
 
 EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<int>& segments,
-                                   const SnapToCurves& snapToCurves) {
+                                   const SnapToCurves& snapToCurves, const KnownKinks* knownKinks) {
   const int nNodes = static_cast<int>(layout.nodes.size());
   const int nEdges = static_cast<int>(layout.edges.size());
   if (static_cast<int>(segments.size()) != nEdges)
@@ -103,7 +104,7 @@ EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<
     if (n <= 0) continue;
     const LayoutEdge& edge = layout.edges[e];
     inner.clear();
-    interiorPoints(edge.polyline, n, edge.curve >= 0, inner);
+    interiorPoints(edge.polyline, n, edge.curve >= 0, knownKinks, inner);
     std::vector<int>& ids = d.edgeVertices[e];
     ids.reserve(n + 1);
     ids.push_back(d.nodeVertex[edge.from]);

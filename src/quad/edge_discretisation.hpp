@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "layout/block_layout.hpp"
+#include "quad/polyline_kinks.hpp"
 
 namespace crossquad {
 
@@ -33,10 +34,12 @@ struct EdgeDiscretisation {
   int refusedSnaps = 0;                  ///< snaps refused as too far (the point stays on its chord)
 };
 
-/// `segments` per layout edge (0 = not meshed). Throws std::runtime_error when the
-/// hook resizes the vector or returns a non-finite point.
+/// `segments` per layout edge (0 = not meshed); on curve edges, the point nearest
+/// each kink of the polyline is put on it (polyline_kinks.hpp: at `knownKinks` when
+/// given). Throws std::runtime_error when the hook resizes the vector or returns a
+/// non-finite point.
 EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<int>& segments,
-                                   const SnapToCurves& snapToCurves = {});
+                                   const SnapToCurves& snapToCurves = {}, const KnownKinks* knownKinks = nullptr);
 
 /// The vertex indices along side `side` of `block`, from corner `side` to the next
 /// corner (the edges joined, reversed where the side runs them backwards). Throws

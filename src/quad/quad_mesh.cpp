@@ -206,9 +206,10 @@ namespace {
 /// Per vertex of a curve edge (`ev`, its vertex indices): 1 where it sits on a kink
 /// of the edge's polyline (the discretisation put it there: polyline_kinks.hpp). Such
 /// a vertex does not slide: a chord across the kink would cut it off.
-std::vector<char> onKinks(const LayoutEdge& edge, const std::vector<int>& ev, const std::vector<Eigen::Vector2d>& x) {
+std::vector<char> onKinks(const LayoutEdge& edge, const std::vector<int>& ev, const std::vector<Eigen::Vector2d>& x,
+                          const KnownKinks* known) {
   std::vector<char> pinned(ev.size(), 0);
-  const std::vector<PolylineKink> kinks = polylineKinks(edge.polyline);
+  const std::vector<PolylineKink> kinks = polylineKinks(edge.polyline, known);
   if (kinks.empty()) return pinned;
   const double tol = 1e-9 * std::max(1.0, edge.length());
   for (std::size_t k = 0; k < ev.size(); ++k)
@@ -352,9 +353,14 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   std::vector<int> leastSegments(layout.edges.size(), 0);
   for (std::size_t e = 0; e < leastSegments.size() && e < options.minimumSegments.size(); ++e)
     leastSegments[e] = options.minimumSegments[e];
+  // The caller's kinks when it gave them (the TypeScript front end knows its curves'
+  // knots), else each polyline's own (tests and native tools).
+  const std::unique_ptr<KnownKinks> knownKinks =
+      options.kinkPoints ? std::make_unique<KnownKinks>(*options.kinkPoints) : nullptr;
   std::vector<int> kinkCount(layout.edges.size(), 0);
   for (std::size_t e = 0; e < layout.edges.size(); ++e)
-    if (layout.edges[e].curve >= 0) kinkCount[e] = static_cast<int>(polylineKinks(layout.edges[e].polyline).size());
+    if (layout.edges[e].curve >= 0)
+      kinkCount[e] = static_cast<int>(polylineKinks(layout.edges[e].polyline, knownKinks.get()).size());
   for (int round = 0;; ++round) {
     io.minimumSegments = leastSegments;
     std::vector<std::string> conversionWarnings;
@@ -398,7 +404,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       coarse = true;
     }
     if (coarse) continue;
-    disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves);
+    disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves, knownKinks.get());
     std::vector<int> flat;
     for (int b = 0; b < static_cast<int>(layout.blocks.size()); ++b) {
       std::vector<std::vector<int>> sides;
@@ -506,7 +512,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       const std::vector<int>& ev = disc.edgeVertices[e];
       if (layout.edges[e].curve < 0 || sideUses[e] != 1 || ev.size() < 3) continue;
       edgeArcs[e] = std::make_unique<ArclengthPolyline>(layout.edges[e].polyline);
-      const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices);
+      const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices, knownKinks.get());
       for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
         if (pinned[k]) continue;
         slideArcOf[ev[k]] = edgeArcs[e].get();
@@ -644,7 +650,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       for (std::size_t e = 0; e < layout.edges.size(); ++e) {
         const std::vector<int>& ev = disc.edgeVertices[e];
         if (layout.edges[e].curve < 0 || ev.size() < 3) continue;
-        const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices);
+        const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices, knownKinks.get());
         for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
           if (pinned[k]) continue;
           freeVertices.push_back(ev[k]);

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,6 +32,10 @@ namespace crossquad {
 struct QuadMeshOptions {
   double size = 0;                  ///< target quad edge length (> 0)
   std::vector<double> curveSizes;   ///< by input curve index; 0 or absent = unset
+  /// Where the exact curves bend without a corner (knots of their smooth pieces: a
+  /// polyline's vertices, joints of svg segments); the mesh has a point on each where
+  /// it can (polyline_kinks.hpp). Not given: found from the edges' polylines.
+  std::optional<std::vector<Eigen::Vector2d>> kinkPoints;
   std::vector<double> domainSizes;  ///< by domain index; 0 or absent = unset
   double sizeTolerance = 0.3;       ///< see IntervalAssignmentOptions
   std::vector<int> fixedSegments;   ///< by layout edge, see IntervalAssignmentOptions

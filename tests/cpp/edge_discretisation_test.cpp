@@ -77,5 +77,17 @@ TEST(EdgeDiscretisation, APointOfACurveEdgeIsPutOnAKinkOfItsPolyline) {
   EXPECT_EQ(pointsAt(line, 0, kink), 0);
 }
 
+TEST(EdgeDiscretisation, WithKnownKinksOnlyThoseArePinned) {
+  // The front end gives its curves' knots: a bend of the polyline that is not one
+  // (an arc's sample between two refinement midpoints looks as isolated) keeps the
+  // uniform points; the same bend given as a knot gets its point.
+  const std::vector<int> segments(4, 4);
+  const Eigen::Vector2d kink(0.55, -0.02);
+  const KnownKinks elsewhere({Eigen::Vector2d(0.3, 0.7)});
+  EXPECT_EQ(pointsAt(discretiseEdges(squareWithKinkedBottom(0), segments, {}, &elsewhere), 0, kink), 0);
+  const KnownKinks there({Eigen::Vector2d(0.3, 0.7), kink});
+  EXPECT_EQ(pointsAt(discretiseEdges(squareWithKinkedBottom(0), segments, {}, &there), 0, kink), 1);
+}
+
 }  // namespace
 }  // namespace crossquad

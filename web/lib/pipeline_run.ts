@@ -54,6 +54,22 @@ function sizesOf(items: readonly { size: number | undefined }[]): Float64Array {
 }
 
 /**
+ * Where the curves bend without a corner (the knots of their smooth pieces: a
+ * polyline's vertices, joints of svg segments), as x, y pairs: the core puts a mesh
+ * point on each where it can, since a chord across one cuts it off.
+ */
+function kinkPointsOf(curves: Geometry['curves']): Float64Array {
+  const xy: number[] = [];
+  for (const curve of curves)
+    for (const piece of curve.pieces)
+      for (const u of piece.knots ?? []) {
+        const [x, y] = piece.evaluate(u).point;
+        xy.push(x, y);
+      }
+  return Float64Array.from(xy);
+}
+
+/**
  * The mirror axes of a geometry, found once per parsed geometry (a retried run asks
  * again). A failure of the detection never stops a run: the input is meshed whole and
  * the error becomes a warning.
@@ -181,7 +197,12 @@ export class PipelineRun {
     const curves = this.geometry.curves;
     this.quads = this.timed('quads', () =>
       this.core.meshBlocks(
-        { size: this.options.size, curveSizes: sizesOf(curves), domainSizes: sizesOf(this.geometry.domains) },
+        {
+          size: this.options.size,
+          curveSizes: sizesOf(curves),
+          domainSizes: sizesOf(this.geometry.domains),
+          kinkPoints: kinkPointsOf(curves),
+        },
         (curveOfPoint, points) => projectPointsToCurves(curves, curveOfPoint, points),
       ),
     );

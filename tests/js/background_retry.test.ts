@@ -87,12 +87,13 @@ describe('retried runs', () => {
   }, 600_000); // a hook's timeout is 10 s unless given: only a true hang
 
   it('a layout refused at the default size is meshed at the next sizes, and reported', () => {
-    // Fuzz random_simple-s2-i1324: at the default background size a ring-lens block
-    // keeps 2 inverted quads that no untangler removes. (arcs_splines-s1-i1038 was this
-    // case until a curved edge balanced far below its count got its count back;
-    // star-s7-i153 until faces of 5 corners got block patterns; the aerofoil example
-    // until the layout merged the twin lines of its slat's singularity pair.)
-    const input = text('tests/regressions/retried/random_simple-s2-i1324.json');
+    // Fuzz arcs_splines-s1-i1461: at the default background size the cover check
+    // refuses the quads (0.9 % of the area missing). (random_simple-s2-i1324 was this
+    // case until session 11 made the layout graph planar; arcs_splines-s1-i1038 until a
+    // curved edge balanced far below its count got its count back; star-s7-i153 until
+    // faces of 5 corners got block patterns; the aerofoil example until the layout
+    // merged the twin lines of its slat's singularity pair.)
+    const input = text('tests/regressions/retried/arcs_splines-s1-i1461.json');
     const first = defaultBackgroundSize(parseGeometry(input));
     const ladder = backgroundSizeLadder(first, BACKGROUND_RETRY_FACTORS.length, 0);
     let refused: unknown;

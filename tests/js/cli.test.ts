@@ -19,11 +19,12 @@ const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.
  * --retries 0 it fails with exit 1 and still prints the report of the stages before.
  * Every example meshes at the first attempt.
  */
-// Fuzz random_simple-s2-i1324: at the default background size a ring-lens block keeps
-// 2 inverted quads; another size meshes. (arcs_splines-s1-i1038 was this input until a
-// curved edge balanced far below its count got its count back; star-s7-i153 until
-// faces of 5 corners got block patterns.)
-const FIRST_ATTEMPT_REFUSED = 'tests/regressions/retried/random_simple-s2-i1324.json';
+// Fuzz arcs_splines-s1-i1461: at the default background size the quad stage's cover
+// check refuses the mesh (its quads cover 0.9 % less than the domain); another size
+// meshes. (random_simple-s2-i1324 was this input until session 11 made the layout
+// graph planar; arcs_splines-s1-i1038 until a curved edge balanced far below its
+// count got its count back; star-s7-i153 until faces of 5 corners got block patterns.)
+const FIRST_ATTEMPT_REFUSED = 'tests/regressions/retried/arcs_splines-s1-i1461.json';
 
 function run(args: string[]): { status: number; stdout: string; stderr: string } {
   const r = spawnSync(process.execPath, [cli, ...args], { cwd: repo, encoding: 'utf8', timeout: 600_000 });

@@ -53,16 +53,26 @@ function sizesOf(items: readonly { size: number | undefined }[]): Float64Array {
   return Float64Array.from(items, (item) => item.size ?? 0);
 }
 
+/** A knot whose two tangents differ by less than this (degrees) is no kink. */
+const KINK_TURN_DEG = 1;
+
 /**
- * Where the curves bend without a corner (the knots of their smooth pieces: a
- * polyline's vertices, joints of svg segments), as x, y pairs: the core puts a mesh
- * point on each where it can, since a chord across one cuts it off.
+ * Where the curves bend without a corner, as x, y pairs: the knots of their smooth
+ * pieces (a polyline's vertices, joints of svg segments) where the tangent turns by
+ * KINK_TURN_DEG or more (a smooth joint of two Beziers is none). The core puts a mesh
+ * point on each where it can, since a chord across one cuts it off, and does not
+ * slide it away.
  */
 function kinkPointsOf(curves: Geometry['curves']): Float64Array {
   const xy: number[] = [];
+  const du = 1e-7;
   for (const curve of curves)
     for (const piece of curve.pieces)
       for (const u of piece.knots ?? []) {
+        const [ax, ay] = piece.evaluate(Math.max(0, u - du)).tangent;
+        const [bx, by] = piece.evaluate(Math.min(1, u + du)).tangent;
+        const turnDeg = (Math.abs(Math.atan2(ax * by - ay * bx, ax * bx + ay * by)) * 180) / Math.PI;
+        if (turnDeg < KINK_TURN_DEG) continue;
         const [x, y] = piece.evaluate(u).point;
         xy.push(x, y);
       }

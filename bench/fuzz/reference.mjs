@@ -7,7 +7,11 @@
 
 const DEG = Math.PI / 180;
 const SPLINE_SAMPLES = 256; // per spline segment
-const ARC_STEP = 0.25 * DEG; // angular step of arc sampling
+// Angular step of arc sampling: its chords are within r (1 - cos(step / 2)) = 1e-7 r of
+// the arc. At 0.25 degrees a 1.32-radius svg arc's reference chords were 3.2e-6 off it,
+// more than the on-curve tolerance of a run at h = 2.2e-3 (fuzz arcs_splines-s2-i8832:
+// vertices exactly on the arc called "off the input curves").
+const ARC_STEP = 0.05 * DEG;
 
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
 

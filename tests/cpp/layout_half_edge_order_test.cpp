@@ -7,7 +7,8 @@
 //  - two lines that leave a node within a few degrees and separate further along
 //    (cfd/dfg_cylinder: a ten-cornered face, then inverted quads);
 //  - two lines that cross just past where they are measured, no node at the crossing
-//    (fuzz holes-s1-i1784: a face through one node three times).
+//    (fuzz holes-s1-i1784: a face through one node three times), or cross further on
+//    with no node at all (a node put there: layout_graph_planarise.cpp).
 // And one of the clean-up: a line out and back along one chord, a loop of no area.
 #include <gtest/gtest.h>
 
@@ -150,6 +151,27 @@ TEST(LayoutHalfEdgeOrder, TwoLinesCrossingJustPastWhereTheyAreMeasuredAreSwapped
   fo.tangentReach = 0.1;
   fo.nodeMerge = 0.05;
   expectThreeBlocks(square.finish(fo));
+}
+
+TEST(LayoutHalfEdgeOrder, TwoLinesCrossingWithNoNodeThereGetOne) {
+  // "up" runs from (2, 0) to (2, 4); "hook" from (4, 1) to (1, 1), then round to (2, 0),
+  // crossing "up" at (2, 1) with no node there (in a real layout a node merge moves a
+  // line's end so). The face walk on that graph is meaningless; with a node put at the
+  // crossing (layout_graph_planarise.cpp) the square is four faces of area 16.
+  Square square(1.0);
+  square.addLine({{2, 0}, {2, 2}, {2, 4}}, square.bottom, square.top, 0);                      // up
+  square.addLine({{4, 1}, {3, 1}, {1, 1}, {1, 0.5}, {2, 0}}, square.right, square.bottom, 1);  // hook
+  std::vector<LayoutDefect> defects;
+  const BlockLayout layout = square.graph.finish(options(), defects);
+  EXPECT_TRUE(std::any_of(defects.begin(), defects.end(), [](const LayoutDefect& d) { return d.kind == LayoutDefectKind::Crossing; }));
+  EXPECT_EQ(layout.blocks.size(), 4u);
+  double total = 0;
+  for (const Block& blk : layout.blocks) {
+    const double a = blockArea(layout, blk);
+    EXPECT_GT(a, 0.2);
+    total += a;
+  }
+  EXPECT_NEAR(total, 16.0, 1e-9);
 }
 
 TEST(LayoutHalfEdgeOrder, ALineOutAndBackAlongOneChordIsDropped) {

@@ -166,9 +166,6 @@ class LayoutGraph {
   /// Puts a node at every proper crossing of two live edges (not two curves), one at
   /// a time: the number put.
   int planarise(std::vector<LayoutDefect>& defects);
-  /// Splits edge e at parameter t of its segment k (the point p) with `node` as the
-  /// new end and start: the index of the second part.
-  int splitEdgeAtNode(int e, int k, double t, const Eigen::Vector2d& p, int node);
   /// The domain containing p (winding numbers of the curve edges), -1 outside all.
   int domainAt(const Eigen::Vector2d& p) const;
   /// A line piece at a node in `made`, between two nodes on curves, whose middle is
@@ -235,8 +232,9 @@ class LayoutGraph {
   std::vector<Seed> runSeeds(const std::vector<int>& run, int count) const;
   Hit firstHit(const std::vector<Eigen::Vector2d>& line, const std::set<int>& ignoreNear, double ignoreArc) const;
   /// Splits edge e at its polyline point / at a point inside segment k: the new node.
-  int splitEdgeAtPoint(int e, int index);
-  int splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2d& p);
+  /// With `node` >= 0 that node is the split (planarisation: one node for two edges).
+  int splitEdgeAtPoint(int e, int index, int node = -1);
+  int splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2d& p, int node = -1);
   /// Traces from the best seed and inserts the line up to where it meets the graph;
   /// false when no seed gives a line that meets an edge outside `reject`.
   bool repairWith(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject,

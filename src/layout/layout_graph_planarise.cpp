@@ -35,25 +35,6 @@ struct SegmentCrossing {
 
 }  // namespace
 
-int LayoutGraph::splitEdgeAtNode(int e, int k, double t, const Eigen::Vector2d& p, int node) {
-  // The crossing point becomes a polyline point of e (unless it is one already), and
-  // e is split there with `node` as the end of its first part and the start of its
-  // second.
-  // Within kSplitSnap of a polyline point, the split is there (no near-duplicate point).
-  std::size_t index = static_cast<std::size_t>(k) + 1;
-  if (t <= layout_tol::kSplitSnap) index = static_cast<std::size_t>(k);
-  else if (t < 1 - layout_tol::kSplitSnap) edges_[e].pts.insert(edges_[e].pts.begin() + k + 1, p);
-  Edge second = edges_[e];
-  second.from = node;
-  second.pts.assign(edges_[e].pts.begin() + static_cast<std::ptrdiff_t>(index), edges_[e].pts.end());
-  second.pts.front() = nodes_[node].point;
-  edges_[e].pts.resize(index + 1);
-  edges_[e].pts.back() = nodes_[node].point;
-  edges_[e].to = node;
-  edges_.push_back(std::move(second));
-  return static_cast<int>(edges_.size()) - 1;
-}
-
 int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
   int added = 0;
   Eigen::Vector2d first{0, 0};
@@ -120,8 +101,8 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
       node = addNode(found.point, kind, 4, -1);
     }
     made.insert(node);
-    if (endA < 0) splitEdgeAtNode(found.edgeA, found.segA, found.tA, found.point, node);
-    if (endB < 0) splitEdgeAtNode(found.edgeB, found.segB, found.tB, found.point, node);
+    if (endA < 0) splitEdgeInSegment(found.edgeA, found.segA, found.tA, found.point, node);
+    if (endB < 0) splitEdgeInSegment(found.edgeB, found.segB, found.tB, found.point, node);
     if (added++ == 0) first = found.point;
   }
   if (added > 0) relabelLinesBetweenCurves(made, defects);

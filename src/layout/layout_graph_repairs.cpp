@@ -328,26 +328,29 @@ LayoutGraph::Hit LayoutGraph::firstHit(const std::vector<Eigen::Vector2d>& line,
   return hit;
 }
 
-int LayoutGraph::splitEdgeAtPoint(int e, int index) {
+int LayoutGraph::splitEdgeAtPoint(int e, int index, int node) {
   const int n = static_cast<int>(edges_[e].pts.size());
   if (index <= 0) return edges_[e].from;
   if (index >= n - 1) return edges_[e].to;
-  const int node = addNode(edges_[e].pts[index],
-                           edges_[e].curve >= 0 ? LayoutNodeKind::BoundaryEnd : LayoutNodeKind::Crossing, 4, -1);
+  if (node < 0)
+    node = addNode(edges_[e].pts[index], edges_[e].curve >= 0 ? LayoutNodeKind::BoundaryEnd : LayoutNodeKind::Crossing,
+                   4, -1);
   Edge second = edges_[e];
   second.from = node;
   second.pts.assign(edges_[e].pts.begin() + index, edges_[e].pts.end());
   edges_[e].pts.resize(index + 1);
+  // A given node may sit a rounding away from the point: both parts end exactly on it.
+  second.pts.front() = edges_[e].pts.back() = nodes_[node].point;
   edges_[e].to = node;
   edges_.push_back(std::move(second));
   return node;
 }
 
-int LayoutGraph::splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2d& p) {
-  if (t <= layout_tol::kSplitSnap) return splitEdgeAtPoint(e, k);
-  if (t >= 1 - layout_tol::kSplitSnap) return splitEdgeAtPoint(e, k + 1);
+int LayoutGraph::splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2d& p, int node) {
+  if (t <= layout_tol::kSplitSnap) return splitEdgeAtPoint(e, k, node);
+  if (t >= 1 - layout_tol::kSplitSnap) return splitEdgeAtPoint(e, k + 1, node);
   edges_[e].pts.insert(edges_[e].pts.begin() + k + 1, p);
-  return splitEdgeAtPoint(e, k + 1);
+  return splitEdgeAtPoint(e, k + 1, node);
 }
 
 int LayoutGraph::bestRepairSeed(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject, Hit& best,

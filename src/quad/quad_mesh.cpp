@@ -203,13 +203,13 @@ std::string chordDeviation(const LayoutEdge& edge, int segments) {
 
 namespace {
 
-/// Per vertex of a curve edge (`ev`, its vertex indices): 1 where it sits on a kink
-/// of the edge's polyline (the discretisation put it there: polyline_kinks.hpp). Such
-/// a vertex does not slide: a chord across the kink would cut it off.
-std::vector<char> onKinks(const LayoutEdge& edge, const std::vector<int>& ev, const std::vector<Eigen::Vector2d>& x,
-                          const KnownKinks* known) {
+/// Per vertex of a curve edge (`ev`, its vertex indices): 1 where it sits on one of
+/// the `kinks` of the edge's polyline (the discretisation put it there:
+/// polyline_kinks.hpp). Such a vertex does not slide: a chord across the kink would
+/// cut it off.
+std::vector<char> onKinks(const LayoutEdge& edge, const std::vector<PolylineKink>& kinks, const std::vector<int>& ev,
+                          const std::vector<Eigen::Vector2d>& x) {
   std::vector<char> pinned(ev.size(), 0);
-  const std::vector<PolylineKink> kinks = polylineKinks(edge.polyline, known);
   if (kinks.empty()) return pinned;
   const double tol = 1e-9 * std::max(1.0, edge.length());
   for (std::size_t k = 0; k < ev.size(); ++k)
@@ -357,10 +357,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   // knots), else each polyline's own (tests and native tools).
   const std::unique_ptr<KnownKinks> knownKinks =
       options.kinkPoints ? std::make_unique<KnownKinks>(*options.kinkPoints) : nullptr;
-  std::vector<int> kinkCount(layout.edges.size(), 0);
+  std::vector<std::vector<PolylineKink>> edgeKinks(layout.edges.size());
   for (std::size_t e = 0; e < layout.edges.size(); ++e)
-    if (layout.edges[e].curve >= 0)
-      kinkCount[e] = static_cast<int>(polylineKinks(layout.edges[e].polyline, knownKinks.get()).size());
+    if (layout.edges[e].curve >= 0) edgeKinks[e] = polylineKinks(layout.edges[e].polyline, knownKinks.get());
   for (int round = 0;; ++round) {
     io.minimumSegments = leastSegments;
     std::vector<std::string> conversionWarnings;
@@ -397,8 +396,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     // has kinks, up to its target count.
     for (std::size_t e = 0; e < layout.edges.size(); ++e) {
       const int n = intervals.edgeSegments[e];
-      if (n <= 0 || kinkCount[e] == 0) continue;
-      const int need = std::min(kinkCount[e] + 1, std::max(1, static_cast<int>(std::ceil(intervals.edgeTarget[e]))));
+      const int kinks = static_cast<int>(edgeKinks[e].size());
+      if (n <= 0 || kinks == 0) continue;
+      const int need = std::min(kinks + 1, std::max(1, static_cast<int>(std::ceil(intervals.edgeTarget[e]))));
       if (n >= need || leastSegments[e] >= need) continue;
       leastSegments[e] = need;
       coarse = true;
@@ -512,7 +512,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       const std::vector<int>& ev = disc.edgeVertices[e];
       if (layout.edges[e].curve < 0 || sideUses[e] != 1 || ev.size() < 3) continue;
       edgeArcs[e] = std::make_unique<ArclengthPolyline>(layout.edges[e].polyline);
-      const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices, knownKinks.get());
+      const std::vector<char> pinned = onKinks(layout.edges[e], edgeKinks[e], ev, mesh.vertices);
       for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
         if (pinned[k]) continue;
         slideArcOf[ev[k]] = edgeArcs[e].get();
@@ -650,7 +650,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       for (std::size_t e = 0; e < layout.edges.size(); ++e) {
         const std::vector<int>& ev = disc.edgeVertices[e];
         if (layout.edges[e].curve < 0 || ev.size() < 3) continue;
-        const std::vector<char> pinned = onKinks(layout.edges[e], ev, mesh.vertices, knownKinks.get());
+        const std::vector<char> pinned = onKinks(layout.edges[e], edgeKinks[e], ev, mesh.vertices);
         for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
           if (pinned[k]) continue;
           freeVertices.push_back(ev[k]);

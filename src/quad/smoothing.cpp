@@ -277,6 +277,23 @@ std::pair<double, Eigen::Vector2d> meanEdgeAndCentroid(const std::vector<Eigen::
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// Per free vertex, the squared length below which no edge at it may shrink in this
+/// pass (SmoothingOptions::minEdgeFraction of its shortest edge now). Each endpoint's
+/// move checks its own floor, so an edge ends at least the fraction of the shorter
+/// of its two ends' floors: the collapse is bounded per pass, not compounded by
+/// moves.
+std::vector<double> collapseFloors(const std::vector<Eigen::Vector2d>& positions, const std::vector<int>& freeVertices,
+                                   const CompressedLists& neighbours, const SmoothingOptions& options) {
+  std::vector<double> floor2(freeVertices.size(), 0.0);
+  const double f2 = options.minEdgeFraction * options.minEdgeFraction;
+  for (std::size_t k = 0; k < freeVertices.size(); ++k) {
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int n : neighbours[k]) shortest = std::min(shortest, (positions[n] - positions[freeVertices[k]]).squaredNorm());
+    floor2[k] = std::isfinite(shortest) ? f2 * shortest : 0.0;
+  }
+  return floor2;
+}
+
 /// The smallest scaled Jacobian over `quads` (1 for none).
 double minScaledJacobian(const std::vector<Eigen::Vector2d>& positions, const std::vector<std::array<int, 4>>& quads) {
   return minQuadScaledJacobian(positions, quads, 0, quads.size());
@@ -437,6 +454,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
   // find every quad around the vertex above the bound and stop there.
   std::vector<double> cached(quads.size());
   for (std::size_t q = 0; q < quads.size(); ++q) cached[q] = quadScaledJacobian(positions, quads[q]);
+  const std::vector<double> edgeFloor2 = collapseFloors(positions, freeVertices, adj.neighbours, options);
 
   // One move of free vertex k, if one raises the minimum around it.
   auto tryMove = [&](std::size_t k) -> bool {
@@ -463,6 +481,7 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     auto search = [&](const Eigen::Vector2d& step) {
       double s = 1;
       for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
+        if (star.shortestEdge2(x0 + s * step) < edgeFloor2[k]) continue;
         const double q = star.min(x0 + s * step);
         if (q > bestQ) {
           bestQ = q;
@@ -578,6 +597,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
   // starting (min, sum) is then read, not recomputed (the trial positions are).
   std::vector<double> cached(quads.size());
   for (std::size_t q = 0; q < quads.size(); ++q) cached[q] = quadQuality(static_cast<int>(q));
+  const std::vector<double> edgeFloor2 = collapseFloors(positions, freeVertices, adj.neighbours, options);
   const bool sliding = slideAlong.size() == nf;
   std::vector<int> slideSegment(sliding ? nf : 0, 0);
   for (std::size_t k = 0; k < slideSegment.size(); ++k)
@@ -617,6 +637,7 @@ PatchOptimisation smoothMeanScaledJacobian(std::vector<Eigen::Vector2d>& positio
         double t = 1;
         for (int ls = 0; ls < options.globalLineSearchSteps; ++ls, t *= 0.5) {
           const Eigen::Vector2d trial = place(x0 + t * step);
+          if (star.shortestEdge2(trial) < edgeFloor2[k]) continue;
           const std::pair<double, double> ms = star.minAndSum(trial);
           if (ms.first >= m0 && ms.second > bestS) {
             bestS = ms.second;

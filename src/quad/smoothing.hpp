@@ -49,6 +49,14 @@ struct SmoothingOptions {
   int lineSearchSteps = 12;  ///< backtracking halvings
   /// A move must raise the minimum scaled Jacobian around its vertex by this much.
   double minImprovement = 1e-4;
+  /// The vertex optimisers (minimum and mean) never shorten an edge at a vertex below
+  /// this fraction of the vertex's shortest edge when the pass began. The scaled
+  /// Jacobian cannot see an edge shrinking to a point: a quad whose one edge has
+  /// collapsed is a triangle, and its four corners can all be near 90 degrees
+  /// (135, 135, 45, 45 for a right triangle), which scores better than an honest
+  /// squeezed quad. Without the guard the minimum optimiser pulled a row of a glyph's
+  /// bowl onto its boundary (corpus upper_B: 0.022, the row's edges 1e-5 long).
+  double minEdgeFraction = 0.25;
   /// The minimum optimiser's ascent direction raises together every corner around
   /// the vertex within this of the worst one.
   double optimiserActiveBand = 1e-2;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -51,6 +52,14 @@ class VertexStar {
       sum += q;
     }
     return {m, sum};
+  }
+
+  /// The squared length of the shortest edge from the vertex at p (the optimisers'
+  /// collapse guard: the scaled Jacobian does not see an edge shrinking to a point).
+  double shortestEdge2(const Eigen::Vector2d& p) const {
+    double m = std::numeric_limits<double>::infinity();
+    for (const StarQuad& s : quads_) m = std::min({m, (s.next - p).squaredNorm(), (s.prev - p).squaredNorm()});
+    return m;
   }
 
   double min(const Eigen::Vector2d& p) const {

@@ -95,6 +95,24 @@ TEST(LayoutRealMeshes, Aerofoil3ElementLayoutIsCompleteAndMeshesWithoutAFold) {
   EXPECT_GT(q.quality.quads, 0);
   EXPECT_EQ(q.quality.inverted, 0);
   EXPECT_TRUE(q.quality.conforming);
+  // No quad collapsed to a triangle by the optimisers, which the scaled Jacobian
+  // cannot see (an edge of length 0 between two corners near 135 degrees). Its
+  // shortest edge squared against its area: about its aspect ratio for a thin quad
+  // (0.014 here, rows between two elements), 0 for a collapsed one. Without the
+  // collapse guard (SmoothingOptions::minEdgeFraction) the minimum pass pulled an
+  // interior vertex to 1e-5 of its neighbour at the main element's trailing edge.
+  double worst = 1;
+  for (const auto& quad : q.quads) {
+    double shortest = 1e300, area2 = 0;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector2d& a = q.vertices[quad[c]];
+      const Eigen::Vector2d& b = q.vertices[quad[(c + 1) % 4]];
+      shortest = std::min(shortest, (b - a).squaredNorm());
+      area2 += a.x() * b.y() - a.y() * b.x();
+    }
+    worst = std::min(worst, shortest / (0.5 * area2));
+  }
+  EXPECT_GT(worst, 1e-3);
 }
 
 }  // namespace

@@ -16,4 +16,9 @@ export interface BuildContext {
   readonly tol: number;
   /** A vertex turning more than this (radians) is a corner. */
   readonly cornerRad: number;
+  /**
+   * Segments of polylines and svg paths shorter than this (SMALL_FEATURE_RELATIVE x
+   * the extent) are merged into their neighbours; 0 keeps them.
+   */
+  readonly featureTol?: number;
 }

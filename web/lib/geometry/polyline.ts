@@ -46,8 +46,26 @@ export function closedPointList(
   return { points: pts, closed };
 }
 
+/**
+ * The points without those closer than `featureTol` to the point kept before them
+ * (SMALL_FEATURE_RELATIVE in parse_geometry.ts); the two ends stay (they join other
+ * curves), so a short last segment drops the point before the end instead. Returns
+ * the input when that would leave fewer than `keep` points.
+ */
+export function mergeShortSegments(points: readonly Vec2[], featureTol: number, keep: number): readonly Vec2[] {
+  if (!(featureTol > 0) || points.length <= keep) return points;
+  const out: Vec2[] = [points[0]!];
+  for (let i = 1; i + 1 < points.length; i++) if (dist(out[out.length - 1]!, points[i]!) > featureTol) out.push(points[i]!);
+  const end = points[points.length - 1]!;
+  while (out.length > 1 && dist(out[out.length - 1]!, end) <= featureTol) out.pop();
+  out.push(end);
+  return out.length >= keep ? out : points;
+}
+
 export function buildPolyline(id: string, points: readonly Vec2[], ctx: BuildContext): CurveShape {
-  const { points: pts, closed } = closedPointList(id, 'polyline', points, ctx.tol, 2);
+  const deduped = closedPointList(id, 'polyline', points, ctx.tol, 2);
+  const pts = mergeShortSegments(deduped.points, ctx.featureTol ?? 0, deduped.closed ? 4 : 2);
+  const closed = deduped.closed;
   const segments = [];
   for (let i = 0; i + 1 < pts.length; i++) segments.push(linePiece(pts[i]!, pts[i + 1]!));
   return { type: 'polyline', closed, pieces: splitAtCorners(segments, ctx.cornerRad) };

@@ -254,13 +254,57 @@ function segmentPiece(seg: SvgSegment): PieceImpl {
   }
 }
 
+const shifted = (p: Vec2, by: Vec2): Vec2 => [p[0] + by[0], p[1] + by[1]];
+
+/** The segment starting at `from` instead (a cubic's first control moves with it, keeping its tangent). */
+function withStart(seg: SvgSegment, from: Vec2): SvgSegment {
+  if (seg.kind === 'C') return { ...seg, from, c1: shifted(seg.c1, [from[0] - seg.from[0], from[1] - seg.from[1]]) };
+  return { ...seg, from };
+}
+
+/** The segment ending at `to` instead. */
+function withEnd(seg: SvgSegment, to: Vec2): SvgSegment {
+  if (seg.kind === 'C') return { ...seg, to, c2: shifted(seg.c2, [to[0] - seg.to[0], to[1] - seg.to[1]]) };
+  return { ...seg, to };
+}
+
 /**
- * Pieces of the path: segments shorter than tol are dropped (a repeated point, an
- * arc to its own start), consecutive segments meeting with a turn of at most the
- * corner angle share a piece. Closed by Z or by ending on its start point.
+ * The segments without those at most `featureTol` long
+ * (SMALL_FEATURE_RELATIVE in parse_geometry.ts: a step of the drawing's grid): each
+ * goes, and the next segment starts where it started (the previous one ends where
+ * it ended, for the last). The path's ends stay where they are. Kept as is when
+ * fewer than two segments would be left.
+ */
+export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTol: number): readonly SvgSegment[] {
+  if (!(featureTol > 0)) return segments;
+  const out: SvgSegment[] = [];
+  let pendingStart: Vec2 | undefined;  // where the next kept segment must start
+  for (const seg of segments) {
+    if (segmentPiece(seg).length <= featureTol) {
+      pendingStart ??= seg.from;
+      continue;
+    }
+    out.push(pendingStart ? withStart(seg, pendingStart) : seg);
+    pendingStart = undefined;
+  }
+  if (out.length < 2) return segments;
+  if (pendingStart) {
+    const end = segments[segments.length - 1]!.to;
+    out[out.length - 1] = withEnd(out[out.length - 1]!, end);
+  }
+  return out;
+}
+
+/**
+ * Pieces of the path: segments shorter than the small-feature size are merged into
+ * their neighbours (mergeShortSvgSegments), those shorter than tol dropped (a
+ * repeated point, an arc to its own start), consecutive segments meeting with a turn
+ * of at most the corner angle share a piece. Closed by Z or by ending on its start
+ * point.
  */
 export function buildSvg(id: string, path: SvgPath, ctx: BuildContext): CurveShape {
-  const parts = path.segments.map(segmentPiece).filter((p) => p.length > ctx.tol);
+  const segments = mergeShortSvgSegments(path.segments, ctx.featureTol ?? 0);
+  const parts = segments.map(segmentPiece).filter((p) => p.length > ctx.tol);
   if (parts.length === 0) {
     throw new GeometryError('zero-length', `svg curve "${id}" has zero length: its path draws nothing`);
   }

@@ -1,0 +1,67 @@
+// Segments far below any mesh size (SMALL_FEATURE_RELATIVE x the extent) are merged
+// into their neighbours by the reader: the rounding steps that icon sets and map data
+// leave where a path closes or two strokes join.
+import { describe, expect, it } from 'vitest';
+
+import { parseGeometry, SMALL_FEATURE_RELATIVE } from '../../web/lib/geometry/parse_geometry.js';
+import { mergeShortSvgSegments, parseSvgPath } from '../../web/lib/geometry/svg_path.js';
+import { mergeShortSegments } from '../../web/lib/geometry/polyline.js';
+import type { Geometry } from '../../web/lib/geometry/types.js';
+
+const svgLoop = (d: string): Geometry =>
+  parseGeometry({ curves: [{ id: 'p', type: 'svg', d }], domains: [{ id: 'd', loops: [['p']] }] });
+
+/** Corners of the geometry (joints between pieces of its closed curves). */
+const cornerCount = (g: Geometry): number => g.curves.reduce((n, c) => n + c.pieces.length, 0);
+
+describe('small features of the drawing', () => {
+  it('a closing step of one grid unit (whatsapp) is merged: no corners appear there', () => {
+    // A unit square whose path ends 4e-5 beside its start: Z adds a 4e-5 line, two
+    // sharp corners a hair apart.
+    const step = svgLoop('M 0 0 L 1 0 L 1 1 L 0 1 L 0.00004 0.00002 Z');
+    expect(cornerCount(step)).toBe(4);
+    const c = step.curves[0]!;
+    expect(c.closed).toBe(true);
+    // The last segment now ends on the start.
+    const end = c.pieces[c.pieces.length - 1]!.evaluate(1).point;
+    expect(Math.hypot(end[0], end[1])).toBeLessThan(1e-12);
+    expect(step.domains[0]!.loops[0]!.signedArea).toBeCloseTo(1, 4);
+  });
+
+  it('keeps a segment ten times the small-feature size (a deliberate chamfer)', () => {
+    const e = 10 * SMALL_FEATURE_RELATIVE * Math.SQRT2;
+    const g = svgLoop(`M 0 0 L 1 0 L 1 ${1 - e} L ${1 - e} 1 L 0 1 Z`);
+    expect(cornerCount(g)).toBe(5);
+  });
+
+  it('moves the inner end of a short segment, never the path ends; a cubic keeps its start tangent', () => {
+    const segs = parseSvgPath('M 0 0 L 1 0 L 1.00001 0 C 1.5 0.5 1.5 1 1 1', 'p').segments;
+    const merged = mergeShortSvgSegments(segs, 1e-4);
+    expect(merged).toHaveLength(2);
+    expect(merged[0]!.from).toEqual([0, 0]);
+    const cubic = merged[1]!;
+    expect(cubic.kind).toBe('C');
+    if (cubic.kind !== 'C') return;
+    expect(cubic.from).toEqual([1, 0]);
+    expect(cubic.c1[0]).toBeCloseTo(1.5 - 0.00001, 12);
+    expect(cubic.to).toEqual([1, 1]);
+    // A short last segment: the one before it ends on the path's end.
+    const tail = mergeShortSvgSegments(parseSvgPath('M 0 0 L 1 0 L 1 1 L 1.00002 1', 'p').segments, 1e-4);
+    expect(tail).toHaveLength(2);
+    expect(tail[1]!.to).toEqual([1.00002, 1]);
+  });
+
+  it('a cubic loop with a short chord but a long length stays', () => {
+    const segs = parseSvgPath('M 0 0 L 1 0 C 2 1 0 1 1.00001 0', 'p').segments;
+    expect(mergeShortSvgSegments(segs, 1e-4)).toHaveLength(2);
+  });
+
+  it('polylines drop a point closer than the size to the one kept before it; the ends stay', () => {
+    const pts: [number, number][] = [[0, 0], [1, 0], [1.00001, 0.00001], [1, 1], [0, 1], [0.00001, 0], [0, 0]];
+    const merged = mergeShortSegments(pts, 1e-4, 4);
+    expect(merged).toEqual([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]);
+    // Never below the points a closed polyline needs.
+    const tiny: [number, number][] = [[0, 0], [0.00001, 0], [0, 0.00001], [0, 0]];
+    expect(mergeShortSegments(tiny, 1e-4, 4)).toBe(tiny);
+  });
+});

@@ -196,4 +196,24 @@ FoldoverFreeResult untangleFoldoverFree(std::vector<Eigen::Vector2d>& positions,
   return result;
 }
 
+CornerEnergySmoothing smoothByCornerEnergy(std::vector<Eigen::Vector2d>& positions,
+                                           const std::vector<std::array<int, 4>>& quads,
+                                           const std::vector<int>& freeVertices, int iterations, double theta) {
+  CornerEnergySmoothing result;
+  if (freeVertices.empty() || quads.empty() || iterations <= 0) return result;
+  CornerEnergy energy(positions, quads, freeVertices, theta);
+  Eigen::VectorXd x = energy.unknowns(), gradient(x.size());
+  // eps far below every corner's det: the barrier form (the mesh is valid to start
+  // with, and the line search never accepts an infinite energy).
+  constexpr double kBarrierEps = 1e-12;
+  const LbfgsOptions o{iterations, 7, 1e-7, 40, 1e-4, 1e-12};
+  const LbfgsResult r = minimiseLbfgs(
+      x, [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return energy.evaluate(y, kBarrierEps, g); }, o);
+  energy.setPositions(x);
+  result.iterations = r.iterations;
+  result.inverted = countInverted(positions, quads);
+  return result;
+}
+
 }  // namespace crossquad
+

@@ -11,6 +11,7 @@
 #include "layout/plane_geometry.hpp"
 #include "quad/arclength_polyline.hpp"
 #include "quad/block_pattern.hpp"
+#include "quad/foldover_free_untangling.hpp"
 #include "quad/interval_assignment.hpp"
 #include "quad/pattern_block.hpp"
 #include "quad/polyline_kinks.hpp"
@@ -317,6 +318,52 @@ int winslowBlockGrids(std::vector<Eigen::Vector2d>& x, const std::vector<std::ar
     }
   }
   return iterations;
+}
+
+/// Step 4c: the corner-energy smoothing of the whole mesh (smoothByCornerEnergy) over
+/// the vertices off the curves, those of the quads within cornerEnergyHoldBand of the
+/// minimum and one ring round them held; then the minimum pass round the quads below
+/// globalMinBelowScaledJacobian. Kept only when nothing inverts, the minimum does
+/// not drop and the mean rises (else every vertex goes back). Returns the L-BFGS
+/// iterations of a kept result, 0 otherwise.
+int smoothCornersOfWholeMesh(std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
+                             const std::vector<char>& onCurve, const SmoothingOptions& so) {
+  if (so.cornerEnergyIterations <= 0 || quads.empty()) return 0;
+  std::vector<double> sj(quads.size());
+  double minBefore = 1, sumBefore = 0;
+  for (std::size_t q = 0; q < quads.size(); ++q) {
+    sj[q] = quadScaledJacobian(x, quads[q]);
+    minBefore = std::min(minBefore, sj[q]);
+    sumBefore += sj[q];
+  }
+  if (minBefore <= 0) return 0;
+  std::vector<char> hold(x.size(), 0);
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    if (sj[q] < minBefore + so.cornerEnergyHoldBand)
+      for (int v : quads[q]) hold[v] = 1;
+  std::vector<char> ring = hold;
+  for (const auto& quad : quads)
+    if (std::any_of(quad.begin(), quad.end(), [&](int v) { return hold[v] != 0; }))
+      for (int v : quad) ring[v] = 1;
+  std::vector<int> freeVertices;
+  for (std::size_t v = 0; v < x.size(); ++v)
+    if (!onCurve[v] && !ring[v]) freeVertices.push_back(static_cast<int>(v));
+  if (freeVertices.empty()) return 0;
+  const std::vector<Eigen::Vector2d> saved = x;
+  const CornerEnergySmoothing r = smoothByCornerEnergy(x, quads, freeVertices, so.cornerEnergyIterations);
+  if (r.inverted == 0 && so.globalMinBelowScaledJacobian > 0)
+    optimiseMinAcrossBlocks(x, quads, onCurve, so.globalMinBelowScaledJacobian, kMinPassRings, so.globalMinSweeps, so);
+  double minAfter = 1, sumAfter = 0;
+  for (const auto& quad : quads) {
+    const double s = quadScaledJacobian(x, quad);
+    minAfter = std::min(minAfter, s);
+    sumAfter += s;
+  }
+  if (r.inverted > 0 || minAfter < minBefore || !(sumAfter > sumBefore)) {
+    x = saved;
+    return 0;
+  }
+  return r.iterations;
 }
 
 /// A block still folded after every smoothing pass (meshWithPatterns).
@@ -690,6 +737,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     }
     mesh.globalSmoothingMoves = g.moves;
     mesh.globalSmoothingSweeps = g.sweeps;
+    mesh.cornerEnergyIterations = smoothCornersOfWholeMesh(mesh.vertices, mesh.quads, onCurve, so);
     for (BlockGrid& grid : mesh.blockGrids)
       grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
   }

@@ -81,6 +81,16 @@ struct SmoothingOptions {
   /// below this; 0 disables it.
   double globalMinBelowScaledJacobian = 0.95;
   int globalMinSweeps = 200;
+  /// Iterations of the final corner-energy smoothing (smoothByCornerEnergy,
+  /// foldover_free_untangling.hpp) over the vertices off the curves, after the mean
+  /// smoothing; 0 disables it. Kept only when no quad inverts, the minimum does not
+  /// drop and the mean rises.
+  int cornerEnergyIterations = 200;
+  /// The corner-energy smoothing holds the vertices of the quads within this of the
+  /// mesh's minimum scaled Jacobian, and one ring around them: those are where the
+  /// minimum is made (a valence-3 or 5 vertex, a sharp corner), which squaring every
+  /// corner would lower (disk: 0.866 -> 0.839 with nothing held).
+  double cornerEnergyHoldBand = 0.01;
   /// The global smoothing also slides the vertices inside the layout edges on
   /// boundary and interface curves along their curve (then snaps them onto the exact
   /// curve); the layout nodes on curves (corners, line ends) stay.

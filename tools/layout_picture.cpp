@@ -10,6 +10,7 @@
 //   crossquad_layout_picture MESH.cqmesh OUT.svg [--window XLO YLO XHI YHI]
 //                            [--separate] [--quads [--size H]] [--summary]
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -146,9 +147,15 @@ int main(int argc, char** argv) {
     }
     qo.size = size;
     qo.refuseInverted = false;
+    // CQ_CORNER_ENERGY=N: the corner-energy smoothing's iterations (0 disables it).
+    if (const char* e = std::getenv("CQ_CORNER_ENERGY")) qo.smoothing.cornerEnergyIterations = std::atoi(e);
+    const auto started = std::chrono::steady_clock::now();
     const crossquad::QuadMesh q = crossquad::meshBlocks(layout, qo);
+    std::cerr << "quad stage " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count()
+              << " ms (corner-energy iterations " << q.cornerEnergyIterations << ")\n";
     for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
-    std::cerr << "quads: " << q.quads.size() << "; scaled Jacobian min " << q.quality.scaledJacobian.min << "\n";
+    std::cerr << "quads: " << q.quads.size() << "; scaled Jacobian min " << q.quality.scaledJacobian.min << " mean "
+              << q.quality.scaledJacobian.mean << " p5 " << q.quality.scaledJacobian.p5 << "\n";
     // The worst quads, where they are.
     std::vector<std::pair<double, std::size_t>> worst;
     for (std::size_t k = 0; k < q.quads.size(); ++k) {

@@ -76,8 +76,8 @@ struct CornerEnergySmoothing {
 /// so it squares the corners and keeps the sizes and aspect ratios the interval
 /// assignment gave. A vertex-by-vertex smoother moves a global distortion (the
 /// disk's blocks bent round the circle) one ring per sweep; this moves it at once:
-/// disk at 7,800 quads, mean scaled Jacobian 0.988 -> 0.997, p5 0.950 -> 0.993 in
-/// 200 iterations. It does not look at the minimum (a valence-3 vertex's quads lose
+/// disk at 7,800 quads, mean scaled Jacobian 0.988 -> 0.997, p5 0.950 -> 0.992 in
+/// 100 iterations. It does not look at the minimum (a valence-3 vertex's quads lose
 /// some of it): the caller holds the worst quads' vertices and checks the result.
 CornerEnergySmoothing smoothByCornerEnergy(std::vector<Eigen::Vector2d>& positions,
                                            const std::vector<std::array<int, 4>>& quads,

@@ -84,8 +84,9 @@ struct SmoothingOptions {
   /// Iterations of the final corner-energy smoothing (smoothByCornerEnergy,
   /// foldover_free_untangling.hpp) over the vertices off the curves, after the mean
   /// smoothing; 0 disables it. Kept only when no quad inverts, the minimum does not
-  /// drop and the mean rises.
-  int cornerEnergyIterations = 200;
+  /// drop and the mean rises. 100: the disk at 7,800 quads reaches mean 0.9974 and p5
+  /// 0.992 (200: 0.9976 and 0.993, 50: 0.9959 and 0.986) at half the cost of 200.
+  int cornerEnergyIterations = 100;
   /// The corner-energy smoothing holds the vertices of the quads within this of the
   /// mesh's minimum scaled Jacobian, and one ring around them: those are where the
   /// minimum is made (a valence-3 or 5 vertex, a sharp corner), which squaring every

@@ -42,31 +42,84 @@ function refine(evaluate: (u: number) => Vec2, p: Vec2, lo: number, hi: number):
 }
 
 /**
+ * A piece's coarse samples, computed once per curve (a batch projects hundreds of
+ * points onto the same few curves: gear12's first mesh spent 480 ms evaluating the
+ * same samples again for every point, and most of its collections on their objects),
+ * with a box that holds the whole piece.
+ */
+interface SampledPiece {
+  readonly at: (u: number) => Vec2;
+  /** x0, y0, x1, y1, ... of the COARSE_SAMPLES + 1 samples. */
+  readonly xy: Float64Array;
+  /** The samples' box grown by the longest chord between two samples: no point of the piece lies outside it. */
+  readonly box: readonly [number, number, number, number];
+}
+
+const sampleTables = new WeakMap<Curve, readonly SampledPiece[]>();
+
+function sampledPieces(curve: Curve): readonly SampledPiece[] {
+  let table = sampleTables.get(curve);
+  if (table) return table;
+  table = curve.pieces.map((piece) => {
+    const at = (u: number): Vec2 => piece.evaluate(u).point;
+    const n = COARSE_SAMPLES;
+    const xy = new Float64Array(2 * (n + 1));
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, chord = 0;
+    for (let k = 0; k <= n; ++k) {
+      const q = at(k / n);
+      xy[2 * k] = q[0];
+      xy[2 * k + 1] = q[1];
+      x0 = Math.min(x0, q[0]); y0 = Math.min(y0, q[1]);
+      x1 = Math.max(x1, q[0]); y1 = Math.max(y1, q[1]);
+      if (k > 0) chord = Math.max(chord, Math.hypot(q[0] - xy[2 * k - 2]!, q[1] - xy[2 * k - 1]!));
+    }
+    return { at, xy, box: [x0 - chord, y0 - chord, x1 + chord, y1 + chord] as const };
+  });
+  sampleTables.set(curve, table);
+  return table;
+}
+
+/** Squared distance from p to the box (0 inside). */
+function boxDistanceSquared(box: readonly [number, number, number, number], p: Vec2): number {
+  const dx = Math.max(box[0] - p[0], 0, p[0] - box[2]);
+  const dy = Math.max(box[1] - p[1], 0, p[1] - box[3]);
+  return dx * dx + dy * dy;
+}
+
+const distances = new Float64Array(COARSE_SAMPLES + 1);
+
+/**
  * The point of `curve` closest to `p` (exact up to the curve's own evaluation): the
  * best of the samples and of the golden-section refinements around the best few
  * local minima of the sampled distance, so never farther than the nearest sample.
+ * Pieces are visited nearest box first; one whose box is farther than the best
+ * point found cannot hold a closer point and ends the search.
  */
 export function projectToCurve(curve: Curve, p: Vec2): Vec2 {
-  let best: Vec2 = curve.pieces[0]!.evaluate(0).point;
+  const pieces = sampledPieces(curve);
+  let best: Vec2 = [pieces[0]!.xy[0]!, pieces[0]!.xy[1]!];
   let bestD = Infinity;
-  for (const piece of curve.pieces) {
-    const at = (u: number): Vec2 => piece.evaluate(u).point;
+  const order = pieces.map((piece, i) => ({ i, d: boxDistanceSquared(piece.box, p) })).sort((a, b) => a.d - b.d || a.i - b.i);
+  for (const { i, d: boxD } of order) {
+    if (boxD > bestD) break;
+    const piece = pieces[i]!;
     const n = COARSE_SAMPLES;
-    const d: number[] = [];
+    const xy = piece.xy;
     for (let k = 0; k <= n; ++k) {
-      const q = at(k / n);
-      d.push(distanceSquared(q, p));
-      if (d[k]! < bestD) {
-        bestD = d[k]!;
-        best = q;
+      const dx = xy[2 * k]! - p[0], dy = xy[2 * k + 1]! - p[1];
+      const dk = dx * dx + dy * dy;
+      distances[k] = dk;
+      if (dk < bestD) {
+        bestD = dk;
+        best = [xy[2 * k]!, xy[2 * k + 1]!];
       }
     }
     const minima: number[] = [];
     for (let k = 0; k <= n; ++k)
-      if ((k === 0 || d[k]! <= d[k - 1]!) && (k === n || d[k]! <= d[k + 1]!)) minima.push(k);
-    minima.sort((x, y) => d[x]! - d[y]!);
+      if ((k === 0 || distances[k]! <= distances[k - 1]!) && (k === n || distances[k]! <= distances[k + 1]!)) minima.push(k);
+    minima.sort((x, y) => distances[x]! - distances[y]! || x - y);
     for (const k of minima.slice(0, REFINED_MINIMA)) {
-      const r = refine(at, p, Math.max(0, (k - 1) / n), Math.min(1, (k + 1) / n));
+      const r = refine(piece.at, p, Math.max(0, (k - 1) / n), Math.min(1, (k + 1) / n));
       if (r.d < bestD) {
         bestD = r.d;
         best = r.point;

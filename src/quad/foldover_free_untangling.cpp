@@ -206,7 +206,11 @@ CornerEnergySmoothing smoothByCornerEnergy(std::vector<Eigen::Vector2d>& positio
   // eps far below every corner's det: the barrier form (the mesh is valid to start
   // with, and the line search never accepts an infinite energy).
   constexpr double kBarrierEps = 1e-12;
-  const LbfgsOptions o{iterations, 7, 1e-7, 40, 1e-4, 1e-12};
+  // Stops once an iteration lowers the energy by less than 1e-7 of it: the plate with
+  // a hole at 10,500 quads after 76 iterations instead of 100, the same figures to
+  // the fifth decimal (1e-6 stopped after 44 but lost the disk's p5 at its default
+  // size, 0.969 -> 0.964).
+  const LbfgsOptions o{iterations, 7, 1e-7, 40, 1e-4, 1e-7};
   const LbfgsResult r = minimiseLbfgs(
       x, [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return energy.evaluate(y, kBarrierEps, g); }, o);
   energy.setPositions(x);

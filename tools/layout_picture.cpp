@@ -10,6 +10,7 @@
 //   crossquad_layout_picture MESH.cqmesh OUT.svg [--window XLO YLO XHI YHI]
 //                            [--separate] [--quads [--size H]] [--summary]
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -149,11 +150,30 @@ int main(int argc, char** argv) {
     qo.refuseInverted = false;
     // CQ_CORNER_ENERGY=N: the corner-energy smoothing's iterations (0 disables it).
     if (const char* e = std::getenv("CQ_CORNER_ENERGY")) qo.smoothing.cornerEnergyIterations = std::atoi(e);
+    if (const char* e = std::getenv("CQ_LEG_FLOOR")) qo.smoothing.cornerEnergyLegFloor = std::atof(e);
     const auto started = std::chrono::steady_clock::now();
     const crossquad::QuadMesh q = crossquad::meshBlocks(layout, qo);
     std::cerr << "quad stage " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count()
               << " ms (corner-energy iterations " << q.cornerEnergyIterations << ")\n";
     for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
+    double thinnest = 1;  // shortest edge squared / area: about 1 / aspect ratio, 0 for a collapsed quad
+    std::array<int, 4> thinnestAt{0, 0, 0, 0};
+    for (const auto& quad : q.quads) {
+      double shortest = 1e300, area2 = 0;
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector2d& a = q.vertices[quad[c]];
+        const Eigen::Vector2d& b = q.vertices[quad[(c + 1) % 4]];
+        shortest = std::min(shortest, (b - a).squaredNorm());
+        area2 += a.x() * b.y() - a.y() * b.x();
+      }
+      if (shortest / (0.5 * area2) < thinnest) {
+        thinnest = shortest / (0.5 * area2);
+        thinnestAt = quad;
+      }
+    }
+    std::cerr << "thinnest quad (shortest edge^2 / area) " << thinnest << ":";
+    for (int v : thinnestAt) std::cerr << " (" << q.vertices[v].x() << ", " << q.vertices[v].y() << ")";
+    std::cerr << "\n";
     std::cerr << "quads: " << q.quads.size() << "; scaled Jacobian min " << q.quality.scaledJacobian.min << " mean "
               << q.quality.scaledJacobian.mean << " p5 " << q.quality.scaledJacobian.p5 << "\n";
     // The worst quads, where they are.

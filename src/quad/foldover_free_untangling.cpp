@@ -32,8 +32,9 @@ int countInverted(const std::vector<Eigen::Vector2d>& positions, const std::vect
 /// between free vertices and unknowns.
 class CornerEnergy {
  public:
+  /// `legFloor`: no reference leg below this fraction of the median leg (see below).
   CornerEnergy(std::vector<Eigen::Vector2d>& positions, const std::vector<std::array<int, 4>>& quads,
-               const std::vector<int>& freeVertices, double theta)
+               const std::vector<int>& freeVertices, double theta, double legFloor)
       : positions_(positions), quads_(quads), free_(freeVertices), theta_(theta) {
     unknown_.assign(positions.size(), -1);
     for (std::size_t k = 0; k < freeVertices.size(); ++k) unknown_[freeVertices[k]] = static_cast<int>(k);
@@ -48,11 +49,13 @@ class CornerEnergy {
       patchArea += 0.5 * cross2(d1, d2);
     }
     // A collapsed quad (two nodes on one point: a fold) would get a reference of zero
-    // size, whose normalised dets are then huge: no leg below a quarter of the median.
+    // size, whose normalised dets are then huge: no leg below `legFloor` x the median
+    // (a quarter, for the untangler and, see SmoothingOptions::cornerEnergyLegFloor,
+    // the smoother).
     std::vector<double> all;
     for (const auto& l : legs_) all.insert(all.end(), {l[0], l[1]});
     std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
-    const double floor = std::max(0.25 * all[all.size() / 2], std::numeric_limits<double>::min());
+    const double floor = std::max(legFloor * all[all.size() / 2], std::numeric_limits<double>::min());
     referenceArea = 0;
     for (auto& l : legs_) {
       l[0] = std::max(l[0], floor);
@@ -153,7 +156,7 @@ FoldoverFreeResult untangleFoldoverFree(std::vector<Eigen::Vector2d>& positions,
   std::vector<Eigen::Vector2d> saved(freeVertices.size());
   for (std::size_t k = 0; k < freeVertices.size(); ++k) saved[k] = positions[freeVertices[k]];
 
-  CornerEnergy energy(positions, quads, freeVertices, options.theta);
+  CornerEnergy energy(positions, quads, freeVertices, options.theta, 0.25);
   Eigen::VectorXd x = energy.unknowns(), gradient(x.size());
   result.minDetBefore = result.minDetAfter = energy.minDet();
   double eps = 1;  // the paper's start: the references have det 1
@@ -198,10 +201,11 @@ FoldoverFreeResult untangleFoldoverFree(std::vector<Eigen::Vector2d>& positions,
 
 CornerEnergySmoothing smoothByCornerEnergy(std::vector<Eigen::Vector2d>& positions,
                                            const std::vector<std::array<int, 4>>& quads,
-                                           const std::vector<int>& freeVertices, int iterations, double theta) {
+                                           const std::vector<int>& freeVertices, int iterations, double legFloor,
+                                           double theta) {
   CornerEnergySmoothing result;
   if (freeVertices.empty() || quads.empty() || iterations <= 0) return result;
-  CornerEnergy energy(positions, quads, freeVertices, theta);
+  CornerEnergy energy(positions, quads, freeVertices, theta, legFloor);
   Eigen::VectorXd x = energy.unknowns(), gradient(x.size());
   // eps far below every corner's det: the barrier form (the mesh is valid to start
   // with, and the line search never accepts an infinite energy).

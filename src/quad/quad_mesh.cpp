@@ -350,7 +350,7 @@ int smoothCornersOfWholeMesh(std::vector<Eigen::Vector2d>& x, const std::vector<
     if (!onCurve[v] && !ring[v]) freeVertices.push_back(static_cast<int>(v));
   if (freeVertices.empty()) return 0;
   const std::vector<Eigen::Vector2d> saved = x;
-  const CornerEnergySmoothing r = smoothByCornerEnergy(x, quads, freeVertices, so.cornerEnergyIterations);
+  const CornerEnergySmoothing r = smoothByCornerEnergy(x, quads, freeVertices, so.cornerEnergyIterations, so.cornerEnergyLegFloor);
   if (r.inverted == 0 && so.globalMinBelowScaledJacobian > 0)
     optimiseMinAcrossBlocks(x, quads, onCurve, so.globalMinBelowScaledJacobian, kMinPassRings, so.globalMinSweeps, so);
   double minAfter = 1, sumAfter = 0;

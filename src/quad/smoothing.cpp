@@ -281,7 +281,8 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 /// pass (SmoothingOptions::minEdgeFraction of its shortest edge now). Each endpoint's
 /// move checks its own floor, so an edge ends at least the fraction of the shorter
 /// of its two ends' floors: the collapse is bounded per pass, not compounded by
-/// moves.
+/// moves (it can compound over the passes of the pipeline, each of which sets its
+/// floors anew: not seen to matter).
 std::vector<double> collapseFloors(const std::vector<Eigen::Vector2d>& positions, const std::vector<int>& freeVertices,
                                    const CompressedLists& neighbours, const SmoothingOptions& options) {
   std::vector<double> floor2(freeVertices.size(), 0.0);
@@ -478,10 +479,11 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     Eigen::Vector2d bestX = x0;
     bool improved = false;
     const VertexStar star(positions, quads, adj.incident[k], v);
+    auto collapses = [&](double shortest2) { return shortest2 < edgeFloor2[k]; };
     auto search = [&](const Eigen::Vector2d& step) {
       double s = 1;
       for (int t = 0; t < options.lineSearchSteps; ++t, s *= 0.5) {
-        if (star.shortestEdge2(x0 + s * step) < edgeFloor2[k]) continue;
+        if (collapses(star.shortestEdge2(x0 + s * step))) continue;
         const double q = star.min(x0 + s * step);
         if (q > bestQ) {
           bestQ = q;

@@ -92,6 +92,14 @@ struct SmoothingOptions {
   /// minimum is made (a valence-3 or 5 vertex, a sharp corner), which squaring every
   /// corner would lower (disk: 0.866 -> 0.839 with nothing held).
   double cornerEnergyHoldBand = 0.01;
+  /// No reference leg of the corner-energy smoothing below this fraction of the median
+  /// leg. A floor tells a quad thinner than it to grow squarer (the aerofoil's thin
+  /// rows lose up to 7x of their aspect ratio: a graded or boundary-layer mesh would
+  /// suffer); without one the energy lets an already thin quad's short edge shrink
+  /// further (the aerofoil's far-field sliver, shortest edge squared over area 4e-4 ->
+  /// 3e-5, and its p5 0.943 -> 0.934). The untangler's quarter is kept until the
+  /// acceptance test also looks at sizes.
+  double cornerEnergyLegFloor = 0.25;
   /// The global smoothing also slides the vertices inside the layout edges on
   /// boundary and interface curves along their curve (then snaps them onto the exact
   /// curve); the layout nodes on curves (corners, line ends) stay.

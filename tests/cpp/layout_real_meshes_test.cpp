@@ -98,7 +98,7 @@ TEST(LayoutRealMeshes, Aerofoil3ElementLayoutIsCompleteAndMeshesWithoutAFold) {
   // No quad collapsed to a triangle by the optimisers, which the scaled Jacobian
   // cannot see (an edge of length 0 between two corners near 135 degrees). Its
   // shortest edge squared against its area: about its aspect ratio for a thin quad
-  // (0.014 here, rows between two elements), 0 for a collapsed one. Without the
+  // (0.006 at the least here, rows between two elements), 0 for a collapsed one. Without the
   // collapse guard (SmoothingOptions::minEdgeFraction) the minimum pass pulled an
   // interior vertex to 1e-5 of its neighbour at the main element's trailing edge.
   double worst = 1;

@@ -1,5 +1,5 @@
 // The final corner-energy smoothing of the whole mesh (meshBlocks step 4c,
-// SmoothingOptions::cornerEnergyIterations): on the disk at about 9,000 quads, the
+// SmoothingOptions::cornerEnergyIterations): on the disk at 7,844 quads, the
 // issue-18 targets (scaled Jacobian mean >= 0.997, 5th percentile >= 0.99) are met,
 // the minimum (the valence-3 vertices' 0.866) is kept, and both targets are missed
 // with the pass disabled, so the test fails without it.
@@ -13,7 +13,7 @@
 namespace crossquad {
 namespace {
 
-QuadQuality diskAt9000Quads(int cornerEnergyIterations) {
+QuadQuality diskAt7800Quads(int cornerEnergyIterations) {
   Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/disk.cqmesh"));
   p.solveField();
   p.findSingularities();
@@ -25,8 +25,8 @@ QuadQuality diskAt9000Quads(int cornerEnergyIterations) {
 }
 
 TEST(CornerEnergySmoothing, TheDiskMeetsTheMeanAndFifthPercentileTargetsAndKeepsItsMinimum) {
-  const QuadQuality with = diskAt9000Quads(SmoothingOptions{}.cornerEnergyIterations);
-  const QuadQuality without = diskAt9000Quads(0);
+  const QuadQuality with = diskAt7800Quads(SmoothingOptions{}.cornerEnergyIterations);
+  const QuadQuality without = diskAt7800Quads(0);
   ASSERT_GT(with.quads, 7000);
   EXPECT_EQ(with.quads, without.quads);
   EXPECT_EQ(with.inverted, 0);

@@ -28,7 +28,7 @@ describe('small features of the drawing', () => {
     expect(step.domains[0]!.loops[0]!.signedArea).toBeCloseTo(1, 4);
   });
 
-  it('keeps a segment ten times the small-feature size (a deliberate chamfer)', () => {
+  it('keeps a segment twenty times the small-feature size (a deliberate chamfer)', () => {
     const e = 10 * SMALL_FEATURE_RELATIVE * Math.SQRT2;
     const g = svgLoop(`M 0 0 L 1 0 L 1 ${1 - e} L ${1 - e} 1 L 0 1 Z`);
     expect(cornerCount(g)).toBe(5);
@@ -49,6 +49,29 @@ describe('small features of the drawing', () => {
     const tail = mergeShortSvgSegments(parseSvgPath('M 0 0 L 1 0 L 1 1 L 1.00002 1', 'p').segments, 1e-4);
     expect(tail).toHaveLength(2);
     expect(tail[1]!.to).toEqual([1.00002, 1]);
+  });
+
+  it('a curve flattened into many short steps is thinned, not cut off by one chord', () => {
+    // A unit square with a quarter-circle corner (r = 0.5) drawn as 10,000 line steps
+    // of 8e-5 each, below the small-feature size (1.4e-4 here).
+    let d = 'M 0 0 L 0.5 0';
+    for (let k = 1; k <= 10000; ++k) {
+      const a = -Math.PI / 2 + (k / 10000) * (Math.PI / 2);
+      d += ` L ${0.5 + 0.5 * Math.cos(a)} ${0.5 + 0.5 * Math.sin(a)}`;
+    }
+    d += ' L 1 1 L 0 1 Z';
+    const g = svgLoop(d);
+    const area = 1 - 0.25 + (Math.PI * 0.25) / 4;
+    expect(g.domains[0]!.loops[0]!.signedArea).toBeCloseTo(area, 6);
+  });
+
+  it('does not move the end of an arc (its centre would move by sqrt(r x the step))', () => {
+    // A step of 2e-3 in a 24-unit box (extent about 27: below 1e-4 x extent) before a
+    // half circle of radius 12: the line before the step takes it.
+    const g = svgLoop('M 0 0 L 23.999 0 L 23.999 12 L 24.001 12 A 12 12 0 0 1 0 12 Z');
+    let top = -Infinity;
+    for (const c of g.curves) for (const piece of c.pieces) for (let k = 0; k <= 200; ++k) top = Math.max(top, piece.evaluate(k / 200).point[1]);
+    expect(top).toBeCloseTo(24, 2);  // 24.0005: the chord is 24.001 > 2r, the radius grows (SVG F.6.6); moving the arc gave 23.89
   });
 
   it('a cubic loop with a short chord but a long length stays', () => {

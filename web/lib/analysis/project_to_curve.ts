@@ -51,7 +51,12 @@ interface SampledPiece {
   readonly at: (u: number) => Vec2;
   /** x0, y0, x1, y1, ... of the COARSE_SAMPLES + 1 samples. */
   readonly xy: Float64Array;
-  /** The samples' box grown by the longest chord between two samples: no point of the piece lies outside it. */
+  /**
+   * The samples' box grown by the longest chord between two samples. A point of the
+   * piece between two samples is within half the arc between them of one of them,
+   * which at 512 samples of a smooth piece is within that chord: not a proof for a
+   * piece that turns sharply between two samples, and pruning is only as safe as that.
+   */
   readonly box: readonly [number, number, number, number];
 }
 

@@ -34,13 +34,13 @@ export const RELATIVE_TOLERANCE = 1e-9;
  * A segment of a polyline or an svg path shorter than this x the extent is noise of
  * the drawing, not a feature: it is merged into its neighbours (its inner end moves
  * onto its other end). Icon sets round their coordinates to a grid (simple-icons: 3
- * decimals in a 24-unit box, steps of 3e-5 x the extent) and leave steps of one grid
+ * decimals in a 24-unit box, steps of 3e-5 to 4e-5 x the extent) and leave steps of one grid
  * unit where a path closes or two strokes join; coastlines repeat a point nearly.
  * Such a step is two input corners a hair apart, two orders of magnitude below any
  * mesh size, and the block that has to fit them gets a quad of scaled Jacobian
- * near 0 (corpus whatsapp 0.06, kubernetes 0.04, ubuntu, bitcoin, the Americas). Ten
- * times below the shortest deliberate feature of the fuzz families (short_edges,
- * 1e-3 x the extent).
+ * near 0 (corpus whatsapp 0.06, kubernetes 0.04, ubuntu, the Americas). Ten times
+ * below the shortest deliberate feature of the fuzz families (short_edges, 1e-3 x the
+ * extent).
  */
 export const SMALL_FEATURE_RELATIVE = 1e-4;
 /** Closer than this x the extent counts as touching in the crossing checks. */

@@ -256,7 +256,10 @@ function segmentPiece(seg: SvgSegment): PieceImpl {
 
 const shifted = (p: Vec2, by: Vec2): Vec2 => [p[0] + by[0], p[1] + by[1]];
 
-/** The segment starting at `from` instead (a cubic's first control moves with it, keeping its tangent). */
+/**
+ * The segment starting at `from` instead (a cubic's first control moves with it,
+ * keeping its tangent; a quadratic's one control stays, shared by both ends).
+ */
 function withStart(seg: SvgSegment, from: Vec2): SvgSegment {
   if (seg.kind === 'C') return { ...seg, from, c1: shifted(seg.c1, [from[0] - seg.from[0], from[1] - seg.from[1]]) };
   return { ...seg, from };
@@ -269,30 +272,46 @@ function withEnd(seg: SvgSegment, to: Vec2): SvgSegment {
 }
 
 /**
- * The segments without those at most `featureTol` long
- * (SMALL_FEATURE_RELATIVE in parse_geometry.ts: a step of the drawing's grid): each
- * goes, and the next segment starts where it started (the previous one ends where
- * it ended, for the last). The path's ends stay where they are. Kept as is when
- * fewer than two segments would be left.
+ * The segments without the runs of short ones (SMALL_FEATURE_RELATIVE in
+ * parse_geometry.ts: a step of the drawing's grid). A run is at most `featureTol` from
+ * its start to its end (a curve flattened into many short steps is thinned to steps
+ * of that length, not cut off by one chord). The run goes and a neighbour closes the
+ * gap: the next segment starts where the run started, or, when the next one is an
+ * arc (moving an arc's end moves its centre by about sqrt(r x the step)), the one
+ * before ends where the run ended; between two arcs the run stays. The path's ends
+ * stay where they are. Kept as is when fewer than two segments would be left.
  */
 export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTol: number): readonly SvgSegment[] {
   if (!(featureTol > 0)) return segments;
   const out: SvgSegment[] = [];
-  let pendingStart: Vec2 | undefined;  // where the next kept segment must start
+  let run: SvgSegment[] = [];  // the short segments since the last kept one
   for (const seg of segments) {
-    if (segmentPiece(seg).length <= featureTol) {
-      pendingStart ??= seg.from;
+    const runStart = run[0]?.from ?? seg.from;
+    if (segmentPiece(seg).length <= featureTol && dist(runStart, seg.to) <= featureTol) {
+      run.push(seg);
       continue;
     }
-    out.push(pendingStart ? withStart(seg, pendingStart) : seg);
-    pendingStart = undefined;
+    if (run.length > 0) {
+      const previous = out[out.length - 1];
+      if (seg.kind !== 'A') {
+        out.push(withStart(seg, runStart));
+      } else if (previous && previous.kind !== 'A') {
+        out[out.length - 1] = withEnd(previous, seg.from);
+        out.push(seg);
+      } else {
+        out.push(...run, seg);
+      }
+      run = [];
+    } else {
+      out.push(seg);
+    }
   }
-  if (out.length < 2) return segments;
-  if (pendingStart) {
-    const end = segments[segments.length - 1]!.to;
-    out[out.length - 1] = withEnd(out[out.length - 1]!, end);
+  if (run.length > 0) {
+    const previous = out[out.length - 1];
+    if (previous && previous.kind !== 'A') out[out.length - 1] = withEnd(previous, run[run.length - 1]!.to);
+    else out.push(...run);
   }
-  return out;
+  return out.length >= 2 ? out : segments;
 }
 
 /**

@@ -84,7 +84,7 @@ describe('small features of the drawing', () => {
     const merged = mergeShortSegments(pts, 1e-4, 4);
     expect(merged).toEqual([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]);
     // Never below the points a closed polyline needs.
-    const tiny: [number, number][] = [[0, 0], [0.00001, 0], [0, 0.00001], [0, 0]];
+    const tiny: [number, number][] = [[0, 0], [0.00001, 0], [0.00001, 0.00001], [0, 0.00001], [0, 0]];
     expect(mergeShortSegments(tiny, 1e-4, 4)).toBe(tiny);
   });
 });

@@ -12,6 +12,10 @@ const SPLINE_SAMPLES = 256; // per spline segment
 // more than the on-curve tolerance of a run at h = 2.2e-3 (fuzz arcs_splines-s2-i8832:
 // vertices exactly on the arc called "off the input curves").
 const ARC_STEP = 0.05 * DEG;
+// The generator's clearance test (geometryProblem) needs no such accuracy, and at 0.05
+// degrees its sweep over every pair of close chords made generating 10,000 cases take
+// longer than meshing them (the main process alone, about 0.4 s a case).
+const GENERATOR_ARC_STEP = 0.25 * DEG;
 
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
 
@@ -59,9 +63,9 @@ function sampleSpline(points, tol) {
   return { points: out, closed };
 }
 
-function sampleArc(center, radius, startDeg, endDeg) {
+function sampleArc(center, radius, startDeg, endDeg, arcStep) {
   const sweep = (endDeg - startDeg) * DEG;
-  const n = Math.max(8, Math.ceil(Math.abs(sweep) / ARC_STEP));
+  const n = Math.max(8, Math.ceil(Math.abs(sweep) / arcStep));
   const out = [];
   for (let i = 0; i <= n; i++) {
     const a = startDeg * DEG + (sweep * i) / n;
@@ -73,7 +77,7 @@ function sampleArc(center, radius, startDeg, endDeg) {
 }
 
 /** SVG path (M L H V C Q A Z, absolute and relative) to dense points. Single subpath. */
-function sampleSvg(d) {
+function sampleSvg(d, arcStep = ARC_STEP) {
   const tokens = d.match(/[MLHVCQAZmlhvcqaz]|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?/g) ?? [];
   let i = 0;
   let cmd = '';
@@ -150,7 +154,7 @@ function sampleSvg(d) {
       let da = Math.atan2(p1[1] - c[1], p1[0] - c[0]) - a0;
       if (sweep && da < 0) da += 2 * Math.PI;
       if (!sweep && da > 0) da -= 2 * Math.PI;
-      const n = Math.max(8, Math.ceil(Math.abs(da) / ARC_STEP));
+      const n = Math.max(8, Math.ceil(Math.abs(da) / arcStep));
       for (let s = 1; s <= n; s++) {
         const a = a0 + (da * s) / n;
         out.push([c[0] + rx * Math.cos(a), c[1] + rx * Math.sin(a)]);
@@ -163,7 +167,7 @@ function sampleSvg(d) {
 }
 
 /** Dense points of one curve of the JSON. */
-export function sampleCurve(c, tol) {
+export function sampleCurve(c, tol, arcStep = ARC_STEP) {
   switch (c.type) {
     case 'line':
     case 'polyline':
@@ -171,9 +175,9 @@ export function sampleCurve(c, tol) {
     case 'spline':
       return { ...sampleSpline(c.points, tol), curved: true };
     case 'arc':
-      return { ...sampleArc(c.center, c.radius, c.start_deg ?? 0, c.end_deg ?? 360), curved: true };
+      return { ...sampleArc(c.center, c.radius, c.start_deg ?? 0, c.end_deg ?? 360, arcStep), curved: true };
     case 'svg': {
-      const r = sampleSvg(c.d);
+      const r = sampleSvg(c.d, arcStep);
       return { ...r, curved: /[CQAcqa]/.test(c.d) };
     }
     default:
@@ -284,7 +288,7 @@ function chainLoop(ids, dense, tol, where) {
  * (closed polygons), area, outer+hole boundary length, and per curve its dense points
  * and which domains use it.
  */
-export function referenceGeometry(json) {
+export function referenceGeometry(json, arcStep = ARC_STEP) {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   const dense = new Map();
   // Extent first (raw points) for the chaining tolerance.
@@ -294,14 +298,14 @@ export function referenceGeometry(json) {
     if (c.center) raw.push([c.center[0] - c.radius, c.center[1] - c.radius], [c.center[0] + c.radius, c.center[1] + c.radius]);
   }
   for (const c of json.curves) {
-    if (c.type === 'svg') raw.push(...sampleSvg(c.d).points);
+    if (c.type === 'svg') raw.push(...sampleSvg(c.d, arcStep).points);
   }
   for (const [x, y] of raw) {
     x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y);
   }
   const extent = Math.hypot(x1 - x0, y1 - y0);
   const tol = 1e-7 * extent;
-  for (const c of json.curves) dense.set(c.id, sampleCurve(c, tol));
+  for (const c of json.curves) dense.set(c.id, sampleCurve(c, tol, arcStep));
   x0 = Infinity; y0 = Infinity; x1 = -Infinity; y1 = -Infinity;
   for (const d of dense.values())
     for (const [x, y] of d.points) {
@@ -355,7 +359,7 @@ export function pointInPolygon(p, poly) {
 export function geometryProblem(json, clearance) {
   let ref;
   try {
-    ref = referenceGeometry(json);
+    ref = referenceGeometry(json, GENERATOR_ARC_STEP);
   } catch (e) {
     return e.message;
   }

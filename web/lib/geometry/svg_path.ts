@@ -276,10 +276,9 @@ function withEnd(seg: SvgSegment, to: Vec2): SvgSegment {
  * parse_geometry.ts: a step of the drawing's grid). A run is at most `featureTol` from
  * its start to its end (a curve flattened into many short steps is thinned to steps
  * of that length, not cut off by one chord). The run goes and a neighbour closes the
- * gap: the next segment starts where the run started, or, when the next one is an
- * arc (moving an arc's end moves its centre by about sqrt(r x the step)), the one
- * before ends where the run ended; between two arcs the run stays. The path's ends
- * stay where they are. Kept as is when fewer than two segments would be left.
+ * gap: the next segment starts where the run started, or, when that would move an arc
+ * by more than a few steps (followsClosely), the one before ends where the run ended;
+ * when neither can, the run stays. The path's ends stay where they are. Kept as is when fewer than two segments would be left.
  */
 export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTol: number): readonly SvgSegment[] {
   if (!(featureTol > 0)) return segments;
@@ -293,9 +292,10 @@ export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTo
     }
     if (run.length > 0) {
       const previous = out[out.length - 1];
-      if (seg.kind !== 'A') {
-        out.push(withStart(seg, runStart));
-      } else if (previous && previous.kind !== 'A') {
+      const moved = withStart(seg, runStart);
+      if (followsClosely(seg, moved, dist(runStart, seg.from))) {
+        out.push(moved);
+      } else if (previous && followsClosely(previous, withEnd(previous, seg.from), dist(runStart, seg.from))) {
         out[out.length - 1] = withEnd(previous, seg.from);
         out.push(seg);
       } else {
@@ -308,10 +308,26 @@ export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTo
   }
   if (run.length > 0) {
     const previous = out[out.length - 1];
-    if (previous && previous.kind !== 'A') out[out.length - 1] = withEnd(previous, run[run.length - 1]!.to);
-    else out.push(...run);
+    const end = run[run.length - 1]!.to;
+    if (previous && followsClosely(previous, withEnd(previous, end), dist(previous.to, end))) {
+      out[out.length - 1] = withEnd(previous, end);
+    } else {
+      out.push(...run);
+    }
   }
   return out.length >= 2 ? out : segments;
+}
+
+/**
+ * Whether `moved` (the segment with an end moved by `step`) stays within 4 x step of
+ * `seg` at its quarter points. Lines and Beziers do (their points move by at most the
+ * step); an arc's centre moves by about sqrt(r x step) when its chord is nearly its
+ * diameter, and that arc is left alone.
+ */
+function followsClosely(seg: SvgSegment, moved: SvgSegment, step: number): boolean {
+  if (seg.kind !== 'A') return true;
+  const a = segmentPiece(seg), b = segmentPiece(moved);
+  return [0.25, 0.5, 0.75].every((u) => dist(a.evaluate(u).point, b.evaluate(u).point) <= 4 * step);
 }
 
 /**

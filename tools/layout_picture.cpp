@@ -151,10 +151,22 @@ int main(int argc, char** argv) {
     // CQ_CORNER_ENERGY=N: the corner-energy smoothing's iterations (0 disables it).
     if (const char* e = std::getenv("CQ_CORNER_ENERGY")) qo.smoothing.cornerEnergyIterations = std::atoi(e);
     if (const char* e = std::getenv("CQ_LEG_FLOOR")) qo.smoothing.cornerEnergyLegFloor = std::atof(e);
+    // CQ_REPAIR="threshold rings iterations [power]": the worst-quad repair (worst_quad_repair.hpp).
+    if (const char* e = std::getenv("CQ_REPAIR")) {
+      std::istringstream in(e);
+      int rings = 0;
+      in >> qo.smoothing.worstQuadRepair.belowScaledJacobian >> rings >> qo.smoothing.worstQuadRepair.iterations;
+      if (rings > 0) qo.smoothing.worstQuadRepair.ringsPerRound = {rings};
+      double power = 0;
+      if (in >> power) qo.smoothing.worstQuadRepair.powers = {power};
+    }
     const auto started = std::chrono::steady_clock::now();
     const crossquad::QuadMesh q = crossquad::meshBlocks(layout, qo);
     std::cerr << "quad stage " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count()
-              << " ms (corner-energy iterations " << q.cornerEnergyIterations << ")\n";
+              << " ms (corner-energy iterations " << q.cornerEnergyIterations << "; repair: " << q.worstQuadRepair.quadsBelow
+              << " quads below, " << q.worstQuadRepair.improved << " of " << q.worstQuadRepair.clusters
+              << " clusters improved, " << q.worstQuadRepair.iterations << " iterations, min " << q.worstQuadRepair.minBefore
+              << " -> " << q.worstQuadRepair.minAfter << ")\n";
     for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
     double thinnest = 1;  // shortest edge squared / area: about 1 / aspect ratio, 0 for a collapsed quad
     std::array<int, 4> thinnestAt{0, 0, 0, 0};

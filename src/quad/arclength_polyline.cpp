@@ -26,6 +26,17 @@ Eigen::Vector2d ArclengthPolyline::at(double s) const {
   return (1 - t) * points_[i - 1] + t * points_[i];
 }
 
+Eigen::Vector2d ArclengthPolyline::tangentAt(double s) const {
+  if (points_.size() < 2 || s < 0 || s > length()) return Eigen::Vector2d::Zero();
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), s) -
+                                           cumulative_.begin());
+  i = std::min(std::max<std::size_t>(i, 1), points_.size() - 1);
+  // Zero-length segments (repeated points) have no direction: the next one that has.
+  while (i + 1 < points_.size() && cumulative_[i] - cumulative_[i - 1] <= 0) ++i;
+  const double span = cumulative_[i] - cumulative_[i - 1];
+  return span > 0 ? Eigen::Vector2d((points_[i] - points_[i - 1]) / span) : Eigen::Vector2d::Zero();
+}
+
 double ArclengthPolyline::closestLength(const Eigen::Vector2d& p) const {
   if (points_.size() < 2) return 0;
   double best = std::numeric_limits<double>::infinity(), bestS = 0;

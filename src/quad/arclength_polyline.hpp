@@ -15,9 +15,13 @@ class ArclengthPolyline {
   /// `points` must outlive this object (it is not copied).
   explicit ArclengthPolyline(const std::vector<Eigen::Vector2d>& points);
 
+  const std::vector<Eigen::Vector2d>& points() const { return points_; }
   double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
   /// The point at arc length s (clamped to [0, length()]).
   Eigen::Vector2d at(double s) const;
+  /// The unit direction of the segment that contains arc length s (zero past either
+  /// end: a point there cannot move further): d at(s) / ds, for a gradient along it.
+  Eigen::Vector2d tangentAt(double s) const;
   /// The arc length of the point of the polyline closest to p (the first such point).
   double closestLength(const Eigen::Vector2d& p) const;
   /// How far the polyline between arc lengths a and b strays from the chord joining

@@ -15,6 +15,7 @@
 #include "quad/interval_assignment.hpp"
 #include "quad/pattern_block.hpp"
 #include "quad/polyline_kinks.hpp"
+#include "quad/sliding_chains.hpp"
 #include "quad/transfinite_interpolation.hpp"
 
 namespace crossquad {
@@ -738,6 +739,20 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     mesh.globalSmoothingMoves = g.moves;
     mesh.globalSmoothingSweeps = g.sweeps;
     mesh.cornerEnergyIterations = smoothCornersOfWholeMesh(mesh.vertices, mesh.quads, onCurve, so);
+    // 4d. What is still poor, cluster by cluster, the boundary vertices and the
+    // separatrix ends on smooth boundaries sliding (sliding_chains.hpp).
+    std::vector<std::vector<char>> pinned(layout.edges.size());
+    for (std::size_t e = 0; e < layout.edges.size(); ++e)
+      pinned[e] = onKinks(layout.edges[e], edgeKinks[e], disc.edgeVertices[e], mesh.vertices);
+    const SlidingChains chains = so.slideAlongCurves
+                                     ? slidingChains(layout, disc, sideUses, pinned, mesh.vertices.size())
+                                     : SlidingChains{};
+    mesh.worstQuadRepair = repairWorstQuads(
+        mesh.vertices, mesh.quads, onCurve, chains.arcOf, so.worstQuadRepair,
+        [&](const std::vector<int>& slid, std::vector<Eigen::Vector2d>& x) { snapSlidVertices(options, x, slid, chains.curveOf); },
+        [&](std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& q, const std::vector<int>& moving,
+            const std::vector<const std::vector<Eigen::Vector2d>*>& along) { smoothMeanScaledJacobian(x, q, moving, so, along); });
+    mesh.slidVertices += mesh.worstQuadRepair.slidVertices;
     for (BlockGrid& grid : mesh.blockGrids)
       grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
   }

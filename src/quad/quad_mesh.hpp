@@ -104,6 +104,7 @@ struct QuadMesh {
   int slidVertices = 0;  ///< curve vertices the global smoothing moved along their curve
   int globalMinMoves = 0;  ///< moves of the minimum pass across block sides (before the mean smoothing)
   int cornerEnergyIterations = 0;  ///< of the final corner-energy smoothing, when kept (0: not run or not kept)
+  WorstQuadRepair worstQuadRepair;  ///< the last pass, on the quads still below its threshold
   /// Blocks given a more permissive pattern than their default (a corner cut, a ring
   /// lens) because no interval assignment balanced them otherwise.
   int patternConversions = 0;

@@ -29,6 +29,8 @@
 
 #include <Eigen/Core>
 
+#include "quad/worst_quad_repair.hpp"
+
 namespace crossquad {
 
 class ArclengthPolyline;
@@ -104,6 +106,10 @@ struct SmoothingOptions {
   /// boundary and interface curves along their curve (then snaps them onto the exact
   /// curve); the layout nodes on curves (corners, line ends) stay.
   bool slideAlongCurves = true;
+  /// The last pass: the quads still below worstQuadRepair.belowScaledJacobian and a
+  /// few rings round them, smoothed by the corner energy with their boundary vertices
+  /// sliding (worst_quad_repair.hpp); iterations 0 disables it.
+  WorstQuadRepairOptions worstQuadRepair;
 };
 
 /// Structured grid, node (i, j) at j (M + 1) + i. Returns the number of iterations made.

@@ -744,12 +744,15 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     std::vector<std::vector<char>> pinned(layout.edges.size());
     for (std::size_t e = 0; e < layout.edges.size(); ++e)
       pinned[e] = onKinks(layout.edges[e], edgeKinks[e], disc.edgeVertices[e], mesh.vertices);
-    const SlidingChains chains = so.slideAlongCurves
+    const SlidingChains chains = so.slideAlongCurves && so.worstQuadRepair.slideSeparatrixEnds
                                      ? slidingChains(layout, disc, sideUses, pinned, mesh.vertices.size())
                                      : SlidingChains{};
+    const bool chained = !chains.arcOf.empty();
     mesh.worstQuadRepair = repairWorstQuads(
-        mesh.vertices, mesh.quads, onCurve, chains.arcOf, so.worstQuadRepair,
-        [&](const std::vector<int>& slid, std::vector<Eigen::Vector2d>& x) { snapSlidVertices(options, x, slid, chains.curveOf); },
+        mesh.vertices, mesh.quads, onCurve, chained ? chains.arcOf : slideArcOf, so.worstQuadRepair,
+        [&](const std::vector<int>& slid, std::vector<Eigen::Vector2d>& x) {
+          snapSlidVertices(options, x, slid, chained ? chains.curveOf : slideCurveOf);
+        },
         [&](std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& q, const std::vector<int>& moving,
             const std::vector<const std::vector<Eigen::Vector2d>*>& along) { smoothMeanScaledJacobian(x, q, moving, so, along); });
     mesh.slidVertices += mesh.worstQuadRepair.slidVertices;

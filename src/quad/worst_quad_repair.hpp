@@ -37,6 +37,9 @@ struct WorstQuadRepairOptions {
   std::vector<int> ringsPerRound{4, 3, 6};
   int iterations = 200;  ///< L-BFGS iterations per cluster
   double legFloor = 0.25;  ///< as SmoothingOptions::cornerEnergyLegFloor
+  /// The separatrix ends on smooth boundaries slide with their curves' vertices
+  /// (sliding_chains.hpp); false: only the vertices inside boundary layout edges do.
+  bool slideSeparatrixEnds = true;
   /// Each cluster is minimised once per power here (each corner's energy to that
   /// power, CornerEnergy::evaluate: the sum leans towards the worst corner as it
   /// grows) from the same start, and the best result is kept. No one power is best

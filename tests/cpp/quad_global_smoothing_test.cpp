@@ -1,7 +1,10 @@
 // The two passes of meshBlocks step 4b over the whole mesh: the minimum pass across
 // block sides (SmoothingOptions::globalMinBelowScaledJacobian) and the sliding of curve
 // vertices along their curve in the mean pass (slideAlongCurves). Each is compared
-// with the same run without it, on the test layouts of quad_test_layouts.hpp.
+// with the same run without it, on the test layouts of quad_test_layouts.hpp. The
+// worst-quad repair after them (step 4d, worst_quad_repair.hpp) is off here: it would
+// lift the runs without the pass too (the slotted block's minimum to about 0.6), and
+// it has tests of its own.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,6 +21,7 @@ QuadMesh run(const BlockLayout& layout, bool minimumPass, bool slide) {
   o.size = 0.1;
   o.smoothing.globalMinBelowScaledJacobian = minimumPass ? 0.95 : 0.0;
   o.smoothing.slideAlongCurves = slide;
+  o.smoothing.worstQuadRepair.iterations = 0;
   return meshBlocks(layout, o);
 }
 
@@ -107,6 +111,7 @@ TEST(GlobalSmoothing, SteepestAscentOfTheMinimumDoesAtLeastAsWellAsTheWorstCorne
   const BlockLayout layout = testing::slottedBlockLayout();
   QuadMeshOptions o;
   o.size = 0.1;
+  o.smoothing.worstQuadRepair.iterations = 0;
   const QuadMesh hull = meshBlocks(layout, o);
   o.smoothing.optimiserActiveBand = 0;
   const QuadMesh worst = meshBlocks(layout, o);

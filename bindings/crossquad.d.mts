@@ -149,6 +149,7 @@ export type LayoutDefectKind =
   | 'limit-cycle-cut'
   | 'degenerate-separatrix'
   | 'stopped-separatrix'
+  | 'line-into-sharp-tip'
   | 'dangling-end'
   | 'sliver'
   | 'crossing'

@@ -87,6 +87,7 @@ enum class LayoutDefectKind {
   LimitCycleCut,         ///< a line stopped by the length or step bound, cut where it first crosses a line
   DegenerateSeparatrix,  ///< a traced line of fewer than two points: dropped
   StoppedSeparatrix,     ///< a line stopped by a bound that crosses nothing: a free end (unrepaired)
+  LineIntoSharpTip,      ///< a line ending at a convex corner sharper than kSharpTipDegrees: dropped
   // Clean-up of the graph (layout_graph_cleanup):
   DanglingEnd,  ///< a separatrix piece ending at no junction: removed back to its last one
   Sliver,       ///< a face thinner than sliverWidth (or a tiny triangle): a separatrix edge removed
@@ -113,6 +114,7 @@ inline const char* layoutDefectKindName(LayoutDefectKind kind) {
     case LayoutDefectKind::LimitCycleCut: return "limit-cycle-cut";
     case LayoutDefectKind::DegenerateSeparatrix: return "degenerate-separatrix";
     case LayoutDefectKind::StoppedSeparatrix: return "stopped-separatrix";
+    case LayoutDefectKind::LineIntoSharpTip: return "line-into-sharp-tip";
     case LayoutDefectKind::DanglingEnd: return "dangling-end";
     case LayoutDefectKind::Sliver: return "sliver";
     case LayoutDefectKind::Crossing: return "crossing";

@@ -304,11 +304,13 @@ BlockLayout buildBlockLayout(const TriangleMesh& mesh, const CrossFieldResult& f
   const auto t1 = Clock::now();
   const LocalSizeField localSize(mesh);
 
-  // 2. The lines made ready for the graph: start problems reported, twins dropped,
-  // limit cycles cut.
+  // 2. The lines made ready for the graph: start problems reported, twins and lines
+  // into sharp tips dropped, limit cycles cut.
   std::vector<LayoutDefect> defects;
   reportStartProblems(details.starts, defects);
-  const std::vector<bool> twin = findTwinSeparatrices(details.starts, details.traced, h, defects);
+  std::vector<bool> twin = findTwinSeparatrices(details.starts, details.traced, h, defects);
+  const std::vector<bool> intoTip = findLinesIntoSharpTips(mesh, details.starts, details.traced, defects);
+  for (std::size_t li = 0; li < twin.size(); ++li) twin[li] = twin[li] || intoTip[li];  // both dropped
   const std::vector<bool> cutAtCrossing = cutLimitCycles(details.traced, localSize, defects);
 
   // 3. Nodes at mesh vertices (corners, line ends at vertices) and singularities.

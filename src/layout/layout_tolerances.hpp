@@ -76,6 +76,13 @@ inline constexpr double kCycleCutStart = 1;
 /// ... or where it crosses its own part more than this arc length back (in local h):
 /// its neighbouring segments always touch.
 inline constexpr double kCycleSelfGap = 2;
+/// A separatrix that ends at a convex corner of interior angle below this (degrees)
+/// is dropped: such a corner takes one quad, so no line belongs there, and in a horn
+/// this narrow the field is aligned with both sides, so every line that enters it
+/// follows the axis to the tip (the corpus' medium, at 22 degrees: three blocks
+/// converging, scaled Jacobian 0.13). Below 45 degrees a corner takes one quad by
+/// round(a / 90) as well; 60 leaves the tip quad a corner of at most sin 60.
+inline constexpr double kSharpTipDegrees = 60;
 
 // --- The graph: directions, faces, corners -------------------------------------------
 

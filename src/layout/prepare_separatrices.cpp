@@ -44,6 +44,43 @@ std::vector<bool> findTwinSeparatrices(const SeparatrixStarts& starts, const Tra
   return twin;
 }
 
+namespace {
+
+/// The interior angle (degrees) of domain `domain` at mesh vertex v: the angles at v
+/// of its triangles in that domain, summed.
+double interiorAngleDegrees(const TriangleMesh& mesh, int v, int domain) {
+  double angle = 0;
+  for (int t : mesh.vertexTriangles(v)) {
+    if (mesh.triangleDomain(t) != domain) continue;
+    const auto& tri = mesh.triangle(t);
+    const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+    const Eigen::Vector2d a = mesh.point(tri[(k + 1) % 3]) - mesh.point(v), b = mesh.point(tri[(k + 2) % 3]) - mesh.point(v);
+    angle += std::abs(plane::turnAngle(a, b));
+  }
+  return plane::degrees(angle);
+}
+
+}  // namespace
+
+std::vector<bool> findLinesIntoSharpTips(const TriangleMesh& mesh, const SeparatrixStarts& starts,
+                                         const TracedSeparatrices& traced, std::vector<LayoutDefect>& defects) {
+  std::vector<bool> dropped(traced.lines.size(), false);
+  for (std::size_t li = 0; li < traced.lines.size(); ++li) {
+    const TracedSeparatrix& line = traced.lines[li];
+    if (line.end != TraceEnd::Corner || line.endVertex < 0 || line.segmentDomain.empty()) continue;
+    const double angle = interiorAngleDegrees(mesh, line.endVertex, line.segmentDomain.back());
+    if (!(angle < layout_tol::kSharpTipDegrees)) continue;
+    dropped[li] = true;
+    const SeparatrixStart& st = starts.starts[line.start];
+    defects.push_back({LayoutDefectKind::LineIntoSharpTip,
+                       "separatrix from " + pointText(st.origin) + " ends at a sharp corner (" +
+                           std::to_string(static_cast<int>(std::round(angle))) + " deg) at " +
+                           pointText(mesh.point(line.endVertex)) + ", which takes one quad: dropped",
+                       mesh.point(line.endVertex), true});
+  }
+  return dropped;
+}
+
 std::vector<bool> cutLimitCycles(TracedSeparatrices& traced, const LocalSizeField& localSize,
                                  std::vector<LayoutDefect>& defects) {
   std::vector<bool> cutAtCrossing(traced.lines.size(), false);

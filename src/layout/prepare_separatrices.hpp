@@ -29,6 +29,13 @@ void reportStartProblems(const SeparatrixStarts& starts, std::vector<LayoutDefec
 std::vector<bool> findTwinSeparatrices(const SeparatrixStarts& starts, const TracedSeparatrices& traced, double h,
                                        std::vector<LayoutDefect>& defects);
 
+/// Lines that end at a sharp convex corner (interior angle below kSharpTipDegrees in
+/// the line's domain): dropped, one repaired defect each; the faces they would have
+/// cut are meshed as they come (a singularity left with fewer lines is meshed by the
+/// patterns of its faces). Per line of `traced`: dropped.
+std::vector<bool> findLinesIntoSharpTips(const TriangleMesh& mesh, const SeparatrixStarts& starts,
+                                         const TracedSeparatrices& traced, std::vector<LayoutDefect>& defects);
+
 /// Lines stopped by the length or step bound (limit cycles: gear12's lines wind round
 /// the rim for ever) are cut where they first cross another line or their own earlier
 /// part, beyond kCycleCutStart local h from their start: they end there as a

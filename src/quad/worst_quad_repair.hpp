@@ -34,7 +34,7 @@ struct WorstQuadRepairOptions {
   /// still below and their clusters again: a cluster that did not get better as a
   /// whole may, cut differently, in the next (android's worst, 0.15, stays with 4 rings
   /// and reaches 0.45 with 3).
-  std::vector<int> ringsPerRound{4, 3, 6};
+  std::vector<int> ringsPerRound{4, 3, 6, 2, 5};
   int iterations = 200;  ///< L-BFGS iterations per cluster
   double legFloor = 0.25;  ///< as SmoothingOptions::cornerEnergyLegFloor
   /// The separatrix ends on smooth boundaries slide with their curves' vertices

@@ -25,6 +25,7 @@ const std::map<LayoutDefectKind, std::string>& kindPhrases() {
       {LayoutDefectKind::LimitCycleCut, "(a limit cycle): cut where it first crosses a line"},
       {LayoutDefectKind::DegenerateSeparatrix, "is degenerate"},
       {LayoutDefectKind::StoppedSeparatrix, "stopped by the"},
+      {LayoutDefectKind::LineIntoSharpTip, "which takes one quad: dropped"},
       {LayoutDefectKind::DanglingEnd, "dangling end of separatrix"},
       {LayoutDefectKind::Sliver, "sliver face at"},
       {LayoutDefectKind::Crossing, "crossing(s) of two edges with no node there"},

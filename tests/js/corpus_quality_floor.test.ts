@@ -1,0 +1,51 @@
+// Issue 17 item 7: corpus shapes that were below the quality floor before session 13
+// and are above it since (the worst-quad repair, quad/worst_quad_repair.hpp, and the
+// separatrices into sharp tips dropped, layout/prepare_separatrices.hpp). Each was
+// measured below it on main at e88d3fe: reddit 0.19, volkswagen 0.19, bitcoin 0.20,
+// india 0.23, kubernetes 0.24, evernote 0.25, nodedotjs 0.29, soundcloud 0.21; medium
+// 0.13 with 13 quads below, its two 23-degree tips each reached by a separatrix.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { beforeAll, describe, expect, it } from 'vitest';
+
+import { checkQualityFloor, createMesher, type Mesher } from '../../web/lib/index.js';
+
+const repo = fileURLToPath(new URL('../..', import.meta.url));
+const corpus = (file: string): unknown => JSON.parse(readFileSync(join(repo, 'bench/corpus', file), 'utf8'));
+
+let mesher: Mesher;
+beforeAll(async () => {
+  mesher = await createMesher();
+});
+
+describe('corpus shapes once below the quality floor', () => {
+  const lifted = [
+    'icons/reddit.json',
+    'icons/volkswagen.json',
+    'icons/bitcoin.json',
+    'coastlines/country_india.json',
+    'icons/kubernetes.json',
+    'icons/evernote.json',
+    'icons/nodedotjs.json',
+    'icons/soundcloud.json',
+  ];
+  for (const file of lifted)
+    it(`${file}: no quad below the floor`, () => {
+      const r = mesher.mesh(corpus(file));
+      expect(r.report.quad!.inverted).toBe(0);
+      expect(r.report.quad!.conforming).toBe(true);
+      const floor = checkQualityFloor(r.quads, r.corners);
+      expect(floor.below, JSON.stringify(floor.worst)).toBe(0);
+      expect(r.report.quad!.scaledJacobian.min).toBeGreaterThan(0.3);
+    });
+
+  it('icons/medium.json: the lines into its two sharp tips are dropped, and its worst quad is better', () => {
+    const r = mesher.mesh(corpus('icons/medium.json'));
+    expect(r.report.layout!.defectsByKind['line-into-sharp-tip']).toBe(2);
+    expect(r.report.quad!.inverted).toBe(0);
+    expect(r.report.quad!.scaledJacobian.min).toBeGreaterThan(0.18);
+    expect(checkQualityFloor(r.quads, r.corners).below).toBeLessThanOrEqual(2);
+  });
+});

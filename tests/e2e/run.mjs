@@ -427,6 +427,53 @@ await test('the static build runs under a strict CSP: no eval, no request off it
   }
 });
 
+// Issue 19 item 4: the viewer as a module of the package, used as a page author would:
+// the packed tarball and three.js installed into an empty project, a page that
+// imports 'crossquad' and 'crossquad/viewer' by name built by Vite, served statically.
+await test('an app installs the tarball with three.js, builds with Vite and draws quads with crossquad/viewer', async (page, errors) => {
+  const { execFileSync } = await import('node:child_process');
+  const { mkdtempSync, writeFileSync } = await import('node:fs');
+  const { tmpdir } = await import('node:os');
+  const app = mkdtempSync(`${tmpdir()}/crossquad-viewer-app-`);
+  const tarball = execFileSync('npm', ['pack', '--ignore-scripts', '--pack-destination', app], { cwd: repo, encoding: 'utf8' }).trim().split('\n').pop();
+  const three = JSON.parse(readFileSync(`${repo}node_modules/three/package.json`, 'utf8')).version;
+  writeFileSync(`${app}/package.json`, JSON.stringify({ name: 'viewer-app', version: '1.0.0', type: 'module', private: true }));
+  execFileSync('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', '--loglevel=error', `${app}/${tarball}`, `three@${three}`], { cwd: app, encoding: 'utf8', timeout: 600_000 });
+  writeFileSync(`${app}/index.html`, '<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0"><div id="view" style="width:640px;height:480px"></div><script type="module" src="./main.js"></script></body></html>');
+  writeFileSync(
+    `${app}/main.js`,
+    `import { createMesher } from 'crossquad';
+import { createViewer, showResult, fitResult, availableLayers, jacobianRgb } from 'crossquad/viewer';
+const geometry = ${readFileSync(`${repo}examples/plate_with_hole.json`, 'utf8')};
+const viewer = createViewer(document.getElementById('view'));
+const result = (await createMesher()).mesh(geometry);
+showResult(viewer, result);
+for (const name of ['triangles', 'triangleEdges', 'crosses', 'vectors', 'singularities']) viewer.setLayerVisible(name, false);
+fitResult(viewer, result);
+viewer.render();
+window.viewerApp = { quads: result.quads.quads.length / 4, layers: [...availableLayers(result)], good: jacobianRgb(1) };
+`,
+  );
+  await build({ root: app, base: './', logLevel: 'error', build: { outDir: `${app}/dist`, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2000 } });
+  const staticServer = await serveStatic(`${app}/dist`);
+  try {
+    await page.goto(`${staticServer.url}index.html`);
+    await page.waitForFunction('window.viewerApp !== undefined', null, { timeout: READY_TIMEOUT });
+    const info = await page.evaluate(() => window.viewerApp);
+    assert(info.quads > 100, `the app meshed ${info.quads} quads`);
+    assert(['quads', 'quadEdges', 'blocks', 'separatrices'].every((l) => info.layers.includes(l)), `layers: ${info.layers.join(', ')}`);
+    // The quads are drawn: pixels of the good end of the scaled Jacobian map (the
+    // plate's quads are nearly all above 0.9) cover much of the view.
+    const good = info.good.map((c) => Math.round(255 * c));
+    const pixels = await pixelCounts(page, [good]);
+    assert(pixels.extra[0] > 0.1 * pixels.total, `quad fill pixels ${pixels.extra[0]} of ${pixels.total}`);
+    assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+    console.log(`       viewer app: ${info.quads} quads, ${pixels.extra[0]} of ${pixels.total} pixels in quad colours`);
+  } finally {
+    await staticServer.close();
+  }
+});
+
 if (updateDocs) {
   await test('screenshots for the README (docs/demo*.png)', async (page) => {
     mkdirSync(`${repo}docs`, { recursive: true });

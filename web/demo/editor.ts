@@ -4,9 +4,9 @@
 // only changes the geometry JSON and says so; main.ts decides when to re-mesh.
 import * as THREE from 'three';
 
-import { COLOURS } from '../viewer/colours.js';
-import { markers, thickLines } from '../viewer/layers.js';
-import type { Viewer, WorldPoint } from '../viewer/viewer.js';
+import { COLOURS } from '../viewer/index.js';
+import { markers, thickLines } from '../viewer/index.js';
+import type { Viewer, WorldPoint } from '../viewer/index.js';
 import { addLoop, handlesOf, moveHandle, outlineOf, type GeometryJson, type Handle, type XY } from './document.js';
 
 /** How close (pixels) a press must be to a vertex to grab it, or to the first draft point to close. */

@@ -4,21 +4,21 @@
 import { writeMsh } from '../lib/io/msh.js';
 import { resultJson } from '../lib/io/result_json.js';
 import { writeVtk } from '../lib/io/vtk.js';
-import { COLOURS, blockColour, domainColour, rgbCss, jacobianRgb } from '../viewer/colours.js';
+import { COLOURS, blockColour, domainColour, rgbCss, jacobianRgb } from '../viewer/index.js';
 import {
   boundarySegments,
   crossSegments,
   glyphVertices,
   layoutDrawing,
   polylineSegments,
-  quadData,
   quadEdgeSegments,
   triangleEdgeSegments,
   vectorSegments,
   type Segments,
-} from '../viewer/stage_data.js';
-import type { LayerName } from '../viewer/viewer.js';
-import { glyphSpacing, singularityXY, type DemoResult, type FieldView } from './scene.js';
+} from '../viewer/index.js';
+import type { MeshResult } from '../lib/mesher.js';
+import type { LayerName } from '../viewer/index.js';
+import { glyphSpacing, singularityXY, type FieldView } from '../viewer/index.js';
 
 export function download(filename: string, content: string | Blob, type = 'text/plain'): void {
   const blob = typeof content === 'string' ? new Blob([content], { type }) : content;
@@ -56,7 +56,7 @@ function polygonPath(xy: ArrayLike<number>): string {
 }
 
 /** The visible layers as an SVG document (y up; stroke widths in screen units). */
-export function resultSvg(result: DemoResult, visible: ReadonlySet<LayerName>, view?: FieldView, pixelWidth = 1200): string {
+export function resultSvg(result: MeshResult, visible: ReadonlySet<LayerName>, view?: FieldView, pixelWidth = 1200): string {
   const t = result.triangulation;
   const p = t.positions;
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
@@ -89,7 +89,7 @@ export function resultSvg(result: DemoResult, visible: ReadonlySet<LayerName>, v
   const layout = layoutDrawing(result.layout);
   if (visible.has('blocks') && layout)
     layout.blockPolygons.forEach((poly, b) => out.push(`<path fill="${blockColour(b)}" d="${polygonPath(poly)}"/>`));
-  const quads = quadData(result.quads);
+  const quads = (result.quads?.quads.length ? result.quads : undefined);
   if (visible.has('quads') && quads) {
     for (let i = 0; i < quads.quads.length / 4; ++i) {
       const xy = [0, 1, 2, 3].flatMap((k) => [quads.positions[2 * quads.quads[4 * i + k]!]!, quads.positions[2 * quads.quads[4 * i + k]! + 1]!]);
@@ -123,7 +123,7 @@ export function resultSvg(result: DemoResult, visible: ReadonlySet<LayerName>, v
   return out.join('\n');
 }
 
-export function resultJsonText(result: DemoResult): string {
+export function resultJsonText(result: MeshResult): string {
   const base = resultJson(result) as Record<string, unknown>;
   const extra: Record<string, unknown> = {};
   if (result.field) extra['field'] = { field: Array.from(result.field.field), energyHistory: Array.from(result.field.energyHistory) };
@@ -131,12 +131,12 @@ export function resultJsonText(result: DemoResult): string {
   return JSON.stringify({ ...base, ...extra }, null, 1);
 }
 
-export function meshNames(result: DemoResult): { domains: string[]; curves: string[] } {
+export function meshNames(result: MeshResult): { domains: string[]; curves: string[] } {
   return { domains: result.geometry.domains.map((d) => d.id), curves: result.geometry.curves.map((c) => c.id) };
 }
 
-export function quadExports(result: DemoResult): { msh: () => string; vtk: () => string } | undefined {
-  const quads = quadData(result.quads);
+export function quadExports(result: MeshResult): { msh: () => string; vtk: () => string } | undefined {
+  const quads = (result.quads?.quads.length ? result.quads : undefined);
   if (!quads) return undefined;
   return { msh: () => writeMsh(quads, meshNames(result)), vtk: () => writeVtk(quads, `crossquad ${result.geometry.name}`) };
 }

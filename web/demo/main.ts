@@ -6,9 +6,9 @@
 import { isInputError } from '../lib/errors.js';
 import type { MeshOptions } from '../lib/mesher.js';
 import { createWorkerMesher, type FieldSnapshots, type WorkerMesher } from '../lib/worker/worker_mesher.js';
-import { COLOURS, domainColour, jacobianGradientCss, jacobianRgb, rgbCss } from '../viewer/colours.js';
-import { quadData, quadMinAngles, triangleMinAngles } from '../viewer/stage_data.js';
-import { createViewer, type LayerName } from '../viewer/viewer.js';
+import { COLOURS, domainColour, jacobianGradientCss, jacobianRgb, rgbCss } from '../viewer/index.js';
+import { quadMinAngles, triangleMinAngles } from '../viewer/index.js';
+import { createViewer, type LayerName } from '../viewer/index.js';
 import {
   asGeometryJson,
   cloneGeometry,
@@ -23,7 +23,8 @@ import {
 import { createEditor } from './editor.js';
 import { download, downloadDataUrl, quadExports, resultJsonText, resultSvg } from './export.js';
 import { drawEnergyPlot, drawHistogram } from './plots.js';
-import { availableLayers, clearResult, showField, showResult, type DemoResult, type FieldView } from './scene.js';
+import { availableLayers, clearResult, showField, showResult, type FieldView } from '../viewer/index.js';
+import type { MeshResult } from '../lib/mesher.js';
 
 const DEFAULT_EXAMPLE = 'plate_with_hole';
 
@@ -31,7 +32,7 @@ interface DemoState {
   state: 'loading' | 'ready' | 'error';
   /** The preset name, or "sketch" / "pasted" / a file name. */
   example: string;
-  result?: DemoResult;
+  result?: MeshResult;
   error?: string;
   /** A run is in progress. */
   busy: boolean;
@@ -85,7 +86,7 @@ demo.clientOf = (x, y) => viewer.clientFromWorld({ x, y });
 // ---- the document being meshed ----
 let geometry: GeometryJson = cloneGeometry(presets.get(firstExample)!);
 let source = firstExample;
-let result: DemoResult | undefined;
+let result: MeshResult | undefined;
 let snapshots: FieldSnapshots | undefined;
 let stepIndex = 0;
 
@@ -376,7 +377,7 @@ function startRun(): void {
       if (controller !== my) return;
       lastRunMs = performance.now() - runStarted;
       demo.runs.finished++;
-      result = r as DemoResult;
+      result = r as MeshResult;
       demo.result = result;
       demo.error = undefined;
       demo.firstMeshMs ??= Math.round(performance.now() - pageStart);
@@ -514,7 +515,7 @@ function updatePlots(): void {
       ? { values: triangleMinAngles(result.triangulation), min: 0, max: 60, bins: 30, label: 'triangle min angle (°)', colour: (x) => (x < 20 ? '#d62728' : '#6c9bd2') }
       : undefined,
   );
-  const quads = quadData(result?.quads);
+  const quads = (result?.quads?.quads.length ? result.quads : undefined);
   if (quads) {
     drawHistogram(jacobianCanvas, { values: Float64Array.from(quads.scaledJacobian), min: 0, max: 1, bins: 25, label: 'quad scaled Jacobian', colour: (x) => rgbCss(jacobianRgb(x)) });
     drawHistogram(angleCanvas, { values: quadMinAngles(quads), min: 0, max: 90, bins: 30, label: 'quad min angle (°)', colour: (x) => (x < 30 ? '#d62728' : '#6c9bd2') });

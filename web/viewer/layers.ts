@@ -9,7 +9,7 @@ import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js
 
 import type { QuadMeshData } from '../lib/quad_mesh.js';
 import type { Triangulation } from '../lib/triangulation/types.js';
-import { blockColour, domainColour, jacobianRgb } from './colours.js';
+import { blockColour, domainColour, jacobianRgb } from '../lib/palette.js';
 import type { Segments } from './stage_data.js';
 
 /** Segments (x0, y0, x1, y1 each) as crisp 1 px lines. */
@@ -72,8 +72,13 @@ export function quadFill(q: QuadMeshData): THREE.Mesh {
   const count = q.quads.length / 4;
   const positions = new Float32Array(18 * count);
   const colours = new Float32Array(18 * count);
+  const colour = new THREE.Color();
   for (let i = 0; i < count; ++i) {
-    const rgb = jacobianRgb(q.scaledJacobian[i] ?? 1);
+    // The palette's RGB is sRGB (as in the SVG pictures); vertex colours are linear,
+    // and the renderer converts back on output, so the pixels are the palette's.
+    const [r, g, b] = jacobianRgb(q.scaledJacobian[i] ?? 1);
+    colour.setRGB(r, g, b, THREE.SRGBColorSpace);
+    const rgb = [colour.r, colour.g, colour.b];
     const corners = [0, 1, 2, 0, 2, 3];
     corners.forEach((k, j) => {
       const v = q.quads[4 * i + k]!;

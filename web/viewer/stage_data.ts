@@ -1,8 +1,7 @@
 // What each layer draws, as flat 2D arrays computed from a MeshResult. The canvas
-// layers (layers.ts) and the SVG export (demo/export_svg.ts) both draw from these,
-// so the two pictures agree. The partition and quad stages are read by feature
-// detection: MeshResult gets `layout` and `quads` when those stages land, and their
-// layers appear then without further changes here.
+// layers (layers.ts) and the demo's SVG export both draw from these, so the two
+// pictures agree.
+import type { CoreLayout } from '../../build-wasm/crossquad.mjs';
 import type { QuadMeshData } from '../lib/quad_mesh.js';
 import type { Triangulation } from '../lib/triangulation/types.js';
 
@@ -85,21 +84,7 @@ export function vectorSegments(positions: Float64Array, field: Float64Array, ver
   return out;
 }
 
-// ---- the partition stage (feature-detected) ----
-
-/** A polyline given as interleaved numbers, [x, y] pairs or {x, y} objects. */
-export function polylineXY(polyline: unknown): Float64Array {
-  if (polyline instanceof Float64Array || polyline instanceof Float32Array) return Float64Array.from(polyline);
-  if (!Array.isArray(polyline)) return new Float64Array(0);
-  if (polyline.length === 0) return new Float64Array(0);
-  if (typeof polyline[0] === 'number') return Float64Array.from(polyline as number[]);
-  const out = new Float64Array(2 * polyline.length);
-  polyline.forEach((p: unknown, i) => {
-    if (Array.isArray(p)) out.set([Number(p[0]), Number(p[1])], 2 * i);
-    else if (typeof p === 'object' && p !== null) out.set([Number((p as { x: number }).x), Number((p as { y: number }).y)], 2 * i);
-  });
-  return out;
-}
+// ---- the partition stage ----
 
 /**
  * Mirror axes (point, unit direction) as segments across the box [min, max] widened
@@ -144,31 +129,8 @@ export function polylineSegments(polylines: readonly Float64Array[]): Segments {
   return out;
 }
 
-interface LayoutEdgeLike {
-  polyline?: unknown;
-  separatrix?: number;
-  curve?: number;
-}
-interface BlockLike {
-  domain?: number;
-  polygon?: unknown;
-  sides?: { edges?: number[]; reversed?: boolean[] }[];
-}
-interface LayoutLike {
-  edges?: LayoutEdgeLike[];
-  blocks?: BlockLike[];
-  separatrices?: { polyline?: unknown }[];
-  /** The core's flat form (CoreLayout): polyline e is points offsets[e] .. offsets[e + 1] - 1. */
-  edgePoints?: Float64Array;
-  edgePointOffsets?: Uint32Array;
-  edgeSeparatrix?: Int32Array;
-  separatrixPoints?: Float64Array;
-  separatrixPointOffsets?: Uint32Array;
-}
-
 /** Polylines packed as points + offsets (offsets count points, one more than polylines). */
-function unpack(points: Float64Array | undefined, offsets: Uint32Array | undefined): Float64Array[] | undefined {
-  if (!points || !offsets) return undefined;
+function unpack(points: Float64Array, offsets: Uint32Array): Float64Array[] {
   const out: Float64Array[] = [];
   for (let i = 0; i + 1 < offsets.length; ++i) out.push(points.slice(2 * offsets[i]!, 2 * offsets[i + 1]!));
   return out;
@@ -183,50 +145,34 @@ export interface LayoutDrawing {
   edges: Float64Array[];
 }
 
-/** The separatrices and blocks of `result.layout`, whatever exact shape it has; undefined when absent. */
-export function layoutDrawing(layout: unknown): LayoutDrawing | undefined {
-  if (typeof layout !== 'object' || layout === null) return undefined;
-  const l = layout as LayoutLike;
-  const edges = unpack(l.edgePoints, l.edgePointOffsets) ?? (l.edges ?? []).map((e) => polylineXY(e.polyline));
-  const separatrices =
-    unpack(l.separatrixPoints, l.separatrixPointOffsets) ?? (l.separatrices ?? []).map((s) => polylineXY((s as { polyline?: unknown }).polyline));
-  if (separatrices.length === 0)
-    edges.forEach((e, i) => ((l.edgeSeparatrix?.[i] ?? l.edges?.[i]?.separatrix ?? -1) >= 0 ? separatrices.push(e) : undefined));
+/** The separatrices, block outlines and block sides of a layout; undefined without one. */
+export function layoutDrawing(layout: CoreLayout | undefined): LayoutDrawing | undefined {
+  if (!layout) return undefined;
+  const edges = unpack(layout.edgePoints, layout.edgePointOffsets);
+  const separatrices = unpack(layout.separatrixPoints, layout.separatrixPointOffsets);
   const blockPolygons: Float64Array[] = [];
   const blockDomains: number[] = [];
-  for (const block of l.blocks ?? []) {
-    let polygon = block.polygon !== undefined ? polylineXY(block.polygon) : undefined;
-    if (!polygon) {
-      const pts: number[] = [];
-      for (const side of block.sides ?? [])
-        (side.edges ?? []).forEach((e, k) => {
-          const p = edges[e];
-          if (!p) return;
-          const reversed = side.reversed?.[k] ?? false;
-          const m = p.length / 2;
-          for (let i = 0; i < m; ++i) {
-            const j = reversed ? m - 1 - i : i;
-            const x = p[2 * j]!, y = p[2 * j + 1]!;
-            const last = pts.length;
-            if (last >= 2 && pts[last - 2] === x && pts[last - 1] === y) continue;
-            pts.push(x, y);
-          }
-        });
-      if (pts.length >= 4 && pts[0] === pts[pts.length - 2] && pts[1] === pts[pts.length - 1]) pts.length -= 2;
-      polygon = Float64Array.from(pts);
-    }
-    blockPolygons.push(polygon);
-    blockDomains.push(block.domain ?? 0);
+  for (const block of layout.blocks) {
+    const pts: number[] = [];
+    for (const side of block.sides)
+      side.edges.forEach((e, k) => {
+        const p = edges[e];
+        if (!p) return;
+        const reversed = side.reversed[k] ?? false;
+        const m = p.length / 2;
+        for (let i = 0; i < m; ++i) {
+          const j = reversed ? m - 1 - i : i;
+          const x = p[2 * j]!, y = p[2 * j + 1]!;
+          const last = pts.length;
+          if (last >= 2 && pts[last - 2] === x && pts[last - 1] === y) continue;
+          pts.push(x, y);
+        }
+      });
+    if (pts.length >= 4 && pts[0] === pts[pts.length - 2] && pts[1] === pts[pts.length - 1]) pts.length -= 2;
+    blockPolygons.push(Float64Array.from(pts));
+    blockDomains.push(block.domain);
   }
   return { separatrices, blockPolygons, blockDomains, edges };
-}
-
-/** `result.quads` when the quad stage has run and looks like QuadMeshData. */
-export function quadData(quads: unknown): QuadMeshData | undefined {
-  if (typeof quads !== 'object' || quads === null) return undefined;
-  const q = quads as Partial<QuadMeshData>;
-  if (!(q.positions instanceof Float64Array) || !(q.quads instanceof Uint32Array)) return undefined;
-  return q as QuadMeshData;
 }
 
 /** Every quad edge once. */

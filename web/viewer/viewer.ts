@@ -154,9 +154,16 @@ export function createViewer(container: HTMLElement): Viewer {
       layers.delete(name);
     }
     if (object) {
-      prepare(name, object);
-      layers.set(name, object);
-      scene.add(object);
+      // Every layer in a group of its own with the layer's order: three.js sorts the
+      // descendants of a Group by the group's renderOrder first, so a layer that is a
+      // Group (the blocks) would otherwise be drawn after every plain mesh (the quads)
+      // whatever their orders.
+      const holder = new THREE.Group();
+      holder.add(object);
+      holder.renderOrder = LAYER_ORDER.indexOf(name);
+      prepare(name, holder);
+      layers.set(name, holder);
+      scene.add(holder);
     }
     requestRender();
   }

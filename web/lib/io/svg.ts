@@ -1,9 +1,7 @@
 // A picture of a stage as SVG text: y up (the SVG is flipped), stroke widths in
 // screen units so lines stay crisp at any geometry scale.
+import { DOMAIN_COLOURS, jacobianCss } from '../palette.js';
 import type { Triangulation } from '../triangulation/types.js';
-
-/** Colours per domain, cycled. */
-export const DOMAIN_COLOURS = ['#cfe2f3', '#f4cccc', '#d9ead3', '#fff2cc', '#d9d2e9', '#fce5cd', '#d0e0e3', '#ead1dc'];
 
 interface Frame {
   minX: number;
@@ -63,15 +61,8 @@ export function triangulationSvg(t: Triangulation, pixelWidth = 1000): string {
   return parts.join('\n');
 }
 
-/** Colour of a scaled Jacobian in [0, 1] (red = poor, green = square); inverted quads black. */
-export function qualityColour(sj: number): string {
-  if (!(sj > 0)) return '#000000';
-  const t = Math.max(0, Math.min(1, sj));
-  // Red (0) -> yellow (0.5) -> green (1), in a perceptually even enough ramp.
-  const r = t < 0.5 ? 230 : Math.round(230 - (t - 0.5) * 2 * 160);
-  const g = t < 0.5 ? Math.round(60 + t * 2 * 150) : 210;
-  return `#${r.toString(16).padStart(2, '0')}${g.toString(16).padStart(2, '0')}50`;
-}
+/** Colour of a scaled Jacobian: the palette's map (palette.ts), shared with the viewer and the demo. */
+export const qualityColour = jacobianCss;
 
 export interface QuadSvgInput {
   positions: Float64Array;
@@ -115,7 +106,7 @@ export function quadMeshSvg(q: QuadSvgInput, pixelWidth = 1000): string {
   for (let i = 0; i < 10; ++i)
     parts.push(`<rect x="${num(f.minX + (10 + 30 * i) * unit)}" y="${num(y0)}" width="${num(30 * unit)}" height="${num(12 * unit)}" fill="${qualityColour((i + 0.5) / 10)}"/>`);
   parts.push(
-    `<text x="${num(f.minX + 320 * unit)}" y="${num(y0 + 11 * unit)}" font-size="${num(13 * unit)}" font-family="sans-serif">scaled Jacobian 0 … 1 (black: inverted)</text>`,
+    `<text x="${num(f.minX + 320 * unit)}" y="${num(y0 + 11 * unit)}" font-size="${num(13 * unit)}" font-family="sans-serif">scaled Jacobian 0 … 1 (magenta: inverted)</text>`,
     '</svg>',
   );
   return parts.join('\n');

@@ -1,7 +1,10 @@
-// The colours every picture of the demo uses (canvas, legend, SVG export), in one place.
-import { DOMAIN_COLOURS } from '../lib/io/svg.js';
+// The colours of every picture crossquad draws, in one place: the viewer's layers
+// (web/viewer), the CLI's and the library's SVG writer (io/svg.ts) and the demo's
+// export. Plain strings and numbers, no DOM and no three.js, so the library and the CLI
+// use it without the viewer.
 
-export { DOMAIN_COLOURS };
+/** One pale fill per domain, cycled. */
+export const DOMAIN_COLOURS = ['#cfe2f3', '#f4cccc', '#d9ead3', '#fff2cc', '#d9d2e9', '#fce5cd', '#d0e0e3', '#ead1dc'] as const;
 
 export const COLOURS = {
   background: '#ffffff',
@@ -38,6 +41,9 @@ export function blockColour(block: number): string {
   return BLOCK_COLOURS[(block * 7) % BLOCK_COLOURS.length]!;
 }
 
+/** COLOURS.inverted as RGB in [0, 1]. */
+const INVERTED_RGB: [number, number, number] = [1, 0, 1];
+
 /** Stops of the scaled Jacobian colour map on [0, 1] (red = bad, green-blue = good). */
 const JACOBIAN_STOPS: [number, [number, number, number]][] = [
   [0.0, [0.85, 0.1, 0.1]],
@@ -47,9 +53,9 @@ const JACOBIAN_STOPS: [number, [number, number, number]][] = [
   [1.0, [0.2, 0.6, 0.75]],
 ];
 
-/** RGB in [0, 1] for a scaled Jacobian; negative (inverted) quads are magenta. */
+/** RGB in [0, 1] for a scaled Jacobian; inverted quads (not above 0, or NaN) are COLOURS.inverted, magenta. */
 export function jacobianRgb(j: number): [number, number, number] {
-  if (!(j >= 0)) return [1, 0, 1];
+  if (!(j > 0)) return INVERTED_RGB;
   const t = Math.min(1, j);
   for (let i = 1; i < JACOBIAN_STOPS.length; ++i) {
     const [t1, c1] = JACOBIAN_STOPS[i]!;
@@ -70,4 +76,9 @@ export function rgbCss([r, g, b]: [number, number, number]): string {
 /** A CSS linear-gradient of the Jacobian map, for the legend. */
 export function jacobianGradientCss(): string {
   return `linear-gradient(to right, ${JACOBIAN_STOPS.map(([t, c]) => `${rgbCss(c)} ${t * 100}%`).join(', ')})`;
+}
+
+/** A scaled Jacobian's colour as CSS hex (the SVG writers' quad fill). */
+export function jacobianCss(j: number): string {
+  return rgbCss(jacobianRgb(j));
 }

@@ -1,10 +1,13 @@
-// Puts a MeshResult into the viewer's layers. The field layers can show a
-// step-through snapshot instead of the final field. Stages that have not run (or do
-// not exist yet: `layout`, `quads`) leave their layers empty.
+// Puts a MeshResult into the viewer's layers: what a page that meshes with the
+// library calls to draw every stage. The field layers can show a step-through
+// snapshot instead of the final field. Stages that have not run (a failed run's
+// partialResults) leave their layers empty.
+import * as THREE from 'three';
+
 import type { CoreSingularities } from '../lib/core/session.js';
 import type { MeshResult } from '../lib/mesher.js';
-import { COLOURS } from '../viewer/colours.js';
-import { markers, quadFill, thickLines, thinLines, triangleFill, blockFill, segmentColours } from '../viewer/layers.js';
+import { COLOURS } from '../lib/palette.js';
+import { markers, quadFill, thickLines, thinLines, triangleFill, blockFill, segmentColours } from './layers.js';
 import {
   axisSegments,
   boundarySegments,
@@ -12,17 +15,19 @@ import {
   glyphVertices,
   layoutDrawing,
   polylineSegments,
-  quadData,
   quadEdgeSegments,
   triangleEdgeSegments,
   vectorSegments,
   type LayoutDrawing,
-} from '../viewer/stage_data.js';
-import type { LayerName, Viewer } from '../viewer/viewer.js';
-import * as THREE from 'three';
+} from './stage_data.js';
+import type { LayerName, Viewer } from './viewer.js';
 
-/** The result as the demo sees it: the later stages are optional until they land. */
-export type DemoResult = MeshResult & { layout?: unknown; quads?: unknown };
+/**
+ * What the viewer draws: a MeshResult, or the stages of one that ran (the
+ * triangulation at least; field, singularities, layout and quads when they ran).
+ */
+export type ViewableResult = Pick<MeshResult, 'triangulation' | 'geometry' | 'options'> &
+  Partial<Pick<MeshResult, 'field' | 'singularities' | 'layout' | 'quads' | 'report'>>;
 
 export interface FieldView {
   field: Float64Array;
@@ -32,12 +37,12 @@ export interface FieldView {
 /** Field glyphs (crosses, vectors) every this many background sizes h. */
 export const GLYPH_SPACING_H = 2.5;
 
-export function glyphSpacing(result: MeshResult): number {
+export function glyphSpacing(result: Pick<MeshResult, 'options'>): number {
   return GLYPH_SPACING_H * result.options.backgroundSize;
 }
 
 /** Which layers have something to draw for this result. */
-export function availableLayers(result: DemoResult | undefined): Set<LayerName> {
+export function availableLayers(result: ViewableResult | undefined): Set<LayerName> {
   const out = new Set<LayerName>();
   if (!result) return out;
   out.add('triangles').add('triangleEdges').add('boundary');
@@ -47,7 +52,7 @@ export function availableLayers(result: DemoResult | undefined): Set<LayerName> 
   if (layout?.separatrices.length) out.add('separatrices');
   if (result.report?.symmetry?.axes.length) out.add('mirrorAxes');
   if (layout?.blockPolygons.length) out.add('blocks').add('blockEdges');
-  if (quadData(result.quads)) out.add('quads').add('quadEdges');
+  if (result.quads?.quads.length) out.add('quads').add('quadEdges');
   return out;
 }
 
@@ -65,7 +70,7 @@ function singularityLayer(s: CoreSingularities): THREE.Group {
 }
 
 /** The field layers only (used by the step-through mode on every step). */
-export function showField(viewer: Viewer, result: MeshResult, view: FieldView): void {
+export function showField(viewer: Viewer, result: Pick<MeshResult, 'triangulation' | 'options'>, view: FieldView): void {
   const t = result.triangulation;
   const spacing = glyphSpacing(result);
   const glyphs = glyphVertices(t.positions, spacing);
@@ -74,12 +79,13 @@ export function showField(viewer: Viewer, result: MeshResult, view: FieldView): 
   viewer.setLayer('singularities', singularityLayer(view.singularities));
 }
 
-export function showResult(viewer: Viewer, result: DemoResult, view?: FieldView): LayoutDrawing | undefined {
+export function showResult(viewer: Viewer, result: ViewableResult, view?: FieldView): LayoutDrawing | undefined {
   const t = result.triangulation;
   viewer.setLayer('triangles', triangleFill(t));
   viewer.setLayer('triangleEdges', thinLines(triangleEdgeSegments(t), COLOURS.triangleEdge, 0.9));
   viewer.setLayer('boundary', thickLines(boundarySegments(t), COLOURS.boundary, 2.2));
-  if (result.field?.field?.length) showField(viewer, result, view ?? { field: result.field.field, singularities: result.singularities });
+  if (result.field?.field?.length && (view || result.singularities))
+    showField(viewer, result, view ?? { field: result.field.field, singularities: result.singularities! });
   else for (const name of ['crosses', 'vectors', 'singularities'] as const) viewer.setLayer(name, undefined);
 
   const layout = layoutDrawing(result.layout);
@@ -95,7 +101,7 @@ export function showResult(viewer: Viewer, result: DemoResult, view?: FieldView)
   const { min, max } = result.geometry.bbox;
   viewer.setLayer('mirrorAxes', axes.length ? thickLines(axisSegments(axes, min, max, 0.03 * result.geometry.diagonal), COLOURS.mirrorAxis, 1.6) : undefined);
 
-  const quads = quadData(result.quads);
+  const quads = result.quads?.quads.length ? result.quads : undefined;
   viewer.setLayer('quads', quads ? quadFill(quads) : undefined);
   viewer.setLayer('quadEdges', quads ? thinLines(quadEdgeSegments(quads), COLOURS.quadEdge) : undefined);
   return layout;
@@ -104,4 +110,10 @@ export function showResult(viewer: Viewer, result: DemoResult, view?: FieldView)
 export function clearResult(viewer: Viewer): void {
   const names: LayerName[] = ['triangles', 'triangleEdges', 'boundary', 'crosses', 'vectors', 'singularities', 'separatrices', 'mirrorAxes', 'blocks', 'blockEdges', 'quads', 'quadEdges'];
   for (const name of names) viewer.setLayer(name, undefined);
+}
+
+/** Frames the result's geometry (its bounding box) in the view. */
+export function fitResult(viewer: Viewer, result: Pick<MeshResult, 'geometry'>): void {
+  const { min, max } = result.geometry.bbox;
+  viewer.fit({ minX: min[0], minY: min[1], maxX: max[0], maxY: max[1] });
 }

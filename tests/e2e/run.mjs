@@ -427,6 +427,56 @@ await test('the static build runs under a strict CSP: no eval, no request off it
   }
 });
 
+// Issue 19 item 3: <crossquad-view> on a blank page of a course, one script tag of the
+// static build; one element from a src URL, one with the geometry inline, one with a
+// layer name that does not exist (a clear message, no exception on the page).
+await test('<crossquad-view> on a blank page: one script tag, src or inline geometry, quads drawn', async (page, errors) => {
+  const dist = `${outDir}/demo-dist`;
+  assert(existsSync(`${dist}/crossquad-view.js`), 'the static build test must run first (and emit crossquad-view.js)');
+  const { writeFileSync } = await import('node:fs');
+  const square = readFileSync(`${repo}examples/unit_square.json`, 'utf8').replace(/'/g, '&#39;');
+  writeFileSync(`${dist}/plate.json`, readFileSync(`${repo}examples/plate_with_hole.json`, 'utf8'));
+  writeFileSync(
+    `${dist}/embed-test.html`,
+    `<!doctype html><html><head><link rel="icon" href="data:,"><script type="module" src="crossquad-view.js"></script></head><body>
+<crossquad-view id="a" src="plate.json" layers="quads" style="width:480px;height:360px"></crossquad-view>
+<crossquad-view id="b" geometry='${square}' layers="field,singularities" size="0.1" style="width:300px;height:300px"></crossquad-view>
+<crossquad-view id="c" src="plate.json" layers="quads,nonsense" style="width:200px;height:200px"></crossquad-view>
+</body></html>`,
+  );
+  const staticServer = await serveStatic(dist);
+  try {
+    await page.goto(`${staticServer.url}embed-test.html`);
+    await page.waitForFunction("['a', 'b', 'c'].every((id) => ['ready', 'error'].includes(document.getElementById(id).dataset.state))", null, { timeout: READY_TIMEOUT });
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const info = await page.evaluate(() => {
+      const stats = (id) => {
+        const el = document.getElementById(id);
+        const canvas = el.querySelector('canvas');
+        const gl = canvas.getContext('webgl2');
+        const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+        const data = new Uint8Array(w * h * 4);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, data);
+        let teal = 0, white = 0;
+        for (let i = 0; i < data.length; i += 4) {
+          if (Math.abs(data[i] - 51) < 30 && Math.abs(data[i + 1] - 153) < 30 && Math.abs(data[i + 2] - 191) < 30) teal++;
+          if (data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250) white++;
+        }
+        return { state: el.dataset.state, quads: el.result?.report.quad?.quads ?? 0, teal, white, total: w * h, text: el.textContent };
+      };
+      return { a: stats('a'), b: stats('b'), c: stats('c') };
+    });
+    assert(info.a.state === 'ready' && info.a.quads > 100, `element a: ${JSON.stringify(info.a)}`);
+    assert(info.a.teal > 0.1 * info.a.total, `element a draws ${info.a.teal} quad-coloured pixels of ${info.a.total}`);
+    assert(info.b.state === 'ready' && info.b.teal < 0.01 * info.b.total && info.b.white < 0.98 * info.b.total, `element b (field, no quads): ${JSON.stringify(info.b)}`);
+    assert(info.c.state === 'error' && /unknown layer "nonsense"/.test(info.c.text), `element c: ${JSON.stringify(info.c)}`);
+    assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+    console.log(`       <crossquad-view>: ${info.a.quads} quads from src, ${info.b.quads} inline; a bad layer name reported`);
+  } finally {
+    await staticServer.close();
+  }
+});
+
 // Issue 19 item 4: the viewer as a module of the package, used as a page author would:
 // the packed tarball and three.js installed into an empty project, a page that
 // imports 'crossquad' and 'crossquad/viewer' by name built by Vite, served statically.

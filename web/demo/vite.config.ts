@@ -12,5 +12,16 @@ export default defineConfig({
   server: { fs: { allow: [repo] } },
   worker: { format: 'es' },
   // three.js alone is ~560 KB minified (TOOLCHAIN.md 6): one chunk is fine for a demo.
-  build: { target: 'es2022', outDir: 'dist', emptyOutDir: true, chunkSizeWarningLimit: 1200 },
+  build: {
+    target: 'es2022',
+    outDir: 'dist',
+    emptyOutDir: true,
+    chunkSizeWarningLimit: 1200,
+    // The demo page and the <crossquad-view> element's one-script-tag entry, the
+    // latter under a fixed name (a course page's <script src> cannot follow a hash).
+    rollupOptions: {
+      input: { main: `${root}index.html`, 'crossquad-view': `${root}crossquad-view.ts` },
+      output: { entryFileNames: (chunk) => (chunk.name === 'crossquad-view' ? 'crossquad-view.js' : 'assets/[name]-[hash].js') },
+    },
+  },
 });

@@ -29,3 +29,4 @@ export {
 } from './stage_data.js';
 export type { Segments, LayoutDrawing } from './stage_data.js';
 export * from '../lib/palette.js';
+export { CrossquadViewElement, defineCrossquadView, layerNamesOf } from './crossquad_view.js';

@@ -188,6 +188,41 @@ await test('a preset switch meshes the new geometry', async (page) => {
   assert(pixels.fill > 0.05 * pixels.total, `l_shape fill: ${pixels.fill} pixels`);
 });
 
+// Issue 19 item 2: a teacher's link. The geometry and the options go into the address;
+// opening it restores both; a damaged link says so and the page still meshes.
+await test('a shared link restores the geometry and the options; a damaged one is reported', async (page, errors) => {
+  await page.goto(base);
+  await settled(page, "window.crossquadDemo.state === 'ready'");
+  await page.selectOption('#example', 'l_shape');
+  await settled(page, "window.crossquadDemo.result && window.crossquadDemo.result.geometry.name === 'l_shape'");
+  await page.fill('#quad-size', '0.15');
+  await page.dispatchEvent('#quad-size', 'change');
+  const before = await settled(page, "window.crossquadDemo.result && window.crossquadDemo.result.options.size === 0.15");
+  await page.click('#share-link');
+  await page.waitForFunction('window.crossquadDemo.shareUrl !== undefined', null, { timeout: READY_TIMEOUT });
+  const url = await page.evaluate(() => window.crossquadDemo.shareUrl);
+  assert(url.includes('#s='), `link ${url}`);
+  const other = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  try {
+    await other.goto(url);
+    const after = await settled(other, "window.crossquadDemo.state === 'ready' && window.crossquadDemo.result !== undefined");
+    assert(after.example === 'shared link', `example ${after.example}`);
+    assert((await other.inputValue('#quad-size')) === '0.15', 'the quad size did not come back');
+    assert(after.report.quad.quads === before.report.quad.quads && after.report.triangulation.triangles === before.report.triangulation.triangles,
+      `restored ${after.report.quad.quads} quads / ${after.report.triangulation.triangles} triangles, shared ${before.report.quad.quads} / ${before.report.triangulation.triangles}`);
+    // A query makes it a new document (a fragment change alone would not reload).
+    await other.goto(`${base}?damaged#s=${url.split('#s=')[1].slice(0, 40)}`);
+    const broken = await settled(other, "window.crossquadDemo.state === 'ready'");
+    const shareError = await other.evaluate(() => window.crossquadDemo.shareError);
+    assert(/^shared link: /.test(shareError ?? ''), `no message for a damaged link: ${shareError}`);
+    assert(broken.report.quad.quads > 0, 'the page did not mesh after a damaged link');
+  } finally {
+    await other.close();
+  }
+  assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+  console.log(`       link of ${url.length} characters; ${before.report.quad.quads} quads restored`);
+});
+
 await test('a sketch drawn by clicking meshes, and a loop drawn inside it becomes a hole', async (page) => {
   await page.goto(base);
   await settled(page, "window.crossquadDemo.state === 'ready'");

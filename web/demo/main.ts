@@ -3,6 +3,7 @@
 // stays responsive: a new request cancels a stale run, and while a vertex is dragged
 // the mesh follows (a run in progress finishes first, unless it is slow).
 // `window.crossquadDemo` exposes the state for the browser tests.
+import { decodeShareState, encodeShareState, SHARE_PREFIX } from '../lib/share_state.js';
 import { isInputError } from '../lib/errors.js';
 import type { MeshOptions } from '../lib/mesher.js';
 import { createWorkerMesher, type FieldSnapshots, type WorkerMesher } from '../lib/worker/worker_mesher.js';
@@ -45,6 +46,10 @@ interface DemoState {
   clientOf?: (x: number, y: number) => { clientX: number; clientY: number };
   /** The geometry JSON being meshed. */
   geometry?: unknown;
+  /** The last link made by "copy a link" (the address bar has it too). */
+  shareUrl?: string;
+  /** Why the link the page was opened with could not be read. */
+  shareError?: string;
 }
 
 declare global {
@@ -702,7 +707,61 @@ $('#export-vtk').addEventListener('click', () => {
   if (q) download(`${baseName()}.vtk`, q.vtk());
 });
 
+// ---- shareable links: the geometry and the options in the address (#s=...) ----
+/** The panel's fields a link carries, by option name. */
+const SHARED_FIELDS = {
+  backgroundSize: '#size',
+  size: '#quad-size',
+  mode: '#mode',
+  method: '#method',
+  maxIterations: '#max-iterations',
+  tolerance: '#tolerance',
+} as const;
+
+function panelOptions(): Record<string, string> {
+  const out: Record<string, string> = {};
+  for (const [name, selector] of Object.entries(SHARED_FIELDS)) {
+    const value = $<HTMLInputElement | HTMLSelectElement>(selector).value;
+    if (value !== '') out[name] = value;
+  }
+  return out;
+}
+
+$('#share-link').addEventListener('click', () => {
+  void encodeShareState({ geometry, options: panelOptions() }).then(async (text) => {
+    const url = `${location.origin}${location.pathname}#${SHARE_PREFIX}${text}`;
+    history.replaceState(null, '', url);
+    demo.shareUrl = url;
+    try {
+      await navigator.clipboard.writeText(url);
+      message(`link copied (${url.length} characters)`);
+    } catch {
+      message(`the link is in the address bar (${url.length} characters)`);
+    }
+  });
+});
+
+/** A link's configuration, if the page was opened with one: panel set, geometry taken. */
+async function restoreSharedLink(): Promise<void> {
+  const hash = location.hash.slice(1);
+  if (!hash.startsWith(SHARE_PREFIX)) return;
+  try {
+    const state = await decodeShareState(hash.slice(SHARE_PREFIX.length));
+    for (const [name, selector] of Object.entries(SHARED_FIELDS)) {
+      const value = state.options[name];
+      $<HTMLInputElement | HTMLSelectElement>(selector).value = value === undefined ? '' : String(value);
+    }
+    geometry = state.geometry as GeometryJson;
+    source = 'shared link';
+    demo.example = source;
+  } catch (error) {
+    demo.shareError = error instanceof Error ? error.message : String(error);
+    message(demo.shareError);
+  }
+}
+
 // ---- start ----
+await restoreSharedLink();
 renderLoops();
 editor.redraw();
 fitToGeometry();

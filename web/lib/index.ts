@@ -27,3 +27,5 @@ export { quadMeshSvg } from './io/svg.js';
 export type { QuadMeshData } from './quad_mesh.js';
 export { createWorkerMesher, WorkerMesher } from './worker/worker_mesher.js';
 export type { WorkerMesherOptions, WorkerRunOptions, FieldSnapshotOptions, FieldSnapshot, FieldSnapshots } from './worker/worker_mesher.js';
+export { encodeShareState, decodeShareState, SHARE_PREFIX } from './share_state.js';
+export type { ShareState } from './share_state.js';

@@ -188,6 +188,73 @@ await test('a preset switch meshes the new geometry', async (page) => {
   assert(pixels.fill > 0.05 * pixels.total, `l_shape fill: ${pixels.fill} pixels`);
 });
 
+// Issue 19 item 1: the walkthrough. Every section (data-section) draws into its own
+// canvas, and its control changes what it shows; the controls have labels and work
+// from the keyboard.
+await test('the walkthrough: every section draws and reacts to its control', async (page, errors) => {
+  await page.goto(`${base}learn.html`);
+  const ready = "window.crossquadLearn && window.crossquadLearn.state === 'ready' && !window.crossquadLearn.busy";
+  await page.waitForFunction(`${ready} && (window.crossquadLearn.drawn['2.4'] ?? 0) > 0`, null, { timeout: READY_TIMEOUT });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  /** Non-white pixels of a section's first canvas (WebGL or 2D). */
+  const ink = (section) =>
+    page.evaluate((section) => {
+      const canvas = document.querySelector(`section[data-section="${section}"] canvas`);
+      let data;
+      const gl = canvas.getContext('webgl2');
+      if (gl) {
+        data = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+        gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, data);
+      } else data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let n = 0, sum = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        const white = data[i] > 245 && data[i + 1] > 245 && data[i + 2] > 245;
+        const clear = data[i + 3] === 0;
+        if (!white && !clear) ++n;
+        sum = (sum * 31 + data[i] * 7 + data[i + 1] * 3 + data[i + 2]) % 1000000007;
+      }
+      return { n, hash: sum, total: data.length / 4 };
+    }, section);
+  const sections = await page.evaluate(() => [...document.querySelectorAll('section[data-section]')].map((s) => s.dataset.section));
+  assert(sections.join(' ') === '1.2 2.2 2.3 2.4 3.1 3.2 3.3 4 quality', `sections: ${sections.join(' ')}`);
+  for (const s of sections) {
+    const p = await ink(s);
+    assert(p.n > 0.02 * p.total, `section ${s} draws ${p.n} of ${p.total} pixels`);
+  }
+  // Every control of a section has a label.
+  const unlabelled = await page.evaluate(() =>
+    [...document.querySelectorAll('input, select')].filter((c) => !c.id || !document.querySelector(`label[for="${c.id}"]`)).map((c) => c.id || c.outerHTML));
+  assert(unlabelled.length === 0, `controls without a label: ${unlabelled.join(', ')}`);
+  // 2.2 from the keyboard: the cross turns.
+  const before22 = await ink('2.2');
+  await page.focus('#theta');
+  for (let i = 0; i < 10; ++i) await page.keyboard.press('ArrowRight');
+  const after22 = await ink('2.2');
+  assert(after22.hash !== before22.hash, 'the cross did not turn with the keyboard');
+  // 2.4: another iteration shows another field.
+  const before24 = await ink('2.4');
+  await page.focus('#iteration');
+  await page.keyboard.press('Home');
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const after24 = await ink('2.4');
+  const iterationText = await page.textContent('#iteration-value');
+  assert(after24.hash !== before24.hash && /^0 of/.test(iterationText), `iteration 0 not shown (${iterationText})`);
+  // 3.1 and 3.2: clicks in the views.
+  for (const [id, check] of [['#view-singularities', 'window.crossquadLearn.clickedTriangle !== undefined'], ['#view-separatrices', 'window.crossquadLearn.tracedLines >= 4']]) {
+    await page.locator(id).scrollIntoViewIfNeeded();
+    const box = await page.locator(id).boundingBox();
+    await page.mouse.click(box.x + box.width * 0.3, box.y + box.height * 0.7);
+    await page.waitForFunction(check, null, { timeout: READY_TIMEOUT });
+  }
+  // 4: a larger quad size gives fewer quads, every section drawn again.
+  const quadsBefore = await page.evaluate(() => window.crossquadLearn.result.report.quad.quads);
+  await page.focus('#quad-scale');
+  await page.keyboard.press('End');
+  await page.waitForFunction(`${ready} && window.crossquadLearn.result.report.quad.quads < ${quadsBefore}`, null, { timeout: READY_TIMEOUT });
+  assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+  console.log(`       walkthrough: ${sections.length} sections drawn; quads ${quadsBefore} -> ${await page.evaluate(() => window.crossquadLearn.result.report.quad.quads)} at 2 x the quad size`);
+}, { width: 1200, height: 900 });
+
 // Issue 19 item 2: a teacher's link. The geometry and the options go into the address;
 // opening it restores both; a damaged link says so and the page still meshes.
 await test('a shared link restores the geometry and the options; a damaged one is reported', async (page, errors) => {

@@ -17,10 +17,10 @@ export default defineConfig({
     outDir: 'dist',
     emptyOutDir: true,
     chunkSizeWarningLimit: 1200,
-    // The demo page and the <crossquad-view> element's one-script-tag entry, the
+    // The demo page, the walkthrough (learn.html) and the <crossquad-view> element's one-script-tag entry, the
     // latter under a fixed name (a course page's <script src> cannot follow a hash).
     rollupOptions: {
-      input: { main: `${root}index.html`, 'crossquad-view': `${root}crossquad-view.ts` },
+      input: { main: `${root}index.html`, learn: `${root}learn.html`, 'crossquad-view': `${root}crossquad-view.ts` },
       output: { entryFileNames: (chunk) => (chunk.name === 'crossquad-view' ? 'crossquad-view.js' : 'assets/[name]-[hash].js') },
     },
   },

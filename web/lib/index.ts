@@ -29,3 +29,5 @@ export { createWorkerMesher, WorkerMesher } from './worker/worker_mesher.js';
 export type { WorkerMesherOptions, WorkerRunOptions, FieldSnapshotOptions, FieldSnapshot, FieldSnapshots } from './worker/worker_mesher.js';
 export { encodeShareState, decodeShareState, SHARE_PREFIX } from './share_state.js';
 export type { ShareState } from './share_state.js';
+export { traceStreamline, TriangleLocator } from './analysis/streamline.js';
+export type { StreamlineOptions } from './analysis/streamline.js';

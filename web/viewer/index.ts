@@ -13,7 +13,7 @@ export { createViewer, LAYER_ORDER } from './viewer.js';
 export type { Viewer, LayerName, Bounds, WorldPoint, PointerHooks, PressHandler } from './viewer.js';
 export { showResult, showField, clearResult, availableLayers, fitResult, glyphSpacing, singularityXY, GLYPH_SPACING_H } from './scene.js';
 export type { ViewableResult, FieldView } from './scene.js';
-export { thinLines, thickLines, triangleFill, quadFill, blockFill, markers, segmentColours } from './layers.js';
+export { thinLines, thickLines, triangleFill, vertexScalarFill, quadFill, blockFill, markers, segmentColours } from './layers.js';
 export {
   triangleEdgeSegments,
   boundarySegments,

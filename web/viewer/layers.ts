@@ -67,6 +67,26 @@ function coloredMesh(positions: Float32Array, colours: Float32Array): THREE.Mesh
   return new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide }));
 }
 
+/**
+ * The background triangles coloured by a value per vertex, interpolated across each
+ * triangle (the walkthrough's |u| of the linear solve); `colour` gives sRGB in [0, 1].
+ */
+export function vertexScalarFill(t: Triangulation, values: Float64Array, colour: (value: number) => [number, number, number]): THREE.Mesh {
+  const m = t.triangles.length / 3;
+  const positions = new Float32Array(9 * m);
+  const colours = new Float32Array(9 * m);
+  const c = new THREE.Color();
+  for (let i = 0; i < m; ++i)
+    for (let k = 0; k < 3; ++k) {
+      const v = t.triangles[3 * i + k]!;
+      positions.set([t.positions[2 * v]!, t.positions[2 * v + 1]!, 0], 9 * i + 3 * k);
+      const [r, g, b] = colour(values[v]!);
+      c.setRGB(r, g, b, THREE.SRGBColorSpace);
+      colours.set([c.r, c.g, c.b], 9 * i + 3 * k);
+    }
+  return coloredMesh(positions, colours);
+}
+
 /** The quads filled by scaled Jacobian (two triangles each). */
 export function quadFill(q: QuadMeshData): THREE.Mesh {
   const count = q.quads.length / 4;

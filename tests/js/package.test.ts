@@ -16,7 +16,7 @@ describe('the npm package', () => {
       { files: { path: string }[] },
     ];
     const files = pack.files.map((f) => f.path);
-    for (const f of ['dist/lib/index.js', 'dist/lib/index.d.ts', 'dist/cli/main.js', 'bin/crossquad.mjs', 'build-wasm/crossquad.mjs', 'build-wasm/crossquad.wasm', 'build-wasm/crossquad.d.mts', 'README.md'])
+    for (const f of ['dist/lib/index.js', 'dist/lib/index.d.ts', 'dist/viewer/index.js', 'dist/viewer/index.d.ts', 'dist/cli/main.js', 'bin/crossquad.mjs', 'build-wasm/crossquad.mjs', 'build-wasm/crossquad.wasm', 'build-wasm/crossquad.d.mts', 'README.md'])
       expect(files).toContain(f);
     expect(files.some((f) => f.startsWith('src/') || f.startsWith('tests/'))).toBe(false);
   });

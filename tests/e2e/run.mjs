@@ -480,8 +480,11 @@ await test('the static build (vite build) works from a plain static server', asy
     await showBackgroundStage(page);
     const pixels = await pixelCounts(page);
     assert(pixels.fill > 0.08 * pixels.total, `static build draws ${pixels.fill} fill pixels`);
+    // The walkthrough is in the same build and works from it too.
+    await page.goto(`${staticServer.url}learn.html`);
+    await page.waitForFunction("window.crossquadLearn && window.crossquadLearn.state === 'ready' && (window.crossquadLearn.drawn['2.4'] ?? 0) > 0", null, { timeout: READY_TIMEOUT });
     assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
-    console.log(`       static build: first mesh ${demo.firstMeshMs} ms after page start`);
+    console.log(`       static build: first mesh ${demo.firstMeshMs} ms after page start; learn.html ready`);
   } finally {
     await staticServer.close();
   }

@@ -123,8 +123,23 @@ function sampleSvg(d, arcStep = ARC_STEP) {
       const c1 = pt();
       const c2 = C === 'C' ? pt() : null;
       const p3 = pt();
-      for (let s = 1; s <= 256; s++) {
-        const t = s / 256;
+      // Samples enough that the chords stay within 1e-7 of the curve's size of it, as
+      // the arcs' do: a chord of parameter step 1/n is off by at most |B''| / (8 n^2),
+      // |B''| <= 6 (C) or 2 (Q) times the largest second difference of the control
+      // points. 256 fixed samples left a 6-unit cubic's chords 3e-5 off it, more than
+      // the on-curve tolerance at h = 0.023 (fuzz arcs_splines-s7-i3864: vertices on
+      // the curve called "off the input curves").
+      const ctrl = C === 'C' ? [p0, c1, c2, p3] : [p0, c1, p3];
+      let second = 0, size = 0;
+      for (let i = 0; i + 2 < ctrl.length; i++)
+        second = Math.max(second, Math.hypot(ctrl[i + 2][0] - 2 * ctrl[i + 1][0] + ctrl[i][0], ctrl[i + 2][1] - 2 * ctrl[i + 1][1] + ctrl[i][1]));
+      for (let i = 0; i + 1 < ctrl.length; i++) size += dist(ctrl[i], ctrl[i + 1]);
+      const bound = (C === 'C' ? 6 : 2) * second;
+      // The generator's coarser arc step (GENERATOR_ARC_STEP) asks for as much less here.
+      const relative = 1e-7 * (arcStep / ARC_STEP) ** 2;
+      const samples = Math.min(1 << 16, Math.max(256, Math.ceil(Math.sqrt(bound / (8 * relative * Math.max(size, 1e-300))))));
+      for (let s = 1; s <= samples; s++) {
+        const t = s / samples;
         const u = 1 - t;
         out.push(
           C === 'C'

@@ -135,7 +135,7 @@ class LayoutGraph {
   };
   /// The repairs that add lines, in the order they are tried on the faces of a round
   /// (layout_graph_repairs.cpp).
-  enum class RepairPass { Hole, Bridge, ReflexCorner, Lens, WindingSide };
+  enum class RepairPass { Hole, Bridge, ReflexCorner, Lens, WindingSide, FewCorners };
   /// What one face offers a repair line: seeds, the edges the line must not end on,
   /// and the defect's message.
   struct RepairAttempt {
@@ -148,6 +148,7 @@ class LayoutGraph {
     std::set<std::pair<int, int>> hopeless;  ///< faces no seed repairs: (first half, size)
     std::set<int> cornerUsed;                ///< nodes (find()) that already got a corner line
     std::set<int> cornerLineSeps;            ///< separatrix ids of the corner lines
+    std::set<int> cutLineSeps;               ///< separatrix ids of the lines cutting a face of < 2 corners
   };
 
   // Construction (layout_graph_construction.cpp).
@@ -173,8 +174,8 @@ class LayoutGraph {
   void relabelLinesBetweenCurves(const std::set<int>& made, std::vector<LayoutDefect>& defects);
   void removeSlivers(std::vector<LayoutDefect>& defects);
   /// The separatrix edge to remove from the first sliver among `fs` (-1: none), and
-  /// where that sliver is.
-  int sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where) const;
+  /// where that sliver is; `insideOut`: it is a clockwise face (a line outside the domain).
+  int sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where, bool& insideOut) const;
 
   // The face walk (layout_graph_faces.cpp).
   std::vector<Face> faces() const;
@@ -224,7 +225,8 @@ class LayoutGraph {
   bool reflexCornerRepair(const Face& f, const RepairState& state, RepairAttempt& a) const;
   bool windingSideRepair(const Face& f, RepairAttempt& a) const;
   /// A lens face loses its longer separatrix edge: true when it did.
-  bool removeLens(const Face& f, std::vector<LayoutDefect>& defects);
+  bool removeLens(const Face& f, const RepairState& state, std::vector<LayoutDefect>& defects);
+  bool fewCornersRepair(const Face& f, RepairAttempt& a) const;
   /// Seeds in the middle of the first side of `f` (between two corners) that turns by
   /// more than kMaxSideTurn, normals into the face; that side's edges go to `reject`.
   std::vector<Seed> windingSideSeeds(const Face& f, std::set<int>& reject) const;

@@ -191,30 +191,39 @@ void LayoutGraph::removeSlivers(std::vector<LayoutDefect>& defects) {
   // longest separatrix edge of the sliver, so the two lines become one there.
   for (int round = 0; round < opt_.maxRepairRounds; ++round) {
     Eigen::Vector2d where(0, 0);
-    const int victim = sliverEdge(faces(), where);
+    bool insideOut = false;
+    const int victim = sliverEdge(faces(), where, insideOut);
     if (victim < 0) break;
     edges_[victim].alive = false;
     defects.push_back({LayoutDefectKind::Sliver,
-                       "sliver face at " + pointText(where) + ": separatrix edge removed (nearly coincident lines merged)",
+                       insideOut ? "face at " + pointText(where) +
+                                       " runs clockwise, outside the domain (a line cuts across a notch of the "
+                                       "boundary): separatrix edge removed"
+                                 : "sliver face at " + pointText(where) +
+                                       ": separatrix edge removed (nearly coincident lines merged)",
                        where, true});
     contract(opt_.nodeMerge);
     pruneDangling(defects);
   }
 }
 
-int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where) const {
+int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where, bool& insideOutFace) const {
   for (const Face& f : fs) {
-    if (f.exterior || f.area <= 0) continue;
+    if (f.exterior || f.area == 0) continue;
+    // A clockwise face with a separatrix edge is no hole but a line whose polyline
+    // cuts across a notch of the boundary, outside the domain (a coarse line close
+    // along a coast): it goes like a sliver, else the face around it is refused.
+    const bool insideOut = f.area < 0;
     const double local = meanSizeAlong(f);
     // A tiny three-sided face (three lines crossing almost at one point near a
     // singularity) is no block either (layout_tol::kTinyFacePerimeter): it goes like
     // a sliver (its longest separatrix edge).
     bool tiny = false;
-    if (f.perimeter < layout_tol::kTinyFacePerimeter * local && opt_.cornerAngle > 0) {
+    if (!insideOut && f.perimeter < layout_tol::kTinyFacePerimeter * local && opt_.cornerAngle > 0) {
       const Corners c = faceCorners(f);
       tiny = c.at.size() == 3;
     }
-    if (!tiny && 2 * f.area / f.perimeter >= opt_.sliverWidth * local) continue;
+    if (!insideOut && !tiny && 2 * f.area / f.perimeter >= opt_.sliverWidth * local) continue;
     // The longest separatrix edge; of two as long (within kLengthTie), the later separatrix.
     int victim = -1;
     double bestLen = -1;
@@ -230,6 +239,7 @@ int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where)
     }
     if (victim >= 0) {
       where = f.polygon.front();
+      insideOutFace = insideOut;
       return victim;
     }
   }

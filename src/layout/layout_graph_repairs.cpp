@@ -2,8 +2,8 @@
 // reaches (a face with a hole), a face that a line runs into and back (a cycle
 // hanging by one bridge: the hole side is cut again), a face with 5+ (or 2) corners
 // with a reflex corner (a line from there along the continuation of one of its
-// sides), a side that winds round; and a lens, whose longer line is removed instead.
-// One repair per round, then the clean-up again, until no face asks for one.
+// sides), a side that winds round, a face of fewer than 2 corners (a line across
+// it); and a lens, whose longer line is removed instead. One repair per round, then the clean-up again, until no face asks for one.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -38,13 +38,13 @@ void LayoutGraph::addRepairLines(std::vector<LayoutDefect>& defects) {
 bool LayoutGraph::repairOneFace(RepairState& state, std::vector<LayoutDefect>& defects) {
   const std::vector<Face> fs = faces();
   for (const RepairPass pass : {RepairPass::Hole, RepairPass::Bridge, RepairPass::ReflexCorner, RepairPass::Lens,
-                                RepairPass::WindingSide})
+                                RepairPass::WindingSide, RepairPass::FewCorners})
     for (const Face& f : fs) {
       if (f.exterior || f.polygon.empty() || f.mixedDomains) continue;
       const std::pair<int, int> key{*std::min_element(f.half.begin(), f.half.end()), static_cast<int>(f.half.size())};
       if (state.hopeless.count(key)) continue;
       if (pass == RepairPass::Lens) {
-        if (removeLens(f, defects)) return true;
+        if (removeLens(f, state, defects)) return true;
         continue;
       }
       RepairAttempt attempt;
@@ -54,6 +54,7 @@ bool LayoutGraph::repairOneFace(RepairState& state, std::vector<LayoutDefect>& d
         case RepairPass::Bridge: applies = bridgeRepair(f, attempt); break;
         case RepairPass::ReflexCorner: applies = reflexCornerRepair(f, state, attempt); break;
         case RepairPass::WindingSide: applies = windingSideRepair(f, attempt); break;
+        case RepairPass::FewCorners: applies = fewCornersRepair(f, attempt); break;
         case RepairPass::Lens: break;
       }
       if (!applies || attempt.seeds.empty()) continue;
@@ -62,6 +63,7 @@ bool LayoutGraph::repairOneFace(RepairState& state, std::vector<LayoutDefect>& d
           state.cornerUsed.insert(find(repairEnds_.back().first));
           state.cornerLineSeps.insert(nextSeparatrix_ - 1);
         }
+        if (pass == RepairPass::FewCorners) state.cutLineSeps.insert(nextSeparatrix_ - 1);
         return true;
       }
       state.hopeless.insert(key);
@@ -148,17 +150,18 @@ bool LayoutGraph::reflexCornerRepair(const Face& f, const RepairState& state, Re
   return true;
 }
 
-bool LayoutGraph::removeLens(const Face& f, std::vector<LayoutDefect>& defects) {
+bool LayoutGraph::removeLens(const Face& f, const RepairState& state, std::vector<LayoutDefect>& defects) {
   // A lens (2 corners, or fewer): two lines between the same two points, a
   // separatrix traced from both ends that did not meet its twin. The longer
-  // separatrix edge goes (the two lines become one).
+  // separatrix edge goes (the two lines become one). A line that cut a face of
+  // fewer than 2 corners stays: its halves are lenses by design.
   if (!(f.area > 0 && !f.usesBothSides)) return false;
   if (faceCorners(f).at.size() > 2) return false;
   int victim = -1;
   double bestLen = -1;
   for (int hh : f.half) {
     const Edge& e = edges_[hh / 2];
-    if (e.separatrix < 0) continue;
+    if (e.separatrix < 0 || state.cutLineSeps.count(e.separatrix)) continue;
     const double len = plane::polylineLength(e.pts);
     if (len > bestLen) {
       bestLen = len;
@@ -171,6 +174,19 @@ bool LayoutGraph::removeLens(const Face& f, std::vector<LayoutDefect>& defects) 
                      "face of domain " + std::to_string(f.domain) + " at " + pointText(f.polygon.front()) +
                          " had 2 corners (a lens between two lines): the longer separatrix edge removed",
                      f.polygon.front(), true});
+  return true;
+}
+
+bool LayoutGraph::fewCornersRepair(const Face& f, RepairAttempt& a) const {
+  // A face of 0 or 1 corners (a rounded domain whose singularities' lines all went as
+  // lenses, a teardrop): no pattern meshes it, but a field line across it leaves two
+  // faces with a corner of about 90 degrees at each end of the line (an O-grid's
+  // four valence-3 vertices come back as the lens patterns' centres).
+  if (!(f.area > 0 && !f.usesBothSides)) return false;
+  if (faceCorners(f).at.size() >= 2) return false;
+  a.seeds = runSeeds(f.half, opt_.repairCandidates);
+  a.what = "face of domain " + std::to_string(f.domain) + " at " + pointText(f.polygon.front()) + " had " +
+           std::to_string(faceCorners(f).at.size()) + " corner(s)";
   return true;
 }
 

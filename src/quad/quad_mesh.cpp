@@ -374,6 +374,32 @@ struct FoldedBlock : std::runtime_error {
   Eigen::Vector2d where;
 };
 
+/// Block b has an inverted quad: a FoldedBlock thrown when options refuse that,
+/// else a warning saying where (`when`: after which passes).
+void reportFoldedBlock(QuadMesh& mesh, const BlockLayout& layout, int b, const QuadMeshOptions& options,
+                       const char* when) {
+  const BlockGrid& grid = mesh.blockGrids[b];
+  int inverted = 0, worst = grid.firstQuad;
+  double worstQ = 1;
+  for (int k = grid.firstQuad; k < grid.firstQuad + grid.quads; ++k) {
+    const double s = quadScaledJacobian(mesh.vertices, mesh.quads[k]);
+    if (s <= 0) ++inverted;
+    if (s < worstQ) {
+      worstQ = s;
+      worst = k;
+    }
+  }
+  Eigen::Vector2d at(0, 0);
+  for (int v : mesh.quads[worst]) at += mesh.vertices[v] / 4.0;
+  std::ostringstream m;
+  m << "quad mesh: block " << b << " (domain " << layout.blocks[b].domain << ", " << grid.corners << " corners, "
+    << patternKindName(grid.pattern) << " pattern) has " << inverted << " inverted quad(s) " << when
+    << "; worst scaled Jacobian " << worstQ << " at (" << at.x() << ", " << at.y() << ")"
+    << (options.smoothing.enabled ? "" : " (smoothing disabled)");
+  if (options.refuseInverted) throw FoldedBlock(m.str(), b, at);
+  mesh.warnings.push_back(m.str());
+}
+
 /// The quad stage with the blocks' patterns as given (conversions of the interval
 /// assignment are made in `patterns` too). Throws FoldedBlock for a block left folded.
 QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& options, std::vector<BlockPattern>& patterns) {
@@ -657,29 +683,19 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       }
     }
   }
+  // A block folded at the end of its pattern ladder (nextPatterns has nothing left)
+  // is not refused yet: the passes across block sides below move its sides, the
+  // worst-quad repair (4d) slides the curve vertices too (icon rust: a ring-lens
+  // block whose cross-block untangling, curves fixed, left 4 folds). It is checked
+  // again after them.
+  std::vector<int> deferredFolds;
   for (int b = 0; b < nBlocks; ++b) {
-    const BlockGrid& grid = mesh.blockGrids[b];
-    if (grid.minScaledJacobian <= 0) {
-      int inverted = 0, worst = grid.firstQuad;
-      double worstQ = 1;
-      for (int k = grid.firstQuad; k < grid.firstQuad + grid.quads; ++k) {
-        const double s = quadScaledJacobian(mesh.vertices, mesh.quads[k]);
-        if (s <= 0) ++inverted;
-        if (s < worstQ) {
-          worstQ = s;
-          worst = k;
-        }
-      }
-      Eigen::Vector2d at(0, 0);
-      for (int v : mesh.quads[worst]) at += mesh.vertices[v] / 4.0;
-      std::ostringstream m;
-      m << "quad mesh: block " << b << " (domain " << layout.blocks[b].domain << ", " << grid.corners << " corners, "
-        << patternKindName(grid.pattern) << " pattern) has " << inverted
-        << " inverted quad(s) after smoothing; worst scaled Jacobian " << worstQ << " at (" << at.x() << ", "
-        << at.y() << ")" << (so.enabled ? "" : " (smoothing disabled)");
-      if (options.refuseInverted) throw FoldedBlock(m.str(), b, at);
-      mesh.warnings.push_back(m.str());
+    if (mesh.blockGrids[b].minScaledJacobian > 0) continue;
+    if (so.enabled && options.refuseInverted && nextPatterns(layout, b, patterns[b]).empty()) {
+      deferredFolds.push_back(b);
+      continue;
     }
+    reportFoldedBlock(mesh, layout, b, options, "after smoothing");
   }
   // 4b. Final global smoothing across block sides (never lowers the minimum).
   if (so.enabled && so.globalSweeps > 0) {
@@ -728,7 +744,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     mesh.slidVertices = static_cast<int>(slid.size());
     // The snap moves a vertex by a chord's sagitta; should it fold a quad (never seen),
     // the smoothing is done again without sliding.
-    if (!slid.empty() && minQuadScaledJacobian(mesh.vertices, mesh.quads, 0, mesh.quads.size()) <= 0) {
+    if (!slid.empty() && minQuadScaledJacobian(mesh.vertices, mesh.quads, 0, mesh.quads.size()) <= 0 &&
+        minQuadScaledJacobian(before, mesh.quads, 0, mesh.quads.size()) > 0) {
       mesh.vertices = before;
       freeVertices.resize(freeVertices.size() - std::count_if(slideAlong.begin(), slideAlong.end(),
                                                                [](const auto* p) { return p != nullptr; }));
@@ -758,6 +775,16 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     mesh.slidVertices += mesh.worstQuadRepair.slidVertices;
     for (BlockGrid& grid : mesh.blockGrids)
       grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+  }
+  for (int b : deferredFolds) {
+    if (mesh.blockGrids[b].minScaledJacobian > 0) {
+      mesh.warnings.push_back("quad mesh: block " + std::to_string(b) + " (" +
+                              patternKindName(mesh.blockGrids[b].pattern) +
+                              " pattern), folded after its own smoothing and the untangling across block sides, was "
+                              "untangled by the smoothing and the worst-quad repair across block sides");
+      continue;
+    }
+    reportFoldedBlock(mesh, layout, b, options, "after smoothing and the worst-quad repair");
   }
   mesh.timingsMs.smooth = msSince(t);
 

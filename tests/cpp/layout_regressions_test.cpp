@@ -146,5 +146,23 @@ TEST(LayoutRegressions, AKinkOfAnInterfacePolylineIsAMeshVertex) {
   EXPECT_NEAR(area, plane::signedArea(strip0), 1e-9);
 }
 
+// Corpus shapes (bench/corpus) that needed a second background size.
+//
+// icons/docker: a box of the whale's stack, a rounded square 7 background sizes wide
+// (corner radii 0.6 h): its four singularities' lines all went as lenses and left a
+// face with no corner, refused. A field line across it makes two faces of two
+// corners each (lens patterns, the O-grid's four valence-3 vertices).
+TEST(LayoutRegressions, AFaceWithoutCornersIsCutByAFieldLine) {
+  expectRepairedLayoutMeshes("icon_docker.cqmesh", "had 0 corner(s): added a field line", 0.024616502917178026);
+}
+
+// coastlines/country_united_states_of_america: a line running close along the coast
+// cuts across a notch of it; its polyline and the coast make a clockwise face outside
+// the domain, taken for a hole no line reaches, and the face around it was refused.
+// The line's edge there goes, as a sliver's does.
+TEST(LayoutRegressions, AFaceOutsideTheDomainLosesItsLine) {
+  expectRepairedLayoutMeshes("coastline_usa.cqmesh", "runs clockwise, outside the domain", 0.11346641914731247);
+}
+
 }  // namespace
 }  // namespace crossquad

@@ -1,5 +1,9 @@
-// Hand-written types of the Embind module (Emscripten 3.1.6 cannot emit them).
-// Keep in step with bindings/embind.cpp.
+// The one description of the data crossing the WebAssembly boundary: the types of
+// the Embind module (Emscripten 3.1.6 cannot emit them). bindings/embind.cpp builds
+// these objects; tests/js/core_shapes.test.ts checks every object a run returns
+// against the declarations here, key by key (no undeclared key, none missing, typed
+// arrays of the declared constructor), so a change on one side fails until the other
+// follows. docs/format.md says where each piece is specified.
 
 export interface CoreMeshInput {
   positions: Float64Array;

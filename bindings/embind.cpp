@@ -1,7 +1,9 @@
 // The only file that knows Embind. Thin: typed arrays in (one bulk copy each),
 // plain JS objects with typed arrays out (copied, never views into the heap), and
 // every C++ exception turned into {ok: false, errorKind, error} so the module never
-// aborts and stays usable after a failure (TOOLCHAIN.md section 3).
+// aborts and stays usable after a failure (TOOLCHAIN.md section 3). The objects built
+// here are declared in bindings/crossquad.d.mts, their one description;
+// tests/js/core_shapes.test.ts holds every returned object to it, key by key.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 

@@ -8,6 +8,8 @@ import { fileURLToPath } from 'node:url';
 
 import { describe, expect, it } from 'vitest';
 
+import { assertReportMatchesSchema } from './setup/report_validation.js';
+
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const cli = join(repo, 'bin/crossquad.mjs');
 const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
@@ -36,6 +38,7 @@ describe('crossquad mesh', () => {
     const r = run(['mesh', FIRST_ATTEMPT_REFUSED, '--report', '-']);
     expect(r.status, r.stderr).toBe(0);
     const report = JSON.parse(r.stdout);
+    assertReportMatchesSchema(report, 'the report of a retried run');
     expect(report.quad.inverted).toBe(0);
     expect(report.quad.conforming).toBe(true);
     expect(report.retries.length).toBeGreaterThan(0);
@@ -46,6 +49,7 @@ describe('crossquad mesh', () => {
     const first = run(['mesh', FIRST_ATTEMPT_REFUSED, '--retries', '0', '--report', '-']);
     expect(first.status).toBe(1);
     const refused = JSON.parse(first.stdout);
+    assertReportMatchesSchema(refused, 'the report of a failed run');
     expect(refused.error.message).toMatch(/^quad mesh: /);
     expect(refused.error.message).not.toMatch(/also failed/);
     expect(refused.retries).toEqual([]);
@@ -64,6 +68,7 @@ describe('crossquad mesh', () => {
     const r = run(['mesh', `examples/${file}`, '--report', '-']);
     const report = JSON.parse(r.stdout);
     expect(r.status, r.stderr).toBe(0);
+    assertReportMatchesSchema(report, `the report of ${file}`);
     expect(report.quad.triangles).toBe(0);
     expect(report.quad.inverted).toBe(0);
     expect(report.quad.conforming).toBe(true);

@@ -56,7 +56,9 @@ export function ensureGmsh() {
   if (!probe.error && probe.status === 0) return (probe.stderr || probe.stdout).trim();
   console.error('compare: gmsh not found; installing Debian gmsh and python3-gmsh');
   const sudo = process.getuid?.() === 0 ? [] : ['sudo'];
-  spawnSync(sudo[0] ?? 'apt-get', [...sudo.slice(1), ...(sudo.length ? ['apt-get'] : []), 'install', '-y', 'gmsh', 'python3-gmsh'], { stdio: 'inherit' });
+  spawnSync(sudo[0] ?? 'apt-get', [...sudo.slice(1), ...(sudo.length ? ['apt-get'] : []), 'install', '-y', 'gmsh', 'python3-gmsh'], {
+    stdio: 'inherit',
+  });
   const again = spawnSync('gmsh', ['-version'], { encoding: 'utf8' });
   if (again.error || again.status !== 0) throw new Error('gmsh is not installed and could not be installed');
   return (again.stderr || again.stdout).trim();
@@ -88,7 +90,14 @@ export function runCrossquad(mesher, text, size, repeat = runs) {
   }
   const q = result.quads;
   const m = measureMesh(q.positions, q.quads);
-  return { ...m, wallMs: median(times), blocks: result.report.layout.blocks, singularities: result.report.singularities.valence3 + result.report.singularities.valence5, irregularMinimum: result.report.quad.irregularMinimum, result };
+  return {
+    ...m,
+    wallMs: median(times),
+    blocks: result.report.layout.blocks,
+    singularities: result.report.singularities.valence3 + result.report.singularities.valence5,
+    irregularMinimum: result.report.quad.irregularMinimum,
+    result,
+  };
 }
 
 /**
@@ -108,7 +117,14 @@ export function runGmsh(geometry, raw, size, config, dir, repeat = runs) {
     const t = performance.now();
     const r = spawnSync('gmsh', ['-2', geoFile, '-format', 'msh41', '-o', mshFile], { encoding: 'utf8', timeout: 600000 });
     times.push(performance.now() - t);
-    if (r.status !== 0) return { error: `gmsh exit ${r.status ?? r.signal}: ${(r.stdout + r.stderr).split('\n').filter((l) => /Error/.test(l)).slice(0, 2).join(' | ')}` };
+    if (r.status !== 0)
+      return {
+        error: `gmsh exit ${r.status ?? r.signal}: ${(r.stdout + r.stderr)
+          .split('\n')
+          .filter((l) => /Error/.test(l))
+          .slice(0, 2)
+          .join(' | ')}`,
+      };
   }
   const msh = readMsh(readFileSync(mshFile, 'utf8'));
   const m = measureMesh(msh.positions, mshElements(msh, MSH_TYPES.QUAD4), mshElements(msh, MSH_TYPES.TRIANGLE3));
@@ -148,7 +164,9 @@ async function main() {
   const gmshVersion = ensureGmsh();
   const mesher = await createMesher();
   const dir = mkdtempSync(join(tmpdir(), 'crossquad-compare-'));
-  const files = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
+  const files = readdirSync(join(repo, 'examples'))
+    .filter((f) => f.endsWith('.json'))
+    .sort();
   const cases = files.map((file) => ({ file, size: undefined, label: file.replace(/\.json$/, '') }));
   cases.push(PAPER_CASE);
   const rows = [];
@@ -163,15 +181,22 @@ async function main() {
     const cq = runCrossquad(mesher, text, size);
     delete cq.result;
     tools.crossquad = cq;
-    for (const config of GMSH_CONFIGS) tools[`gmsh ${config.name}`] = runGmsh({ ...geometry, name: c.label.replace(/\W+/g, '_') }, raw, size, config, dir);
+    for (const config of GMSH_CONFIGS)
+      tools[`gmsh ${config.name}`] = runGmsh({ ...geometry, name: c.label.replace(/\W+/g, '_') }, raw, size, config, dir);
     for (const m of Object.values(tools)) delete m.perQuad;
     rows.push({ label: c.label, file: c.file, size, tools });
-    const s = (/** @type {any} */ m) => (m.error ? `failed (${m.error.slice(0, 60)})` : `${m.quads} q ${m.triangles} t, irr ${m.irregularInterior}, SJ ${f3(m.scaledJacobian.min)}/${f3(m.scaledJacobian.mean)}/${f3(m.scaledJacobian.p5)}, ${m.wallMs.toFixed(0)} ms`);
+    const s = (/** @type {any} */ m) =>
+      m.error
+        ? `failed (${m.error.slice(0, 60)})`
+        : `${m.quads} q ${m.triangles} t, irr ${m.irregularInterior}, SJ ${f3(m.scaledJacobian.min)}/${f3(m.scaledJacobian.mean)}/${f3(m.scaledJacobian.p5)}, ${m.wallMs.toFixed(0)} ms`;
     console.log(`${c.label} (h ${size.toPrecision(4)})`);
     for (const [t, m] of Object.entries(tools)) console.log(`  ${t.padEnd(18)} ${s(m)}`);
   }
   mkdirSync(join(repo, 'bench/results'), { recursive: true });
-  writeFileSync(join(repo, 'bench/results/compare.json'), JSON.stringify({ gmsh: gmshVersion, runs, date: new Date().toISOString(), rows }, null, 1) + '\n');
+  writeFileSync(
+    join(repo, 'bench/results/compare.json'),
+    JSON.stringify({ gmsh: gmshVersion, runs, date: new Date().toISOString(), rows }, null, 1) + '\n',
+  );
   writeFileSync(join(repo, 'bench/results/compare.md'), markdown(rows, gmshVersion));
   console.log('wrote bench/results/compare.json and bench/results/compare.md');
 }

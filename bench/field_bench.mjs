@@ -75,7 +75,9 @@ async function makeMesh(example, refine, dir) {
 
 /** The crossquad-mesh 1 text (src/io/mesh_input_file.hpp) as a CoreMeshInput. */
 function readCoreMesh(file) {
-  const tok = readFileSync(file, 'utf8').split(/\s+/).filter((s) => s.length > 0);
+  const tok = readFileSync(file, 'utf8')
+    .split(/\s+/)
+    .filter((s) => s.length > 0);
   let k = 0;
   if (tok[k++] !== 'crossquad-mesh' || tok[k++] !== '1') throw new Error(`${file}: not a crossquad-mesh 1 file`);
   const domainCount = Number(tok[k++]);
@@ -178,7 +180,9 @@ async function main() {
       // not even triangulated (the aerofoil at /11 would be 6 million triangles).
       const previous = rows.filter((r) => r.example === example).at(-1);
       if (previous && previous.triangles * (refine / previous.refine) ** 2 > 2 * o.maxTriangles) {
-        console.error(`${example} /${refine}: about ${Math.round(previous.triangles * (refine / previous.refine) ** 2)} triangles, above --max-triangles ${o.maxTriangles}: skipped`);
+        console.error(
+          `${example} /${refine}: about ${Math.round(previous.triangles * (refine / previous.refine) ** 2)} triangles, above --max-triangles ${o.maxTriangles}: skipped`,
+        );
         break;
       }
       const file = await makeMesh(example, refine, o.meshDir);
@@ -220,14 +224,20 @@ async function main() {
         console.error(
           `${example} /${refine} ${method}: n=${native.vertices} native ${f3(native.secondsField)} s` +
             ` (${native.linearSolves} solves, converged ${native.converged})` +
-            (wasm?.error ? `, wasm failed: ${wasm.error}` : wasm ? `, wasm ${f3(wasm.secondsField)} s (${wasm.linearSolves} solves, converged ${wasm.converged})` : ''),
+            (wasm?.error
+              ? `, wasm failed: ${wasm.error}`
+              : wasm
+                ? `, wasm ${f3(wasm.secondsField)} s (${wasm.linearSolves} solves, converged ${wasm.converged})`
+                : ''),
         );
       }
     }
 
   const exponents = {};
   const lines = [];
-  lines.push('| example | method | vertices | triangles | native linear s | native normalisation s | solves | iterations | converged | wasm linear s | wasm normalisation s | wasm/native linear | wasm/native field | field / linear (native) | field / linear (wasm) |');
+  lines.push(
+    '| example | method | vertices | triangles | native linear s | native normalisation s | solves | iterations | converged | wasm linear s | wasm normalisation s | wasm/native linear | wasm/native field | field / linear (native) | field / linear (wasm) |',
+  );
   lines.push('|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|');
   for (const r of rows) {
     const n = r.native;
@@ -254,7 +264,9 @@ async function main() {
         nativeLinear: growthExponent(rs.map((r) => [r.vertices, r.native.secondsLinear])),
         nativeField: growthExponent(rs.map((r) => [r.vertices, r.native.secondsLinear + r.native.secondsNormalisation])),
         wasmField: o.wasm
-          ? growthExponent(rs.filter((r) => r.wasm && !r.wasm.error).map((r) => [r.vertices, r.wasm.secondsLinear + r.wasm.secondsNormalisation]))
+          ? growthExponent(
+              rs.filter((r) => r.wasm && !r.wasm.error).map((r) => [r.vertices, r.wasm.secondsLinear + r.wasm.secondsNormalisation]),
+            )
           : null,
         largestTriangles: Math.max(...rs.map((r) => r.triangles)),
       };

@@ -65,7 +65,8 @@ function processMs(command, commandArgs) {
   const t = performance.now();
   const r = spawnSync(command, commandArgs, { encoding: 'utf8', timeout: 600_000 });
   const ms = performance.now() - t;
-  if (r.error || r.status !== 0) throw new Error(`${command} ${commandArgs.join(' ')}: ${r.error?.message ?? `exit ${r.status}`} ${r.stderr?.slice(0, 200) ?? ''}`);
+  if (r.error || r.status !== 0)
+    throw new Error(`${command} ${commandArgs.join(' ')}: ${r.error?.message ?? `exit ${r.status}`} ${r.stderr?.slice(0, 200) ?? ''}`);
   return ms;
 }
 
@@ -100,7 +101,10 @@ async function main() {
     const out = join(dir, name.replace(/\.json$/, '.msh'));
     const cold = [];
     for (let k = 0; k < runs; ++k) cold.push(processMs(process.execPath, [join(repo, 'bin', 'crossquad.mjs'), 'mesh', file, '--out', out]));
-    const c = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--child', file, '--warm', String(warm)], { encoding: 'utf8', timeout: 600_000 });
+    const c = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--child', file, '--warm', String(warm)], {
+      encoding: 'utf8',
+      timeout: 600_000,
+    });
     if (c.status !== 0) throw new Error(`child for ${name}: ${c.stderr}`);
     const inProcess = JSON.parse(c.stdout);
     const row = {
@@ -116,7 +120,13 @@ async function main() {
     };
     for (const [binary, version] of available) {
       const geo = join(dir, `${raw.name ?? name}.geo`);
-      const options = { 'Mesh.CrossFieldClosestPoint': 0, 'Mesh.Algorithm': 8, 'Mesh.RecombineAll': 1, 'Mesh.RecombinationAlgorithm': 1, 'Mesh.SubdivisionAlgorithm': 1 };
+      const options = {
+        'Mesh.CrossFieldClosestPoint': 0,
+        'Mesh.Algorithm': 8,
+        'Mesh.RecombineAll': 1,
+        'Mesh.RecombinationAlgorithm': 1,
+        'Mesh.SubdivisionAlgorithm': 1,
+      };
       writeFileSync(geo, geometryToGeo(geometry, raw, { size: 2 * size, options }));
       const times = [];
       try {
@@ -129,7 +139,10 @@ async function main() {
     }
     rows.push(row);
     const g = Object.entries(row.gmsh)
-      .map(([v, ms]) => `${v.split(/\s/)[0]} ${ms.toFixed(0)} ms (x${(ms / row.coldProcessMs).toFixed(2)} cold, x${(ms / row.warmMs).toFixed(1)} warm)`)
+      .map(
+        ([v, ms]) =>
+          `${v.split(/\s/)[0]} ${ms.toFixed(0)} ms (x${(ms / row.coldProcessMs).toFixed(2)} cold, x${(ms / row.warmMs).toFixed(1)} warm)`,
+      )
       .join('; ');
     console.log(
       `${name.padEnd(40)} ${String(row.quads).padStart(6)} quads  cold process ${row.coldProcessMs.toFixed(0)} ms, ` +
@@ -137,7 +150,14 @@ async function main() {
         `warm ${row.warmMs.toFixed(0)} ms (first / warm x${(row.firstCallMs / row.warmMs).toFixed(2)}); gmsh ${g || 'not installed'}`,
     );
   }
-  writeFileSync(jsonOut, JSON.stringify({ measured: new Date().toISOString(), node: process.version, runs, warm, gmsh: available.map(([, v]) => v), rows }, null, 1) + '\n');
+  writeFileSync(
+    jsonOut,
+    JSON.stringify(
+      { measured: new Date().toISOString(), node: process.version, runs, warm, gmsh: available.map(([, v]) => v), rows },
+      null,
+      1,
+    ) + '\n',
+  );
   console.log(`wrote ${jsonOut}`);
 }
 

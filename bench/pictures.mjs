@@ -23,8 +23,16 @@ const docs = join(repo, 'docs');
 mkdirSync(docs, { recursive: true });
 
 const PAPER_CASES = [
-  'unit_square', 'disk', 'l_shape', 'rect_two_quarter_circles_sym', 'rect_two_quarter_circles_asym_13',
-  'rect_two_quarter_circles_asym_16', 'plate_with_hole', 'aerofoil_3element', 'two_domains_shared_curve', 'symmetric_holes',
+  'unit_square',
+  'disk',
+  'l_shape',
+  'rect_two_quarter_circles_sym',
+  'rect_two_quarter_circles_asym_13',
+  'rect_two_quarter_circles_asym_16',
+  'plate_with_hole',
+  'aerofoil_3element',
+  'two_domains_shared_curve',
+  'symmetric_holes',
 ];
 const COMPARISON = { name: 'rect_two_quarter_circles_sym', size: 0.0265 };
 
@@ -34,24 +42,38 @@ const COMPARISON = { name: 'rect_two_quarter_circles_sym', size: 0.0265 };
  * @param {string} title
  */
 export function histogramSvg(series, title, lo = 0.6, bins = 20) {
-  const W = 800, H = 420, left = 60, right = 20, top = 40, bottom = 50;
+  const W = 800,
+    H = 420,
+    left = 60,
+    right = 20,
+    top = 40,
+    bottom = 50;
   const counts = series.map((s) => {
     const c = new Array(bins).fill(0);
     for (const v of s.values) c[Math.max(0, Math.min(bins - 1, Math.floor(((v - lo) / (1 - lo)) * bins)))]++;
     return c.map((n) => n / s.values.length);
   });
   const ymax = Math.max(...counts.flat()) * 1.1;
-  const plotW = W - left - right, plotH = H - top - bottom;
+  const plotW = W - left - right,
+    plotH = H - top - bottom;
   const bw = plotW / bins;
-  const out = [`<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" font-family="sans-serif" font-size="12">`, `<rect width="${W}" height="${H}" fill="#fff"/>`];
+  const out = [
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" font-family="sans-serif" font-size="12">`,
+    `<rect width="${W}" height="${H}" fill="#fff"/>`,
+  ];
   out.push(`<text x="${W / 2}" y="22" text-anchor="middle" font-size="15">${title}</text>`);
   for (let b = 0; b < bins; ++b)
     counts.forEach((c, s) => {
       const h = (c[b] / ymax) * plotH;
       const x = left + b * bw + (s * bw * 0.9) / series.length + bw * 0.05;
-      out.push(`<rect x="${x.toFixed(1)}" y="${(top + plotH - h).toFixed(1)}" width="${((bw * 0.9) / series.length).toFixed(1)}" height="${h.toFixed(1)}" fill="${series[s].colour}"/>`);
+      out.push(
+        `<rect x="${x.toFixed(1)}" y="${(top + plotH - h).toFixed(1)}" width="${((bw * 0.9) / series.length).toFixed(1)}" height="${h.toFixed(1)}" fill="${series[s].colour}"/>`,
+      );
     });
-  out.push(`<line x1="${left}" y1="${top + plotH}" x2="${left + plotW}" y2="${top + plotH}" stroke="#000"/>`, `<line x1="${left}" y1="${top}" x2="${left}" y2="${top + plotH}" stroke="#000"/>`);
+  out.push(
+    `<line x1="${left}" y1="${top + plotH}" x2="${left + plotW}" y2="${top + plotH}" stroke="#000"/>`,
+    `<line x1="${left}" y1="${top}" x2="${left}" y2="${top + plotH}" stroke="#000"/>`,
+  );
   for (let t = 0; t <= 4; ++t) {
     const v = lo + ((1 - lo) * t) / 4;
     out.push(`<text x="${left + (plotW * t) / 4}" y="${top + plotH + 18}" text-anchor="middle">${v.toFixed(2)}</text>`);
@@ -62,7 +84,10 @@ export function histogramSvg(series, title, lo = 0.6, bins = 20) {
   }
   out.push(`<text x="${left + plotW / 2}" y="${H - 12}" text-anchor="middle">scaled Jacobian (values below ${lo} in the first bin)</text>`);
   series.forEach((s, k) => {
-    out.push(`<rect x="${left + 20}" y="${top + 10 + 20 * k}" width="14" height="14" fill="${s.colour}"/>`, `<text x="${left + 40}" y="${top + 22 + 20 * k}">${s.label}</text>`);
+    out.push(
+      `<rect x="${left + 20}" y="${top + 10 + 20 * k}" width="14" height="14" fill="${s.colour}"/>`,
+      `<text x="${left + 40}" y="${top + 22 + 20 * k}">${s.label}</text>`,
+    );
   });
   out.push('</svg>');
   return out.join('\n') + '\n';
@@ -99,20 +124,33 @@ const gQuads = new Uint32Array(gq.length);
 for (let k = 0; k < gq.length / 4; ++k) {
   const v = [gq[4 * k], gq[4 * k + 1], gq[4 * k + 2], gq[4 * k + 3]];
   let a = 0;
-  for (let j = 0; j < 4; ++j) a += msh.positions[2 * v[j]] * msh.positions[2 * v[(j + 1) % 4] + 1] - msh.positions[2 * v[(j + 1) % 4]] * msh.positions[2 * v[j] + 1];
+  for (let j = 0; j < 4; ++j)
+    a += msh.positions[2 * v[j]] * msh.positions[2 * v[(j + 1) % 4] + 1] - msh.positions[2 * v[(j + 1) % 4]] * msh.positions[2 * v[j] + 1];
   gQuads.set(a < 0 ? [v[0], v[3], v[2], v[1]] : v, 4 * k);
 }
 const gm = measureMesh(msh.positions, gQuads);
 const lines = mshElements(msh, MSH_TYPES.LINE2);
-writeFileSync(join(docs, `comparison_gmsh.svg`), quadMeshSvg({ positions: msh.positions, quads: gQuads, scaledJacobian: Float64Array.from(gm.perQuad.scaledJacobian), curveEdges: lines }));
+writeFileSync(
+  join(docs, `comparison_gmsh.svg`),
+  quadMeshSvg({ positions: msh.positions, quads: gQuads, scaledJacobian: Float64Array.from(gm.perQuad.scaledJacobian), curveEdges: lines }),
+);
 const om = measureMesh(ours.quads.positions, ours.quads.quads);
-const f = (/** @type {any} */ m) => `SJ min ${m.scaledJacobian.min.toFixed(3)}, mean ${m.scaledJacobian.mean.toFixed(3)}, p5 ${m.scaledJacobian.p5.toFixed(3)}`;
+const f = (/** @type {any} */ m) =>
+  `SJ min ${m.scaledJacobian.min.toFixed(3)}, mean ${m.scaledJacobian.mean.toFixed(3)}, p5 ${m.scaledJacobian.p5.toFixed(3)}`;
 writeFileSync(
   join(docs, 'comparison_histogram.svg'),
   histogramSvg(
     [
-      { label: `crossquad: ${om.quads} quads, ${om.irregularInterior} irregular, ${f(om)}`, colour: '#2b7bba', values: om.perQuad.scaledJacobian },
-      { label: `Gmsh blossom: ${gm.quads} quads, ${gm.irregularInterior} irregular, ${f(gm)}`, colour: '#e0803a', values: gm.perQuad.scaledJacobian },
+      {
+        label: `crossquad: ${om.quads} quads, ${om.irregularInterior} irregular, ${f(om)}`,
+        colour: '#2b7bba',
+        values: om.perQuad.scaledJacobian,
+      },
+      {
+        label: `Gmsh blossom: ${gm.quads} quads, ${gm.irregularInterior} irregular, ${f(gm)}`,
+        colour: '#e0803a',
+        values: gm.perQuad.scaledJacobian,
+      },
     ],
     'Scaled Jacobian, rectangle with two quarter circles (paper section 4.1)',
   ),

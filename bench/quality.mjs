@@ -17,7 +17,8 @@ export function stats(values) {
   if (values.length === 0) return { min: NaN, mean: NaN, p5: NaN };
   const s = Float64Array.from(values).sort();
   const r = 0.05 * (s.length - 1);
-  const lo = Math.floor(r), hi = Math.min(s.length - 1, lo + 1);
+  const lo = Math.floor(r),
+    hi = Math.min(s.length - 1, lo + 1);
   let sum = 0;
   for (const v of s) sum += v;
   return { min: s[0], mean: sum / s.length, p5: s[lo] + (r - lo) * (s[hi] - s[lo]) };
@@ -28,13 +29,19 @@ export function stats(values) {
  * @param {number[]} v four vertex indices
  */
 function cornerFigures(p, v) {
-  let sj = Infinity, angle = Infinity;
+  let sj = Infinity,
+    angle = Infinity;
   for (let k = 0; k < 4; ++k) {
-    const a = v[k], n = v[(k + 1) % 4], pr = v[(k + 3) % 4];
-    const e1x = p[2 * n] - p[2 * a], e1y = p[2 * n + 1] - p[2 * a + 1];
-    const e2x = p[2 * pr] - p[2 * a], e2y = p[2 * pr + 1] - p[2 * a + 1];
+    const a = v[k],
+      n = v[(k + 1) % 4],
+      pr = v[(k + 3) % 4];
+    const e1x = p[2 * n] - p[2 * a],
+      e1y = p[2 * n + 1] - p[2 * a + 1];
+    const e2x = p[2 * pr] - p[2 * a],
+      e2y = p[2 * pr + 1] - p[2 * a + 1];
     const l = Math.hypot(e1x, e1y) * Math.hypot(e2x, e2y);
-    const cross = e1x * e2y - e1y * e2x, dot = e1x * e2x + e1y * e2y;
+    const cross = e1x * e2y - e1y * e2x,
+      dot = e1x * e2x + e1y * e2y;
     sj = Math.min(sj, l > 0 ? cross / l : 0);
     angle = Math.min(angle, (Math.atan2(Math.abs(cross), dot) * 180) / Math.PI);
   }
@@ -47,7 +54,8 @@ function cornerFigures(p, v) {
  * @param {ArrayLike<number>} [triangles] 3 indices per triangle
  */
 export function measureMesh(positions, quads, triangles = []) {
-  const sj = [], angle = [];
+  const sj = [],
+    angle = [];
   let inverted = 0;
   /** @type {Map<number, number>} */
   const edgeUses = new Map();
@@ -64,7 +72,8 @@ export function measureMesh(positions, quads, triangles = []) {
     let v = [quads[4 * q], quads[4 * q + 1], quads[4 * q + 2], quads[4 * q + 3]];
     let area = 0;
     for (let k = 0; k < 4; ++k) {
-      const a = v[k], b = v[(k + 1) % 4];
+      const a = v[k],
+        b = v[(k + 1) % 4];
       area += positions[2 * a] * positions[2 * b + 1] - positions[2 * b] * positions[2 * a + 1];
     }
     if (area < 0) v = [v[0], v[3], v[2], v[1]];
@@ -79,13 +88,15 @@ export function measureMesh(positions, quads, triangles = []) {
   const boundary = new Uint8Array(nv);
   const used = new Uint8Array(nv);
   for (const [key, uses] of edgeUses) {
-    const a = Math.floor(key / nv), b = key % nv;
+    const a = Math.floor(key / nv),
+      b = key % nv;
     ++valence[a];
     ++valence[b];
     used[a] = used[b] = 1;
     if (uses === 1) boundary[a] = boundary[b] = 1;
   }
-  let irregularInterior = 0, vertices = 0;
+  let irregularInterior = 0,
+    vertices = 0;
   for (let v = 0; v < nv; ++v) {
     if (!used[v]) continue;
     ++vertices;

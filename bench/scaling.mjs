@@ -30,9 +30,13 @@ const outFile = symmetry ? 'bench/results/scaling.json' : 'bench/results/scaling
 
 /** @param {number[][]} pts [x, y] */
 export function fitExponent(pts) {
-  const xs = pts.map((p) => Math.log(p[0])), ys = pts.map((p) => Math.log(p[1]));
-  const n = xs.length, mx = xs.reduce((a, b) => a + b, 0) / n, my = ys.reduce((a, b) => a + b, 0) / n;
-  let sxy = 0, sxx = 0;
+  const xs = pts.map((p) => Math.log(p[0])),
+    ys = pts.map((p) => Math.log(p[1]));
+  const n = xs.length,
+    mx = xs.reduce((a, b) => a + b, 0) / n,
+    my = ys.reduce((a, b) => a + b, 0) / n;
+  let sxy = 0,
+    sxx = 0;
   for (let k = 0; k < n; ++k) {
     sxy += (xs[k] - mx) * (ys[k] - my);
     sxx += (xs[k] - mx) ** 2;
@@ -48,10 +52,12 @@ const mesher = await createMesher();
 const probe = mesher.mesh(text, { symmetry });
 let area = 0;
 {
-  const p = probe.quads.positions, v = probe.quads.quads;
+  const p = probe.quads.positions,
+    v = probe.quads.quads;
   for (let k = 0; k < v.length / 4; ++k)
     for (let j = 0; j < 4; ++j) {
-      const a = v[4 * k + j], b = v[4 * k + ((j + 1) % 4)];
+      const a = v[4 * k + j],
+        b = v[4 * k + ((j + 1) % 4)];
       area += 0.5 * (p[2 * a] * p[2 * b + 1] - p[2 * b] * p[2 * a + 1]);
     }
 }
@@ -65,7 +71,9 @@ try {
   run.findSingularities();
   run.partition();
   const setupMs = performance.now() - t0;
-  console.log(`${example}: background ${run.triangulation?.triangles.length / 3} triangles, ${run.layout?.blocks.length} blocks; triangulation + field + layout once: ${setupMs.toFixed(0)} ms`);
+  console.log(
+    `${example}: background ${run.triangulation?.triangles.length / 3} triangles, ${run.layout?.blocks.length} blocks; triangulation + field + layout once: ${setupMs.toFixed(0)} ms`,
+  );
   for (let target = 1e3; target <= maxQuads * 1.01; target *= Math.sqrt(10)) {
     const size = Math.sqrt(area / target);
     // @ts-ignore: the size of the quad stage only; everything before is kept
@@ -80,7 +88,14 @@ try {
       quads = q.quads.length / 4;
     }
     const ms = Math.min(...times);
-    quadStage.push({ size, quads, ms, blocks: run.layout?.blocks.length, sjMin: run.quads?.quality.scaledJacobian.min, sjMean: run.quads?.quality.scaledJacobian.mean });
+    quadStage.push({
+      size,
+      quads,
+      ms,
+      blocks: run.layout?.blocks.length,
+      sjMin: run.quads?.quality.scaledJacobian.min,
+      sjMean: run.quads?.quality.scaledJacobian.mean,
+    });
     console.log(`  size ${size.toPrecision(4)}: ${quads} quads in ${ms.toFixed(1)} ms (${((1e3 * ms) / quads).toFixed(2)} us/quad)`);
   }
 } finally {
@@ -97,7 +112,13 @@ if (full) {
     try {
       const r = mesher.mesh(text, { backgroundSize, size: Math.max(backgroundSize, geometry.diagonal / 50), symmetry });
       const ms = performance.now() - t;
-      pipeline.push({ backgroundSize, triangles: r.triangulation.triangles.length / 3, quads: r.report.quad.quads, ms, timingsMs: r.report.timingsMs });
+      pipeline.push({
+        backgroundSize,
+        triangles: r.triangulation.triangles.length / 3,
+        quads: r.report.quad.quads,
+        ms,
+        timingsMs: r.report.timingsMs,
+      });
       console.log(`  whole pipeline, background ${r.triangulation.triangles.length / 3} triangles: ${ms.toFixed(0)} ms`);
     } catch (e) {
       pipeline.push({ backgroundSize, error: /** @type {Error} */ (e).message });
@@ -105,8 +126,15 @@ if (full) {
     }
   }
 }
-const pipelineExponent = pipeline.filter((r) => !('error' in r)).length >= 2 ? fitExponent(pipeline.filter((r) => !('error' in r)).map((r) => [r.triangles, r.ms])) : undefined;
+const pipelineExponent =
+  pipeline.filter((r) => !('error' in r)).length >= 2
+    ? fitExponent(pipeline.filter((r) => !('error' in r)).map((r) => [r.triangles, r.ms]))
+    : undefined;
 if (pipelineExponent !== undefined) console.log(`whole pipeline: time ~ triangles^${pipelineExponent.toFixed(2)}`);
 mkdirSync(join(repo, 'bench/results'), { recursive: true });
-writeFileSync(join(repo, outFile), JSON.stringify({ example, symmetry, date: new Date().toISOString(), quadStage, quadExponent, pipeline, pipelineExponent }, null, 1) + '\n');
+writeFileSync(
+  join(repo, outFile),
+  JSON.stringify({ example, symmetry, date: new Date().toISOString(), quadStage, quadExponent, pipeline, pipelineExponent }, null, 1) +
+    '\n',
+);
 console.log(`wrote ${outFile}`);

@@ -61,7 +61,6 @@ export interface CoreFailure {
 
 export type CoreResult<T> = ({ ok: true } & T) | CoreFailure;
 
-
 export interface FieldSolveOptions {
   /** 'newton' (default, fast), 'paper-lagrange' (eq. 7), 'paper-tangent' (same step, tangent form). */
   method?: 'newton' | 'paper-lagrange' | 'paper-tangent';
@@ -143,7 +142,6 @@ export interface CoreSingularities {
   valence5: number;
 }
 
-
 export type LayoutNodeKind = 'boundary-corner' | 'singularity' | 'crossing' | 'boundary-end' | 'interface-crossing';
 
 /** What a layout defect is (LayoutDefectKind in src/layout/block_layout.hpp), by the step that found it. */
@@ -220,7 +218,6 @@ export interface CoreLayout {
   secondsSeparatrices: number;
   secondsLayout: number;
 }
-
 
 export interface QualityStats {
   min: number;
@@ -305,7 +302,10 @@ export interface CoreSession {
   findSingularities(): CoreResult<CoreSingularities>;
   buildLayout(options: { mode?: 'joint' | 'separate' }): CoreResult<CoreLayout>;
   layoutSvg(): CoreResult<{ svg: string }>;
-  meshBlocks(options: QuadMeshCoreOptions, snapToCurves?: (curves: Int32Array, points: Float64Array) => Float64Array): CoreResult<CoreQuadMesh>;
+  meshBlocks(
+    options: QuadMeshCoreOptions,
+    snapToCurves?: (curves: Int32Array, points: Float64Array) => Float64Array,
+  ): CoreResult<CoreQuadMesh>;
   delete(): void;
 }
 
@@ -318,10 +318,7 @@ export interface CrossquadModule {
 export interface CrossquadModuleOptions {
   wasmBinary?: ArrayBuffer | Uint8Array;
   locateFile?: (path: string, prefix: string) => string;
-  instantiateWasm?: (
-    imports: WebAssembly.Imports,
-    done: (instance: WebAssembly.Instance) => void,
-  ) => object;
+  instantiateWasm?: (imports: WebAssembly.Imports, done: (instance: WebAssembly.Instance) => void) => object;
 }
 
 declare function createCrossquadModule(options?: CrossquadModuleOptions): Promise<CrossquadModule>;

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "layout/layout_svg.hpp"
 #include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
-#include "layout/layout_svg.hpp"
 #include "pipeline.hpp"
 
 using emscripten::val;
@@ -143,7 +143,6 @@ val analyzeTriangulation(val input) {
   });
 }
 
-
 template <typename T>
 T optionOr(const val& options, const char* name, T fallback) {
   if (options.isUndefined() || options.isNull()) return fallback;
@@ -155,7 +154,8 @@ crossquad::Normalisation normalisationFrom(const std::string& name) {
   if (name == "newton") return crossquad::Normalisation::Newton;
   if (name == "paper-lagrange") return crossquad::Normalisation::PaperLagrange;
   if (name == "paper-tangent") return crossquad::Normalisation::PaperTangent;
-  throw std::invalid_argument("field: unknown normalisation \"" + name + "\" (newton, paper-lagrange or paper-tangent)");
+  throw std::invalid_argument("field: unknown normalisation \"" + name +
+                              "\" (newton, paper-lagrange or paper-tangent)");
 }
 
 val matrixRows(const Eigen::MatrixX2d& m) {
@@ -167,11 +167,11 @@ val matrixRows(const Eigen::MatrixX2d& m) {
   return typedArray("Float64Array", flat);
 }
 
-
 /// Polylines as one flat point array plus offsets: polyline i is points
 /// offsets[i] .. offsets[i+1]-1 (in points, not numbers).
 template <typename Range, typename GetPolyline>
-void setPolylines(val& out, const char* pointsName, const char* offsetsName, const Range& items, GetPolyline polylineOf) {
+void setPolylines(val& out, const char* pointsName, const char* offsetsName, const Range& items,
+                  GetPolyline polylineOf) {
   std::vector<double> points;
   std::vector<std::uint32_t> offsets{0};
   for (const auto& item : items) {
@@ -253,7 +253,8 @@ val layoutObject(const crossquad::BlockLayout& layout, const crossquad::BlockLay
     separatrices.call<void>("push", e);
   }
   out.set("separatrices", separatrices);
-  setPolylines(out, "separatrixPoints", "separatrixPointOffsets", layout.separatrices, [](const auto& sx) { return sx.polyline; });
+  setPolylines(out, "separatrixPoints", "separatrixPointOffsets", layout.separatrices,
+               [](const auto& sx) { return sx.polyline; });
   val defects = val::array();
   for (const auto& d : layout.defects) {
     val e = val::object();
@@ -272,7 +273,6 @@ val layoutObject(const crossquad::BlockLayout& layout, const crossquad::BlockLay
   out.set("secondsLayout", details.secondsLayout);
   return out;
 }
-
 
 val statsObject(const crossquad::QualityStats& s) {
   val out = val::object();
@@ -306,13 +306,16 @@ val quadMeshObject(const crossquad::QuadMesh& q) {
   out.set("quads", typedArray("Uint32Array", quads));
   out.set("quadBlock", typedArray("Int32Array", std::vector<std::int32_t>(q.quadBlock.begin(), q.quadBlock.end())));
   out.set("quadDomain", typedArray("Int32Array", std::vector<std::int32_t>(q.quadDomain.begin(), q.quadDomain.end())));
-  out.set("vertexCurve", typedArray("Int32Array", std::vector<std::int32_t>(q.vertexCurve.begin(), q.vertexCurve.end())));
+  out.set("vertexCurve",
+          typedArray("Int32Array", std::vector<std::int32_t>(q.vertexCurve.begin(), q.vertexCurve.end())));
   out.set("curveEdges", typedArray("Uint32Array", curveEdges));
   out.set("curveEdgeCurve", typedArray("Int32Array", curveEdgeCurve));
   out.set("scaledJacobian", typedArray("Float64Array", q.quality.quadScaledJacobian));
   out.set("minAngleDeg", typedArray("Float64Array", q.quality.quadMinAngleDeg));
-  out.set("valence", typedArray("Int32Array", std::vector<std::int32_t>(q.quality.valence.begin(), q.quality.valence.end())));
-  out.set("edgeSegments", typedArray("Int32Array", std::vector<std::int32_t>(q.edgeSegments.begin(), q.edgeSegments.end())));
+  out.set("valence",
+          typedArray("Int32Array", std::vector<std::int32_t>(q.quality.valence.begin(), q.quality.valence.end())));
+  out.set("edgeSegments",
+          typedArray("Int32Array", std::vector<std::int32_t>(q.edgeSegments.begin(), q.edgeSegments.end())));
   const auto& Q = q.quality;
   val quality = val::object();
   quality.set("quads", Q.quads);
@@ -435,7 +438,8 @@ class CoreSession {
       out.set("fineIterations", r.fineIterations);
       out.set("coarseIterations", r.coarseIterations);
       out.set("coarseLinearSolves", r.coarseLinearSolves);
-      out.set("levelUnknowns", typedArray("Int32Array", std::vector<std::int32_t>(r.levelUnknowns.begin(), r.levelUnknowns.end())));
+      out.set("levelUnknowns",
+              typedArray("Int32Array", std::vector<std::int32_t>(r.levelUnknowns.begin(), r.levelUnknowns.end())));
       return out;
     });
   }
@@ -493,9 +497,12 @@ class CoreSession {
     return guarded([&] {
       crossquad::LayoutOptions o;
       const std::string mode = optionOr<std::string>(options, "mode", "joint");
-      if (mode == "joint") o.mode = crossquad::LayoutMode::Joint;
-      else if (mode == "separate") o.mode = crossquad::LayoutMode::Separate;
-      else throw std::invalid_argument("layout: mode must be \"joint\" or \"separate\", got \"" + mode + "\"");
+      if (mode == "joint")
+        o.mode = crossquad::LayoutMode::Joint;
+      else if (mode == "separate")
+        o.mode = crossquad::LayoutMode::Separate;
+      else
+        throw std::invalid_argument("layout: mode must be \"joint\" or \"separate\", got \"" + mode + "\"");
       session().buildLayout(o);
       return layoutObject(session().layout(), session().layoutDetails());
     });
@@ -527,7 +534,8 @@ class CoreSession {
           const std::vector<std::int32_t> curves(curveOfPoint.begin(), curveOfPoint.end());
           const val moved = snapToCurves(typedArray("Int32Array", curves), typedArray("Float64Array", flat));
           const std::vector<double> back = emscripten::convertJSArrayToNumberVector<double>(moved);
-          if (back.size() != flat.size()) throw std::runtime_error("quad mesh: snapToCurves returned the wrong number of coordinates");
+          if (back.size() != flat.size())
+            throw std::runtime_error("quad mesh: snapToCurves returned the wrong number of coordinates");
           for (std::size_t i = 0; i < points.size(); ++i) points[i] = {back[2 * i], back[2 * i + 1]};
         };
       }

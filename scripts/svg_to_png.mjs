@@ -10,11 +10,16 @@ if (files.length === 0) {
   process.exit(2);
 }
 const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => existsSync(p));
-const browser = await chromium.launch({ executablePath, headless: true, args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking'] });
+const browser = await chromium.launch({
+  executablePath,
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking'],
+});
 const page = await browser.newPage();
 for (const file of files) {
   const svg = readFileSync(file, 'utf8');
-  const w = Number(/width="(\d+)/.exec(svg)?.[1] ?? 1000), h = Number(/height="(\d+)/.exec(svg)?.[1] ?? 800);
+  const w = Number(/width="(\d+)/.exec(svg)?.[1] ?? 1000),
+    h = Number(/height="(\d+)/.exec(svg)?.[1] ?? 800);
   await page.setViewportSize({ width: Math.min(w, 2000), height: Math.min(h, 2000) });
   await page.setContent(`<html><body style="margin:0;background:#fff">${svg}</body></html>`);
   const out = file.replace(/\.svg$/, '.png');

@@ -46,8 +46,8 @@ const SingularityResult& Pipeline::findSingularities(const SingularityOptions& o
   if (fundamental_) {
     field();
     fundamentalSingularities_ = computeSingularities(*fundamental_, fundamentalField_->field, options);
-    singularities_ = unfoldSingularities(*fundamentalSingularities_, computeSingularities(mesh_, field().field, options),
-                                         unfolding_);
+    singularities_ = unfoldSingularities(*fundamentalSingularities_,
+                                         computeSingularities(mesh_, field().field, options), unfolding_);
   } else {
     singularities_ = computeSingularities(mesh_, field().field, options);
   }
@@ -79,7 +79,8 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
   int unrepaired = 0;
   for (const LayoutDefect& d : l.defects) {
     if (d.repaired) continue;
-    if (unrepaired++ < 5) refused << (unrepaired > 1 ? "; " : "") << d.what << " near (" << d.where.x() << ", " << d.where.y() << ")";
+    if (unrepaired++ < 5)
+      refused << (unrepaired > 1 ? "; " : "") << d.what << " near (" << d.where.x() << ", " << d.where.y() << ")";
   }
   if (unrepaired > 0 && summary_.narrowPassageEdges > 0)
     refused << "; the background triangulation does not resolve " << summary_.narrowPassageEdges
@@ -107,9 +108,10 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
     if (refined.minimumSegments.empty()) break;
     QuadMesh again = crossquad::meshBlocks(l, refined);
     std::vector<std::string> againProblems = checkQuadMeshCoversDomains(mesh_, again, cover);
-    again.warnings.insert(again.warnings.begin(),
-                          "quad mesh: the mesh missed area along curves (" + problems.front() +
-                              "); meshed again with twice the segments on the curve edges whose chords leave their curve");
+    again.warnings.insert(
+        again.warnings.begin(),
+        "quad mesh: the mesh missed area along curves (" + problems.front() +
+            "); meshed again with twice the segments on the curve edges whose chords leave their curve");
     mesh = std::move(again);
     problems = std::move(againProblems);
   }
@@ -148,7 +150,8 @@ QuadMesh Pipeline::meshFundamentalBlocks(const QuadMeshOptions& options) const {
       }
       if (subset.empty()) return;
       outer(curves, subset);
-      if (subset.size() != index.size()) throw std::runtime_error("quad mesh: snapToCurves changed the number of points");
+      if (subset.size() != index.size())
+        throw std::runtime_error("quad mesh: snapToCurves changed the number of points");
       for (std::size_t k = 0; k < index.size(); ++k) points[index[k]] = subset[k];
     };
   }
@@ -176,7 +179,8 @@ const CrossFieldResult& Pipeline::field() const {
 }
 
 const SingularityResult& Pipeline::singularities() const {
-  if (!singularities_) throw std::logic_error("pipeline: singularities have not been computed (call findSingularities first)");
+  if (!singularities_)
+    throw std::logic_error("pipeline: singularities have not been computed (call findSingularities first)");
   return *singularities_;
 }
 

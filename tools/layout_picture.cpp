@@ -51,9 +51,14 @@ std::string quadSvg(const crossquad::QuadMesh& q, Eigen::Vector2d lo, Eigen::Vec
     const auto& quad = q.quads[k];
     const double sj = crossquad::quadScaledJacobian(q.vertices, quad);
     bool inside = false;
-    for (int v : quad) inside |= (q.vertices[v].array() >= lo.array()).all() && (q.vertices[v].array() <= hi.array()).all();
+    for (int v : quad)
+      inside |= (q.vertices[v].array() >= lo.array()).all() && (q.vertices[v].array() <= hi.array()).all();
     if (!inside) continue;
-    out << "<polygon fill=\"" << (sj <= 0 ? "#e33" : sj < 0.3 ? "#f93" : "#cde") << "\" stroke=\"#333\" stroke-width=\"0.5\" points=\"";
+    out << "<polygon fill=\""
+        << (sj <= 0    ? "#e33"
+            : sj < 0.3 ? "#f93"
+                       : "#cde")
+        << "\" stroke=\"#333\" stroke-width=\"0.5\" points=\"";
     for (int v : quad)
       out << (q.vertices[v].x() - lo.x()) * scale << "," << (hi.y() - q.vertices[v].y()) * scale << " ";
     out << "\"/>\n";
@@ -94,9 +99,9 @@ int main(int argc, char** argv) {
     const auto& field = pipeline.solveField();
     const auto& singular = pipeline.findSingularities();
     const auto& layout = pipeline.buildLayout(layoutOptions);
-    std::cerr << "field: " << field.iterations << " iterations, converged " << field.converged
-              << "; singularities " << singular.singularities.size() << "; blocks " << layout.blocks.size()
-              << "; defects " << layout.defects.size() << "\n";
+    std::cerr << "field: " << field.iterations << " iterations, converged " << field.converged << "; singularities "
+              << singular.singularities.size() << "; blocks " << layout.blocks.size() << "; defects "
+              << layout.defects.size() << "\n";
     for (const auto& d : layout.defects)
       std::cerr << (d.repaired ? "  repaired: " : "  UNREPAIRED: ") << d.what << " at (" << d.where.x() << ", "
                 << d.where.y() << ")\n";
@@ -162,11 +167,12 @@ int main(int argc, char** argv) {
     }
     const auto started = std::chrono::steady_clock::now();
     const crossquad::QuadMesh q = crossquad::meshBlocks(layout, qo);
-    std::cerr << "quad stage " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count()
-              << " ms (corner-energy iterations " << q.cornerEnergyIterations << "; repair: " << q.worstQuadRepair.quadsBelow
-              << " quads below, " << q.worstQuadRepair.improved << " of " << q.worstQuadRepair.clusters
-              << " clusters improved, " << q.worstQuadRepair.iterations << " iterations, min " << q.worstQuadRepair.minBefore
-              << " -> " << q.worstQuadRepair.minAfter << ")\n";
+    std::cerr << "quad stage "
+              << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count()
+              << " ms (corner-energy iterations " << q.cornerEnergyIterations
+              << "; repair: " << q.worstQuadRepair.quadsBelow << " quads below, " << q.worstQuadRepair.improved
+              << " of " << q.worstQuadRepair.clusters << " clusters improved, " << q.worstQuadRepair.iterations
+              << " iterations, min " << q.worstQuadRepair.minBefore << " -> " << q.worstQuadRepair.minAfter << ")\n";
     for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
     double thinnest = 1;  // shortest edge squared / area: about 1 / aspect ratio, 0 for a collapsed quad
     std::array<int, 4> thinnestAt{0, 0, 0, 0};

@@ -30,8 +30,10 @@ class SegmentGrid {
     this.segments = segments;
     segments.forEach((s, i) => {
       const [ax, ay, bx, by] = s;
-      const i0 = Math.floor(Math.min(ax, bx) / cell), i1 = Math.floor(Math.max(ax, bx) / cell);
-      const j0 = Math.floor(Math.min(ay, by) / cell), j1 = Math.floor(Math.max(ay, by) / cell);
+      const i0 = Math.floor(Math.min(ax, bx) / cell),
+        i1 = Math.floor(Math.max(ax, bx) / cell);
+      const j0 = Math.floor(Math.min(ay, by) / cell),
+        j1 = Math.floor(Math.max(ay, by) / cell);
       for (let x = i0; x <= i1; x++)
         for (let y = j0; y <= j1; y++) {
           const k = `${x},${y}`;
@@ -43,7 +45,8 @@ class SegmentGrid {
   }
   /** Distance from (px, py) to the nearest segment, searched up to `ring` cells away. */
   distance(px, py, ring = 1) {
-    const ci = Math.floor(px / this.cell), cj = Math.floor(py / this.cell);
+    const ci = Math.floor(px / this.cell),
+      cj = Math.floor(py / this.cell);
     let best = Infinity;
     for (let x = ci - ring; x <= ci + ring; x++)
       for (let y = cj - ring; y <= cj + ring; y++) {
@@ -51,7 +54,8 @@ class SegmentGrid {
         if (!list) continue;
         for (const i of list) {
           const [ax, ay, bx, by] = this.segments[i];
-          const vx = bx - ax, vy = by - ay;
+          const vx = bx - ax,
+            vy = by - ay;
           const l2 = vx * vx + vy * vy;
           const t = l2 > 0 ? Math.max(0, Math.min(1, ((px - ax) * vx + (py - ay) * vy) / l2)) : 0;
           best = Math.min(best, Math.hypot(px - ax - t * vx, py - ay - t * vy));
@@ -89,7 +93,8 @@ function context(geometryJson, result) {
 /** Allowed area difference of domain d when its curves are cut by chords of length <= 2h. */
 function areaTolerance(ctx, d, h, relative) {
   let tol = relative * ctx.ref.domains[d].area + 1e-9 * ctx.diag * ctx.diag;
-  for (const c of ctx.domainCurves[d]) tol += c.curved ? 1.5 * chordAreaBound(c.points, h, TURN_LIMIT) : kinkAreaBound(c.points, h, CORNER_ANGLE);
+  for (const c of ctx.domainCurves[d])
+    tol += c.curved ? 1.5 * chordAreaBound(c.points, h, TURN_LIMIT) : kinkAreaBound(c.points, h, CORNER_ANGLE);
   return tol;
 }
 
@@ -98,15 +103,21 @@ function areaTolerance(ctx, d, h, relative) {
 function checkTriangulation(ctx, result, fail) {
   const t = result.triangulation;
   const D = ctx.ref.domains.length;
-  const P = t.positions, T = t.triangles, TD = t.triangleDomain;
-  const n = P.length / 2, m = T.length / 3;
+  const P = t.positions,
+    T = t.triangles,
+    TD = t.triangleDomain;
+  const n = P.length / 2,
+    m = T.length / 3;
   if (P.length % 2 || T.length % 3 || !isFiniteArray(P)) return fail('triangulation: malformed or non-finite arrays');
   if (TD.length !== m) return fail('triangulation: triangleDomain length differs from the triangle count');
   if (m === 0) return fail('triangulation: no triangles');
   const area = new Float64Array(D);
-  let bad = 0, firstBad = -1;
+  let bad = 0,
+    firstBad = -1;
   for (let k = 0; k < m; k++) {
-    const a = T[3 * k], b = T[3 * k + 1], c = T[3 * k + 2];
+    const a = T[3 * k],
+      b = T[3 * k + 1],
+      c = T[3 * k + 2];
     if (a >= n || b >= n || c >= n) return fail(`triangulation: triangle ${k} has an index out of range`);
     if (!(TD[k] >= 0 && TD[k] < D)) return fail(`triangulation: triangle ${k} has domain ${TD[k]}`);
     const A = ((P[2 * b] - P[2 * a]) * (P[2 * c + 1] - P[2 * a + 1]) - (P[2 * b + 1] - P[2 * a + 1]) * (P[2 * c] - P[2 * a])) / 2;
@@ -125,7 +136,8 @@ function checkTriangulation(ctx, result, fail) {
   const use = new Map();
   for (let k = 0; k < m; k++)
     for (let j = 0; j < 3; j++) {
-      const a = T[3 * k + j], b = T[3 * k + ((j + 1) % 3)];
+      const a = T[3 * k + j],
+        b = T[3 * k + ((j + 1) % 3)];
       const kk = key(a, b);
       const u = use.get(kk);
       if (!u) use.set(kk, { count: 1, a, tri: k });
@@ -135,10 +147,15 @@ function checkTriangulation(ctx, result, fail) {
         u.other = k;
       }
     }
-  let freeLength = 0, nonManifold = 0, flipped = 0, freeUnconstrained = 0, interfaceUnconstrained = 0;
+  let freeLength = 0,
+    nonManifold = 0,
+    flipped = 0,
+    freeUnconstrained = 0,
+    interfaceUnconstrained = 0;
   const freeVertices = new Set();
   for (const [kk, u] of use) {
-    const a = Math.floor(kk / n), b = kk % n;
+    const a = Math.floor(kk / n),
+      b = kk % n;
     if (u.count > 2) nonManifold++;
     else if (u.count === 2) {
       if (u.sameDirection) flipped++;
@@ -156,7 +173,8 @@ function checkTriangulation(ctx, result, fail) {
   // Constrained vertices on the input curves.
   const h = result.options.backgroundSize;
   const onCurve = 1e-6 * ctx.diag + 1e-3 * h;
-  let off = 0, worst = 0;
+  let off = 0,
+    worst = 0;
   const seen = new Set();
   for (let e = 0; e < CE.length; e++) {
     const v = CE[e];
@@ -168,13 +186,16 @@ function checkTriangulation(ctx, result, fail) {
       worst = Math.max(worst, d);
     }
   }
-  if (off) fail(`triangulation: ${off} boundary vertices off the input curves (worst ${worst.toExponential(2)}, h = ${h.toExponential(2)})`);
+  if (off)
+    fail(`triangulation: ${off} boundary vertices off the input curves (worst ${worst.toExponential(2)}, h = ${h.toExponential(2)})`);
   // Area per domain and boundary length.
   for (let d = 0; d < D; d++) {
     const want = ctx.ref.domains[d].area;
     const tol = areaTolerance(ctx, d, h, 1e-7);
     if (!(Math.abs(area[d] - want) <= tol))
-      fail(`triangulation: domain ${ctx.ref.domains[d].id} area ${area[d].toPrecision(8)}, geometry ${want.toPrecision(8)} (tolerance ${tol.toExponential(2)})`);
+      fail(
+        `triangulation: domain ${ctx.ref.domains[d].id} area ${area[d].toPrecision(8)}, geometry ${want.toPrecision(8)} (tolerance ${tol.toExponential(2)})`,
+      );
   }
   if (ctx.mode === 'joint') {
     const L = ctx.boundaryLength;
@@ -198,8 +219,10 @@ function checkField(ctx, result, fail) {
 function checkSingularities(ctx, result, fail) {
   const s = result.singularities;
   const t = result.triangulation;
-  const P = t.positions, T = t.triangles;
-  let v3 = 0, v5 = 0;
+  const P = t.positions,
+    T = t.triangles;
+  let v3 = 0,
+    v5 = 0;
   for (const q of s.singularities) {
     if (!Number.isFinite(q.x) || !Number.isFinite(q.y)) return fail('singularities: non-finite position');
     if (q.valence === 3) v3++;
@@ -209,7 +232,8 @@ function checkSingularities(ctx, result, fail) {
       fail(`singularities: triangle ${k} out of range`);
       continue;
     }
-    if (t.triangleDomain[k] !== q.domain) fail(`singularities: at (${q.x}, ${q.y}) says domain ${q.domain}, its triangle is in ${t.triangleDomain[k]}`);
+    if (t.triangleDomain[k] !== q.domain)
+      fail(`singularities: at (${q.x}, ${q.y}) says domain ${q.domain}, its triangle is in ${t.triangleDomain[k]}`);
     const [a, b, c] = [T[3 * k], T[3 * k + 1], T[3 * k + 2]];
     const bary = (i, j) => (P[2 * j] - P[2 * i]) * (q.y - P[2 * i + 1]) - (P[2 * j + 1] - P[2 * i + 1]) * (q.x - P[2 * i]);
     const A = bary(a, b) + bary(b, c) + bary(c, a);
@@ -222,7 +246,8 @@ function checkSingularities(ctx, result, fail) {
 function checkLayout(ctx, result, fail) {
   const L = result.layout;
   const D = ctx.ref.domains.length;
-  const nodes = L.nodes, E = L.edgeFrom.length;
+  const nodes = L.nodes,
+    E = L.edgeFrom.length;
   if (!L.blocks || L.blocks.length === 0) return fail('layout: no blocks');
   const edgePts = (e) => {
     const out = [];
@@ -232,7 +257,9 @@ function checkLayout(ctx, result, fail) {
   if (!isFiniteArray(L.edgePoints)) return fail('layout: non-finite edge points');
   const area = new Float64Array(D);
   const edgeUse = new Int32Array(E);
-  let notFour = 0, negative = 0, open = 0;
+  let notFour = 0,
+    negative = 0,
+    open = 0;
   const gap = 1e-6 * ctx.diag;
   for (const b of L.blocks) {
     const k = b.corners.length;
@@ -254,7 +281,8 @@ function checkLayout(ctx, result, fail) {
     if (poly.length && Math.hypot(poly[poly.length - 1][0] - poly[0][0], poly[poly.length - 1][1] - poly[0][1]) > gap) open++;
     let A = 0;
     for (let i = 0; i < poly.length; i++) {
-      const p = poly[i], q = poly[(i + 1) % poly.length];
+      const p = poly[i],
+        q = poly[(i + 1) % poly.length];
       A += (p[0] * q[1] - q[0] * p[1]) / 2;
     }
     if (!(A > 0)) negative++;
@@ -286,23 +314,33 @@ function checkLayout(ctx, result, fail) {
 /** Quad checks (QuadMeshData of web/lib/quad_mesh.ts). */
 function checkQuads(ctx, result, fail) {
   const q = result.quads;
-  const P = q.positions, Q = q.quads;
-  const n = P.length / 2, m = Q.length / 4;
+  const P = q.positions,
+    Q = q.quads;
+  const n = P.length / 2,
+    m = Q.length / 4;
   const D = ctx.ref.domains.length;
   if (P.length % 2 || Q.length % 4 || !isFiniteArray(P)) return fail('quads: malformed or non-finite arrays');
   if (m === 0) return fail('quads: no quads');
   if (q.quadDomain.length !== m) return fail('quads: quadDomain length differs from the quad count');
   const area = new Float64Array(D);
-  let inverted = 0, degenerate = 0, sjMismatch = 0, minSj = Infinity;
+  let inverted = 0,
+    degenerate = 0,
+    sjMismatch = 0,
+    minSj = Infinity;
   for (let k = 0; k < m; k++) {
     const v = [Q[4 * k], Q[4 * k + 1], Q[4 * k + 2], Q[4 * k + 3]];
     if (v.some((i) => i >= n)) return fail(`quads: quad ${k} has an index out of range`);
     if (new Set(v).size !== 4) degenerate++;
-    let sj = Infinity, A = 0;
+    let sj = Infinity,
+      A = 0;
     for (let c = 0; c < 4; c++) {
-      const o = v[c], nx = v[(c + 1) % 4], pv = v[(c + 3) % 4];
-      const e1x = P[2 * nx] - P[2 * o], e1y = P[2 * nx + 1] - P[2 * o + 1];
-      const e2x = P[2 * pv] - P[2 * o], e2y = P[2 * pv + 1] - P[2 * o + 1];
+      const o = v[c],
+        nx = v[(c + 1) % 4],
+        pv = v[(c + 3) % 4];
+      const e1x = P[2 * nx] - P[2 * o],
+        e1y = P[2 * nx + 1] - P[2 * o + 1];
+      const e2x = P[2 * pv] - P[2 * o],
+        e2y = P[2 * pv + 1] - P[2 * o + 1];
       sj = Math.min(sj, (e1x * e2y - e1y * e2x) / (Math.hypot(e1x, e1y) * Math.hypot(e2x, e2y)));
       A += (P[2 * o] * P[2 * nx + 1] - P[2 * nx] * P[2 * o + 1]) / 2;
     }
@@ -321,7 +359,8 @@ function checkQuads(ctx, result, fail) {
   const use = new Map();
   for (let k = 0; k < m; k++)
     for (let c = 0; c < 4; c++) {
-      const a = Q[4 * k + c], b = Q[4 * k + ((c + 1) % 4)];
+      const a = Q[4 * k + c],
+        b = Q[4 * k + ((c + 1) % 4)];
       const kk = key(a, b);
       const u = use.get(kk);
       if (!u) use.set(kk, { count: 1, a, quad: k });
@@ -331,7 +370,13 @@ function checkQuads(ctx, result, fail) {
         u.other = k;
       }
     }
-  let nonManifold = 0, flipped = 0, free = 0, freeLength = 0, off = 0, worst = 0, interfaceOpen = 0;
+  let nonManifold = 0,
+    flipped = 0,
+    free = 0,
+    freeLength = 0,
+    off = 0,
+    worst = 0,
+    interfaceOpen = 0;
   const h = result.options.size;
   const onCurve = 1e-6 * ctx.diag + 1e-3 * h;
   for (const [kk, u] of use) {
@@ -339,7 +384,8 @@ function checkQuads(ctx, result, fail) {
     else if (u.count === 2 && u.same) flipped++;
     else if (u.count === 1) {
       free++;
-      const a = Math.floor(kk / n), b = kk % n;
+      const a = Math.floor(kk / n),
+        b = kk % n;
       freeLength += Math.hypot(P[2 * a] - P[2 * b], P[2 * a + 1] - P[2 * b + 1]);
       for (const v of [a, b]) {
         const d = ctx.grid.distance(P[2 * v], P[2 * v + 1], 2);
@@ -352,19 +398,26 @@ function checkQuads(ctx, result, fail) {
   }
   if (nonManifold) fail(`quads: ${nonManifold} edges shared by more than two quads (not conforming)`);
   if (flipped) fail(`quads: ${flipped} edges with inconsistent orientation`);
-  if (off) fail(`quads: ${off / 2} boundary edge ends off the input curves (worst ${worst.toExponential(2)}): a hole in the mesh or a hanging node`);
+  if (off)
+    fail(
+      `quads: ${off / 2} boundary edge ends off the input curves (worst ${worst.toExponential(2)}): a hole in the mesh or a hanging node`,
+    );
   if (ctx.mode === 'joint') {
     const L = ctx.boundaryLength;
     // Quad boundary edges are chords of length about h: allow the chord deficit.
     if (!(freeLength <= L * (1 + 1e-7) && freeLength >= L * 0.98 - 1e-9 * ctx.diag))
-      fail(`quads: boundary length ${freeLength.toPrecision(8)}, geometry ${L.toPrecision(8)} (interfaces not shared, or the boundary not covered)`);
+      fail(
+        `quads: boundary length ${freeLength.toPrecision(8)}, geometry ${L.toPrecision(8)} (interfaces not shared, or the boundary not covered)`,
+      );
     void interfaceOpen;
   }
   for (let d = 0; d < D; d++) {
     const want = ctx.ref.domains[d].area;
     const tol = areaTolerance(ctx, d, h, 1e-6);
     if (!(Math.abs(area[d] - want) <= tol))
-      fail(`quads: domain ${ctx.ref.domains[d].id} area ${area[d].toPrecision(8)}, geometry ${want.toPrecision(8)} (tolerance ${tol.toExponential(2)})`);
+      fail(
+        `quads: domain ${ctx.ref.domains[d].id} area ${area[d].toPrecision(8)}, geometry ${want.toPrecision(8)} (tolerance ${tol.toExponential(2)})`,
+      );
   }
   const r = result.report?.quad;
   if (r && typeof r.inverted === 'number' && r.inverted !== inverted) fail(`report: quad.inverted ${r.inverted}, counted ${inverted}`);
@@ -384,7 +437,13 @@ export function checkResult(geometryJson, result) {
     return { stages, failures: [`classifier: cannot read the geometry: ${e.message}`], flagged: false };
   }
   let unrepaired = 0;
-  const run = { triangulation: checkTriangulation, field: checkField, singularities: checkSingularities, layout: checkLayout, quads: checkQuads };
+  const run = {
+    triangulation: checkTriangulation,
+    field: checkField,
+    singularities: checkSingularities,
+    layout: checkLayout,
+    quads: checkQuads,
+  };
   for (const name of STAGES) {
     if (result[name] === undefined || result[name] === null) {
       stages[name] = 'absent';

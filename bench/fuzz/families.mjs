@@ -63,7 +63,12 @@ function polyominoPolygon(rng, cells) {
   let guard = 0;
   while (list.length < cells && guard++ < 50 * cells) {
     const [x, y] = rng.pick(list);
-    const [dx, dy] = rng.pick([[1, 0], [-1, 0], [0, 1], [0, -1]]);
+    const [dx, dy] = rng.pick([
+      [1, 0],
+      [-1, 0],
+      [0, 1],
+      [0, -1],
+    ]);
     if (!set.has(key(x + dx, y + dy))) {
       set.add(key(x + dx, y + dy));
       list.push([x + dx, y + dy]);
@@ -72,14 +77,25 @@ function polyominoPolygon(rng, cells) {
   const has = (x, y) => set.has(key(x, y));
   // Diagonal pinches make the boundary touch itself: reject.
   for (const [x, y] of list)
-    for (const [dx, dy] of [[1, 1], [1, -1], [-1, 1], [-1, -1]])
+    for (const [dx, dy] of [
+      [1, 1],
+      [1, -1],
+      [-1, 1],
+      [-1, -1],
+    ])
       if (has(x + dx, y + dy) && !has(x + dx, y) && !has(x, y + dy)) return null;
   // Directed boundary edges (cells counter-clockwise), shared ones cancel.
   const next = new Map();
   for (const [x, y] of list) {
-    const c = [[x, y], [x + 1, y], [x + 1, y + 1], [x, y + 1]];
+    const c = [
+      [x, y],
+      [x + 1, y],
+      [x + 1, y + 1],
+      [x, y + 1],
+    ];
     for (let k = 0; k < 4; k++) {
-      const a = c[k], b = c[(k + 1) % 4];
+      const a = c[k],
+        b = c[(k + 1) % 4];
       if (!(k === 0 ? has(x, y - 1) : k === 1 ? has(x + 1, y) : k === 2 ? has(x, y + 1) : has(x - 1, y))) next.set(key(...a), b);
     }
   }
@@ -94,7 +110,8 @@ function polyominoPolygon(rng, cells) {
   if (loop.length !== next.size) return null; // a hole: more than one boundary loop
   // Drop collinear vertices.
   const out = loop.filter((p, i) => {
-    const a = loop[(i + loop.length - 1) % loop.length], b = loop[(i + 1) % loop.length];
+    const a = loop[(i + loop.length - 1) % loop.length],
+      b = loop[(i + 1) % loop.length];
     return (p[0] - a[0]) * (b[1] - p[1]) - (p[1] - a[1]) * (b[0] - p[0]) !== 0;
   });
   return out.map(([x, y]) => [x + rng.uniform(-0.2, 0.2), y + rng.uniform(-0.2, 0.2)]);
@@ -120,7 +137,10 @@ function holeCurves(rng, id, c, r) {
     const a = polar(c, r, rng.uniform(0, TAU));
     const b = [2 * c[0] - a[0], 2 * c[1] - a[1]];
     const sweep = rng.chance(0.5);
-    return { curves: [svg(id, [{ c: 'M', p: a }, { c: 'A', r, large: false, sweep, p: b }, { c: 'A', r, large: false, sweep, p: a }, { c: 'Z' }])], loop: [id] };
+    return {
+      curves: [svg(id, [{ c: 'M', p: a }, { c: 'A', r, large: false, sweep, p: b }, { c: 'A', r, large: false, sweep, p: a }, { c: 'Z' }])],
+      loop: [id],
+    };
   }
   if (kind === 'spline') {
     const n = rng.int(4, 9);
@@ -138,8 +158,10 @@ function holeCurves(rng, id, c, r) {
 function distToPolygon(p, poly) {
   let best = Infinity;
   for (let i = 0; i < poly.length; i++) {
-    const a = poly[i], b = poly[(i + 1) % poly.length];
-    const vx = b[0] - a[0], vy = b[1] - a[1];
+    const a = poly[i],
+      b = poly[(i + 1) % poly.length];
+    const vx = b[0] - a[0],
+      vy = b[1] - a[1];
     const t = Math.max(0, Math.min(1, ((p[0] - a[0]) * vx + (p[1] - a[1]) * vy) / (vx * vx + vy * vy)));
     best = Math.min(best, Math.hypot(p[0] - a[0] - t * vx, p[1] - a[1] - t * vy));
   }
@@ -149,7 +171,8 @@ function distToPolygon(p, poly) {
 function inside(p, poly) {
   let r = false;
   for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
-    const a = poly[i], b = poly[j];
+    const a = poly[i],
+      b = poly[j];
     if (a[1] > p[1] !== b[1] > p[1] && p[0] < ((b[0] - a[0]) * (p[1] - a[1])) / (b[1] - a[1]) + a[0]) r = !r;
   }
   return r;
@@ -165,7 +188,12 @@ function withHoles(rng) {
   } else {
     if (kind === 'rect') {
       const w = rng.uniform(1, 3);
-      outerPts = [[0, 0], [w, 0], [w, 1], [0, 1]];
+      outerPts = [
+        [0, 0],
+        [w, 0],
+        [w, 1],
+        [0, 1],
+      ];
     } else if (kind === 'star') outerPts = starPoints(rng, rng.int(5, 12), 0.7, 1);
     else {
       const n = rng.int(12, 32);
@@ -174,8 +202,10 @@ function withHoles(rng) {
     }
     outer = polygonCurves(rng, outerPts, 'b');
   }
-  const xs = outerPts.map((p) => p[0]), ys = outerPts.map((p) => p[1]);
-  const lo = [Math.min(...xs), Math.min(...ys)], hi = [Math.max(...xs), Math.max(...ys)];
+  const xs = outerPts.map((p) => p[0]),
+    ys = outerPts.map((p) => p[1]);
+  const lo = [Math.min(...xs), Math.min(...ys)],
+    hi = [Math.max(...xs), Math.max(...ys)];
   const size = Math.min(hi[0] - lo[0], hi[1] - lo[1]);
   const clear = 0.03 * size;
   const holes = [];
@@ -212,7 +242,8 @@ function arcsSplines(rng) {
     const n = rng.int(3, 8);
     const pts = starPoints(rng, n, 0.6, 1);
     for (let i = 0; i < n; i++) {
-      const a = pts[i], b = pts[(i + 1) % n];
+      const a = pts[i],
+        b = pts[(i + 1) % n];
       const id = `e${i}`;
       const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
       const nrm = [-(b[1] - a[1]) / len, (b[0] - a[0]) / len];
@@ -226,14 +257,29 @@ function arcsSplines(rng) {
         const inner = Array.from({ length: m }, (_, k) => at((k + 1) / (m + 1), len * rng.uniform(-0.15, 0.15)));
         curves.push(spline(id, [a, ...inner, b]));
       } else if (kind === 'svgC') {
-        curves.push(svg(id, [{ c: 'M', p: a }, { c: 'C', p1: at(0.33, bulge), p2: at(0.66, rng.uniform(-0.2, 0.2) * len), p: b }]));
+        curves.push(
+          svg(id, [
+            { c: 'M', p: a },
+            { c: 'C', p1: at(0.33, bulge), p2: at(0.66, rng.uniform(-0.2, 0.2) * len), p: b },
+          ]),
+        );
       } else if (kind === 'svgQ') {
-        curves.push(svg(id, [{ c: 'M', p: a }, { c: 'Q', p1: at(0.5, bulge), p: b }]));
+        curves.push(
+          svg(id, [
+            { c: 'M', p: a },
+            { c: 'Q', p1: at(0.5, bulge), p: b },
+          ]),
+        );
       } else {
         const s = Math.abs(bulge);
-        const R = len * len / 4 / (2 * s) + s / 2;
+        const R = (len * len) / 4 / (2 * s) + s / 2;
         // SVG sweep=1 turns with increasing angle (counter-clockwise in y-up): bulges right of a -> b.
-        curves.push(svg(id, [{ c: 'M', p: a }, { c: 'A', r: R, large: false, sweep: bulge < 0, p: b }]));
+        curves.push(
+          svg(id, [
+            { c: 'M', p: a },
+            { c: 'A', r: R, large: false, sweep: bulge < 0, p: b },
+          ]),
+        );
       }
       loop.push(id);
     }
@@ -256,7 +302,8 @@ function multiDomain(rng) {
   const spacing = W / k;
   const curves = [];
   const cuts = [];
-  const bottomX = [0], topX = [0];
+  const bottomX = [0],
+    topX = [0];
   for (let i = 1; i < k; i++) {
     const xb = spacing * (i + rng.uniform(-0.25, 0.25));
     const xt = spacing * (i + rng.uniform(-0.25, 0.25));
@@ -278,7 +325,8 @@ function multiDomain(rng) {
   const arcTop = rng.chance(0.3);
   for (let i = 0; i < k; i++) {
     curves.push(line(`bot${i}`, [bottomX[i], 0], [bottomX[i + 1], 0]));
-    const a = [topX[i + 1], 1], b = [topX[i], 1];
+    const a = [topX[i + 1], 1],
+      b = [topX[i], 1];
     curves.push(arcTop ? bulgeArc(`top${i}`, a, b, -(topX[i + 1] - topX[i]) * rng.uniform(0.05, 0.2)) : line(`top${i}`, a, b));
   }
   curves.push(line('left', [0, 1], [0, 0]), line('right', [W, 0], [W, 1]));
@@ -306,33 +354,91 @@ function thin(rng) {
   const options = { size: h };
   if (kind === 'strip') {
     const L = h * rng.uniform(5, 30);
-    return { shape: polygonShape(rng, `thin_strip_w${w.toFixed(2)}`, [[0, 0], [L, 0], [L, w], [0, w]], { options }), clearance: 0.2 * w };
+    return {
+      shape: polygonShape(
+        rng,
+        `thin_strip_w${w.toFixed(2)}`,
+        [
+          [0, 0],
+          [L, 0],
+          [L, w],
+          [0, w],
+        ],
+        { options },
+      ),
+      clearance: 0.2 * w,
+    };
   }
   if (kind === 'channel') {
-    const a = h * rng.uniform(4, 15), b = h * rng.uniform(4, 15);
-    const pts = [[0, 0], [a, 0], [a, b], [a - w, b], [a - w, w], [0, w]];
+    const a = h * rng.uniform(4, 15),
+      b = h * rng.uniform(4, 15);
+    const pts = [
+      [0, 0],
+      [a, 0],
+      [a, b],
+      [a - w, b],
+      [a - w, w],
+      [0, w],
+    ];
     return { shape: polygonShape(rng, `thin_channel_w${w.toFixed(2)}`, pts, { options }), clearance: 0.2 * w };
   }
   if (kind === 'slot') {
     const S = h * rng.uniform(6, 20);
     const r = h * rng.uniform(1, 4);
-    const outer = polygonCurves(rng, [[0, 0], [S, 0], [S, S], [0, S]], 'b');
+    const outer = polygonCurves(
+      rng,
+      [
+        [0, 0],
+        [S, 0],
+        [S, S],
+        [0, S],
+      ],
+      'b',
+    );
     const hole = rng.chance(0.5)
       ? { curves: [circle('hole', [S - w - r, S / 2], r)], loop: ['hole'] }
-      : polygonCurves(rng, [[S - w - 2 * r, S / 2 - r], [S - w, S / 2 - r], [S - w, S / 2 + r], [S - w - 2 * r, S / 2 + r]], 'hole');
+      : polygonCurves(
+          rng,
+          [
+            [S - w - 2 * r, S / 2 - r],
+            [S - w, S / 2 - r],
+            [S - w, S / 2 + r],
+            [S - w - 2 * r, S / 2 + r],
+          ],
+          'hole',
+        );
     return {
-      shape: { name: `thin_slot_w${w.toFixed(2)}`, curves: [...outer.curves, ...hole.curves], domains: [{ id: 'plate', loops: [outer.loop, hole.loop] }], options },
+      shape: {
+        name: `thin_slot_w${w.toFixed(2)}`,
+        curves: [...outer.curves, ...hole.curves],
+        domains: [{ id: 'plate', loops: [outer.loop, hole.loop] }],
+        options,
+      },
       clearance: 0.2 * w,
     };
   }
   // layer: a thin domain along the bottom of a thicker one, sharing an interface.
-  const L = h * rng.uniform(5, 20), H = h * rng.uniform(3, 10);
+  const L = h * rng.uniform(5, 20),
+    H = h * rng.uniform(3, 10);
   const curves = [
-    line('bot', [0, 0], [L, 0]), line('r1', [L, 0], [L, w]), line('iface', [L, w], [0, w]), line('l1', [0, w], [0, 0]),
-    line('r2', [L, w], [L, H]), line('top', [L, H], [0, H]), line('l2', [0, H], [0, w]),
+    line('bot', [0, 0], [L, 0]),
+    line('r1', [L, 0], [L, w]),
+    line('iface', [L, w], [0, w]),
+    line('l1', [0, w], [0, 0]),
+    line('r2', [L, w], [L, H]),
+    line('top', [L, H], [0, H]),
+    line('l2', [0, H], [0, w]),
   ];
   return {
-    shape: { name: `thin_layer_w${w.toFixed(2)}`, curves, domains: [{ id: 'layer', loops: [['bot', 'r1', 'iface', 'l1']] }, { id: 'bulk', loops: [['iface', 'r2', 'top', 'l2']] }], options },
+    shape: {
+      name: `thin_layer_w${w.toFixed(2)}`,
+      curves,
+      domains: [
+        { id: 'layer', loops: [['bot', 'r1', 'iface', 'l1']] },
+        { id: 'bulk', loops: [['iface', 'r2', 'top', 'l2']] },
+      ],
+      options,
+    },
     clearance: 0.2 * w,
   };
 }
@@ -341,7 +447,8 @@ function thin(rng) {
 
 /** Offset d of the bend vertex so that (0,0) -> (a, -d) -> (1,0) turns by `turn` radians. */
 function bendOffset(a, turn) {
-  let lo = 0, hi = 10;
+  let lo = 0,
+    hi = 10;
   for (let i = 0; i < 100; i++) {
     const d = (lo + hi) / 2;
     if (Math.atan(d / a) + Math.atan(d / (1 - a)) < turn) lo = d;
@@ -356,27 +463,55 @@ function corners(rng) {
     const alpha = rng.uniform(1, 5) * DEG;
     const L = rng.uniform(0.5, 2);
     if (kind === 'wedge') {
-      const a = [L * Math.cos(alpha / 2), -L * Math.sin(alpha / 2)], b = [a[0], -a[1]];
+      const a = [L * Math.cos(alpha / 2), -L * Math.sin(alpha / 2)],
+        b = [a[0], -a[1]];
       const curves = [line('s1', [0, 0], a), arc('rim', [0, 0], L, -alpha / 2 / DEG + 360, alpha / 2 / DEG + 360), line('s2', b, [0, 0])];
       if (rng.chance(0.5)) curves[1] = line('rim', a, b);
-      return { shape: { name: `wedge_${(alpha / DEG).toFixed(2)}deg`, curves, domains: [{ id: 'd0', loops: [['s1', 'rim', 's2']] }] }, clearance: 0.001, angle: alpha / DEG };
+      return {
+        shape: { name: `wedge_${(alpha / DEG).toFixed(2)}deg`, curves, domains: [{ id: 'd0', loops: [['s1', 'rim', 's2']] }] },
+        clearance: 0.001,
+        angle: alpha / DEG,
+      };
     }
     const d = L * Math.tan(alpha / 2);
-    const pts = [[0, 0], [1, 0], [1, 0.5 - d], [1 + L, 0.5], [1, 0.5 + d], [1, 1], [0, 1]];
+    const pts = [
+      [0, 0],
+      [1, 0],
+      [1, 0.5 - d],
+      [1 + L, 0.5],
+      [1, 0.5 + d],
+      [1, 1],
+      [0, 1],
+    ];
     return { shape: polygonShape(rng, `spike_${(alpha / DEG).toFixed(2)}deg`, pts), clearance: 0.001, angle: alpha / DEG };
   }
   if (kind === 'flat' || kind === 'flat-reflex') {
     const interior = rng.uniform(175, 179);
     const a = rng.uniform(0.3, 0.7);
     const d = bendOffset(a, (180 - interior) * DEG) * (kind === 'flat' ? 1 : -1);
-    const pts = [[0, 0], [a, -d], [1, 0], [1, 1], [0, 1]];
+    const pts = [
+      [0, 0],
+      [a, -d],
+      [1, 0],
+      [1, 1],
+      [0, 1],
+    ];
     const angle = kind === 'flat' ? interior : 360 - interior;
     return { shape: polygonShape(rng, `bend_${angle.toFixed(2)}deg`, pts), clearance: 0.002, angle };
   }
   const beta = rng.uniform(1, 5) * DEG;
-  const c = rng.uniform(0.3, 0.7), D = rng.uniform(0.3, 0.8);
+  const c = rng.uniform(0.3, 0.7),
+    D = rng.uniform(0.3, 0.8);
   const e = D * Math.tan(beta / 2);
-  const pts = [[0, 0], [1, 0], [1, 1], [c + e, 1], [c, 1 - D], [c - e, 1], [0, 1]];
+  const pts = [
+    [0, 0],
+    [1, 0],
+    [1, 1],
+    [c + e, 1],
+    [c, 1 - D],
+    [c - e, 1],
+    [0, 1],
+  ];
   return { shape: polygonShape(rng, `notch_${(360 - beta / DEG).toFixed(2)}deg`, pts), clearance: 0.0005, angle: 360 - beta / DEG };
 }
 
@@ -393,7 +528,8 @@ function shortEdges(rng) {
   const kind = rng.pick(['chamfer', 'step', 'split']);
   pts.forEach((v, i) => {
     if (!picked.has(i)) return out.push(v);
-    const a = pts[(i + n - 1) % n], b = pts[(i + 1) % n];
+    const a = pts[(i + n - 1) % n],
+      b = pts[(i + 1) % n];
     const ua = [(a[0] - v[0]) / Math.hypot(a[0] - v[0], a[1] - v[1]), (a[1] - v[1]) / Math.hypot(a[0] - v[0], a[1] - v[1])];
     const ub = [(b[0] - v[0]) / Math.hypot(b[0] - v[0], b[1] - v[1]), (b[1] - v[1]) / Math.hypot(b[0] - v[0], b[1] - v[1])];
     if (kind === 'chamfer') {
@@ -456,9 +592,22 @@ export function makeCase(seed, index, familyFilter) {
       seed,
       index,
       attempt,
-      geometry: { ...geometry, name: `fuzz ${family}${family === 'scale' ? `(${base})` : ''} ${made.shape.name} ${variant}${scaleName} seed ${seed} case ${index}` },
+      geometry: {
+        ...geometry,
+        name: `fuzz ${family}${family === 'scale' ? `(${base})` : ''} ${made.shape.name} ${variant}${scaleName} seed ${seed} case ${index}`,
+      },
       options: shape.options ?? {},
     };
   }
-  return { id: `${family}-s${seed}-i${index}`, family, base: family, variant: 'none', seed, index, geometry: null, options: {}, generatorFailed: true };
+  return {
+    id: `${family}-s${seed}-i${index}`,
+    family,
+    base: family,
+    variant: 'none',
+    seed,
+    index,
+    geometry: null,
+    options: {},
+    generatorFailed: true,
+  };
 }

@@ -130,9 +130,13 @@ function sampleSvg(d, arcStep = ARC_STEP) {
       // the on-curve tolerance at h = 0.023 (fuzz arcs_splines-s7-i3864: vertices on
       // the curve called "off the input curves").
       const ctrl = C === 'C' ? [p0, c1, c2, p3] : [p0, c1, p3];
-      let second = 0, size = 0;
+      let second = 0,
+        size = 0;
       for (let i = 0; i + 2 < ctrl.length; i++)
-        second = Math.max(second, Math.hypot(ctrl[i + 2][0] - 2 * ctrl[i + 1][0] + ctrl[i][0], ctrl[i + 2][1] - 2 * ctrl[i + 1][1] + ctrl[i][1]));
+        second = Math.max(
+          second,
+          Math.hypot(ctrl[i + 2][0] - 2 * ctrl[i + 1][0] + ctrl[i][0], ctrl[i + 2][1] - 2 * ctrl[i + 1][1] + ctrl[i][1]),
+        );
       for (let i = 0; i + 1 < ctrl.length; i++) size += dist(ctrl[i], ctrl[i + 1]);
       const bound = (C === 'C' ? 6 : 2) * second;
       // The generator's coarser arc step (GENERATOR_ARC_STEP) asks for as much less here.
@@ -254,7 +258,9 @@ export function chordAreaBound(pts, h, maxTurnRad) {
 export function kinkAreaBound(pts, h, cornerRad) {
   let bound = 0;
   for (let i = 1; i + 1 < pts.length; i++) {
-    const a = pts[i - 1], b = pts[i], c = pts[i + 1];
+    const a = pts[i - 1],
+      b = pts[i],
+      c = pts[i + 1];
     const cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
     const dot = (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]);
     const turn = Math.abs(Math.atan2(cross, dot));
@@ -304,7 +310,10 @@ function chainLoop(ids, dense, tol, where) {
  * and which domains use it.
  */
 export function referenceGeometry(json, arcStep = ARC_STEP) {
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
   const dense = new Map();
   // Extent first (raw points) for the chaining tolerance.
   const raw = [];
@@ -316,15 +325,24 @@ export function referenceGeometry(json, arcStep = ARC_STEP) {
     if (c.type === 'svg') raw.push(...sampleSvg(c.d, arcStep).points);
   }
   for (const [x, y] of raw) {
-    x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y);
+    x0 = Math.min(x0, x);
+    y0 = Math.min(y0, y);
+    x1 = Math.max(x1, x);
+    y1 = Math.max(y1, y);
   }
   const extent = Math.hypot(x1 - x0, y1 - y0);
   const tol = 1e-7 * extent;
   for (const c of json.curves) dense.set(c.id, sampleCurve(c, tol, arcStep));
-  x0 = Infinity; y0 = Infinity; x1 = -Infinity; y1 = -Infinity;
+  x0 = Infinity;
+  y0 = Infinity;
+  x1 = -Infinity;
+  y1 = -Infinity;
   for (const d of dense.values())
     for (const [x, y] of d.points) {
-      x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y);
+      x0 = Math.min(x0, x);
+      y0 = Math.min(y0, y);
+      x1 = Math.max(x1, x);
+      y1 = Math.max(y1, y);
     }
   const uses = new Map();
   const domains = json.domains.map((d, di) => {
@@ -346,10 +364,14 @@ export function referenceGeometry(json, arcStep = ARC_STEP) {
 
 function segDistance(a, b, c, d) {
   const cross = (o, p, q) => (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
-  const d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  const d1 = cross(c, d, a),
+    d2 = cross(c, d, b),
+    d3 = cross(a, b, c),
+    d4 = cross(a, b, d);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0;
   const ps = (p, s0, s1) => {
-    const vx = s1[0] - s0[0], vy = s1[1] - s0[1];
+    const vx = s1[0] - s0[0],
+      vy = s1[1] - s0[1];
     const l2 = vx * vx + vy * vy;
     const t = l2 > 0 ? Math.max(0, Math.min(1, ((p[0] - s0[0]) * vx + (p[1] - s0[1]) * vy) / l2)) : 0;
     return Math.hypot(p[0] - s0[0] - t * vx, p[1] - s0[1] - t * vy);
@@ -360,7 +382,8 @@ function segDistance(a, b, c, d) {
 export function pointInPolygon(p, poly) {
   let inside = false;
   for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
-    const a = poly[i], b = poly[j];
+    const a = poly[i],
+      b = poly[j];
     if (a[1] > p[1] !== b[1] > p[1] && p[0] < ((b[0] - a[0]) * (p[1] - a[1])) / (b[1] - a[1]) + a[0]) inside = !inside;
   }
   return inside;
@@ -383,9 +406,11 @@ export function geometryProblem(json, clearance) {
   for (const c of ref.curves) {
     if (c.uses.length === 0) continue;
     let s = 0;
-    const first = c.points[0], last = c.points[c.points.length - 1];
+    const first = c.points[0],
+      last = c.points[c.points.length - 1];
     for (let k = 0; k + 1 < c.points.length; k++) {
-      const a = c.points[k], b = c.points[k + 1];
+      const a = c.points[k],
+        b = c.points[k + 1];
       const l = dist(a, b);
       if (l === 0) continue;
       segs.push({ a, b, curve: c, s0: s, s1: s + l, first, last, x0: Math.min(a[0], b[0]), x1: Math.max(a[0], b[0]) });
@@ -402,8 +427,15 @@ export function geometryProblem(json, clearance) {
       return near(s.first, s.last) ? Math.min(d, L - Math.max(s.s1, t.s1) + Math.min(s.s0, t.s0)) : d;
     }
     let best = Infinity;
-    for (const [ps, ds] of [[s.first, s.s0], [s.last, s.curve.length - s.s1]])
-      for (const [pt, dt] of [[t.first, t.s0], [t.last, t.curve.length - t.s1]]) if (near(ps, pt)) best = Math.min(best, ds + dt);
+    for (const [ps, ds] of [
+      [s.first, s.s0],
+      [s.last, s.curve.length - s.s1],
+    ])
+      for (const [pt, dt] of [
+        [t.first, t.s0],
+        [t.last, t.curve.length - t.s1],
+      ])
+        if (near(ps, pt)) best = Math.min(best, ds + dt);
     return best;
   };
   for (let i = 0; i < segs.length; i++) {
@@ -412,13 +444,15 @@ export function geometryProblem(json, clearance) {
       const t = segs[j];
       if (near(s.a, t.a) || near(s.a, t.b) || near(s.b, t.a) || near(s.b, t.b)) continue;
       const d = segDistance(s.a, s.b, t.a, t.b);
-      if (d === 0 || (d < clearance && along(s, t) > 3 * clearance)) return `curves ${s.curve.id} and ${t.curve.id} come closer than ${clearance.toExponential(2)}`;
+      if (d === 0 || (d < clearance && along(s, t) > 3 * clearance))
+        return `curves ${s.curve.id} and ${t.curve.id} come closer than ${clearance.toExponential(2)}`;
     }
   }
   for (const d of ref.domains) {
     for (let h = 1; h < d.loops.length; h++) {
       if (!pointInPolygon(d.loops[h][0], d.loops[0])) return `hole ${h} of ${d.id} outside`;
-      for (let g = 1; g < h; g++) if (pointInPolygon(d.loops[h][0], d.loops[g]) || pointInPolygon(d.loops[g][0], d.loops[h])) return `holes of ${d.id} nested`;
+      for (let g = 1; g < h; g++)
+        if (pointInPolygon(d.loops[h][0], d.loops[g]) || pointInPolygon(d.loops[g][0], d.loops[h])) return `holes of ${d.id} nested`;
     }
     if (!(d.area > 0)) return `domain ${d.id} has area ${d.area}`;
   }
@@ -430,7 +464,8 @@ export function geometryProblem(json, clearance) {
       for (const e of ref.domains) {
         if (d === e) continue;
         const own = d.loops[0].find((p) => !e.loops.some((l) => l.some((q) => near(p, q))));
-        if (own && pointInPolygon(own, e.loops[0]) && !e.loops.slice(1).some((l) => pointInPolygon(own, l))) return `domain ${d.id} overlaps ${e.id}`;
+        if (own && pointInPolygon(own, e.loops[0]) && !e.loops.slice(1).some((l) => pointInPolygon(own, l)))
+          return `domain ${d.id} overlaps ${e.id}`;
       }
   }
   if (!(total > 0)) return 'zero area';

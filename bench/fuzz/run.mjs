@@ -32,7 +32,20 @@ export const OUTCOMES = ['valid', 'valid-so-far', 'input-error', 'internal-error
 const FAILING = new Set(['input-error', 'internal-error', 'crash', 'hang', 'invalid', 'flagged']);
 
 function parseArgs(argv) {
-  const a = { count: 90, seed: 1, jobs: Math.max(1, availableParallelism()), timeout: 60, family: [], cases: [], out: join(here, 'failures'), json: undefined, coarse: false, quiet: false, replay: [], retries: undefined };
+  const a = {
+    count: 90,
+    seed: 1,
+    jobs: Math.max(1, availableParallelism()),
+    timeout: 60,
+    family: [],
+    cases: [],
+    out: join(here, 'failures'),
+    json: undefined,
+    coarse: false,
+    quiet: false,
+    replay: [],
+    retries: undefined,
+  };
   for (let i = 0; i < argv.length; i++) {
     const k = argv[i];
     const v = () => {
@@ -54,25 +67,39 @@ function parseArgs(argv) {
     else if (k === '--replay') {
       while (argv[i + 1] !== undefined && !argv[i + 1].startsWith('--')) a.replay.push(argv[++i]);
     } else if (k === '--help' || k === '-h') {
-      process.stdout.write(readFileSync(fileURLToPath(import.meta.url), 'utf8').split('\n').slice(1, 20).join('\n') + '\n');
+      process.stdout.write(
+        readFileSync(fileURLToPath(import.meta.url), 'utf8')
+          .split('\n')
+          .slice(1, 20)
+          .join('\n') + '\n',
+      );
       process.exit(0);
     } else throw new Error(`unknown argument ${k}`);
   }
   for (const f of a.family) if (!FAMILIES.includes(f)) throw new Error(`unknown family ${f}; families: ${FAMILIES.join(', ')}`);
   if (!(Number.isInteger(a.count) && a.count >= 0)) throw new Error('--count must be a non-negative integer');
   if (!(Number.isInteger(a.seed) && a.seed >= 0)) throw new Error('--seed must be a non-negative integer');
-  if (a.retries !== undefined && !(Number.isInteger(a.retries) && a.retries >= 0)) throw new Error('--retries must be a non-negative integer');
+  if (a.retries !== undefined && !(Number.isInteger(a.retries) && a.retries >= 0))
+    throw new Error('--retries must be a non-negative integer');
   return a;
 }
 
 /** Coarse sizes for quick samples (npm test): fewer triangles, same shapes. */
 function coarseOptions(c) {
   if (c.options.size !== undefined) return c.options;
-  const xs = [], ys = [];
-  for (const cv of c.geometry.curves) for (const p of cv.points ?? (cv.center ? [[cv.center[0] - cv.radius, cv.center[1] - cv.radius], [cv.center[0] + cv.radius, cv.center[1] + cv.radius]] : [])) {
-    xs.push(p[0]);
-    ys.push(p[1]);
-  }
+  const xs = [],
+    ys = [];
+  for (const cv of c.geometry.curves)
+    for (const p of cv.points ??
+      (cv.center
+        ? [
+            [cv.center[0] - cv.radius, cv.center[1] - cv.radius],
+            [cv.center[0] + cv.radius, cv.center[1] + cv.radius],
+          ]
+        : [])) {
+      xs.push(p[0]);
+      ys.push(p[1]);
+    }
   if (xs.length === 0) return c.options;
   const diag = Math.hypot(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
   return { size: diag / 25, backgroundSize: diag / 50 };
@@ -81,10 +108,18 @@ function coarseOptions(c) {
 /** Spawn a worker process; resolves when it has loaded the library. */
 function spawnWorker() {
   return new Promise((resolve, reject) => {
-    const child = fork(join(here, 'worker.mjs'), [], { execArgv: ['--max-old-space-size=4096'], stdio: ['ignore', 'ignore', 'pipe', 'ipc'] });
+    const child = fork(join(here, 'worker.mjs'), [], {
+      execArgv: ['--max-old-space-size=4096'],
+      stdio: ['ignore', 'ignore', 'pipe', 'ipc'],
+    });
     child.stderrTail = '';
     child.stderr.on('data', (d) => (child.stderrTail = (child.stderrTail + d.toString()).slice(-2000)));
-    const onExit = (code) => reject(new Error(`a fuzz worker exited (${code}) before it was ready: ${child.stderrTail.trim().slice(-500)} (is dist/ built? npm run build)`));
+    const onExit = (code) =>
+      reject(
+        new Error(
+          `a fuzz worker exited (${code}) before it was ready: ${child.stderrTail.trim().slice(-500)} (is dist/ built? npm run build)`,
+        ),
+      );
     child.once('exit', onExit);
     child.once('message', (m) => {
       if (m.type !== 'ready') return;
@@ -113,7 +148,14 @@ function runOn(child, job, timeoutMs) {
     }, timeoutMs);
     const onExit = (code, signal) => {
       const tail = child.stderrTail.trim().split('\n').slice(-3).join(' | ');
-      finish({ outcome: 'crash', message: `worker died (exit ${code}, signal ${signal})${tail ? `: ${tail}` : ''}`, ms: performance.now() - started }, false);
+      finish(
+        {
+          outcome: 'crash',
+          message: `worker died (exit ${code}, signal ${signal})${tail ? `: ${tail}` : ''}`,
+          ms: performance.now() - started,
+        },
+        false,
+      );
     };
     const onMessage = (m) => {
       if (m.type === 'result' && m.id === job.id) finish(m, m.outcome !== 'crash');
@@ -176,7 +218,14 @@ export function formatTable(rows, key, title) {
   const add = (name, g) => {
     const count = (o) => g.filter((r) => r.outcome === o).length;
     const ms = g.map((r) => r.ms);
-    const cells = [g.length, ...OUTCOMES.map(count), g.filter((r) => r.retried > 0).length, g.filter((r) => r.warnings > 0).length, Math.round(quantile(ms, 0.5)), Math.round(Math.max(0, ...ms))];
+    const cells = [
+      g.length,
+      ...OUTCOMES.map(count),
+      g.filter((r) => r.retried > 0).length,
+      g.filter((r) => r.warnings > 0).length,
+      Math.round(quantile(ms, 0.5)),
+      Math.round(Math.max(0, ...ms)),
+    ];
     lines.push(pad(name, w, true) + cells.map((v, i) => pad(v, cols[i].length < 6 ? 7 : cols[i].length + 1)).join(''));
   };
   for (const [k, g] of [...groups].sort()) add(k, g);
@@ -190,7 +239,9 @@ function stageSummary(rows) {
     const present = rows.filter((r) => r.stages && r.stages[s] && r.stages[s] !== 'absent');
     const ok = present.filter((r) => r.stages[s] === 'ok').length;
     const meshed = rows.filter((r) => r.stages).length;
-    out.push(present.length === 0 ? `${s}: absent (not checked)` : `${s}: checked in ${present.length}/${meshed} meshed cases, passed ${ok}`);
+    out.push(
+      present.length === 0 ? `${s}: absent (not checked)` : `${s}: checked in ${present.length}/${meshed} meshed cases, passed ${ok}`,
+    );
   }
   return out.join('\n  ');
 }
@@ -198,7 +249,16 @@ function stageSummary(rows) {
 function writeFailure(dir, c, r) {
   mkdirSync(dir, { recursive: true });
   const file = join(dir, `${c.id}.json`);
-  const fuzz = { family: c.family, base: c.base, variant: c.variant, seed: c.seed, index: c.index, options: c.options, outcome: r.outcome, message: r.message };
+  const fuzz = {
+    family: c.family,
+    base: c.base,
+    variant: c.variant,
+    seed: c.seed,
+    index: c.index,
+    options: c.options,
+    outcome: r.outcome,
+    message: r.message,
+  };
   writeFileSync(file, JSON.stringify({ ...c.geometry, fuzz }, null, 1) + '\n');
   return file;
 }
@@ -211,7 +271,17 @@ export async function main(argv) {
     cases = args.replay.map((file) => {
       const json = JSON.parse(readFileSync(file, 'utf8'));
       const fuzz = json.fuzz ?? {};
-      return { id: basename(file, '.json'), file, family: fuzz.family ?? 'replay', base: fuzz.base ?? 'replay', variant: fuzz.variant ?? 'replay', seed: fuzz.seed, index: fuzz.index, geometry: json, options: fuzz.options ?? {} };
+      return {
+        id: basename(file, '.json'),
+        file,
+        family: fuzz.family ?? 'replay',
+        base: fuzz.base ?? 'replay',
+        variant: fuzz.variant ?? 'replay',
+        seed: fuzz.seed,
+        index: fuzz.index,
+        geometry: json,
+        options: fuzz.options ?? {},
+      };
     });
   } else {
     const indices = args.cases.length > 0 ? args.cases : Array.from({ length: args.count }, (_, i) => i);
@@ -221,18 +291,35 @@ export async function main(argv) {
   if (args.retries !== undefined) for (const c of cases) c.options = { ...c.options, retries: args.retries };
   const rows = [];
   await runAll(cases, args.jobs, args.timeout * 1000, (c, r) => {
-    const row = { id: c.id, family: c.family, variant: c.variant, outcome: r.outcome, message: r.message ?? '', ms: r.ms ?? 0, warnings: r.warnings ?? 0, retried: r.retried ?? 0, stages: r.stages, stats: r.stats, options: c.options };
+    const row = {
+      id: c.id,
+      family: c.family,
+      variant: c.variant,
+      outcome: r.outcome,
+      message: r.message ?? '',
+      ms: r.ms ?? 0,
+      warnings: r.warnings ?? 0,
+      retried: r.retried ?? 0,
+      stages: r.stages,
+      stats: r.stats,
+      options: c.options,
+    };
     if (FAILING.has(r.outcome) && !c.file) row.file = relative(repo, writeFailure(args.out, c, r));
     if (c.file) row.file = c.file;
     rows.push(row);
-    if (!args.quiet && (rows.length % 25 === 0 || rows.length === cases.length)) process.stderr.write(`fuzz: ${rows.length}/${cases.length} cases\n`);
+    if (!args.quiet && (rows.length % 25 === 0 || rows.length === cases.length))
+      process.stderr.write(`fuzz: ${rows.length}/${cases.length} cases\n`);
   });
   rows.sort((a, b) => (a.family === b.family ? (a.id < b.id ? -1 : 1) : a.family < b.family ? -1 : 1));
   const seconds = (performance.now() - started) / 1000;
   const text = [
-    args.replay.length ? `crossquad fuzz: replay of ${cases.length} files, ${seconds.toFixed(1)} s` : `crossquad fuzz: ${cases.length} cases, seed ${args.seed}${args.coarse ? ', coarse sizes' : ''}, ${args.jobs} jobs, ${args.timeout} s per case, ${seconds.toFixed(1)} s`,
+    args.replay.length
+      ? `crossquad fuzz: replay of ${cases.length} files, ${seconds.toFixed(1)} s`
+      : `crossquad fuzz: ${cases.length} cases, seed ${args.seed}${args.coarse ? ', coarse sizes' : ''}, ${args.jobs} jobs, ${args.timeout} s per case, ${seconds.toFixed(1)} s`,
     `stages checked (independently of the mesher's report):\n  ${stageSummary(rows)}`,
-    rows.some((r) => r.stages && r.stages.quads === 'ok') ? '' : '"valid-so-far" = every stage that exists passed its checks; the quad stage is not in the result yet, so no case is "valid" in the final sense.',
+    rows.some((r) => r.stages && r.stages.quads === 'ok')
+      ? ''
+      : '"valid-so-far" = every stage that exists passed its checks; the quad stage is not in the result yet, so no case is "valid" in the final sense.',
     '',
     formatTable(rows, 'family', 'family'),
     '',
@@ -242,7 +329,8 @@ export async function main(argv) {
   const failText = failing.map((r) => `  ${r.outcome.padEnd(14)} ${r.file ?? r.id}: ${r.message.slice(0, 300)}`).join('\n');
   const totals = Object.fromEntries(OUTCOMES.map((o) => [o, rows.filter((r) => r.outcome === o).length]));
   if (args.json !== undefined) {
-    const json = JSON.stringify({ seed: args.seed, count: cases.length, coarse: args.coarse, seconds, totals, cases: rows }, null, 1) + '\n';
+    const json =
+      JSON.stringify({ seed: args.seed, count: cases.length, coarse: args.coarse, seconds, totals, cases: rows }, null, 1) + '\n';
     if (args.json === '-') process.stdout.write(json);
     else writeFileSync(args.json, json);
   }

@@ -15,7 +15,14 @@ function classifyError(e) {
   if (e instanceof lib.InternalError) return { outcome: 'internal-error', message };
   // Anything else escaping the library (TypeError, RangeError, RuntimeError from a wasm
   // trap) is an uncaught failure: the library promises typed errors.
-  const where = e instanceof Error && e.stack ? e.stack.split('\n').slice(1, 3).map((s) => s.trim()).join(' | ') : '';
+  const where =
+    e instanceof Error && e.stack
+      ? e.stack
+          .split('\n')
+          .slice(1, 3)
+          .map((s) => s.trim())
+          .join(' | ')
+      : '';
   return { outcome: 'crash', message: `uncaught ${named}${where ? ` (${where})` : ''}` };
 }
 
@@ -40,7 +47,11 @@ function runCase(msg) {
     warnings: check.warnings,
     retried: result.report.retries?.length ?? 0,
     ms,
-    stats: { triangles: result.triangulation?.triangles.length / 3, blocks: result.layout?.blocks?.length, quads: result.quads ? result.quads.quads.length / 4 : undefined },
+    stats: {
+      triangles: result.triangulation?.triangles.length / 3,
+      blocks: result.layout?.blocks?.length,
+      quads: result.quads ? result.quads.quads.length / 4 : undefined,
+    },
   };
 }
 

@@ -90,13 +90,15 @@ std::vector<std::string> checkQuadMeshCoversDomains(const TriangleMesh& backgrou
     } else if (u.count == 2 && u.direction != 0) {
       if (sameDirection++ == 0) report("two quads run the edge at " + at(mid) + " the same way (they overlap)");
     } else if (u.count == 1 && !onCurve.count(k)) {
-      if (freeInside++ == 0) report("mesh edge at " + at(mid) + " bounds one quad but lies on no boundary curve (a hole or hanging node)");
+      if (freeInside++ == 0)
+        report("mesh edge at " + at(mid) + " bounds one quad but lies on no boundary curve (a hole or hanging node)");
     }
   }
   if (freeInside > 1) report(std::to_string(freeInside) + " free edges inside the domains in all");
 
   std::vector<double> quadArea(background.domainCount(), 0.0), triangleArea(background.domainCount(), 0.0);
-  for (int t = 0; t < background.triangleCount(); ++t) triangleArea[background.triangleDomain(t)] += background.triangleArea(t);
+  for (int t = 0; t < background.triangleCount(); ++t)
+    triangleArea[background.triangleDomain(t)] += background.triangleArea(t);
   for (std::size_t k = 0; k < q.quads.size(); ++k) {
     const auto& f = q.quads[k];
     double a = 0;
@@ -120,9 +122,9 @@ std::vector<std::string> checkQuadMeshCoversDomains(const TriangleMesh& backgrou
   const double requested = options.size > 0 ? chordBound(background.points(), triangleSegments, options.size) : 0;
   for (int d = 0; d < background.domainCount(); ++d) {
     const double expected = triangleArea[d];
-    const double tolerance = std::min(std::max(options.relativeAreaTolerance * std::abs(expected),
-                                               options.chordBoundFactor * requested),
-                                      options.chordBoundFactor * bound + 1e-9 * std::abs(expected));
+    const double tolerance =
+        std::min(std::max(options.relativeAreaTolerance * std::abs(expected), options.chordBoundFactor * requested),
+                 options.chordBoundFactor * bound + 1e-9 * std::abs(expected));
     if (std::abs(quadArea[d] - expected) > tolerance) {
       std::ostringstream s;
       s << "the quads of domain " << d << " cover an area of " << quadArea[d] << ", the domain has " << expected

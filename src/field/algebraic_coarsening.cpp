@@ -14,7 +14,6 @@ using SpMat = Eigen::SparseMatrix<double>;
 
 namespace {
 
-
 /// A with the off-diagonal entries smaller than `drop` times the smaller diagonal of
 /// their row and column removed and added to both diagonals (row sums kept: a
 /// constant field keeps its energy). Keeps the Galerkin operators of the hierarchy
@@ -28,8 +27,10 @@ SpMat sparsified(const SpMat& A, double drop) {
     for (SpMat::InnerIterator it(A, col); it; ++it) {
       const Eigen::Index i = it.row(), j = it.col();
       if (i == j) continue;
-      if (std::abs(it.value()) < drop * std::min(d[i], d[j])) extra[i] += it.value();
-      else t.emplace_back(static_cast<int>(i), static_cast<int>(j), it.value());
+      if (std::abs(it.value()) < drop * std::min(d[i], d[j]))
+        extra[i] += it.value();
+      else
+        t.emplace_back(static_cast<int>(i), static_cast<int>(j), it.value());
     }
   for (Eigen::Index i = 0; i < A.rows(); ++i) t.emplace_back(static_cast<int>(i), static_cast<int>(i), d[i] + extra[i]);
   SpMat out(A.rows(), A.cols());
@@ -111,7 +112,8 @@ std::vector<CoarseLevel> coarseHierarchy(const SpMat& A, const CoarseningOptions
   std::vector<CoarseLevel> levels;
   const SpMat* fine = &A;
   double smoothing = options.prolongationSmoothing;
-  while (static_cast<int>(fine->rows()) > options.coarsestUnknowns && static_cast<int>(levels.size()) < options.maxLevels) {
+  while (static_cast<int>(fine->rows()) > options.coarsestUnknowns &&
+         static_cast<int>(levels.size()) < options.maxLevels) {
     CoarseLevel lvl = coarsen(*fine, smoothing, options.dropCoupling);
     // The lumping of sparsified() moves a dropped negative coupling a_ij onto the
     // diagonals, which lowers the energy by |a_ij| |x_i - x_j|^2. The smoothed

@@ -7,8 +7,7 @@
 
 namespace crossquad {
 
-BoundaryConditions boundaryConditions(const TriangleMesh& mesh,
-                                      const BoundaryConditionOptions& options) {
+BoundaryConditions boundaryConditions(const TriangleMesh& mesh, const BoundaryConditionOptions& options) {
   const int n = mesh.vertexCount();
   BoundaryConditions bc;
   bc.isDirichlet.assign(n, false);

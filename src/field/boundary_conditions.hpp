@@ -42,7 +42,6 @@ struct BoundaryConditions {
 
 /// Throws std::invalid_argument naming the domain if some domain ends up with no
 /// Dirichlet vertex at all (its field would be undetermined).
-BoundaryConditions boundaryConditions(const TriangleMesh& mesh,
-                                      const BoundaryConditionOptions& options = {});
+BoundaryConditions boundaryConditions(const TriangleMesh& mesh, const BoundaryConditionOptions& options = {});
 
 }  // namespace crossquad

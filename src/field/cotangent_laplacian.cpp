@@ -41,7 +41,8 @@ Eigen::SparseMatrix<double> cotangentLaplacian(const TriangleMesh& mesh) {
     diagonal[static_cast<std::size_t>(a)] += w;
     diagonal[static_cast<std::size_t>(b)] += w;
   }
-  for (int v = 0; v < n; ++v) entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)])] = {v, diagonal[static_cast<std::size_t>(v)]};
+  for (int v = 0; v < n; ++v)
+    entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)])] = {v, diagonal[static_cast<std::size_t>(v)]};
 
   Eigen::SparseMatrix<double> K(n, n);
   K.reserve(static_cast<Eigen::Index>(entries.size()));

@@ -31,16 +31,16 @@ struct CrossFieldResult {
   bool converged = false;        ///< max change fell below the tolerance
   bool cancelled = false;        ///< the callback returned false
   double finalMaxChange = 0;
-  double maxNormDeviation = 0;   ///< max over vertices of | |u| - 1 |
-  std::string solver;            ///< e.g. "newton+SimplicialLDLT"
+  double maxNormDeviation = 0;  ///< max over vertices of | |u| - 1 |
+  std::string solver;           ///< e.g. "newton+SimplicialLDLT"
   int newtonSteps = 0, shiftedSteps = 0, paperSteps = 0;
   int fineIterations = 0, coarseIterations = 0;  ///< iterations = their sum
   int coarseLinearSolves = 0;                    ///< part of linearSolves, on coarse levels
-  int cgIterations = 0;  ///< conjugate gradient iterations, linear step and normalisation (large meshes)
-  int directFallbacks = 0;  ///< paper steps whose CG did not converge, solved by LDLT instead
-  std::vector<int> levelUnknowns;                ///< Newton hierarchy, finest first
+  int cgIterations = 0;            ///< conjugate gradient iterations, linear step and normalisation (large meshes)
+  int directFallbacks = 0;         ///< paper steps whose CG did not converge, solved by LDLT instead
+  std::vector<int> levelUnknowns;  ///< Newton hierarchy, finest first
   int dirichletVertices = 0;
-  std::vector<int> freeCorners;  ///< constrained vertices left free (no direction)
+  std::vector<int> freeCorners;       ///< constrained vertices left free (no direction)
   std::vector<double> energyHistory;  ///< J after the first normalisation, then per iteration
   double secondsLinear = 0, secondsNormalisation = 0;
 };

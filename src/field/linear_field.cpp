@@ -20,8 +20,7 @@ const char* linearSolverName(LinearSolver s) {
   return "?";
 }
 
-ReducedSystem reduceToFreeVertices(const Eigen::SparseMatrix<double>& K,
-                                   const BoundaryConditions& bc) {
+ReducedSystem reduceToFreeVertices(const Eigen::SparseMatrix<double>& K, const BoundaryConditions& bc) {
   const int n = static_cast<int>(K.rows());
   ReducedSystem sys;
   sys.freeIndex.assign(n, -1);
@@ -54,8 +53,8 @@ LinearSolver chosenLinearSolver(const LinearFieldOptions& options, const Eigen::
   return Kff.nonZeros() > options.iterativeAboveNonZeros ? LinearSolver::Multigrid : LinearSolver::SimplicialLDLT;
 }
 
-LinearFieldResult linearField(const ReducedSystem& sys, const BoundaryConditions& bc,
-                              const LinearFieldOptions& options, const std::vector<CoarseLevel>* hierarchy) {
+LinearFieldResult linearField(const ReducedSystem& sys, const BoundaryConditions& bc, const LinearFieldOptions& options,
+                              const std::vector<CoarseLevel>* hierarchy) {
   LinearFieldResult out;
   out.solver = chosenLinearSolver(options, sys.Kff);
   Eigen::MatrixX2d x;
@@ -68,10 +67,10 @@ LinearFieldResult linearField(const ReducedSystem& sys, const BoundaryConditions
     x = Eigen::MatrixX2d::Zero(sys.rhs.rows(), 2);
     for (int c = 0; c < 2; ++c) {
       Eigen::VectorXd xc = Eigen::VectorXd::Zero(sys.rhs.rows());
-      const ConjugateGradientResult r = conjugateGradient(
-          [&](const Eigen::VectorXd& v) { return Eigen::VectorXd(sys.Kff * v); },
-          [&](const Eigen::VectorXd& v) { return mg.apply(v); }, sys.rhs.col(c), xc, options.cgTolerance,
-          options.cgMaxIterations);
+      const ConjugateGradientResult r =
+          conjugateGradient([&](const Eigen::VectorXd& v) { return Eigen::VectorXd(sys.Kff * v); },
+                            [&](const Eigen::VectorXd& v) { return mg.apply(v); }, sys.rhs.col(c), xc,
+                            options.cgTolerance, options.cgMaxIterations);
       out.cgIterations += r.iterations;
       if (!r.converged)
         throw std::runtime_error("cross field: conjugate gradients (multigrid) did not converge in the linear step");
@@ -89,14 +88,12 @@ LinearFieldResult linearField(const ReducedSystem& sys, const BoundaryConditions
     cg.setTolerance(options.cgTolerance);
     cg.setMaxIterations(options.cgMaxIterations);
     cg.compute(sys.Kff);
-    if (cg.info() != Eigen::Success)
-      throw std::runtime_error("cross field: the CG preconditioner could not be built");
+    if (cg.info() != Eigen::Success) throw std::runtime_error("cross field: the CG preconditioner could not be built");
     x.resize(sys.rhs.rows(), 2);
     for (int c = 0; c < 2; ++c) {
       x.col(c) = cg.solve(sys.rhs.col(c));
       out.cgIterations += static_cast<int>(cg.iterations());
-      if (cg.info() != Eigen::Success)
-        throw std::runtime_error("cross field: conjugate gradients did not converge");
+      if (cg.info() != Eigen::Success) throw std::runtime_error("cross field: conjugate gradients did not converge");
     }
   }
   if (!x.allFinite()) throw std::runtime_error("cross field: the linear solve gave NaN");

@@ -38,25 +38,24 @@ const char* linearSolverName(LinearSolver s);
 
 /// The free (non-Dirichlet) unknowns and the matrix restricted to them.
 struct ReducedSystem {
-  std::vector<int> freeVertices;  ///< free index -> vertex
-  std::vector<int> freeIndex;     ///< vertex -> free index, -1 for a Dirichlet vertex
+  std::vector<int> freeVertices;    ///< free index -> vertex
+  std::vector<int> freeIndex;       ///< vertex -> free index, -1 for a Dirichlet vertex
   Eigen::SparseMatrix<double> Kff;  ///< f by f, symmetric positive definite
   Eigen::MatrixX2d rhs;             ///< f by 2: -K_FD u_D (eq. 5's right-hand side)
 };
 
-ReducedSystem reduceToFreeVertices(const Eigen::SparseMatrix<double>& K,
-                                   const BoundaryConditions& bc);
+ReducedSystem reduceToFreeVertices(const Eigen::SparseMatrix<double>& K, const BoundaryConditions& bc);
 
 struct LinearFieldOptions {
   LinearSolver solver = LinearSolver::Auto;
   long iterativeAboveNonZeros = kIterativeAboveNonZeros;  ///< Auto's switch
-  double cgTolerance = 1e-12;  ///< relative residual, ConjugateGradient and Multigrid
+  double cgTolerance = 1e-12;                             ///< relative residual, ConjugateGradient and Multigrid
   int cgMaxIterations = 10000;
 };
 
 struct LinearFieldResult {
-  Eigen::MatrixX2d field;  ///< n by 2, Dirichlet values on constrained vertices
-  int cgIterations = 0;    ///< summed over both components (CG only)
+  Eigen::MatrixX2d field;                              ///< n by 2, Dirichlet values on constrained vertices
+  int cgIterations = 0;                                ///< summed over both components (CG only)
   LinearSolver solver = LinearSolver::SimplicialLDLT;  ///< the one used (Auto resolved)
 };
 

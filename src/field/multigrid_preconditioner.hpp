@@ -43,7 +43,7 @@ class MultigridPreconditioner {
  private:
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
 
-  std::vector<const Eigen::SparseMatrix<double>*> matrices_;  ///< level 0 = A
+  std::vector<const Eigen::SparseMatrix<double>*> matrices_;       ///< level 0 = A
   std::vector<const Eigen::SparseMatrix<double>*> prolongations_;  ///< level l to l+1's P
   std::vector<Eigen::VectorXd> inverseDiagonal_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarsest_;

@@ -58,7 +58,8 @@ class TangentSystem {
       const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order = inverse.inverse();
       K_ = Kff.selfadjointView<Eigen::Lower>().twistedBy(order);
       oldIndex_.resize(static_cast<std::size_t>(Kff.rows()));
-      for (Eigen::Index i = 0; i < Kff.rows(); ++i) oldIndex_[static_cast<std::size_t>(order.indices()[i])] = static_cast<int>(i);
+      for (Eigen::Index i = 0; i < Kff.rows(); ++i)
+        oldIndex_[static_cast<std::size_t>(order.indices()[i])] = static_cast<int>(i);
     }
     K_.makeCompressed();
     M_ = K_;
@@ -98,10 +99,10 @@ class TangentSystem {
   Outcome solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, bool checkPivots = true) {
     if (multigrid_) {
       x = Eigen::VectorXd::Zero(b.size());
-      const ConjugateGradientResult r = conjugateGradient(
-          [this](const Eigen::VectorXd& v) { return Eigen::VectorXd(M_ * v); },
-          [this](const Eigen::VectorXd& v) { return multigrid_->apply(v); }, b, x, options_.iterativeTolerance,
-          options_.iterativeMaxIterations);
+      const ConjugateGradientResult r =
+          conjugateGradient([this](const Eigen::VectorXd& v) { return Eigen::VectorXd(M_ * v); },
+                            [this](const Eigen::VectorXd& v) { return multigrid_->apply(v); }, b, x,
+                            options_.iterativeTolerance, options_.iterativeMaxIterations);
       cgIterations += r.iterations;
       if (r.converged && !r.negativeCurvature) return Outcome::Solved;
       if (checkPivots) return Outcome::NotPositiveDefinite;
@@ -111,14 +112,15 @@ class TangentSystem {
   }
 
   int directFallbacks = 0;  ///< iterative solves of a positive definite M that fell back to LDLT
-  int cgIterations = 0;  ///< summed over the iterative solves
+  int cgIterations = 0;     ///< summed over the iterative solves
 
  private:
   /// Rows of a free-vertex array in M's order (the array itself when M is not reordered).
   const Eigen::MatrixX2d& ordered(const Eigen::MatrixX2d& a) {
     if (oldIndex_.empty()) return a;
     reordered_.resize(a.rows(), 2);
-    for (std::size_t i = 0; i < oldIndex_.size(); ++i) reordered_.row(static_cast<Eigen::Index>(i)) = a.row(oldIndex_[i]);
+    for (std::size_t i = 0; i < oldIndex_.size(); ++i)
+      reordered_.row(static_cast<Eigen::Index>(i)) = a.row(oldIndex_[i]);
     return reordered_;
   }
 
@@ -252,8 +254,8 @@ void gaussSeidelSweeps(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX
 
 /// r_p = perp(w_p) . g_p (half the derivative of J along the rotation of w_p) and
 /// lambda_p = w_p . g_p, g = A w - b (half the gradient of J).
-void gradientAndMultiplier(const SpMat& A, const Eigen::MatrixX2d& b, const Eigen::MatrixX2d& w,
-                           Eigen::VectorXd& r, Eigen::VectorXd& lambda) {
+void gradientAndMultiplier(const SpMat& A, const Eigen::MatrixX2d& b, const Eigen::MatrixX2d& w, Eigen::VectorXd& r,
+                           Eigen::VectorXd& lambda) {
   const Eigen::MatrixX2d g = A * w - b;
   const Eigen::Index f = w.rows();
   r.resize(f);
@@ -458,8 +460,8 @@ void runLevel(const SpMat& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& w, co
 
 }  // namespace
 
-Eigen::MatrixX2d paperStep(const SpMat& K, const ReducedSystem& sys, const Eigen::MatrixX2d& v,
-                           Normalisation form, const NormalisationOptions& options) {
+Eigen::MatrixX2d paperStep(const SpMat& K, const ReducedSystem& sys, const Eigen::MatrixX2d& v, Normalisation form,
+                           const NormalisationOptions& options) {
   (void)K;
   const Eigen::MatrixX2d vf = freeRows(v, sys);
   Eigen::MatrixX2d wf;
@@ -490,14 +492,13 @@ CoarseningOptions coarseningOptions(const NormalisationOptions& options) {
 bool needsHierarchy(const NormalisationOptions& options, const SpMat& Kff) {
   if (Kff.rows() <= options.coarsestUnknowns) return false;
   const bool multilevel = options.method == Normalisation::Newton && options.multilevel;
-  const bool iterative = options.method != Normalisation::PaperLagrange && Kff.nonZeros() > options.iterativeAboveNonZeros;
+  const bool iterative =
+      options.method != Normalisation::PaperLagrange && Kff.nonZeros() > options.iterativeAboveNonZeros;
   return multilevel || iterative;
 }
 
-NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
-                                   const Eigen::MatrixX2d& linear,
-                                   const NormalisationOptions& options,
-                                   const std::vector<CoarseLevel>* hierarchy) {
+NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys, const Eigen::MatrixX2d& linear,
+                                   const NormalisationOptions& options, const std::vector<CoarseLevel>* hierarchy) {
   NormalisationResult res;
   Eigen::MatrixX2d u = linear;
 
@@ -572,7 +573,8 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
       for (const CoarseLevel& lvl : levels) {
         const Eigen::MatrixX2d& fine = start.back();
         Eigen::MatrixX2d c(static_cast<Eigen::Index>(lvl.coarse.size()), 2);
-        for (std::size_t k = 0; k < lvl.coarse.size(); ++k) c.row(static_cast<Eigen::Index>(k)) = fine.row(lvl.coarse[k]);
+        for (std::size_t k = 0; k < lvl.coarse.size(); ++k)
+          c.row(static_cast<Eigen::Index>(k)) = fine.row(lvl.coarse[k]);
         start.push_back(std::move(c));
       }
       Eigen::MatrixX2d wc = start.back();
@@ -607,8 +609,10 @@ NormalisationResult normaliseField(const SpMat& K, const ReducedSystem& sys,
         const Eigen::MatrixX2d& fallback = start[static_cast<std::size_t>(l - 1)];
         for (Eigen::Index i = 0; i < up.rows(); ++i) {
           const double nrm = up.row(i).norm();
-          if (nrm > 1e-9) up.row(i) /= nrm;
-          else up.row(i) = fallback.row(i);
+          if (nrm > 1e-9)
+            up.row(i) /= nrm;
+          else
+            up.row(i) = fallback.row(i);
         }
         wc = std::move(up);
         // The interpolation leaves an error at the scale of the finer level's

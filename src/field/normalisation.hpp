@@ -28,7 +28,8 @@ enum class Normalisation {
   /// Newton's method on the product of circles (the default): rotate each free
   /// vector by an angle d_p, with the reduced Hessian H = T^T K T - diag(lambda),
   /// lambda_p = v_p . (K v)_p, made positive definite by adding back part of
-  /// diag(max(lambda, 0)) when its LDLT pivots say it is not, globalised by a bound on the largest rotation and an Armijo line
+  /// diag(max(lambda, 0)) when its LDLT pivots say it is not, globalised by a bound on the largest rotation and an
+  /// Armijo line
   /// search on J; the paper's step is the fallback. By default coarse to fine
   /// (NormalisationOptions::multilevel): first on a Galerkin hierarchy of the reduced
   /// system, then on the background mesh from the prolongated field.
@@ -45,29 +46,29 @@ const char* normalisationName(Normalisation n);
 
 /// What the per-iteration callback sees.
 struct IterationInfo {
-  int iteration = 0;        ///< 1-based
-  double energy = 0;        ///< J after this iteration
-  double maxChange = 0;     ///< max over vertices of |u_new(p) - u_old(p)|
-  int linearSolves = 0;     ///< so far, the linear step included
+  int iteration = 0;     ///< 1-based
+  double energy = 0;     ///< J after this iteration
+  double maxChange = 0;  ///< max over vertices of |u_new(p) - u_old(p)|
+  int linearSolves = 0;  ///< so far, the linear step included
   /// "paper", "newton" or "shifted-newton"; on a coarse level of the Newton
   /// hierarchy "coarse-paper", "coarse-newton" or "coarse-shifted-newton".
   const char* step = "";
-  int level = 0;            ///< 0 the background mesh, l > 0 the l-th coarse level
+  int level = 0;  ///< 0 the background mesh, l > 0 the l-th coarse level
 };
 
 struct NormalisationOptions {
   Normalisation method = Normalisation::Newton;
   /// Converged when the largest change of the field in one iteration is below this.
   double tolerance = 1e-6;
-  int maxPaperIterations = 5000;   ///< bound for PaperLagrange / PaperTangent
-  int maxNewtonIterations = 200;   ///< bound for Newton
+  int maxPaperIterations = 5000;  ///< bound for PaperLagrange / PaperTangent
+  int maxNewtonIterations = 200;  ///< bound for Newton
   SaddleSolver saddleSolver = SaddleSolver::SparseLU;
   double minresTolerance = 1e-14;  ///< relative residual of MINRES
   /// Newton: the largest rotation of one representation vector in one step (radians;
   /// the cross turns a quarter of it). Keeps a step inside the region where the
   /// quadratic model of J means something.
   double maxStepAngle = 1.0;
-  double armijo = 1e-4;       ///< sufficient decrease constant of the line search
+  double armijo = 1e-4;  ///< sufficient decrease constant of the line search
   int maxBacktracks = 20;
   /// Newton: the first shift tried when H is not positive definite (fraction of
   /// diag(max(lambda, 0)) added back; doubled up to 1 per failed factorisation).
@@ -136,21 +137,21 @@ struct NormalisationOptions {
 };
 
 struct NormalisationResult {
-  Eigen::MatrixX2d field;          ///< n by 2, unit rows
-  int iterations = 0;              ///< all levels
-  int fineIterations = 0;          ///< on the background mesh
-  int coarseIterations = 0;        ///< on the coarse levels (Newton, multilevel)
-  int linearSolves = 0;            ///< factorisations + solves, this stage only, all levels
-  int coarseLinearSolves = 0;      ///< of which on coarse levels (each cheaper)
+  Eigen::MatrixX2d field;      ///< n by 2, unit rows
+  int iterations = 0;          ///< all levels
+  int fineIterations = 0;      ///< on the background mesh
+  int coarseIterations = 0;    ///< on the coarse levels (Newton, multilevel)
+  int linearSolves = 0;        ///< factorisations + solves, this stage only, all levels
+  int coarseLinearSolves = 0;  ///< of which on coarse levels (each cheaper)
   /// Unknowns per level, finest (the free vertices) first; one entry without hierarchy.
   std::vector<int> levelUnknowns;
-  int newtonSteps = 0;             ///< Newton: unshifted Newton steps taken
-  int shiftedSteps = 0;            ///< Newton: steps with a shifted Hessian
-  int paperSteps = 0;              ///< paper steps (all of them for the paper modes)
+  int newtonSteps = 0;   ///< Newton: unshifted Newton steps taken
+  int shiftedSteps = 0;  ///< Newton: steps with a shifted Hessian
+  int paperSteps = 0;    ///< paper steps (all of them for the paper modes)
   int zeroVectorsReplaced = 0;
-  int cgIterations = 0;            ///< conjugate gradient iterations (levels solved iteratively)
-  bool iterativeFineLevel = false; ///< the background mesh level was solved by CG + multigrid
-  int directFallbacks = 0;         ///< paper steps whose CG did not converge, solved by LDLT instead
+  int cgIterations = 0;             ///< conjugate gradient iterations (levels solved iteratively)
+  bool iterativeFineLevel = false;  ///< the background mesh level was solved by CG + multigrid
+  int directFallbacks = 0;          ///< paper steps whose CG did not converge, solved by LDLT instead
   bool converged = false;
   bool cancelled = false;
   double finalMaxChange = 0;
@@ -164,10 +165,8 @@ struct NormalisationResult {
 /// `hierarchy`: the levels below system.Kff built with coarseningOptions(options)
 /// (computeCrossField shares them with the linear step); built here when null and
 /// needsHierarchy.
-NormalisationResult normaliseField(const Eigen::SparseMatrix<double>& K,
-                                   const ReducedSystem& system,
-                                   const Eigen::MatrixX2d& linear,
-                                   const NormalisationOptions& options = {},
+NormalisationResult normaliseField(const Eigen::SparseMatrix<double>& K, const ReducedSystem& system,
+                                   const Eigen::MatrixX2d& linear, const NormalisationOptions& options = {},
                                    const std::vector<CoarseLevel>* hierarchy = nullptr);
 
 /// The coarsening options of the hierarchy the normalisation uses.
@@ -179,8 +178,7 @@ bool needsHierarchy(const NormalisationOptions& options, const Eigen::SparseMatr
 /// One step of the paper's iteration from the field v (unit at free vertices),
 /// before the final normalisation: the minimiser of J under v_new(p) . v(p) = 1, by
 /// `form` (PaperLagrange or PaperTangent). n by 2. For tests comparing the forms.
-Eigen::MatrixX2d paperStep(const Eigen::SparseMatrix<double>& K, const ReducedSystem& system,
-                           const Eigen::MatrixX2d& v, Normalisation form,
-                           const NormalisationOptions& options = {});
+Eigen::MatrixX2d paperStep(const Eigen::SparseMatrix<double>& K, const ReducedSystem& system, const Eigen::MatrixX2d& v,
+                           Normalisation form, const NormalisationOptions& options = {});
 
 }  // namespace crossquad

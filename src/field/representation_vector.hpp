@@ -13,9 +13,7 @@
 namespace crossquad {
 
 /// (cos 4t, sin 4t) for a cross with a branch at angle t (radians).
-inline Eigen::Vector2d representationFromAngle(double t) {
-  return {std::cos(4.0 * t), std::sin(4.0 * t)};
-}
+inline Eigen::Vector2d representationFromAngle(double t) { return {std::cos(4.0 * t), std::sin(4.0 * t)}; }
 
 /// Representation vector of the cross containing direction d (any length > 0, any
 /// sign): (cos 4t, sin 4t) with t = atan2(d).

@@ -28,7 +28,6 @@ double edgeTurn(const Eigen::MatrixX2d& u, int a, int b) {
 
 int windingNumber(double turn) { return static_cast<int>(std::lround(turn / (2 * kPi))); }
 
-
 /// The turn (left positive, in [-pi, pi]) of the boundary of a domain at loop vertex c,
 /// arriving from `prev` and leaving to `next` (the domain on the left), taken from the
 /// exact tangents of the curves meeting at c, not from the polyline. Returns false
@@ -53,8 +52,7 @@ bool exactTurnAt(const TriangleMesh& mesh, int prev, int c, int next, double smo
     if (std::abs(tangents[k].direction.dot(in)) > std::abs(tangents[iin].direction.dot(in))) iin = k;
   std::size_t iout = iin == 0 ? 1 : 0;
   for (std::size_t k = 0; k < tangents.size(); ++k)
-    if (k != iin && std::abs(tangents[k].direction.dot(out)) > std::abs(tangents[iout].direction.dot(out)))
-      iout = k;
+    if (k != iin && std::abs(tangents[k].direction.dot(out)) > std::abs(tangents[iout].direction.dot(out))) iout = k;
   const Eigen::Vector2d tin = tangents[iin].direction * (tangents[iin].direction.dot(in) < 0 ? -1.0 : 1.0);
   const Eigen::Vector2d tout = tangents[iout].direction * (tangents[iout].direction.dot(out) < 0 ? -1.0 : 1.0);
   tau = signedAngle(tin, tout);
@@ -83,8 +81,7 @@ SingularityResult computeSingularities(const TriangleMesh& mesh, const Eigen::Ma
   for (int t = 0; t < mesh.triangleCount(); ++t) {
     const auto& tri = mesh.triangle(t);
     if (zero[tri[0]] || zero[tri[1]] || zero[tri[2]]) continue;
-    const double turn = edgeTurn(u, tri[0], tri[1]) + edgeTurn(u, tri[1], tri[2]) +
-                        edgeTurn(u, tri[2], tri[0]);
+    const double turn = edgeTurn(u, tri[0], tri[1]) + edgeTurn(u, tri[1], tri[2]) + edgeTurn(u, tri[2], tri[0]);
     const int index = windingNumber(turn);
     if (index == 0) continue;
     // The zero of the linear interpolant: u0 + b1 (u1 - u0) + b2 (u2 - u0) = 0.
@@ -120,8 +117,7 @@ SingularityResult computeSingularities(const TriangleMesh& mesh, const Eigen::Ma
       int i = 0;
       while (tri[i] != v) ++i;
       const int a = tri[(i + 1) % 3], b = tri[(i + 2) % 3];
-      if (zero[a] || zero[b])
-        throw std::invalid_argument("singularities: the field vanishes at two adjacent vertices");
+      if (zero[a] || zero[b]) throw std::invalid_argument("singularities: the field vanishes at two adjacent vertices");
       turn += edgeTurn(u, a, b);
       if (owner < 0 || t < owner) owner = t;
     }
@@ -195,7 +191,10 @@ SingularityResult computeSingularities(const TriangleMesh& mesh, const Eigen::Ma
           // Left free: the field may turn the other way round here (jump - 2 pi or
           // jump + 2 pi), one unit less or more.
           ++check.ambiguousCorners;
-          if (jump > 0) --lo; else ++hi;
+          if (jump > 0)
+            --lo;
+          else
+            ++hi;
         }
       }
       check.geometricWinding = expected;

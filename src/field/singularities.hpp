@@ -35,8 +35,8 @@ struct FieldSingularity {
   int triangle = -1;  ///< the triangle holding the zero (the owner if on an edge)
   int vertex = -1;    ///< >= 0 when the zero is exactly at this vertex
   double x = 0, y = 0;
-  int index = 0;      ///< +1 or -1 (Prop. 1); any integer for a zero at a vertex
-  int valence = 4;    ///< 4 - index: 3 or 5
+  int index = 0;    ///< +1 or -1 (Prop. 1); any integer for a zero at a vertex
+  int valence = 4;  ///< 4 - index: 3 or 5
   int domain = 0;
 };
 

@@ -15,23 +15,24 @@
 namespace crossquad {
 
 enum class LayoutNodeKind {
-  BoundaryCorner,   ///< a C0 corner of a domain boundary or a curve end
-  FieldSingularity, ///< a valence 3 or 5 singularity of the cross field
-  Crossing,         ///< two separatrices cross
-  BoundaryEnd,      ///< a separatrix ends on a boundary or interface curve
-  InterfaceCrossing ///< joint mode: a separatrix crosses an interface curve
+  BoundaryCorner,    ///< a C0 corner of a domain boundary or a curve end
+  FieldSingularity,  ///< a valence 3 or 5 singularity of the cross field
+  Crossing,          ///< two separatrices cross
+  BoundaryEnd,       ///< a separatrix ends on a boundary or interface curve
+  InterfaceCrossing  ///< joint mode: a separatrix crosses an interface curve
 };
 
 /// A node of that kind lies on a boundary or interface curve.
 inline bool isOnCurve(LayoutNodeKind k) {
-  return k == LayoutNodeKind::BoundaryCorner || k == LayoutNodeKind::BoundaryEnd || k == LayoutNodeKind::InterfaceCrossing;
+  return k == LayoutNodeKind::BoundaryCorner || k == LayoutNodeKind::BoundaryEnd ||
+         k == LayoutNodeKind::InterfaceCrossing;
 }
 
 struct LayoutNode {
   Eigen::Vector2d point;
   LayoutNodeKind kind = LayoutNodeKind::BoundaryCorner;
-  int valence = 4;       ///< 3 or 5 for a field singularity, else 4
-  int meshVertex = -1;   ///< background mesh vertex when the node is one (corners), else -1
+  int valence = 4;      ///< 3 or 5 for a field singularity, else 4
+  int meshVertex = -1;  ///< background mesh vertex when the node is one (corners), else -1
 };
 
 /// An edge of the layout graph: a polyline between two nodes, with no node inside.
@@ -82,9 +83,9 @@ struct Separatrix {
 /// found it (in pipeline order). `what` says the same in words, with the numbers.
 enum class LayoutDefectKind {
   // Separatrices, before the graph (build_block_layout, prepare_separatrices):
-  SeparatrixStart,       ///< a singularity or concave corner with other exits than its valence (traced with those found)
-  TwinSeparatrix,        ///< a separatrix traced from both of its singularities: the later one dropped
-  LimitCycleCut,         ///< a line stopped by the length or step bound, cut where it first crosses a line
+  SeparatrixStart,  ///< a singularity or concave corner with other exits than its valence (traced with those found)
+  TwinSeparatrix,   ///< a separatrix traced from both of its singularities: the later one dropped
+  LimitCycleCut,    ///< a line stopped by the length or step bound, cut where it first crosses a line
   DegenerateSeparatrix,  ///< a traced line of fewer than two points: dropped
   StoppedSeparatrix,     ///< a line stopped by a bound that crosses nothing: a free end (unrepaired)
   LineIntoSharpTip,      ///< a line ending at a convex corner sharper than kSharpTipDegrees: dropped
@@ -101,9 +102,9 @@ enum class LayoutDefectKind {
   MixedDomains,             ///< a face spanning several domains: refused (unrepaired)
   CutOpenFace,              ///< a face a line runs into and back: meshed cut open along that line
   WeakCorners,              ///< corners taken back as kinks or T-junctions (steps of a curve, weak or close corners)
-  CornersTakenBack,         ///< a face of more than 6 corners (the flattest taken back) or with a reflex corner (taken back)
-  TooFewCorners,            ///< a face of fewer than 2 corners: refused (unrepaired)
-  ShortSide,                ///< a block side shorter than half the local size (unrepaired)
+  CornersTakenBack,  ///< a face of more than 6 corners (the flattest taken back) or with a reflex corner (taken back)
+  TooFewCorners,     ///< a face of fewer than 2 corners: refused (unrepaired)
+  ShortSide,         ///< a block side shorter than half the local size (unrepaired)
 };
 
 /// The kind's name as the bindings and the report give it ("sliver", "repair-line", ...).

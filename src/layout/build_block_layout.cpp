@@ -120,7 +120,8 @@ std::vector<int> addCornerAndSingularityNodes(const TriangleMesh& mesh, const Si
 std::vector<LayoutGraph::Line> separatrixLines(const BlockLayoutDetails& details, const std::vector<bool>& twin,
                                                const std::vector<bool>& cutAtCrossing,
                                                const std::vector<int>& singularityNode, VertexNodes& vertexNodes,
-                                               LayoutGraph& graph, EdgeCuts& edgeCuts, std::vector<LayoutDefect>& defects) {
+                                               LayoutGraph& graph, EdgeCuts& edgeCuts,
+                                               std::vector<LayoutDefect>& defects) {
   std::vector<LayoutGraph::Line> lines;
   for (std::size_t li = 0; li < details.traced.lines.size(); ++li) {
     const TracedSeparatrix& tl = details.traced.lines[li];
@@ -134,10 +135,10 @@ std::vector<LayoutGraph::Line> separatrixLines(const BlockLayoutDetails& details
       continue;
     }
     if (line.points.size() < 2 || line.segmentDomain.size() + 1 != line.points.size()) {
-      defects.push_back({LayoutDefectKind::DegenerateSeparatrix,
-                         "separatrix from " + pointText(st.origin) + " is degenerate (" + traceEndName(tl.end) +
-                             "), dropped",
-                         st.origin, true});
+      defects.push_back(
+          {LayoutDefectKind::DegenerateSeparatrix,
+           "separatrix from " + pointText(st.origin) + " is degenerate (" + traceEndName(tl.end) + "), dropped",
+           st.origin, true});
       lines.push_back(LayoutGraph::Line{});
       continue;
     }
@@ -220,9 +221,8 @@ void addBoundaryChains(const TriangleMesh& mesh, const EdgeCuts& edgeCuts, Verte
       auto it = edgeCuts.find(e);
       if (it != edgeCuts.end()) {
         std::vector<LayoutGraph::Cut> cuts = it->second;
-        std::sort(cuts.begin(), cuts.end(), [&](const auto& x, const auto& y) {
-          return forward ? x.param < y.param : x.param > y.param;
-        });
+        std::sort(cuts.begin(), cuts.end(),
+                  [&](const auto& x, const auto& y) { return forward ? x.param < y.param : x.param > y.param; });
         for (const auto& c : cuts) {
           pts.push_back(graph.node(c.node).point);
           graph.addEdge(from, c.node, pts, curve, -1, left, right);

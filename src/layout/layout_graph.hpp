@@ -79,8 +79,7 @@ class LayoutGraph {
   const LayoutNode& node(int n) const { return nodes_[n]; }
   /// An edge along a boundary / interface curve (curve >= 0) or a separatrix piece,
   /// with the domains on its left and right (-1: outside).
-  void addEdge(int from, int to, std::vector<Eigen::Vector2d> polyline, int curve, int separatrix, int left,
-               int right);
+  void addEdge(int from, int to, std::vector<Eigen::Vector2d> polyline, int curve, int separatrix, int left, int right);
   /// All crossings between the lines (and of a line with itself): a Crossing node and
   /// a cut on both lines each; a line end lying on another line cuts that line there.
   void addLineCrossings(std::vector<Line>& lines);
@@ -239,8 +238,8 @@ class LayoutGraph {
   int splitEdgeInSegment(int e, int k, double t, const Eigen::Vector2d& p, int node = -1);
   /// Traces from the best seed and inserts the line up to where it meets the graph;
   /// false when no seed gives a line that meets an edge outside `reject`.
-  bool repairWith(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject,
-                  const std::string& what, std::vector<LayoutDefect>& defects);
+  bool repairWith(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject, const std::string& what,
+                  std::vector<LayoutDefect>& defects);
   /// The seed whose line meets the graph first (-1: none), that line and its hit.
   int bestRepairSeed(const std::vector<Seed>& seeds, int domain, const std::set<int>& reject, Hit& best,
                      std::vector<Eigen::Vector2d>& bestLine) const;

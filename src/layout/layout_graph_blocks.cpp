@@ -27,8 +27,8 @@ BlockLayout LayoutGraph::extractBlocks(std::vector<LayoutDefect>& defects) {
     if (f.exterior || f.area <= 0) continue;
     const Eigen::Vector2d where = f.polygon.front();
     if (f.mixedDomains) {
-      defects.push_back({LayoutDefectKind::MixedDomains, "face at " + pointText(where) + " spans several domains, refused",
-                         where, false});
+      defects.push_back({LayoutDefectKind::MixedDomains,
+                         "face at " + pointText(where) + " spans several domains, refused", where, false});
       continue;
     }
     if (f.usesBothSides) {
@@ -146,12 +146,13 @@ std::vector<std::size_t> LayoutGraph::capCorners(const Face& f, const Corners& c
   if (!reflex.empty()) {
     std::ostringstream what;
     what << "had " << reflex.size() << " reflex corner(s) (";
-    for (std::size_t i = 0; i < reflex.size(); ++i) what << (i ? ", " : "") << std::lround(plane::degrees(c.angle[reflex[i]])) << " degrees";
+    for (std::size_t i = 0; i < reflex.size(); ++i)
+      what << (i ? ", " : "") << std::lround(plane::degrees(c.angle[reflex[i]])) << " degrees";
     what << "): taken back as kinks of a side, two quads each";
     const Eigen::Vector2d where = f.polygon.front();
     defects.push_back({LayoutDefectKind::CornersTakenBack,
-                       "face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " " + what.str(), where,
-                       true});
+                       "face of domain " + std::to_string(f.domain) + " at " + pointText(where) + " " + what.str(),
+                       where, true});
   }
   if (at.size() <= layout_tol::kMaxBlockCorners) return at;
   std::vector<std::size_t> byTurn = at;  // reflex ones are gone already

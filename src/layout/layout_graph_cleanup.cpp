@@ -33,7 +33,6 @@ int priority(LayoutNodeKind k) {
   return 0;
 }
 
-
 }  // namespace
 
 void LayoutGraph::cleanUp(std::vector<LayoutDefect>& defects) {
@@ -63,8 +62,10 @@ void LayoutGraph::contractShortEdges(double nodeMerge) {
       if (!e.alive) continue;
       const int a = find(e.from), b = find(e.to);
       if (a == b) continue;
-      if (nodes_[a].kind == LayoutNodeKind::BoundaryCorner && nodes_[b].kind == LayoutNodeKind::BoundaryCorner) continue;
-      if (nodes_[a].kind == LayoutNodeKind::FieldSingularity && nodes_[b].kind == LayoutNodeKind::FieldSingularity) continue;
+      if (nodes_[a].kind == LayoutNodeKind::BoundaryCorner && nodes_[b].kind == LayoutNodeKind::BoundaryCorner)
+        continue;
+      if (nodes_[a].kind == LayoutNodeKind::FieldSingularity && nodes_[b].kind == LayoutNodeKind::FieldSingularity)
+        continue;
       // A short separatrix edge between two points on curves joins two places of the
       // boundary that are close in the plane but not along it (across a spike or a
       // notch): merging its ends would reroute the boundary and cut the spike off the
@@ -232,7 +233,8 @@ int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where,
       if (e.separatrix < 0) continue;
       const double len = plane::polylineLength(e.pts);
       const double tie = layout_tol::kLengthTie;
-      if (len > bestLen + tie || (std::abs(len - bestLen) <= tie && victim >= 0 && e.separatrix > edges_[victim].separatrix)) {
+      if (len > bestLen + tie ||
+          (std::abs(len - bestLen) <= tie && victim >= 0 && e.separatrix > edges_[victim].separatrix)) {
         bestLen = len;
         victim = hh / 2;
       }

@@ -90,8 +90,8 @@ int LayoutGraph::addNode(const Eigen::Vector2d& p, LayoutNodeKind kind, int vale
   return static_cast<int>(nodes_.size()) - 1;
 }
 
-void LayoutGraph::addEdge(int from, int to, std::vector<Eigen::Vector2d> polyline, int curve, int separatrix,
-                          int left, int right) {
+void LayoutGraph::addEdge(int from, int to, std::vector<Eigen::Vector2d> polyline, int curve, int separatrix, int left,
+                          int right) {
   if (polyline.size() < 2) return;
   Edge e;
   e.from = from;
@@ -140,7 +140,8 @@ void LayoutGraph::addLineCrossings(std::vector<Line>& lines) {
         // Pieces in different domains never cross: on a curved interface the chords of
         // two lines on either side can overlap by a little (the polyline of the curve
         // cuts the arc), and a crossing there would join two domains in one face.
-        if (A.index < static_cast<int>(LA.segmentDomain.size()) && B.index < static_cast<int>(LB.segmentDomain.size()) &&
+        if (A.index < static_cast<int>(LA.segmentDomain.size()) &&
+            B.index < static_cast<int>(LB.segmentDomain.size()) &&
             LA.segmentDomain[A.index] != LB.segmentDomain[B.index])
           continue;
         const Eigen::Vector2d a0 = LA.points[A.index], a1 = LA.points[A.index + 1];

@@ -122,9 +122,8 @@ void LayoutGraph::takeBackWeakCorners(Corners& c) const {
   // corners turning least are taken back as T-junctions (a slightly kinked side)
   // while they turn by less than repairCornerAngle; reported as repaired.
   std::vector<std::size_t> byTurn = c.at;
-  std::sort(byTurn.begin(), byTurn.end(), [&](std::size_t x, std::size_t y) {
-    return std::abs(c.angle[x] - kPi) < std::abs(c.angle[y] - kPi);
-  });
+  std::sort(byTurn.begin(), byTurn.end(),
+            [&](std::size_t x, std::size_t y) { return std::abs(c.angle[x] - kPi) < std::abs(c.angle[y] - kPi); });
   const std::size_t extra = c.at.size() - 4;
   bool weak = true;
   for (std::size_t k = 0; k < extra; ++k) weak &= std::abs(c.angle[byTurn[k]] - kPi) < opt_.repairCornerAngle;
@@ -189,7 +188,8 @@ void LayoutGraph::takeBackCornerClusters(const Face& f, Corners& c) const {
     for (std::size_t i = 0; i < na; ++i) {
       const std::size_t k0 = c.at[i], k1 = c.at[(i + 1) % na];
       const int n0 = halfOrigin(f.half[k0]), n1 = halfOrigin(f.half[k1]);
-      if (nodes_[n0].kind == LayoutNodeKind::BoundaryCorner && nodes_[n1].kind == LayoutNodeKind::BoundaryCorner) continue;
+      if (nodes_[n0].kind == LayoutNodeKind::BoundaryCorner && nodes_[n1].kind == LayoutNodeKind::BoundaryCorner)
+        continue;
       const double len = runLength(f, k0, k1);
       // At least the mean background edge: the background mesh is refined around
       // small features, far below the scale of the blocks.
@@ -205,8 +205,8 @@ void LayoutGraph::takeBackCornerClusters(const Face& f, Corners& c) const {
     if (drop == m) break;
     c.corner[drop] = false;
     std::ostringstream what;
-    what << "had " << c.at.size() << " corners, two of them " << shortest / h_
-         << " h apart; the one turning less (" << roundedDegrees(c.angle[drop]) << " deg) taken as a T-junction";
+    what << "had " << c.at.size() << " corners, two of them " << shortest / h_ << " h apart; the one turning less ("
+         << roundedDegrees(c.angle[drop]) << " deg) taken as a T-junction";
     c.weakRepair = what.str();
     collectCorners(c.corner, c.at);
   }

@@ -48,22 +48,25 @@ void LayoutGraph::sortByDirection(std::vector<std::pair<double, int>>& list) con
   // past the short edge, the two swapped and a face ran round both sides of them).
   double commonReach = std::numeric_limits<double>::infinity();
   for (const auto& entry : list)
-    commonReach = std::min(commonReach, layout_tol::kTangentReachMaxFraction * plane::polylineLength(edges_[entry.second / 2].pts));
+    commonReach = std::min(commonReach,
+                           layout_tol::kTangentReachMaxFraction * plane::polylineLength(edges_[entry.second / 2].pts));
   double scale = 1;
   for (;; scale *= 2) {
     for (auto& [angle, hh] : list) {
-      const Eigen::Vector2d d = halfDirection(hh, scale, scale > 1 ? commonReach : std::numeric_limits<double>::infinity());
+      const Eigen::Vector2d d =
+          halfDirection(hh, scale, scale > 1 ? commonReach : std::numeric_limits<double>::infinity());
       angle = std::atan2(d.y(), d.x());
     }
     std::sort(list.begin(), list.end());
     if (list.size() < 2 || scale >= layout_tol::kTangentReachMaxScale) break;
     double smallestGap = 2 * plane::kPi - (list.back().first - list.front().first);
-    for (std::size_t i = 1; i < list.size(); ++i) smallestGap = std::min(smallestGap, list[i].first - list[i - 1].first);
+    for (std::size_t i = 1; i < list.size(); ++i)
+      smallestGap = std::min(smallestGap, list[i].first - list[i - 1].first);
     if (smallestGap >= layout_tol::kDirectionTieRad) break;
   }
   // Not nearer than the sort measured (which told nearly coincident lines apart).
   if (list.size() >= 3)
-      orderBeyondCrossings(list, std::min(scale * opt_.tangentReach * size(halfOrigin(list.front().second)),
+    orderBeyondCrossings(list, std::min(scale * opt_.tangentReach * size(halfOrigin(list.front().second)),
                                         scale > 1 ? commonReach : std::numeric_limits<double>::infinity()));
   keepLinesOutOfExteriorSectors(list);
 }

@@ -63,14 +63,20 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
         // near each other may cross by rounding, which says nothing.
         if (a.curve >= 0 && b.curve >= 0) continue;
         if (skip.count({static_cast<int>(x), static_cast<int>(y)})) continue;
-        if ((box[x].first.array() > box[y].second.array()).any() || (box[y].first.array() > box[x].second.array()).any())
+        if ((box[x].first.array() > box[y].second.array()).any() ||
+            (box[y].first.array() > box[x].second.array()).any())
           continue;
         for (std::size_t p = 0; p + 1 < a.pts.size() && found.edgeA < 0; ++p)
           for (std::size_t q = 0; q + 1 < b.pts.size(); ++q) {
             if (!plane::segmentsCrossProperly(a.pts[p], a.pts[p + 1], b.pts[q], b.pts[q + 1])) continue;
             double t = 0, u = 0;
             plane::lineIntersection(a.pts[p], a.pts[p + 1] - a.pts[p], b.pts[q], b.pts[q + 1] - b.pts[q], 0.0, t, u);
-            found = {static_cast<int>(x), static_cast<int>(p), static_cast<int>(y), static_cast<int>(q), t, u,
+            found = {static_cast<int>(x),
+                     static_cast<int>(p),
+                     static_cast<int>(y),
+                     static_cast<int>(q),
+                     t,
+                     u,
                      a.pts[p] + t * (a.pts[p + 1] - a.pts[p])};
             break;
           }
@@ -107,13 +113,14 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
   }
   if (added > 0) relabelLinesBetweenCurves(made, defects);
   if (added > 0)
-    defects.push_back({LayoutDefectKind::Crossing,
-                       std::to_string(added) +
-                           " crossing(s) of two edges with no node there (a node merge moved a line's end across "
-                           "another): nodes put at the crossings, the first at " +
-                           pointText(first) +
-                           (added == layout_tol::kPlanariseMaxCrossings ? " (the bound on them reached: more may be left)" : ""),
-                       first, true});
+    defects.push_back(
+        {LayoutDefectKind::Crossing,
+         std::to_string(added) +
+             " crossing(s) of two edges with no node there (a node merge moved a line's end across "
+             "another): nodes put at the crossings, the first at " +
+             pointText(first) +
+             (added == layout_tol::kPlanariseMaxCrossings ? " (the bound on them reached: more may be left)" : ""),
+         first, true});
   return added;
 }
 
@@ -128,8 +135,10 @@ int LayoutGraph::domainAt(const Eigen::Vector2d& p) const {
       const Eigen::Vector2d& a = e.pts[i];
       const Eigen::Vector2d& b = e.pts[i + 1];
       int w = 0;  // +1: [a, b] crosses the ray from p to +x upwards with p on its left
-      if (a.y() <= p.y() && b.y() > p.y() && plane::cross2(b - a, p - a) > 0) w = 1;
-      else if (a.y() > p.y() && b.y() <= p.y() && plane::cross2(b - a, p - a) < 0) w = -1;
+      if (a.y() <= p.y() && b.y() > p.y() && plane::cross2(b - a, p - a) > 0)
+        w = 1;
+      else if (a.y() > p.y() && b.y() <= p.y() && plane::cross2(b - a, p - a) < 0)
+        w = -1;
       if (w == 0) continue;
       if (e.left >= 0) winding[e.left] += w;
       if (e.right >= 0) winding[e.right] -= w;

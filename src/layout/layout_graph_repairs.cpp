@@ -3,7 +3,8 @@
 // hanging by one bridge: the hole side is cut again), a face with 5+ (or 2) corners
 // with a reflex corner (a line from there along the continuation of one of its
 // sides), a side that winds round, a face of fewer than 2 corners (a line across
-// it); and a lens, whose longer line is removed instead. One repair per round, then the clean-up again, until no face asks for one.
+// it); and a lens, whose longer line is removed instead. One repair per round, then
+// the clean-up again, until no face asks for one.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -108,8 +109,10 @@ bool LayoutGraph::bridgeRepair(const Face& f, RepairAttempt& a) const {
   };
   for (std::size_t k = 0; k < m; ++k) {
     const int hh = f.half[(first + 1 + k) % m];
-    if (count[hh / 2] >= 2) flush();
-    else run.push_back(hh);
+    if (count[hh / 2] >= 2)
+      flush();
+    else
+      run.push_back(hh);
   }
   flush();
   for (const auto& [e, c] : count)
@@ -268,8 +271,10 @@ std::vector<LayoutGraph::Seed> LayoutGraph::runSeeds(const std::vector<int>& run
     s.point = pts[best].p;
     s.direction = Eigen::Vector2d(-t.y(), t.x()).normalized();  // the face is on the left
     const Edge& e = edges_[pts[best].edge];
-    if (pts[best].index == 0) s.node = e.from;
-    else if (pts[best].index + 1 == static_cast<int>(e.pts.size())) s.node = e.to;
+    if (pts[best].index == 0)
+      s.node = e.from;
+    else if (pts[best].index + 1 == static_cast<int>(e.pts.size()))
+      s.node = e.to;
     else {
       s.edge = pts[best].edge;
       s.edgeIndex = pts[best].index;
@@ -280,7 +285,7 @@ std::vector<LayoutGraph::Seed> LayoutGraph::runSeeds(const std::vector<int>& run
 }
 
 LayoutGraph::Hit LayoutGraph::firstHit(const std::vector<Eigen::Vector2d>& line, const std::set<int>& ignoreNear,
-                                      double ignoreArc) const {
+                                       double ignoreArc) const {
   Hit hit;
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> box(edges_.size());
   for (std::size_t k = 0; k < edges_.size(); ++k) {
@@ -419,7 +424,8 @@ bool LayoutGraph::repairWith(const std::vector<Seed>& seeds, int domain, const s
   // The line from the seed up to where it meets the graph, as an edge of its own.
   const Seed& seed = seeds[bestSeed];
   const int start = seed.node >= 0 ? seed.node : splitEdgeAtPoint(seed.edge, seed.edgeIndex);
-  const int end = best.node >= 0 ? best.node : splitEdgeInSegment(best.edge, best.edgeSegment, best.edgeParam, best.point);
+  const int end =
+      best.node >= 0 ? best.node : splitEdgeInSegment(best.edge, best.edgeSegment, best.edgeParam, best.point);
   std::vector<Eigen::Vector2d> poly(bestLine.begin(), bestLine.begin() + best.segment + 1);
   poly.push_back(best.point);
   addEdge(start, end, poly, -1, nextSeparatrix_++, domain, domain);

@@ -117,13 +117,16 @@ std::string layoutSvg(const BlockLayout& layout, const LayoutSvgOptions& options
   };
   if (options.drawSeparatrices) {
     s << "<g id=\"separatrices\">\n";
-    for (const auto& sep : layout.separatrices) polyline(sep.polyline, "#c03030", 0.8 * stroke, "stroke-opacity=\"0.5\"");
+    for (const auto& sep : layout.separatrices)
+      polyline(sep.polyline, "#c03030", 0.8 * stroke, "stroke-opacity=\"0.5\"");
     s << "</g>\n";
   }
   s << "<g id=\"edges\">\n";
   for (const auto& e : layout.edges) {
-    if (e.curve >= 0) polyline(e.polyline, "black", 2 * stroke, "");
-    else polyline(e.polyline, "#c03030", 1.2 * stroke, "");
+    if (e.curve >= 0)
+      polyline(e.polyline, "black", 2 * stroke, "");
+    else
+      polyline(e.polyline, "#c03030", 1.2 * stroke, "");
   }
   s << "</g>\n<g id=\"nodes\">\n";
   for (const auto& n : layout.nodes) {
@@ -146,10 +149,14 @@ std::string layoutSvg(const BlockLayout& layout, const LayoutSvgOptions& options
       << "\" fill=\"none\" stroke=\"" << (d.repaired ? "orange" : "red") << "\" stroke-width=\"" << 1.5 * stroke
       << "\"><title>";
     for (char ch : d.what) {
-      if (ch == '<') s << "&lt;";
-      else if (ch == '>') s << "&gt;";
-      else if (ch == '&') s << "&amp;";
-      else s << ch;
+      if (ch == '<')
+        s << "&lt;";
+      else if (ch == '>')
+        s << "&gt;";
+      else if (ch == '&')
+        s << "&amp;";
+      else
+        s << ch;
     }
     s << "</title></circle>\n";
   }

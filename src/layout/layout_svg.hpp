@@ -11,7 +11,7 @@
 namespace crossquad {
 
 struct LayoutSvgOptions {
-  double widthPx = 800;  ///< picture width; height follows the aspect ratio
+  double widthPx = 800;          ///< picture width; height follows the aspect ratio
   bool drawSeparatrices = true;  ///< the traced lines as well as the graph edges
   bool drawCorners = true;
   /// When viewLo < viewHi (both coordinates): draw only this window (a zoom).

@@ -26,7 +26,9 @@ inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { retur
 
 /// The signed angle from direction a to direction b, in (-pi, pi] (radians,
 /// counter-clockwise positive).
-inline double turnAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(cross2(a, b), a.dot(b)); }
+inline double turnAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::atan2(cross2(a, b), a.dot(b));
+}
 
 /// Where the lines a0 + t r and b0 + u s meet: false when they are parallel within
 /// `parallel` (|r x s| <= parallel |r| |s|), else the parameters t and u of the
@@ -51,7 +53,8 @@ inline double polylineLength(const std::vector<Eigen::Vector2d>& p) {
 /// counter-clockwise, 0 for an empty one.
 inline double signedArea(const std::vector<Eigen::Vector2d>& polygon) {
   double area = 0;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) area += 0.5 * cross2(polygon[j], polygon[i]);
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    area += 0.5 * cross2(polygon[j], polygon[i]);
   return area;
 }
 

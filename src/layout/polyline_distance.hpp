@@ -21,7 +21,8 @@ inline Eigen::Vector2d closestOnSegment(const Eigen::Vector2d& p, const Eigen::V
 /// The distance from p to the polyline q (to its single point if it has one).
 inline double pointToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& q) {
   double best = q.empty() ? 1e300 : (p - q.front()).norm();
-  for (std::size_t i = 0; i + 1 < q.size(); ++i) best = std::min(best, (p - closestOnSegment(p, q[i], q[i + 1])).norm());
+  for (std::size_t i = 0; i + 1 < q.size(); ++i)
+    best = std::min(best, (p - closestOnSegment(p, q[i], q[i + 1])).norm());
   return best;
 }
 

@@ -35,7 +35,8 @@ std::vector<bool> findTwinSeparatrices(const SeparatrixStarts& starts, const Tra
         twin[li] = true;
         defects.push_back({LayoutDefectKind::TwinSeparatrix,
                            "separatrix from " + pointText(sa.origin) + " to " + pointText(a.polyline.back()) +
-                               " is the twin of an earlier one (at most " + std::to_string(far / h) + " h away): dropped",
+                               " is the twin of an earlier one (at most " + std::to_string(far / h) +
+                               " h away): dropped",
                            a.polyline[a.polyline.size() / 2], true});
         break;
       }
@@ -54,7 +55,8 @@ double interiorAngleDegrees(const TriangleMesh& mesh, int v, int domain) {
     if (mesh.triangleDomain(t) != domain) continue;
     const auto& tri = mesh.triangle(t);
     const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-    const Eigen::Vector2d a = mesh.point(tri[(k + 1) % 3]) - mesh.point(v), b = mesh.point(tri[(k + 2) % 3]) - mesh.point(v);
+    const Eigen::Vector2d a = mesh.point(tri[(k + 1) % 3]) - mesh.point(v),
+                          b = mesh.point(tri[(k + 2) % 3]) - mesh.point(v);
     angle += std::abs(plane::turnAngle(a, b));
   }
   return plane::degrees(angle);
@@ -88,8 +90,10 @@ std::vector<bool> cutLimitCycles(TracedSeparatrices& traced, const LocalSizeFiel
   std::vector<int> bounded;
   for (std::size_t li = 0; li < traced.lines.size(); ++li) {
     const TraceEnd e = traced.lines[li].end;
-    if (e == TraceEnd::LengthBound || e == TraceEnd::StepBound) bounded.push_back(static_cast<int>(li));
-    else finalLines.push_back(&traced.lines[li].polyline);
+    if (e == TraceEnd::LengthBound || e == TraceEnd::StepBound)
+      bounded.push_back(static_cast<int>(li));
+    else
+      finalLines.push_back(&traced.lines[li].polyline);
   }
   for (int li : bounded) {
     TracedSeparatrix& tl = traced.lines[li];
@@ -113,8 +117,9 @@ std::vector<bool> cutLimitCycles(TracedSeparatrices& traced, const LocalSizeFiel
   return cutAtCrossing;
 }
 
-int firstCrossing(const std::vector<Eigen::Vector2d>& line, const std::vector<const std::vector<Eigen::Vector2d>*>& others,
-                  double skip, double selfGap, Eigen::Vector2d& point) {
+int firstCrossing(const std::vector<Eigen::Vector2d>& line,
+                  const std::vector<const std::vector<Eigen::Vector2d>*>& others, double skip, double selfGap,
+                  Eigen::Vector2d& point) {
   // Bounding boxes of chunks of kCrossingChunk segments prune the test.
   struct Chunk {
     const std::vector<Eigen::Vector2d>* poly;

@@ -48,7 +48,8 @@ std::vector<bool> cutLimitCycles(TracedSeparatrices& traced, const LocalSizeFiel
 /// The first point (by arc length, beyond `skip`) where `line` crosses one of
 /// `others` or its own part more than `selfGap` of arc length back: the index of the
 /// segment and the point; -1 when none.
-int firstCrossing(const std::vector<Eigen::Vector2d>& line, const std::vector<const std::vector<Eigen::Vector2d>*>& others,
-                  double skip, double selfGap, Eigen::Vector2d& point);
+int firstCrossing(const std::vector<Eigen::Vector2d>& line,
+                  const std::vector<const std::vector<Eigen::Vector2d>*>& others, double skip, double selfGap,
+                  Eigen::Vector2d& point);
 
 }  // namespace crossquad

@@ -34,7 +34,8 @@ void countNarrowPassages(const TriangleMesh& mesh, MeshSummary& s) {
     for (const BoundaryLoop& loop : mesh.domainLoops(d)) {
       const int id = static_cast<int>(loopSize.size());
       loopSize.push_back(static_cast<int>(loop.vertices.size()));
-      for (std::size_t i = 0; i < loop.vertices.size(); ++i) where[loop.vertices[i]].push_back({id, static_cast<int>(i)});
+      for (std::size_t i = 0; i < loop.vertices.size(); ++i)
+        where[loop.vertices[i]].push_back({id, static_cast<int>(i)});
     }
   double narrowest = 1e300;
   for (int e = 0; e < mesh.edgeCount(); ++e) {

@@ -13,8 +13,8 @@ struct MeshSummary {
   int vertices = 0;
   int triangles = 0;
   int edges = 0;
-  int constrainedEdges = 0;   ///< boundary + interface edges
-  int interfaceEdges = 0;     ///< constrained edges with triangles of two domains
+  int constrainedEdges = 0;  ///< boundary + interface edges
+  int interfaceEdges = 0;    ///< constrained edges with triangles of two domains
   int constrainedVertices = 0;
   std::vector<int> loopsPerDomain;  ///< boundary loops of each domain (1 + holes)
   std::vector<double> areaPerDomain;
@@ -31,7 +31,7 @@ struct MeshSummary {
   /// field cannot turn inside such a passage, so separatrices and blocks there are
   /// not resolved; the remedy is a finer background triangulation.
   int narrowPassageEdges = 0;
-  double narrowestPassage = 0;           ///< length of the shortest such edge (0 if none)
+  double narrowestPassage = 0;               ///< length of the shortest such edge (0 if none)
   Eigen::Vector2d narrowestPassageAt{0, 0};  ///< its midpoint
   /// The narrowest gap of the domain below twice the mean edge length: the shortest
   /// distance between two boundary vertices on different loops of one domain (a hole

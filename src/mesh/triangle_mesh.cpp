@@ -15,9 +15,7 @@ std::uint64_t edgeKey(int a, int b) {
   return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
 }
 
-[[noreturn]] void fail(const std::string& what) {
-  throw std::invalid_argument("triangle mesh: " + what);
-}
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("triangle mesh: " + what); }
 
 std::string pointText(const Eigen::Vector2d& p) {
   std::ostringstream s;
@@ -27,8 +25,7 @@ std::string pointText(const Eigen::Vector2d& p) {
 
 }  // namespace
 
-TriangleMesh::TriangleMesh(const TriangleMeshInput& in)
-    : domainCount_(in.domainCount), curveCount_(in.curveCount) {
+TriangleMesh::TriangleMesh(const TriangleMeshInput& in) : domainCount_(in.domainCount), curveCount_(in.curveCount) {
   if (in.positions.size() % 2 != 0) fail("positions must hold x, y pairs");
   if (in.triangles.size() % 3 != 0) fail("triangles must hold vertex triples");
   if (in.constrainedEdges.size() % 2 != 0) fail("constrained edges must hold vertex pairs");
@@ -39,8 +36,7 @@ TriangleMesh::TriangleMesh(const TriangleMeshInput& in)
   if (n > static_cast<std::size_t>(std::numeric_limits<int>::max() / 4)) fail("too many vertices");
   if (in.triangleDomain.size() != m) fail("one domain tag per triangle is required");
   if (in.constrainedEdgeCurve.size() != k) fail("one curve tag per constrained edge is required");
-  if (in.tangentCurve.size() != in.tangentVertex.size() ||
-      in.tangentDirection.size() != 2 * in.tangentVertex.size())
+  if (in.tangentCurve.size() != in.tangentVertex.size() || in.tangentDirection.size() != 2 * in.tangentVertex.size())
     fail("tangent arrays must have matching lengths");
   if (domainCount_ < 1) fail("domain count must be at least 1");
 
@@ -57,7 +53,8 @@ TriangleMesh::TriangleMesh(const TriangleMeshInput& in)
   for (std::size_t t = 0; t < m; ++t) {
     for (int i = 0; i < 3; ++i) {
       const std::uint32_t v = in.triangles[3 * t + i];
-      if (v >= n) fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) + " of " + std::to_string(n));
+      if (v >= n)
+        fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) + " of " + std::to_string(n));
       triangles_[t][i] = static_cast<int>(v);
     }
     const auto& tri = triangles_[t];
@@ -65,8 +62,8 @@ TriangleMesh::TriangleMesh(const TriangleMeshInput& in)
       fail("triangle " + std::to_string(t) + " repeats a vertex");
     triangleDomain_[t] = in.triangleDomain[t];
     if (triangleDomain_[t] < 0 || triangleDomain_[t] >= domainCount_)
-      fail("triangle " + std::to_string(t) + " has domain tag " + std::to_string(triangleDomain_[t]) +
-           " outside [0, " + std::to_string(domainCount_) + ")");
+      fail("triangle " + std::to_string(t) + " has domain tag " + std::to_string(triangleDomain_[t]) + " outside [0, " +
+           std::to_string(domainCount_) + ")");
     if (!(triangleArea(static_cast<int>(t)) > 0.0))
       fail("triangle " + std::to_string(t) + " at " + pointText(points_[tri[0]]) +
            " has non-positive area (not counter-clockwise or degenerate)");
@@ -127,12 +124,14 @@ TriangleMesh::TriangleMesh(const TriangleMeshInput& in)
     const bool onMeshBoundary = et[1] < 0;
     const bool betweenDomains = !onMeshBoundary && triangleDomain_[et[0]] != triangleDomain_[et[1]];
     if ((onMeshBoundary || betweenDomains) && edgeCurve_[e] < 0)
-      fail(std::string(onMeshBoundary ? "boundary" : "domain interface") + " edge from " + pointText(points_[edges_[e][0]]) +
-           " to " + pointText(points_[edges_[e][1]]) + " is not tagged with a curve");
+      fail(std::string(onMeshBoundary ? "boundary" : "domain interface") + " edge from " +
+           pointText(points_[edges_[e][0]]) + " to " + pointText(points_[edges_[e][1]]) +
+           " is not tagged with a curve");
   }
 
   for (std::size_t v = 0; v < n; ++v)
-    if (vertexTriangles_[v].empty()) fail("vertex " + std::to_string(v) + " at " + pointText(points_[v]) + " is in no triangle");
+    if (vertexTriangles_[v].empty())
+      fail("vertex " + std::to_string(v) + " at " + pointText(points_[v]) + " is in no triangle");
 
   tangents_.assign(n, {});
   for (std::size_t i = 0; i < in.tangentVertex.size(); ++i) {
@@ -176,7 +175,10 @@ void TriangleMesh::buildDomainLoops() {
     while (used < count) {
       int start = -1;
       for (auto& [from, tos] : next)
-        if (!tos.empty()) { start = from; break; }
+        if (!tos.empty()) {
+          start = from;
+          break;
+        }
       if (start < 0) break;
       BoundaryLoop loop;
       int v = start;

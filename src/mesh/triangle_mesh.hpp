@@ -14,10 +14,10 @@ namespace crossquad {
 
 /// What the front end (or a native test) hands to the core. All arrays are flat.
 struct TriangleMeshInput {
-  std::vector<double> positions;           ///< 2n: x0, y0, x1, y1, ...
-  std::vector<std::uint32_t> triangles;    ///< 3m: counter-clockwise (y up)
-  std::vector<std::int32_t> triangleDomain;  ///< m: domain index of each triangle
-  std::vector<std::uint32_t> constrainedEdges;  ///< 2k: boundary and interface edges
+  std::vector<double> positions;                   ///< 2n: x0, y0, x1, y1, ...
+  std::vector<std::uint32_t> triangles;            ///< 3m: counter-clockwise (y up)
+  std::vector<std::int32_t> triangleDomain;        ///< m: domain index of each triangle
+  std::vector<std::uint32_t> constrainedEdges;     ///< 2k: boundary and interface edges
   std::vector<std::int32_t> constrainedEdgeCurve;  ///< k: curve index of each edge
   /// Exact boundary tangents: entry i says that curve tangentCurve[i] passes
   /// through vertex tangentVertex[i] with unit direction tangentDirection[2i..2i+1]

@@ -28,8 +28,8 @@ Eigen::Vector2d ArclengthPolyline::at(double s) const {
 
 Eigen::Vector2d ArclengthPolyline::tangentAt(double s) const {
   if (points_.size() < 2 || s < 0 || s > length()) return Eigen::Vector2d::Zero();
-  std::size_t i = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), s) -
-                                           cumulative_.begin());
+  std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), s) - cumulative_.begin());
   i = std::min(std::max<std::size_t>(i, 1), points_.size() - 1);
   // Zero-length segments (repeated points) have no direction: the next one that has.
   while (i + 1 < points_.size() && cumulative_[i] - cumulative_[i - 1] <= 0) ++i;

@@ -139,7 +139,8 @@ BlockPattern ringLensPattern(int corners, int a, int b) {
   const BlockPattern lens = defaultPattern(2);
   p.lensFirstVariable = static_cast<int>(p.variables.size());
   for (PatternVariable v : lens.variables) {
-    if (v.role == PatternVariableRole::SidePart || v.role == PatternVariableRole::Cut) v.role = PatternVariableRole::Free;
+    if (v.role == PatternVariableRole::SidePart || v.role == PatternVariableRole::Cut)
+      v.role = PatternVariableRole::Free;
     p.variables.push_back(v);
   }
   for (PatternPolygon poly : lens.polygons) {
@@ -164,7 +165,8 @@ std::string checkPattern(const BlockPattern& p) {
   if (p.kind == PatternKind::RingLens) {
     const std::string lens = checkPattern(defaultPattern(2));
     if (!lens.empty()) return lens;
-    if (static_cast<int>(p.innerSideVariables.size()) != p.corners || p.rows.size() != static_cast<std::size_t>(p.corners) + 2)
+    if (static_cast<int>(p.innerSideVariables.size()) != p.corners ||
+        p.rows.size() != static_cast<std::size_t>(p.corners) + 2)
       return "ring lens: one inner side per corner and one row per side and per lens side expected";
     return {};
   }
@@ -173,15 +175,19 @@ std::string checkPattern(const BlockPattern& p) {
   for (std::size_t k = 0; k < p.polygons.size(); ++k) {
     const PatternPolygon& poly = p.polygons[k];
     if (poly.sides.size() < 3) return "polygon " + std::to_string(k) + " has fewer than 3 sides";
-    if (poly.grid != (poly.sides.size() == 4)) return "polygon " + std::to_string(k) + ": only 4-sided polygons are grids";
+    if (poly.grid != (poly.sides.size() == 4))
+      return "polygon " + std::to_string(k) + ": only 4-sided polygons are grids";
     if (!poly.grid && poly.spokes.size() != poly.sides.size())
       return "polygon " + std::to_string(k) + " needs one spoke per side";
     for (const auto& side : poly.sides)
       for (const PatternTerm& t : side) {
         if ((t.blockSide >= 0) == (t.variable >= 0)) return "a term is neither a block side nor a variable";
-        if (t.blockSide >= p.corners || t.variable >= static_cast<int>(p.variables.size())) return "a term is out of range";
-        if (t.blockSide >= 0) ++sideUses[t.blockSide];
-        else ++uses[t.variable];
+        if (t.blockSide >= p.corners || t.variable >= static_cast<int>(p.variables.size()))
+          return "a term is out of range";
+        if (t.blockSide >= 0)
+          ++sideUses[t.blockSide];
+        else
+          ++uses[t.variable];
       }
     for (int s : poly.spokes) ++uses[s];
   }
@@ -195,7 +201,8 @@ std::string checkPattern(const BlockPattern& p) {
   for (int s = 0; s < p.corners; ++s) {
     int parts = 0;
     for (const PatternVariable& var : p.variables) parts += var.role == PatternVariableRole::SidePart && var.side == s;
-    if (parts != 0 && parts != 2) return "block side " + std::to_string(s) + " is split into " + std::to_string(parts) + " parts";
+    if (parts != 0 && parts != 2)
+      return "block side " + std::to_string(s) + " is split into " + std::to_string(parts) + " parts";
     if (sideUses[s] != (parts ? 2 : 1)) return "block side " + std::to_string(s) + " is not covered exactly once";
   }
   return {};

@@ -64,9 +64,9 @@ enum class PatternVariableRole {
 
 struct PatternVariable {
   PatternVariableRole role = PatternVariableRole::Spoke;
-  int side = -1, part = 0;                 ///< SidePart (side, part); Cut: from side's split point
-  int toSide = -1;                         ///< Cut: to this block side's split point
-  int polygon = -1, polygonSide = -1;      ///< Spoke: of this sub-polygon side
+  int side = -1, part = 0;             ///< SidePart (side, part); Cut: from side's split point
+  int toSide = -1;                     ///< Cut: to this block side's split point
+  int polygon = -1, polygonSide = -1;  ///< Spoke: of this sub-polygon side
   /// Where a split point sits before the counts are known (fraction of the block
   /// side's arc length from its start), for the targets: SidePart only.
   double splitFraction = 0.5;
@@ -75,8 +75,8 @@ struct PatternVariable {
 /// A sub-polygon, counter-clockwise: sides[i] runs from its corner i to corner i+1.
 struct PatternPolygon {
   std::vector<std::vector<PatternTerm>> sides;
-  bool grid = false;         ///< 4 sides meshed as one grid (no centre)
-  std::vector<int> spokes;   ///< midpoint: the spoke variable of each side
+  bool grid = false;        ///< 4 sides meshed as one grid (no centre)
+  std::vector<int> spokes;  ///< midpoint: the spoke variable of each side
 };
 
 /// An explicit row of a pattern: sum of coefficient * count of its terms = 0.

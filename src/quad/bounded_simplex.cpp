@@ -11,12 +11,12 @@ enum class VarState : unsigned char { Basic, AtLower, AtUpper };
 // Dense tableau over the shifted variables y = x - lower, 0 <= y <= span, each row
 // an equality after adding a slack (inequalities) and an artificial (phase 1).
 struct Tableau {
-  int m = 0, n = 0;                  // rows, all variables
-  std::vector<double> t;             // m by n, row major: B^-1 A
-  std::vector<double> beta;          // values of the basic variables
-  std::vector<double> span;          // upper bound of each shifted variable
-  std::vector<double> reduced;       // reduced costs of the current phase
-  std::vector<int> basis;            // basic variable of each row
+  int m = 0, n = 0;             // rows, all variables
+  std::vector<double> t;        // m by n, row major: B^-1 A
+  std::vector<double> beta;     // values of the basic variables
+  std::vector<double> span;     // upper bound of each shifted variable
+  std::vector<double> reduced;  // reduced costs of the current phase
+  std::vector<int> basis;       // basic variable of each row
   std::vector<VarState> state;
   double& at(int i, int j) { return t[static_cast<std::size_t>(i) * n + j]; }
 
@@ -70,11 +70,16 @@ struct Tableau {
       for (int j = 0; j < n; ++j) {
         if (state[j] == VarState::Basic || j >= firstFrozen || span[j] <= 0) continue;
         const double d = reduced[j];
-        const bool eligible = (state[j] == VarState::AtLower && d < -tol) ||
-                              (state[j] == VarState::AtUpper && d > tol);
+        const bool eligible = (state[j] == VarState::AtLower && d < -tol) || (state[j] == VarState::AtUpper && d > tol);
         if (!eligible) continue;
-        if (bland) { enter = j; break; }
-        if (std::abs(d) > best) { best = std::abs(d); enter = j; }
+        if (bland) {
+          enter = j;
+          break;
+        }
+        if (std::abs(d) > best) {
+          best = std::abs(d);
+          enter = j;
+        }
       }
       if (enter < 0) return LpStatus::Optimal;
       const double dir = state[enter] == VarState::AtLower ? 1.0 : -1.0;

@@ -20,11 +20,11 @@ enum class LpStatus { Optimal, Infeasible, Unbounded, IterationLimit };
 
 struct LinearProgram {
   int columns = 0;
-  std::vector<double> cost;                ///< columns entries
-  std::vector<double> lower, upper;        ///< columns entries; upper may be +inf
+  std::vector<double> cost;                               ///< columns entries
+  std::vector<double> lower, upper;                       ///< columns entries; upper may be +inf
   std::vector<std::vector<std::pair<int, double>>> rows;  ///< sparse rows: (column, coefficient)
-  std::vector<RowSense> sense;             ///< one per row
-  std::vector<double> rhs;                 ///< one per row
+  std::vector<RowSense> sense;                            ///< one per row
+  std::vector<double> rhs;                                ///< one per row
   static constexpr double infinity = std::numeric_limits<double>::infinity();
 };
 

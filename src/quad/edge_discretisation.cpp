@@ -14,7 +14,6 @@ namespace {
 /// A snap onto the exact curve may move a point by at most this share of its spacing.
 constexpr double kMaxSnapShare = 0.25;
 
-
 /// A point moved onto a kink keeps at least this share of a segment from its neighbours.
 constexpr double kMinPinnedGap = 0.25;
 
@@ -37,7 +36,7 @@ void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKin
     for (const PolylineKink& pk : polylineKinks(poly, known)) {
       const double kink = pk.arcLength;
       const int k = std::clamp(static_cast<int>(std::floor(kink / total * n)), 0, n - 1);  // s[k] <= kink <= s[k + 1]
-      if ((k >= 1 && s[k] == kink) || (k + 1 <= n - 1 && s[k + 1] == kink)) continue;  // a point is there
+      if ((k >= 1 && s[k] == kink) || (k + 1 <= n - 1 && s[k + 1] == kink)) continue;      // a point is there
       int pick = kink - s[k] <= s[k + 1] - kink ? k : k + 1;
       if (pinned[pick]) pick = pick == k ? k + 1 : k;
       // Not so close to a neighbour that the segment between them all but vanishes
@@ -90,8 +89,10 @@ EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<
         d.points.push_back(layout.nodes[node].point);
       }
       if (edge.curve < 0) continue;
-      if (nodeCurve[node] < 0) nodeCurve[node] = edge.curve;
-      else if (nodeCurve[node] != edge.curve) nodeOnSeveral[node] = 1;
+      if (nodeCurve[node] < 0)
+        nodeCurve[node] = edge.curve;
+      else if (nodeCurve[node] != edge.curve)
+        nodeOnSeveral[node] = 1;
     }
   }
   d.pointCurve.assign(d.points.size(), -1);
@@ -202,7 +203,8 @@ std::vector<int> blockSideVertices(const BlockLayout& layout, const EdgeDiscreti
       throw std::runtime_error(m.str());
     }
     const std::vector<int>& ev = d.edgeVertices[e];
-    if (ev.empty()) throw std::runtime_error("block " + std::to_string(block) + ": edge " + std::to_string(e) + " not discretised");
+    if (ev.empty())
+      throw std::runtime_error("block " + std::to_string(block) + ": edge " + std::to_string(e) + " not discretised");
     const std::size_t skip = ids.empty() ? 0 : 1;
     if (rev)
       for (std::size_t q = skip; q < ev.size(); ++q) ids.push_back(ev[ev.size() - 1 - q]);

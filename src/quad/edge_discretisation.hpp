@@ -22,16 +22,15 @@ namespace crossquad {
 
 /// Receives every point that lies on a curve with its curve index (same order, same
 /// size) and may move the points; it must not resize the vector.
-using SnapToCurves =
-    std::function<void(const std::vector<int>& curveOfPoint, std::vector<Eigen::Vector2d>& points)>;
+using SnapToCurves = std::function<void(const std::vector<int>& curveOfPoint, std::vector<Eigen::Vector2d>& points)>;
 
 struct EdgeDiscretisation {
-  std::vector<Eigen::Vector2d> points;   ///< the first mesh vertices: nodes, then edge interiors
-  std::vector<int> pointCurve;           ///< per point: its curve, -1 when on none (or a corner of several)
-  std::vector<int> nodeVertex;           ///< per layout node: its point, -1 if no meshed edge touches it
+  std::vector<Eigen::Vector2d> points;         ///< the first mesh vertices: nodes, then edge interiors
+  std::vector<int> pointCurve;                 ///< per point: its curve, -1 when on none (or a corner of several)
+  std::vector<int> nodeVertex;                 ///< per layout node: its point, -1 if no meshed edge touches it
   std::vector<std::vector<int>> edgeVertices;  ///< per layout edge, from `from` to `to`: n_e + 1 points
-  int snappedPoints = 0;                 ///< points handed to the hook (0 without a hook)
-  int refusedSnaps = 0;                  ///< snaps refused as too far (the point stays on its chord)
+  int snappedPoints = 0;                       ///< points handed to the hook (0 without a hook)
+  int refusedSnaps = 0;                        ///< snaps refused as too far (the point stays on its chord)
 };
 
 /// `segments` per layout edge (0 = not meshed); on curve edges, the point nearest

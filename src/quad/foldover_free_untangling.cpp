@@ -40,9 +40,8 @@ FoldoverFreeResult untangleFoldoverFree(std::vector<Eigen::Vector2d>& positions,
   int bestAt = 0;
   for (int outer = 0; outer < options.outerIterations; ++outer) {
     const double before = energy.evaluate(x, eps, gradient);
-    const LbfgsResult r =
-        minimiseLbfgs(x, [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return energy.evaluate(y, eps, g); },
-                      options.inner);
+    const LbfgsResult r = minimiseLbfgs(
+        x, [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return energy.evaluate(y, eps, g); }, options.inner);
     result.outerIterations = outer + 1;
     result.innerIterations += r.iterations;
     energy.setPositions(x);
@@ -100,4 +99,3 @@ CornerEnergySmoothing smoothByCornerEnergy(std::vector<Eigen::Vector2d>& positio
 }
 
 }  // namespace crossquad
-

@@ -62,8 +62,7 @@ struct FoldoverFreeResult {
 /// are restored).
 FoldoverFreeResult untangleFoldoverFree(std::vector<Eigen::Vector2d>& positions,
                                         const std::vector<std::array<int, 4>>& quads,
-                                        const std::vector<int>& freeVertices,
-                                        const FoldoverFreeOptions& options = {});
+                                        const std::vector<int>& freeVertices, const FoldoverFreeOptions& options = {});
 
 struct CornerEnergySmoothing {
   int iterations = 0;  ///< L-BFGS iterations made
@@ -74,15 +73,13 @@ struct CornerEnergySmoothing {
 /// (at most `iterations`) at eps far below every det, where it is a barrier, over all
 /// `freeVertices` together. The reference legs are each quad's own mean side lengths
 /// (none below `legFloor` x the median), so it squares the corners and keeps, above
-/// that floor, the sizes and aspect ratios the interval assignment gave. A vertex-by-vertex smoother moves a global distortion (the
-/// disk's blocks bent round the circle) one ring per sweep; this moves it at once:
-/// disk at 7,800 quads, mean scaled Jacobian 0.988 -> 0.997, p5 0.950 -> 0.992 in
-/// 100 iterations. It does not look at the minimum (a valence-3 vertex's quads lose
-/// some of it): the caller holds the worst quads' vertices and checks the result.
+/// that floor, the sizes and aspect ratios the interval assignment gave. A vertex-by-vertex smoother moves a global
+/// distortion (the disk's blocks bent round the circle) one ring per sweep; this moves it at once: disk at 7,800 quads,
+/// mean scaled Jacobian 0.988 -> 0.997, p5 0.950 -> 0.992 in 100 iterations. It does not look at the minimum (a
+/// valence-3 vertex's quads lose some of it): the caller holds the worst quads' vertices and checks the result.
 CornerEnergySmoothing smoothByCornerEnergy(std::vector<Eigen::Vector2d>& positions,
                                            const std::vector<std::array<int, 4>>& quads,
                                            const std::vector<int>& freeVertices, int iterations, double legFloor,
                                            double theta = 1.0 / 128.0);
 
 }  // namespace crossquad
-

@@ -31,19 +31,19 @@ namespace {
 constexpr int kPieces = 6;
 
 struct Piece {
-  int sign = 1;      // +1 up, -1 down
-  double width = 1;  // may be +inf (last up piece)
-  double offset = 0; // sum of the widths of the earlier pieces on the same side
+  int sign = 1;       // +1 up, -1 down
+  double width = 1;   // may be +inf (last up piece)
+  double offset = 0;  // sum of the widths of the earlier pieces on the same side
   double slope = 0;
 };
 
 struct ClassVariable {
-  std::vector<double> targets;  // of the members
-  int minimum = 1;              // the largest minimum count of the members
+  std::vector<double> targets;                    // of the members
+  int minimum = 1;                                // the largest minimum count of the members
   int maximum = std::numeric_limits<int>::max();  // the smallest fixed count of a member
   int base = 1;
-  std::vector<Piece> pieces;    // up pieces in order, then down pieces in order
-  int column = 0;               // first LP column
+  std::vector<Piece> pieces;  // up pieces in order, then down pieces in order
+  int column = 0;             // first LP column
   double cost(int n) const {
     double c = 0;
     for (double t : targets) c += (n - t) * (n - t);
@@ -171,7 +171,8 @@ std::vector<double> patternTargets(const BlockLayout& layout, const Block& block
     const int n = pat.corners;
     t[pat.ringVariable] = 1.0;
     std::vector<double> inner(n);
-    for (int i = 0; i < n; ++i) inner[i] = t[pat.innerSideVariables[i]] = std::max(1.0, sideLength(layout, block.sides[i]) / h - 2);
+    for (int i = 0; i < n; ++i)
+      inner[i] = t[pat.innerSideVariables[i]] = std::max(1.0, sideLength(layout, block.sides[i]) / h - 2);
     double chain[2] = {0, 0};
     Eigen::Vector2d mid[2];
     for (int s = 0; s < 2; ++s) {
@@ -193,7 +194,8 @@ std::vector<double> patternTargets(const BlockLayout& layout, const Block& block
       const std::size_t m = poly.sides.size();
       for (std::size_t i = 0; i < m; ++i) {
         auto sideTarget = [&](std::size_t j) { return t[poly.sides[j].front().variable]; };
-        t[poly.spokes[i]] = std::max(1.0, 0.5 * (sideTarget((i + m - 1) % m) + sideTarget((i + 1) % m) - sideTarget(i)));
+        t[poly.spokes[i]] =
+            std::max(1.0, 0.5 * (sideTarget((i + m - 1) % m) + sideTarget((i + 1) % m) - sideTarget(i)));
       }
     }
     return t;
@@ -295,8 +297,8 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
         throw std::invalid_argument("interval assignment: block " + std::to_string(b) + " has an empty side");
       for (int e : side.edges) {
         if (e < 0 || e >= nEdges)
-          throw std::invalid_argument("interval assignment: block " + std::to_string(b) +
-                                      " refers to a missing edge " + std::to_string(e));
+          throw std::invalid_argument("interval assignment: block " + std::to_string(b) + " refers to a missing edge " +
+                                      std::to_string(e));
         edgeUsed[e] = 1;
         if (domainSize > 0)
           edgeDomainSize[e] = edgeDomainSize[e] > 0 ? std::min(edgeDomainSize[e], domainSize) : domainSize;
@@ -314,7 +316,8 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   for (int e = 0; e < nEdges; ++e) {
     if (!edgeUsed[e]) continue;
     minimum[e] = minimumSegments(layout.edges[e], options.maxTurnPerSegmentDeg);
-    if (e < static_cast<int>(options.minimumSegments.size())) minimum[e] = std::max(minimum[e], options.minimumSegments[e]);
+    if (e < static_cast<int>(options.minimumSegments.size()))
+      minimum[e] = std::max(minimum[e], options.minimumSegments[e]);
     const int curve = layout.edges[e].curve;
     double h = sizeOf(options.curveSizes, curve);
     if (h == 0) h = edgeDomainSize[e];
@@ -436,7 +439,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   // The remaining constraints, over the classes: sum_c a_c n_c = 0 per row.
   struct Row {
     int block;
-    std::map<int, int> a;  // class -> coefficient, zeros removed
+    std::map<int, int> a;      // class -> coefficient, zeros removed
     std::vector<int> touched;  // every class of the row, cancelled ones too
   };
   std::vector<Row> rows;
@@ -511,7 +514,8 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     }
     Bounds rootBounds{p.lp.lower, p.lp.upper};
     for (int c : p.counts)  // fixed counts: n <= maximum (n >= minimum is built in)
-      if (classes[c].maximum < std::numeric_limits<int>::max()) branch(classes[c], classes[c].maximum, true, rootBounds);
+      if (classes[c].maximum < std::numeric_limits<int>::max())
+        branch(classes[c], classes[c].maximum, true, rootBounds);
     std::vector<Bounds> stack{rootBounds};
     double incumbent = LinearProgram::infinity;
     std::vector<int> best;
@@ -613,24 +617,24 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       const std::string why =
           threeSided ? " (pattern blocks also need each side shorter than its neighbours' spokes together)"
                      : " (four-sided blocks only: a chain of opposite sides closes on itself with unequal ends, "
-                       "e.g. a ring of blocks closed through a T-junction, so some edge would need 0 segments: a layout defect)";
+                       "e.g. a ring of blocks closed through a T-junction, so some edge would need 0 segments: a "
+                       "layout defect)";
       std::ostringstream near;
       near.precision(4);
       if (!conflict.empty() && !layout.blocks[conflict.front()].corners.empty()) {
         const Eigen::Vector2d& c = layout.nodes[layout.blocks[conflict.front()].corners.front()].point;
         near << ", near (" << c.x() << ", " << c.y() << ")";
       }
-      throw IntervalInfeasible(
-          "interval assignment: infeasible: block" + std::string(conflict.size() > 1 ? "s " : " ") +
-          blockList(layout, conflict) +
-          " cannot all have opposite sides of equal totals with every edge count >= 1" + why + near.str(),
-          conflict);
+      throw IntervalInfeasible("interval assignment: infeasible: block" +
+                                   std::string(conflict.size() > 1 ? "s " : " ") + blockList(layout, conflict) +
+                                   " cannot all have opposite sides of equal totals with every edge count >= 1" + why +
+                                   near.str(),
+                               conflict);
     }
     if (truncated)
-      out.warnings.push_back("interval assignment: branch and bound stopped after " +
-                             std::to_string(options.maxBranchNodes) +
-                             " nodes; the assignment is balanced but may not be optimal for blocks " +
-                             blockList(layout, p.blocks));
+      out.warnings.push_back(
+          "interval assignment: branch and bound stopped after " + std::to_string(options.maxBranchNodes) +
+          " nodes; the assignment is balanced but may not be optimal for blocks " + blockList(layout, p.blocks));
     for (int i = 0; i < nc; ++i) classValueOf[p.counts[i]] = best[i];
   }
 
@@ -658,7 +662,8 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       ok &= sum == 0;
     }
     for (int v : out.patternCounts[b]) ok &= v >= 1;
-    if (!ok) throw std::runtime_error("interval assignment: internal error, block " + std::to_string(b) + " unbalanced");
+    if (!ok)
+      throw std::runtime_error("interval assignment: internal error, block " + std::to_string(b) + " unbalanced");
   }
   for (int e = 0; e < nEdges; ++e) {
     if (!edgeUsed[e]) {
@@ -673,8 +678,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       s << "interval assignment: edge " << e;
       if (layout.edges[e].curve >= 0) s << " (curve " << layout.edges[e].curve << ")";
       s << " has " << out.edgeSegments[e] << " segments (size " << layout.edges[e].length() / out.edgeSegments[e]
-        << ") for a target size " << out.edgeSize[e] << " (" << t
-        << " segments): the blocks it bounds must balance";
+        << ") for a target size " << out.edgeSize[e] << " (" << t << " segments): the blocks it bounds must balance";
       out.warnings.push_back(s.str());
     }
   }

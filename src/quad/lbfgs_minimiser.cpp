@@ -1,7 +1,7 @@
 #include "quad/lbfgs_minimiser.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <vector>
 

@@ -16,8 +16,8 @@ struct LbfgsOptions {
   int history = 7;  ///< correction pairs kept
   /// Stops when the gradient norm falls below this times its norm at the start.
   double relativeGradientTolerance = 1e-6;
-  int lineSearchSteps = 40;   ///< backtracking halvings per iteration
-  double armijo = 1e-4;       ///< sufficient decrease constant
+  int lineSearchSteps = 40;  ///< backtracking halvings per iteration
+  double armijo = 1e-4;      ///< sufficient decrease constant
   /// Also stops when an iteration lowers the value by less than this times |value|.
   double relativeValueTolerance = 1e-10;
 };

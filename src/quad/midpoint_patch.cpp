@@ -24,8 +24,9 @@ double minScaledJacobianFrom(const std::vector<Eigen::Vector2d>& x, const std::v
 
 /// The N patches around `centre`, appended to positions and quads.
 MidpointPatch buildAround(const Eigen::Vector2d& centre, const std::vector<std::vector<int>>& sides,
-                          const std::vector<int>& spokes, const std::vector<int>& splitAt, const std::vector<int>& split,
-                          std::vector<Eigen::Vector2d>& positions, std::vector<std::array<int, 4>>& quads) {
+                          const std::vector<int>& spokes, const std::vector<int>& splitAt,
+                          const std::vector<int>& split, std::vector<Eigen::Vector2d>& positions,
+                          std::vector<std::array<int, 4>>& quads) {
   const int n = static_cast<int>(sides.size());
   MidpointPatch out;
   out.centre = static_cast<int>(positions.size());

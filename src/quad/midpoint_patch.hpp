@@ -26,10 +26,10 @@
 namespace crossquad {
 
 struct MidpointPatch {
-  int centre = -1;                        ///< vertex index of the centre
-  std::vector<std::vector<int>> spokes;   ///< spoke k from the centre to the split point of side k
-  std::vector<int> patchQuads;            ///< quads of the patch at corner k
-  std::vector<QuadPatch> grids;           ///< the grid of the patch at corner k
+  int centre = -1;                       ///< vertex index of the centre
+  std::vector<std::vector<int>> spokes;  ///< spoke k from the centre to the split point of side k
+  std::vector<int> patchQuads;           ///< quads of the patch at corner k
+  std::vector<QuadPatch> grids;          ///< the grid of the patch at corner k
 };
 
 /// `sides` counter-clockwise as vertex indices (side k from corner k to corner k+1),

@@ -69,9 +69,9 @@ void meshRingLensBlock(const BlockPattern& pattern, const std::vector<std::vecto
     keep(meshQuadPatch({sliceChain(sides[i], 0, t), radialStart[i], reversedChain(radialEnd[prev]),
                         sliceChain(sides[prev], lenPrev - t, lenPrev)},
                        positions, quads));
-    keep(meshQuadPatch({sliceChain(sides[i], t, len - t), radialEnd[i], reversedChain(innerSide[i]),
-                        reversedChain(radialStart[i])},
-                       positions, quads));
+    keep(meshQuadPatch(
+        {sliceChain(sides[i], t, len - t), radialEnd[i], reversedChain(innerSide[i]), reversedChain(radialStart[i])},
+        positions, quads));
   }
   // The lens on the inner chains.
   std::vector<std::vector<int>> lensSides(2);
@@ -82,8 +82,9 @@ void meshRingLensBlock(const BlockPattern& pattern, const std::vector<std::vecto
                           innerSide[i].end());
   }
   const BlockPattern lens = defaultPattern(2);
-  const std::vector<int> lensCounts(counts.begin() + pattern.lensFirstVariable,
-                                    counts.begin() + pattern.lensFirstVariable + static_cast<long>(lens.variables.size()));
+  const std::vector<int> lensCounts(
+      counts.begin() + pattern.lensFirstVariable,
+      counts.begin() + pattern.lensFirstVariable + static_cast<long>(lens.variables.size()));
   meshPatternBlock(lens, lensSides, lensCounts, positions, quads, grids);
 }
 

@@ -6,7 +6,8 @@
 namespace crossquad {
 
 KnownKinks::KnownKinks(std::vector<Eigen::Vector2d> points) : points_(std::move(points)) {
-  std::sort(points_.begin(), points_.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
+  std::sort(points_.begin(), points_.end(),
+            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
 }
 
 bool KnownKinks::contains(const Eigen::Vector2d& p, double tol) const {
@@ -52,7 +53,8 @@ std::vector<PolylineKink> polylineKinks(const std::vector<Eigen::Vector2d>& poly
     }
     if (kink) kinks.push_back({i, at[i], turn[i]});
   }
-  std::sort(kinks.begin(), kinks.end(), [](const PolylineKink& a, const PolylineKink& b) { return a.turnDeg > b.turnDeg; });
+  std::sort(kinks.begin(), kinks.end(),
+            [](const PolylineKink& a, const PolylineKink& b) { return a.turnDeg > b.turnDeg; });
   return kinks;
 }
 

@@ -310,7 +310,8 @@ int winslowBlockGrids(std::vector<Eigen::Vector2d>& x, const std::vector<std::ar
       if (slide[k]) slid.push_back(p.grid[k]);
     }
     snapSlidVertices(options, x, slid, slideCurveOf);
-    const BlockQualityStats after = blockQualityStats(x, quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
+    const BlockQualityStats after =
+        blockQualityStats(x, quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
     if (winslowImproves(before, after)) {
       before = after;
       iterations += it;
@@ -351,7 +352,8 @@ int smoothCornersOfWholeMesh(std::vector<Eigen::Vector2d>& x, const std::vector<
     if (!onCurve[v] && !ring[v]) freeVertices.push_back(static_cast<int>(v));
   if (freeVertices.empty()) return 0;
   const std::vector<Eigen::Vector2d> saved = x;
-  const CornerEnergySmoothing r = smoothByCornerEnergy(x, quads, freeVertices, so.cornerEnergyIterations, so.cornerEnergyLegFloor);
+  const CornerEnergySmoothing r =
+      smoothByCornerEnergy(x, quads, freeVertices, so.cornerEnergyIterations, so.cornerEnergyLegFloor);
   if (r.inverted == 0 && so.globalMinBelowScaledJacobian > 0)
     optimiseMinAcrossBlocks(x, quads, onCurve, so.globalMinBelowScaledJacobian, kMinPassRings, so.globalMinSweeps, so);
   double minAfter = 1, sumAfter = 0;
@@ -402,7 +404,8 @@ void reportFoldedBlock(QuadMesh& mesh, const BlockLayout& layout, int b, const Q
 
 /// The quad stage with the blocks' patterns as given (conversions of the interval
 /// assignment are made in `patterns` too). Throws FoldedBlock for a block left folded.
-QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& options, std::vector<BlockPattern>& patterns) {
+QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& options,
+                          std::vector<BlockPattern>& patterns) {
   const auto start = Clock::now();
   QuadMesh mesh;
 
@@ -461,7 +464,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
           << "), and its chords would cut across curve " << layout.edges[e].curve;
         if (round == kThinBlockRounds) throw std::runtime_error(m.str() + "; the layout is refused");
         thinWarnings.push_back(m.str() + ": it gets at least its target count");
-        leastSegments[e] = std::max(leastSegments[e], std::min(static_cast<int>(std::ceil(target)), kThinBlockMaxSegments));
+        leastSegments[e] =
+            std::max(leastSegments[e], std::min(static_cast<int>(std::ceil(target)), kThinBlockMaxSegments));
         coarse = true;
       }
     // An edge along a polyline with kinks needs a point on each (the discretisation
@@ -499,9 +503,11 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       // Clockwise as given: a malformed layout (the caller's). Counter-clockwise but
       // still flat once discretised after the rounds: the partition's thin block.
       if (!(area > 0))
-        throw std::invalid_argument(m.str() + " has its corners clockwise or zero area; blocks must be counter-clockwise");
+        throw std::invalid_argument(m.str() +
+                                    " has its corners clockwise or zero area; blocks must be counter-clockwise");
       if (round == kThinBlockRounds)
-        throw std::runtime_error(m.str() + " is a thin strip whose discretised sides cross whatever their counts (width " +
+        throw std::runtime_error(m.str() +
+                                 " is a thin strip whose discretised sides cross whatever their counts (width " +
                                  std::to_string(perimeter > 0 ? 2 * area / perimeter : 0) + "): a layout defect");
       const double width = perimeter > 0 ? 2 * std::abs(area) / perimeter : 0;
       for (const BlockSide& side : layout.blocks[b].sides)
@@ -515,7 +521,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
           const double len = layout.edges[e].length();
           const double turn = plane::radians(layout.edges[e].tangentTurnDeg());
           int need = 2 * intervals.edgeSegments[e];
-          if (width > 0 && turn > 0) need = std::max(need, static_cast<int>(std::ceil(std::sqrt(len * turn / (4 * width)))));
+          if (width > 0 && turn > 0)
+            need = std::max(need, static_cast<int>(std::ceil(std::sqrt(len * turn / (4 * width)))));
           leastSegments[e] = std::max(leastSegments[e], std::min(need, kThinBlockMaxSegments));
         }
     }
@@ -548,7 +555,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     grid.corners = patterns[b].corners;
     grid.patternIrregular = patterns[b].irregularVertices();
     std::vector<std::vector<int>> sides;
-    for (int s = 0; s < static_cast<int>(block.sides.size()); ++s) sides.push_back(blockSideVertices(layout, disc, b, s));
+    for (int s = 0; s < static_cast<int>(block.sides.size()); ++s)
+      sides.push_back(blockSideVertices(layout, disc, b, s));
     if (!(signedArea2(mesh.vertices, sides) > 0)) {
       std::ostringstream m;
       m << "quad mesh: block " << b << " (domain " << block.domain
@@ -606,12 +614,14 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       // The untangling and minimum optimisation after Winslow (or without it).
       auto optimise = [&]() {
         BlockSmoothing r;
-        r.stats = blockQualityStats(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
+        r.stats =
+            blockQualityStats(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
         if (r.stats.min < so.optimiseBelowScaledJacobian) {
           const PatchUntangling u = untangleThenOptimise(mesh.vertices, blockQuads, freeVertices, so);
           r.moves = u.moves;
           r.barrierUntangled = u.barrierApplied && u.barrierUntangled;
-          r.stats = blockQualityStats(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
+          r.stats =
+              blockQualityStats(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads, so.smoothBelowScaledJacobian);
         }
         return r;
       };
@@ -628,8 +638,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         for (std::size_t k = 0; k < blockVertices.size(); ++k) mesh.vertices[blockVertices[k]] = x[k];
       };
       const std::vector<Eigen::Vector2d> interpolated = positionsOf();
-      const int iterations = winslowBlockGrids(mesh.vertices, mesh.quads, grid, patches[b], slideArcOf, slideCurveOf,
-                                               options);
+      const int iterations =
+          winslowBlockGrids(mesh.vertices, mesh.quads, grid, patches[b], slideArcOf, slideCurveOf, options);
       BlockSmoothing chosen = optimise();
       chosen.winslowIterations = iterations;
       // A pattern block's sub-grids are smoothed each with its cuts and spokes fixed,
@@ -748,10 +758,11 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         minQuadScaledJacobian(before, mesh.quads, 0, mesh.quads.size()) > 0) {
       mesh.vertices = before;
       freeVertices.resize(freeVertices.size() - std::count_if(slideAlong.begin(), slideAlong.end(),
-                                                               [](const auto* p) { return p != nullptr; }));
+                                                              [](const auto* p) { return p != nullptr; }));
       smoothMeanScaledJacobian(mesh.vertices, mesh.quads, freeVertices, so);
       mesh.slidVertices = 0;
-      mesh.warnings.push_back("quad mesh: snapping the vertices slid along curves folded a quad; smoothed again without sliding");
+      mesh.warnings.push_back(
+          "quad mesh: snapping the vertices slid along curves folded a quad; smoothed again without sliding");
     }
     mesh.globalSmoothingMoves = g.moves;
     mesh.globalSmoothingSweeps = g.sweeps;
@@ -771,7 +782,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
           snapSlidVertices(options, x, slid, chained ? chains.curveOf : slideCurveOf);
         },
         [&](std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& q, const std::vector<int>& moving,
-            const std::vector<const std::vector<Eigen::Vector2d>*>& along) { smoothMeanScaledJacobian(x, q, moving, so, along); });
+            const std::vector<const std::vector<Eigen::Vector2d>*>& along) {
+          smoothMeanScaledJacobian(x, q, moving, so, along);
+        });
     mesh.slidVertices += mesh.worstQuadRepair.slidVertices;
     for (BlockGrid& grid : mesh.blockGrids)
       grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
@@ -797,8 +810,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     const std::vector<int>& ev = disc.edgeVertices[e];
     if (ev.empty()) continue;
     if (sideUses[e] > 2)
-      mesh.warnings.push_back("quad mesh: layout edge " + std::to_string(e) + " bounds " +
-                              std::to_string(sideUses[e]) + " block sides (at most 2 expected)");
+      mesh.warnings.push_back("quad mesh: layout edge " + std::to_string(e) + " bounds " + std::to_string(sideUses[e]) +
+                              " block sides (at most 2 expected)");
     for (std::size_t k = 0; k + 1 < ev.size(); ++k) {
       if (sideUses[e] == 1) expectedBoundary.push_back({ev[k], ev[k + 1]});
       if (layout.edges[e].curve >= 0)
@@ -834,7 +847,8 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < next.size(); ++i) {
         if (next[i].kind != PatternKind::CornerCut) continue;
-        const double d = (layout.nodes[layout.blocks[folded.block].corners[next[i].cutCorner]].point - folded.where).norm();
+        const double d =
+            (layout.nodes[layout.blocks[folded.block].corners[next[i].cutCorner]].point - folded.where).norm();
         if (d < nearest) {
           nearest = d;
           pick = i;

@@ -15,8 +15,8 @@
 #pragma once
 
 #include <array>
-#include <string>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,16 +30,16 @@
 namespace crossquad {
 
 struct QuadMeshOptions {
-  double size = 0;                  ///< target quad edge length (> 0)
-  std::vector<double> curveSizes;   ///< by input curve index; 0 or absent = unset
+  double size = 0;                 ///< target quad edge length (> 0)
+  std::vector<double> curveSizes;  ///< by input curve index; 0 or absent = unset
   /// Where the exact curves bend without a corner (knots of their smooth pieces: a
   /// polyline's vertices, joints of svg segments); the mesh has a point on each where
   /// it can (polyline_kinks.hpp). Not given: found from the edges' polylines.
   std::optional<std::vector<Eigen::Vector2d>> kinkPoints;
-  std::vector<double> domainSizes;  ///< by domain index; 0 or absent = unset
-  double sizeTolerance = 0.3;       ///< see IntervalAssignmentOptions
-  std::vector<int> fixedSegments;   ///< by layout edge, see IntervalAssignmentOptions
-  std::vector<int> minimumSegments; ///< by layout edge: least counts (see curvedEdgesToRefine)
+  std::vector<double> domainSizes;   ///< by domain index; 0 or absent = unset
+  double sizeTolerance = 0.3;        ///< see IntervalAssignmentOptions
+  std::vector<int> fixedSegments;    ///< by layout edge, see IntervalAssignmentOptions
+  std::vector<int> minimumSegments;  ///< by layout edge: least counts (see curvedEdgesToRefine)
   /// A curved layout edge (on a curve, turning by more than 20 degrees along it)
   /// that balancing makes more than this many times coarser than its target gets at
   /// least its target count, and the counts are solved again (the mesh boundary
@@ -50,7 +50,7 @@ struct QuadMeshOptions {
   /// of fewer than this many target segments are left alone. 0 disables it.
   double maxCoarsening = 4.0;
   int maxBranchNodes = 20000;
-  SnapToCurves snapToCurves;        ///< optional: every point placed on a curve, then those the smoothing slid
+  SnapToCurves snapToCurves;  ///< optional: every point placed on a curve, then those the smoothing slid
   SmoothingOptions smoothing;
   /// false only for debugging tools (tools/layout_picture): a block left with
   /// inverted quads is then a warning, and the mesh is returned to be looked at.
@@ -63,10 +63,10 @@ struct BlockGrid {
   bool threeSided = false;
   PatternKind pattern = PatternKind::Grid;  ///< how it was meshed (block_pattern.hpp)
   int corners = 4;
-  int patternIrregular = 0;  ///< interior vertices of valence != 4 its pattern added (its centres)
-  std::array<int, 2> size{0, 0};      ///< grid: segments along side 0 (and 2), side 1 (and 3)
-  std::array<int, 3> spokes{0, 0, 0};  ///< three-sided: s_a, s_b, s_c
-  int firstQuad = 0, quads = 0;        ///< its quads are [firstQuad, firstQuad + quads)
+  int patternIrregular = 0;                  ///< interior vertices of valence != 4 its pattern added (its centres)
+  std::array<int, 2> size{0, 0};             ///< grid: segments along side 0 (and 2), side 1 (and 3)
+  std::array<int, 3> spokes{0, 0, 0};        ///< three-sided: s_a, s_b, s_c
+  int firstQuad = 0, quads = 0;              ///< its quads are [firstQuad, firstQuad + quads)
   double minScaledJacobianInterpolated = 0;  ///< after the interpolation
   double minScaledJacobian = 0;              ///< final
   bool smoothed = false;
@@ -94,17 +94,17 @@ struct QuadMesh {
   std::vector<int> quadBlock, quadDomain;
   std::vector<int> vertexCurve;  ///< per vertex: its curve, -1 off curves and at corners of several curves
   std::vector<CurveSegment> curveSegments;
-  std::vector<int> edgeSegments;  ///< per layout edge (interval assignment)
+  std::vector<int> edgeSegments;      ///< per layout edge (interval assignment)
   std::vector<BlockGrid> blockGrids;  ///< per block
   QuadQuality quality;
   std::vector<std::string> warnings;
   int globalSmoothingSweeps = 0, globalSmoothingMoves = 0;  ///< the final global smoothing
-  int crossBlockUntangleMoves = 0;  ///< moves of the untangling across block sides (0: not needed)
+  int crossBlockUntangleMoves = 0;     ///< moves of the untangling across block sides (0: not needed)
   int crossBlockFoldoverFreeRuns = 0;  ///< rounds of it in which the global barrier untangler was kept
-  int slidVertices = 0;  ///< curve vertices the global smoothing moved along their curve
-  int globalMinMoves = 0;  ///< moves of the minimum pass across block sides (before the mean smoothing)
-  int cornerEnergyIterations = 0;  ///< of the final corner-energy smoothing, when kept (0: not run or not kept)
-  WorstQuadRepair worstQuadRepair;  ///< the last pass, on the quads still below its threshold
+  int slidVertices = 0;                ///< curve vertices the global smoothing moved along their curve
+  int globalMinMoves = 0;              ///< moves of the minimum pass across block sides (before the mean smoothing)
+  int cornerEnergyIterations = 0;      ///< of the final corner-energy smoothing, when kept (0: not run or not kept)
+  WorstQuadRepair worstQuadRepair;     ///< the last pass, on the quads still below its threshold
   /// Blocks given a more permissive pattern than their default (a corner cut, a ring
   /// lens) because no interval assignment balanced them otherwise.
   int patternConversions = 0;

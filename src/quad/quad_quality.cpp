@@ -75,8 +75,10 @@ Topology topology(int nVertices, const std::vector<std::array<int, 4>>& quads, c
   for (int v = 0; v < nVertices; ++v) {
     if (!used[v]) continue;
     ++t.usedVertices;
-    if (t.boundary[v]) ++t.boundaryVertices;
-    else if (t.valence[v] != 4) ++t.irregularInterior;
+    if (t.boundary[v])
+      ++t.boundaryVertices;
+    else if (t.valence[v] != 4)
+      ++t.irregularInterior;
   }
   return t;
 }
@@ -195,8 +197,9 @@ QuadQuality measureQuadQuality(const std::vector<Eigen::Vector2d>& vertices,
     r.nonConformingEdges += static_cast<int>(extra.size() + missing.size());
     for (auto e : extra)
       if (r.conformityProblems.size() < 8)
-        r.conformityProblems.push_back("edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) +
-                                       " used by one quad but not on the boundary (hanging node or duplicated interface)");
+        r.conformityProblems.push_back(
+            "edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) +
+            " used by one quad but not on the boundary (hanging node or duplicated interface)");
     for (auto e : missing)
       if (r.conformityProblems.size() < 8)
         r.conformityProblems.push_back("boundary edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) +

@@ -59,18 +59,17 @@ struct QuadQuality {
   int nonConformingEdges = 0;
   std::vector<std::string> conformityProblems;  ///< the first few, with vertex indices
   QualityStats minAngleDeg, scaledJacobian;
-  std::vector<int> valence;            ///< per vertex (0 for an unused vertex)
-  std::vector<char> boundaryVertex;    ///< per vertex: on an edge used by one quad
+  std::vector<int> valence;                                 ///< per vertex (0 for an unused vertex)
+  std::vector<char> boundaryVertex;                         ///< per vertex: on an edge used by one quad
   std::vector<double> quadScaledJacobian, quadMinAngleDeg;  ///< per quad
-  std::vector<DomainQuadQuality> domains;  ///< per domain index present in quadDomain
+  std::vector<DomainQuadQuality> domains;                   ///< per domain index present in quadDomain
 };
 
 /// `quads` counter-clockwise vertex indices; `quadDomain` one per quad (may be
 /// empty: all domain 0); `expectedBoundaryEdges` the mesh edges that must be used by
 /// exactly one quad (empty: not checked).
 QuadQuality measureQuadQuality(const std::vector<Eigen::Vector2d>& vertices,
-                               const std::vector<std::array<int, 4>>& quads,
-                               const std::vector<int>& quadDomain = {},
+                               const std::vector<std::array<int, 4>>& quads, const std::vector<int>& quadDomain = {},
                                const std::vector<std::array<int, 2>>& expectedBoundaryEdges = {});
 
 }  // namespace crossquad

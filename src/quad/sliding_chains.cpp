@@ -55,8 +55,12 @@ SlidingChains slidingChains(const BlockLayout& layout, const EdgeDiscretisation&
     if (in.squaredNorm() == 0 || out.squaredNorm() == 0) continue;
     if (std::abs(plane::degrees(plane::turnAngle(in, out))) <= smoothTurnDegrees) joins[n] = 1;
   }
-  const auto otherEdge = [&](int n, int e) { return curveEdgesAt[n][0] == e ? curveEdgesAt[n][1] : curveEdgesAt[n][0]; };
-  const auto otherEnd = [&](int e, int n) { return layout.edges[e].from == n ? layout.edges[e].to : layout.edges[e].from; };
+  const auto otherEdge = [&](int n, int e) {
+    return curveEdgesAt[n][0] == e ? curveEdgesAt[n][1] : curveEdgesAt[n][0];
+  };
+  const auto otherEnd = [&](int e, int n) {
+    return layout.edges[e].from == n ? layout.edges[e].to : layout.edges[e].from;
+  };
 
   // Each chain's vertices in order, and which of them slide; the polylines first, the
   // arcs over them after (an ArclengthPolyline keeps a reference to its points, and

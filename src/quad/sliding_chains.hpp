@@ -25,11 +25,11 @@
 namespace crossquad {
 
 struct SlidingChains {
-  std::vector<std::vector<Eigen::Vector2d>> points;  ///< per chain: its polyline
+  std::vector<std::vector<Eigen::Vector2d>> points;      ///< per chain: its polyline
   std::vector<std::unique_ptr<ArclengthPolyline>> arcs;  ///< per chain, over `points`
-  std::vector<const ArclengthPolyline*> arcOf;  ///< per mesh vertex: its chain, nullptr when it stays
-  std::vector<int> curveOf;                     ///< per mesh vertex: the chain's curve, -1 when it stays
-  int slidingNodes = 0;                         ///< separatrix ends that slide
+  std::vector<const ArclengthPolyline*> arcOf;           ///< per mesh vertex: its chain, nullptr when it stays
+  std::vector<int> curveOf;                              ///< per mesh vertex: the chain's curve, -1 when it stays
+  int slidingNodes = 0;                                  ///< separatrix ends that slide
 };
 
 /// `sideUses` per layout edge (block sides it bounds: 1 on a boundary); `pinned` per

@@ -46,7 +46,9 @@ int winslowSmooth(std::vector<Eigen::Vector2d>& grid, int M, int N, const Smooth
   if (!slideAlong.empty()) {
     auto add = [&](int i, int j, int ii, int ij, int pi, int pj, int ni, int nj) {
       const ArclengthPolyline* along = slideAlong[index(i, j)];
-      if (along) sliders.push_back({index(i, j), index(ii, ij), index(pi, pj), index(ni, nj), along, along->closestLength(at(i, j))});
+      if (along)
+        sliders.push_back(
+            {index(i, j), index(ii, ij), index(pi, pj), index(ni, nj), along, along->closestLength(at(i, j))});
     };
     for (int i = 1; i < M; ++i) {
       add(i, 0, i, 1, i - 1, 0, i + 1, 0);
@@ -184,7 +186,8 @@ class CompressedLists {
     for (std::size_t r = 0; r < rows; ++r) start_[r + 1] += start_[r];
     values_.resize(pairs.size());
     std::vector<int> fill(start_.begin(), start_.end() - 1);
-    for (const auto& [row, value] : pairs) values_[static_cast<std::size_t>(fill[static_cast<std::size_t>(row)]++)] = value;
+    for (const auto& [row, value] : pairs)
+      values_[static_cast<std::size_t>(fill[static_cast<std::size_t>(row)]++)] = value;
     if (!unique) return;
     int out = 0;
     for (std::size_t r = 0; r < rows; ++r) {
@@ -289,7 +292,8 @@ std::vector<double> collapseFloors(const std::vector<Eigen::Vector2d>& positions
   const double f2 = options.minEdgeFraction * options.minEdgeFraction;
   for (std::size_t k = 0; k < freeVertices.size(); ++k) {
     double shortest = std::numeric_limits<double>::infinity();
-    for (int n : neighbours[k]) shortest = std::min(shortest, (positions[n] - positions[freeVertices[k]]).squaredNorm());
+    for (int n : neighbours[k])
+      shortest = std::min(shortest, (positions[n] - positions[freeVertices[k]]).squaredNorm());
     floor2[k] = std::isfinite(shortest) ? f2 * shortest : 0.0;
   }
   return floor2;
@@ -303,8 +307,8 @@ double minScaledJacobian(const std::vector<Eigen::Vector2d>& positions, const st
 }  // namespace
 
 PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
-                                    const std::vector<std::array<int, 4>>& quads,
-                                    const std::vector<int>& freeVertices, const SmoothingOptions& options) {
+                                    const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices,
+                                    const SmoothingOptions& options) {
   PatchOptimisation result;
   auto quadQuality = [&](int q) { return quadScaledJacobian(positions, quads[q]); };
   const double before = minScaledJacobian(positions, quads);
@@ -415,8 +419,8 @@ PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
 }
 
 PatchUntangling untangleThenOptimise(std::vector<Eigen::Vector2d>& positions,
-                                     const std::vector<std::array<int, 4>>& quads,
-                                     const std::vector<int>& freeVertices, const SmoothingOptions& options) {
+                                     const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices,
+                                     const SmoothingOptions& options) {
   PatchUntangling result;
   const PatchOptimisation u = untangleAndSmooth(positions, quads, freeVertices, options);
   result.moves = u.moves;
@@ -507,8 +511,10 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
     activeGradients.clear();
     for (const CornerPiece& c : pieces) {
       if (c.value > q0 + options.optimiserActiveBand) continue;
-      if (c.gradient.squaredNorm() > 0) activeGradients.push_back(c.gradient);
-      else if (c.value <= q0) fixedWorst = true;
+      if (c.gradient.squaredNorm() > 0)
+        activeGradients.push_back(c.gradient);
+      else if (c.value <= q0)
+        fixedWorst = true;
     }
     if (!fixedWorst && !activeGradients.empty()) {
       const Eigen::Vector2d d = minimumNormInHull(activeGradients);
@@ -701,8 +707,8 @@ struct Neighbourhood {
 };
 
 Neighbourhood neighbourhood(const std::vector<std::array<int, 4>>& quads,
-                            const std::vector<std::vector<int>>& vertexQuads, const std::vector<int>& seeds,
-                            int rings, const std::vector<char>& fixed) {
+                            const std::vector<std::vector<int>>& vertexQuads, const std::vector<int>& seeds, int rings,
+                            const std::vector<char>& fixed) {
   std::vector<char> inSet(vertexQuads.size(), 0);
   std::vector<int> frontier;
   for (int q : seeds)
@@ -750,8 +756,8 @@ std::vector<int> quadsBelow(const std::vector<Eigen::Vector2d>& positions, const
 }  // namespace
 
 CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
-                                          const std::vector<std::array<int, 4>>& quads,
-                                          const std::vector<char>& fixed, const SmoothingOptions& options) {
+                                          const std::vector<std::array<int, 4>>& quads, const std::vector<char>& fixed,
+                                          const SmoothingOptions& options) {
   CrossBlockUntangling result;
   const std::vector<std::vector<int>> vertexQuads = quadsOfVertices(positions.size(), quads);
   std::vector<int> inverted = quadsBelow(positions, quads, 0.0, true);
@@ -772,14 +778,13 @@ CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& position
 }
 
 PatchOptimisation optimiseMinAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
-                                          const std::vector<std::array<int, 4>>& quads,
-                                          const std::vector<char>& fixed, double below, int rings, int sweeps,
-                                          const SmoothingOptions& options) {
+                                          const std::vector<std::array<int, 4>>& quads, const std::vector<char>& fixed,
+                                          double below, int rings, int sweeps, const SmoothingOptions& options) {
   SmoothingOptions mo = options;
   mo.optimiseBelowScaledJacobian = below;
   mo.optimiserSweeps = sweeps;
-  const Neighbourhood around =
-      neighbourhood(quads, quadsOfVertices(positions.size(), quads), quadsBelow(positions, quads, below, false), rings, fixed);
+  const Neighbourhood around = neighbourhood(quads, quadsOfVertices(positions.size(), quads),
+                                             quadsBelow(positions, quads, below, false), rings, fixed);
   return optimiseMinScaledJacobian(positions, around.quads, around.freeVertices, mo);
 }
 

@@ -140,8 +140,8 @@ struct PatchOptimisation {
 /// corners, so that they can be moved out; a step that would make a valid quad
 /// inverted is refused in all cases.
 PatchOptimisation untangleAndSmooth(std::vector<Eigen::Vector2d>& positions,
-                                    const std::vector<std::array<int, 4>>& quads,
-                                    const std::vector<int>& freeVertices, const SmoothingOptions& options);
+                                    const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices,
+                                    const SmoothingOptions& options);
 
 /// Moves the `freeVertices` of `positions` (global vertex array) to raise the
 /// minimum scaled Jacobian of `quads` (counter-clockwise, global indices). Never
@@ -151,8 +151,8 @@ PatchOptimisation optimiseMinScaledJacobian(std::vector<Eigen::Vector2d>& positi
                                             const std::vector<int>& freeVertices, const SmoothingOptions& options);
 
 struct PatchUntangling {
-  double minAfter = 0;  ///< minimum scaled Jacobian over the patch at the end
-  int moves = 0;        ///< of the vertex-by-vertex untangler and the minimum optimiser
+  double minAfter = 0;            ///< minimum scaled Jacobian over the patch at the end
+  int moves = 0;                  ///< of the vertex-by-vertex untangler and the minimum optimiser
   bool barrierApplied = false;    ///< the global barrier untangler's result was kept
   bool barrierUntangled = false;  ///< ... and left no quad of the patch inverted
 };
@@ -163,8 +163,8 @@ struct PatchUntangling {
 /// many vertices to move together); then, below optimiseBelowScaledJacobian,
 /// optimiseMinScaledJacobian. Used per block and across block sides.
 PatchUntangling untangleThenOptimise(std::vector<Eigen::Vector2d>& positions,
-                                     const std::vector<std::array<int, 4>>& quads,
-                                     const std::vector<int>& freeVertices, const SmoothingOptions& options);
+                                     const std::vector<std::array<int, 4>>& quads, const std::vector<int>& freeVertices,
+                                     const SmoothingOptions& options);
 
 /// Final global smoothing of the whole mesh, keeping its structure (connectivity)
 /// and its curves (only `freeVertices` move: the vertices off every boundary and
@@ -201,16 +201,15 @@ struct CrossBlockUntangling {
 /// started with (the barrier untangler's result is kept only when it has fewer). For blocks that their own
 /// interior cannot unfold (the block's sides bend into it).
 CrossBlockUntangling untangleAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
-                                          const std::vector<std::array<int, 4>>& quads,
-                                          const std::vector<char>& fixed, const SmoothingOptions& options);
+                                          const std::vector<std::array<int, 4>>& quads, const std::vector<char>& fixed,
+                                          const SmoothingOptions& options);
 
 /// The minimum optimiser (optimiseMinScaledJacobian, moving the vertices around quads
 /// below `below`, for `sweeps` sweeps at most) on the vertices not `fixed` within
 /// `rings` quad rings of the quads below `below`, across block sides. Never lowers
 /// the minimum around a vertex it moves.
 PatchOptimisation optimiseMinAcrossBlocks(std::vector<Eigen::Vector2d>& positions,
-                                          const std::vector<std::array<int, 4>>& quads,
-                                          const std::vector<char>& fixed, double below, int rings, int sweeps,
-                                          const SmoothingOptions& options);
+                                          const std::vector<std::array<int, 4>>& quads, const std::vector<char>& fixed,
+                                          double below, int rings, int sweeps, const SmoothingOptions& options);
 
 }  // namespace crossquad

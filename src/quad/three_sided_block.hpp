@@ -46,7 +46,6 @@ struct ThreeSidedMesh {
 /// counter-clockwise, to `quads`. Throws std::invalid_argument when the counts do not
 /// satisfy the constraints.
 ThreeSidedMesh meshThreeSidedBlock(const std::array<std::vector<int>, 3>& sides, const std::array<int, 3>& spokes,
-                                   std::vector<Eigen::Vector2d>& positions,
-                                   std::vector<std::array<int, 4>>& quads);
+                                   std::vector<Eigen::Vector2d>& positions, std::vector<std::array<int, 4>>& quads);
 
 }  // namespace crossquad

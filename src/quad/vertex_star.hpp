@@ -21,8 +21,8 @@ class VertexStar {
   /// The quads[q] for q in `around` (counter-clockwise, indices into x) all contain
   /// vertex v.
   template <class Indices>
-  VertexStar(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
-             const Indices& around, int v) {
+  VertexStar(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads, const Indices& around,
+             int v) {
     quads_.reserve(around.size());
     for (int q : around) {
       const std::array<int, 4>& c = quads[q];
@@ -84,9 +84,9 @@ class VertexStar {
     const Eigen::Vector2d toNext = s.next - p, toPrev = s.prev - p;
     const double n2 = toNext.squaredNorm(), p2 = toPrev.squaredNorm();
     double worst = std::min(1.0, s.fixedCorner);
-    worst = std::min(worst, signedSquare(cross(toNext, toPrev), n2 * p2));                 // at the vertex
-    worst = std::min(worst, signedSquare(cross(s.nextEdge, -toNext), s.nextEdge2 * n2));   // at next
-    worst = std::min(worst, signedSquare(cross(-toPrev, s.prevEdge), p2 * s.prevEdge2));   // at prev
+    worst = std::min(worst, signedSquare(cross(toNext, toPrev), n2 * p2));                // at the vertex
+    worst = std::min(worst, signedSquare(cross(s.nextEdge, -toNext), s.nextEdge2 * n2));  // at next
+    worst = std::min(worst, signedSquare(cross(-toPrev, s.prevEdge), p2 * s.prevEdge2));  // at prev
     return worst >= 0 ? std::sqrt(worst) : -std::sqrt(-worst);
   }
 

@@ -86,10 +86,10 @@ std::vector<std::vector<int>> clustersOf(const std::vector<int>& seeds, const st
 /// One cluster's minimisation: the corner energy over every quad that touches a
 /// moving vertex, the sliding vertices parametrised by arc length.
 struct ClusterSolve {
-  std::vector<int> moving;                        ///< vertices that move (free and sliding)
-  std::vector<const ArclengthPolyline*> along;    ///< by moving vertex: its polyline, or nullptr
+  std::vector<int> moving;                                       ///< vertices that move (free and sliding)
+  std::vector<const ArclengthPolyline*> along;                   ///< by moving vertex: its polyline, or nullptr
   std::vector<const std::vector<Eigen::Vector2d>*> alongPoints;  ///< the same polylines' points
-  std::vector<std::array<int, 4>> energyQuads;    ///< every quad with a moving vertex
+  std::vector<std::array<int, 4>> energyQuads;                   ///< every quad with a moving vertex
 };
 
 ClusterSolve setUpCluster(const std::vector<int>& clusterQuads, const std::vector<std::array<int, 4>>& quads,
@@ -211,7 +211,8 @@ WorstQuadRepair repairWorstQuads(std::vector<Eigen::Vector2d>& x, const std::vec
         const ClusterQuality after = clusterQuality(x, c.energyQuads, options.belowScaledJacobian);
         const bool acceptable =
             after.min >= before.min && after.deficit < before.deficit - 1e-6 && after.sum >= before.sum;
-        const bool better = after.min > bestQuality.min || (after.min == bestQuality.min && after.deficit < bestQuality.deficit);
+        const bool better =
+            after.min > bestQuality.min || (after.min == bestQuality.min && after.deficit < bestQuality.deficit);
         if (acceptable && (best.empty() || better)) {
           bestQuality = after;
           bestIterations = iterations;

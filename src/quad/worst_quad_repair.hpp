@@ -35,7 +35,7 @@ struct WorstQuadRepairOptions {
   /// whole may, cut differently, in the next (android's worst, 0.15, stays with 4 rings
   /// and reaches 0.45 with 3).
   std::vector<int> ringsPerRound{4, 3, 6, 2, 5};
-  int iterations = 200;  ///< L-BFGS iterations per cluster
+  int iterations = 200;    ///< L-BFGS iterations per cluster
   double legFloor = 0.25;  ///< as SmoothingOptions::cornerEnergyLegFloor
   /// The separatrix ends on smooth boundaries slide with their curves' vertices
   /// (sliding_chains.hpp); false: only the vertices inside boundary layout edges do.
@@ -49,12 +49,12 @@ struct WorstQuadRepairOptions {
 };
 
 struct WorstQuadRepair {
-  int quadsBelow = 0;   ///< quads below the threshold at the start
-  int clusters = 0;     ///< connected groups of them (with their rings), over all rounds
-  int rounds = 0;       ///< rounds made
-  int improved = 0;     ///< clusters whose result was kept
-  int iterations = 0;   ///< L-BFGS iterations of the kept clusters
-  int slidVertices = 0; ///< curve vertices moved by the kept clusters
+  int quadsBelow = 0;                  ///< quads below the threshold at the start
+  int clusters = 0;                    ///< connected groups of them (with their rings), over all rounds
+  int rounds = 0;                      ///< rounds made
+  int improved = 0;                    ///< clusters whose result was kept
+  int iterations = 0;                  ///< L-BFGS iterations of the kept clusters
+  int slidVertices = 0;                ///< curve vertices moved by the kept clusters
   double minBefore = 1, minAfter = 1;  ///< the mesh's smallest scaled Jacobian
 };
 
@@ -68,9 +68,9 @@ using SnapSlidVertices = std::function<void(const std::vector<int>& slid, std::v
 /// along or nullptr. The corner energy squares the worst corners at some cost to the
 /// others; this gives the mean back (the aerofoil's one cluster: its worst 0.46 ->
 /// 0.63, the mesh's 5th percentile kept).
-using PolishCluster =
-    std::function<void(std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
-                       const std::vector<int>& moving, const std::vector<const std::vector<Eigen::Vector2d>*>& slideAlong)>;
+using PolishCluster = std::function<void(std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 4>>& quads,
+                                         const std::vector<int>& moving,
+                                         const std::vector<const std::vector<Eigen::Vector2d>*>& slideAlong)>;
 
 /// Repairs the quads of `quads` (counter-clockwise, indices into x) below the
 /// threshold. `fixed[v]`: a vertex that must not move (on a curve, a layout node);

@@ -26,22 +26,24 @@ std::string axisName(std::size_t k) { return "mirror axis " + std::to_string(k);
 
 /// The checks unfoldMeshInput promises, on the axes as given.
 void checkAxes(const std::vector<MirrorAxis>& axes, int inputCurves, int curveCount) {
-  if (axes.size() > 2) throw std::invalid_argument("mirror symmetry: at most two axes, got " + std::to_string(axes.size()));
+  if (axes.size() > 2)
+    throw std::invalid_argument("mirror symmetry: at most two axes, got " + std::to_string(axes.size()));
   for (std::size_t k = 0; k < axes.size(); ++k) {
     const MirrorAxis& a = axes[k];
     if (!a.point.allFinite() || !a.direction.allFinite() || std::abs(a.direction.norm() - 1) > 1e-9)
       throw std::invalid_argument(axisName(k) + ": the point must be finite and the direction a unit vector");
     if (a.curve < inputCurves || a.curve >= curveCount)
-      throw std::invalid_argument(axisName(k) + ": its curve index " + std::to_string(a.curve) + " must be one of the last " +
-                                  std::to_string(axes.size()) + " of " + std::to_string(curveCount) + " curves");
+      throw std::invalid_argument(axisName(k) + ": its curve index " + std::to_string(a.curve) +
+                                  " must be one of the last " + std::to_string(axes.size()) + " of " +
+                                  std::to_string(curveCount) + " curves");
     if (static_cast<int>(a.curveMirror.size()) != inputCurves)
       throw std::invalid_argument(axisName(k) + ": the curve map has " + std::to_string(a.curveMirror.size()) +
                                   " entries for " + std::to_string(inputCurves) + " input curves");
     for (int c = 0; c < inputCurves; ++c) {
       const int m = a.curveMirror[c];
       if (m < 0 || m >= inputCurves || a.curveMirror[m] != c)
-        throw std::invalid_argument(axisName(k) + ": the curve map is not a reflection (curve " + std::to_string(c) + " -> " +
-                                    std::to_string(m) + ")");
+        throw std::invalid_argument(axisName(k) + ": the curve map is not a reflection (curve " + std::to_string(c) +
+                                    " -> " + std::to_string(m) + ")");
     }
   }
   if (axes.size() == 2 && std::abs(axes[0].direction.dot(axes[1].direction)) > 1e-9)
@@ -70,11 +72,13 @@ TriangleMeshInput reflectOnce(const TriangleMeshInput& in, const MirrorAxis& axi
     ++axisEdges;
     for (int j = 0; j < 2; ++j) {
       const std::uint32_t v = in.constrainedEdges[2 * e + j];
-      if (v >= static_cast<std::uint32_t>(n)) throw std::invalid_argument(axisName(k) + ": an edge vertex is out of range");
+      if (v >= static_cast<std::uint32_t>(n))
+        throw std::invalid_argument(axisName(k) + ": an edge vertex is out of range");
       step.onAxis[v] = true;
     }
   }
-  if (axisEdges == 0) throw std::invalid_argument(axisName(k) + ": no constrained edge carries its curve " + std::to_string(axis.curve));
+  if (axisEdges == 0)
+    throw std::invalid_argument(axisName(k) + ": no constrained edge carries its curve " + std::to_string(axis.curve));
   step.vertexImage.assign(n, -1);
   int next = n;
   for (int v = 0; v < n; ++v) {
@@ -85,8 +89,8 @@ TriangleMeshInput reflectOnce(const TriangleMeshInput& in, const MirrorAxis& axi
     step.vertexImage[v] = v;
     const double off = std::abs(axis.offset(point(v)));
     if (off > 1e-9 * std::max(extent, 1e-300))
-      throw std::invalid_argument(axisName(k) + ": vertex " + std::to_string(v) + " of its curve lies " + std::to_string(off) +
-                                  " off the axis");
+      throw std::invalid_argument(axisName(k) + ": vertex " + std::to_string(v) + " of its curve lies " +
+                                  std::to_string(off) + " off the axis");
   }
 
   TriangleMeshInput out;
@@ -105,7 +109,8 @@ TriangleMeshInput reflectOnce(const TriangleMeshInput& in, const MirrorAxis& axi
   for (int t = 0; t < m; ++t) {
     // A reflection reverses orientation: swap two vertices to keep counter-clockwise.
     const std::uint32_t a = in.triangles[3 * t], b = in.triangles[3 * t + 1], c = in.triangles[3 * t + 2];
-    if (std::max({a, b, c}) >= static_cast<std::uint32_t>(n)) throw std::invalid_argument(axisName(k) + ": a triangle vertex is out of range");
+    if (std::max({a, b, c}) >= static_cast<std::uint32_t>(n))
+      throw std::invalid_argument(axisName(k) + ": a triangle vertex is out of range");
     out.triangles.push_back(step.vertexImage[a]);
     out.triangles.push_back(step.vertexImage[c]);
     out.triangles.push_back(step.vertexImage[b]);
@@ -124,16 +129,19 @@ TriangleMeshInput reflectOnce(const TriangleMeshInput& in, const MirrorAxis& axi
     const int curve = in.constrainedEdgeCurve[e];
     if (curve == axis.curve) continue;
     const std::uint32_t a = in.constrainedEdges[2 * e], b = in.constrainedEdges[2 * e + 1];
-    if (std::max(a, b) >= static_cast<std::uint32_t>(n)) throw std::invalid_argument(axisName(k) + ": an edge vertex is out of range");
+    if (std::max(a, b) >= static_cast<std::uint32_t>(n))
+      throw std::invalid_argument(axisName(k) + ": an edge vertex is out of range");
     addEdge(a, b, curve);
-    if (step.onAxis[a] && step.onAxis[b]) continue;  // its own image (never on a valid input: no curve runs along an axis)
+    if (step.onAxis[a] && step.onAxis[b])
+      continue;  // its own image (never on a valid input: no curve runs along an axis)
     addEdge(step.vertexImage[a], step.vertexImage[b], axis.mirrorCurve(curve));
   }
   for (std::size_t i = 0; i < in.tangentVertex.size(); ++i) {
     const std::uint32_t v = in.tangentVertex[i];
     const int curve = in.tangentCurve[i];
     if (curve == axis.curve) continue;
-    if (v >= static_cast<std::uint32_t>(n)) throw std::invalid_argument(axisName(k) + ": a tangent vertex is out of range");
+    if (v >= static_cast<std::uint32_t>(n))
+      throw std::invalid_argument(axisName(k) + ": a tangent vertex is out of range");
     const Eigen::Vector2d d(in.tangentDirection[2 * i], in.tangentDirection[2 * i + 1]);
     out.tangentVertex.push_back(v);
     out.tangentCurve.push_back(curve);
@@ -148,7 +156,8 @@ TriangleMeshInput reflectOnce(const TriangleMeshInput& in, const MirrorAxis& axi
     out.tangentDirection.push_back(r.y());
   }
   for (std::uint32_t v : in.cornerVertices) {
-    if (v >= static_cast<std::uint32_t>(n)) throw std::invalid_argument(axisName(k) + ": a corner vertex is out of range");
+    if (v >= static_cast<std::uint32_t>(n))
+      throw std::invalid_argument(axisName(k) + ": a corner vertex is out of range");
     if (!step.onAxis[v]) {
       out.cornerVertices.push_back(v);
       out.cornerVertices.push_back(step.vertexImage[v]);
@@ -184,7 +193,9 @@ TriangleMeshInput unfoldMeshInput(const TriangleMeshInput& fundamental, const st
     unfolding.steps.push_back(std::move(step));
   }
   for (int c : mesh.constrainedEdgeCurve)
-    if (c >= inputCurves) throw std::invalid_argument("mirror symmetry: an edge of curve " + std::to_string(c) + " is neither an input curve nor an axis");
+    if (c >= inputCurves)
+      throw std::invalid_argument("mirror symmetry: an edge of curve " + std::to_string(c) +
+                                  " is neither an input curve nor an axis");
   mesh.curveCount = inputCurves;
   return mesh;
 }

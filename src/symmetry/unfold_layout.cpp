@@ -202,7 +202,7 @@ BlockLayout reflectLayoutOnce(const BlockLayout& l, const MirrorStep& step, cons
         const LayoutNodeKind k = x.startNode >= 0 ? l.nodes[x.startNode].kind : LayoutNodeKind::Crossing;
         j.endReason = k == LayoutNodeKind::FieldSingularity ? "singularity"
                       : k == LayoutNodeKind::BoundaryCorner ? "corner"
-                                                             : "mirror";
+                                                            : "mirror";
       } else {  // the image backwards then x: from x's end's image to x's end
         std::vector<Eigen::Vector2d> p(m.polyline.rbegin(), m.polyline.rend());
         p.insert(p.end(), x.polyline.begin() + 1, x.polyline.end());

@@ -43,7 +43,6 @@ struct LayoutUnfoldStep {
 /// The full domain's layout. Node mesh vertices and edge curves are mapped with the
 /// unfolding's vertex images and curve maps.
 BlockLayout unfoldBlockLayout(const BlockLayout& fundamental, const MirrorUnfolding& unfolding,
-                              const LayoutUnfoldOptions& options = {},
-                              std::vector<LayoutUnfoldStep>* steps = nullptr);
+                              const LayoutUnfoldOptions& options = {}, std::vector<LayoutUnfoldStep>* steps = nullptr);
 
 }  // namespace crossquad

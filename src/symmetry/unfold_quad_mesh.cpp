@@ -45,8 +45,8 @@ QuadMesh reflectOnce(const QuadMesh& q, const LayoutUnfoldStep& map, const Mirro
     for (int v : s.vertices)
       if (onAxis[v]) axisVertexCurves[v].push_back(s.curve);
     if (onAxis[s.vertices[0]] && onAxis[s.vertices[1]]) continue;
-    r.curveSegments.push_back({{image[s.vertices[0]], image[s.vertices[1]]}, axis.mirrorCurve(s.curve),
-                               e >= 0 ? map.edge.at(e)[1] : -1});
+    r.curveSegments.push_back(
+        {{image[s.vertices[0]], image[s.vertices[1]]}, axis.mirrorCurve(s.curve), e >= 0 ? map.edge.at(e)[1] : -1});
   }
   r.vertexCurve.assign(r.vertices.size(), -1);
   for (int v = 0; v < n; ++v) {
@@ -147,7 +147,8 @@ QuadMesh reflectOnce(const QuadMesh& q, const LayoutUnfoldStep& map, const Mirro
 
 QuadMesh unfoldQuadMesh(const QuadMesh& fundamental, const std::vector<LayoutUnfoldStep>& steps,
                         const MirrorUnfolding& unfolding) {
-  if (steps.size() != unfolding.steps.size()) throw std::logic_error("mirror quad mesh: the layout steps do not match the axes");
+  if (steps.size() != unfolding.steps.size())
+    throw std::logic_error("mirror quad mesh: the layout steps do not match the axes");
   if (steps.empty()) return fundamental;  // nothing to reflect: its quality is measured already
   QuadMesh q = fundamental;
   for (std::size_t k = 0; k < steps.size(); ++k) q = reflectOnce(q, steps[k], unfolding.steps[k].axis);

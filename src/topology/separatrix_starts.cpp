@@ -26,7 +26,8 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 std::vector<Eigen::Vector2d> cornerDirections(const Eigen::Vector2d& ray0, double alpha, int parts,
                                               const Eigen::Vector2d& uv) {
   auto rotated = [&](double a) {
-    return Eigen::Vector2d(std::cos(a) * ray0.x() - std::sin(a) * ray0.y(), std::sin(a) * ray0.x() + std::cos(a) * ray0.y());
+    return Eigen::Vector2d(std::cos(a) * ray0.x() - std::sin(a) * ray0.y(),
+                           std::sin(a) * ray0.x() + std::cos(a) * ray0.y());
   };
   std::vector<double> wanted;  // angles from ray0
   for (int k = 1; k < parts; ++k) wanted.push_back(k * alpha / parts);
@@ -78,8 +79,7 @@ std::vector<Eigen::Vector2d> cornerDirections(const Eigen::Vector2d& ray0, doubl
 
 /// The singular region of a point p in triangle t: t, plus the neighbour across an
 /// edge p lies on, plus the star of a vertex p sits on.
-std::vector<int> singularRegion(const TriangleMesh& mesh, int t, const Eigen::Vector2d& p, int vertex,
-                                double tol) {
+std::vector<int> singularRegion(const TriangleMesh& mesh, int t, const Eigen::Vector2d& p, int vertex, double tol) {
   if (vertex >= 0) return mesh.vertexTriangles(vertex);
   const auto& tri = mesh.triangle(t);
   double shortest = 1e300;
@@ -123,8 +123,8 @@ std::vector<int> regionLoop(const TriangleMesh& mesh, const std::vector<int>& re
 
 /// Zeros of g along the closed polygon `loop` (vertex positions and field values).
 std::vector<Eigen::Vector2d> equation11Zeros(const std::vector<Eigen::Vector2d>& P,
-                                             const std::vector<Eigen::Vector2d>& U,
-                                             const Eigen::Vector2d& s0, int samples) {
+                                             const std::vector<Eigen::Vector2d>& U, const Eigen::Vector2d& s0,
+                                             int samples) {
   const std::size_t m = P.size();
   auto g = [&](std::size_t e, double s) {
     const Eigen::Vector2d p = (1 - s) * P[e] + s * P[(e + 1) % m];
@@ -171,8 +171,7 @@ std::string where(const Eigen::Vector2d& p) {
 }  // namespace
 
 SeparatrixStarts computeSeparatrixStarts(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
-                                         const SingularityResult& sing,
-                                         const SeparatrixStartOptions& options) {
+                                         const SingularityResult& sing, const SeparatrixStartOptions& options) {
   if (field.rows() != mesh.vertexCount()) throw std::invalid_argument("separatrix starts: field size != vertex count");
   SeparatrixStarts out;
   out.triangleSingularity.assign(mesh.triangleCount(), -1);
@@ -204,8 +203,8 @@ SeparatrixStarts computeSeparatrixStarts(const TriangleMesh& mesh, const Eigen::
       if (static_cast<int>(zeros.size()) == valence) break;
     }
     if (static_cast<int>(zeros.size()) != valence) {
-      out.problems.push_back({"singularity of valence " + std::to_string(valence) + " at " + where(s0) +
-                                  " has " + std::to_string(zeros.size()) + " separatrix exits (eq. 11)",
+      out.problems.push_back({"singularity of valence " + std::to_string(valence) + " at " + where(s0) + " has " +
+                                  std::to_string(zeros.size()) + " separatrix exits (eq. 11)",
                               s0});
     }
     for (const Eigen::Vector2d& p : zeros) {
@@ -240,8 +239,8 @@ SeparatrixStarts computeSeparatrixStarts(const TriangleMesh& mesh, const Eigen::
       }
     }
     if (first < 0) {
-      out.problems.push_back({"concave corner at " + where(mesh.point(v)) + " has no boundary in its domain",
-                              mesh.point(v)});
+      out.problems.push_back(
+          {"concave corner at " + where(mesh.point(v)) + " has no boundary in its domain", mesh.point(v)});
       continue;
     }
     const auto& tri = mesh.triangle(first);

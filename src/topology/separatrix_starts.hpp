@@ -29,8 +29,8 @@ enum class SeparatrixSource { FieldSingularity, ConcaveCorner };
 
 struct SeparatrixStart {
   SeparatrixSource source = SeparatrixSource::FieldSingularity;
-  int sourceIndex = -1;         ///< index into singularities or concaveCorners
-  Eigen::Vector2d origin{0, 0}; ///< the singular point or corner vertex
+  int sourceIndex = -1;          ///< index into singularities or concaveCorners
+  Eigen::Vector2d origin{0, 0};  ///< the singular point or corner vertex
   /// Where tracing proceeds from: a point P on the singular region's boundary (eq. 11),
   /// or the corner vertex itself.
   Eigen::Vector2d point{0, 0};

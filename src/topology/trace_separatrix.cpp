@@ -152,8 +152,8 @@ struct Tracer {
   double maxLength = 0;
   int maxSteps = 0;
 
-  Tracer(const TriangleMesh& m, const Eigen::MatrixX2d& f, const SingularityResult& s,
-         const SeparatrixStarts& st, const TraceOptions& o)
+  Tracer(const TriangleMesh& m, const Eigen::MatrixX2d& f, const SingularityResult& s, const SeparatrixStarts& st,
+         const TraceOptions& o)
       : mesh(m), field(f), sing(s), starts(st), opt(o) {
     double boundaryLength = 0;
     for (int e = 0; e < mesh.edgeCount(); ++e)
@@ -231,8 +231,8 @@ struct Tracer {
 
   /// The triangle among `candidates` (filtered by domain when >= 0) that the ray from
   /// x along d enters, or -1.
-  int locate(const std::vector<int>& candidates, const Eigen::Vector2d& x, const Eigen::Vector2d& d,
-             int domain, const std::vector<int>* exclude = nullptr) const {
+  int locate(const std::vector<int>& candidates, const Eigen::Vector2d& x, const Eigen::Vector2d& d, int domain,
+             const std::vector<int>* exclude = nullptr) const {
     int best = -1;
     double bestScore = -1e-9;
     for (int t : candidates) {
@@ -320,8 +320,10 @@ struct Tracer {
       if (t < 0) {
         // The exit point is on the domain boundary: the line ends there at once.
         const int bestE = nearestConstrainedEdge(mesh, region, x);
-        if (bestE >= 0) endOnEdge(line, bestE, x, TraceEnd::Boundary);
-        else line.end = TraceEnd::Degenerate;
+        if (bestE >= 0)
+          endOnEdge(line, bestE, x, TraceEnd::Boundary);
+        else
+          line.end = TraceEnd::Degenerate;
         return line;
       }
       if (opt.joint && mesh.triangleDomain(t) != st.domain) {
@@ -396,7 +398,8 @@ struct Tracer {
         // and forth across it: follow the edge instead.
         if (entryLocal >= 0 && tri.bary(x)[entryLocal] < 1e-9 && tri.baryDirection(k1)[entryLocal] <= 0) {
           const auto& vv = mesh.triangle(t);
-          Eigen::Vector2d along = (mesh.point(vv[(entryLocal + 2) % 3]) - mesh.point(vv[(entryLocal + 1) % 3])).normalized();
+          Eigen::Vector2d along =
+              (mesh.point(vv[(entryLocal + 2) % 3]) - mesh.point(vv[(entryLocal + 1) % 3])).normalized();
           if (along.dot(k1) < 0) along = -along;
           k1 = along;
         }
@@ -534,8 +537,8 @@ struct Tracer {
 
 /// Among `candidates` starts, the one whose direction is closest to `back`; -1 when
 /// none is within maxAngle.
-int closestStart(const SeparatrixStarts& starts, const std::vector<int>& candidates,
-                 const Eigen::Vector2d& back, double maxAngle) {
+int closestStart(const SeparatrixStarts& starts, const std::vector<int>& candidates, const Eigen::Vector2d& back,
+                 double maxAngle) {
   int best = -1;
   double bestAngle = maxAngle;
   for (int c : candidates) {
@@ -576,8 +579,8 @@ std::vector<double> triangleSizes(const TriangleMesh& mesh) {
 
 TracedSeparatrix traceStreamline(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
                                  const SingularityResult& singularities, const SeparatrixStarts& starts,
-                                 const Eigen::Vector2d& point, const Eigen::Vector2d& direction, int domain,
-                                 int vertex, const TraceOptions& options) {
+                                 const Eigen::Vector2d& point, const Eigen::Vector2d& direction, int domain, int vertex,
+                                 const TraceOptions& options) {
   if (field.rows() != mesh.vertexCount()) throw std::invalid_argument("trace streamline: field size != vertex count");
   Tracer tracer(mesh, field, singularities, starts, options);
   // From a field singularity the field gives no direction (and the line would snap
@@ -616,16 +619,16 @@ TracedSeparatrix traceStreamline(const TriangleMesh& mesh, const Eigen::MatrixX2
 }
 
 TracedSeparatrix traceSeparatrix(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
-                                 const SingularityResult& singularities, const SeparatrixStarts& starts,
-                                 int start, const TraceOptions& options) {
+                                 const SingularityResult& singularities, const SeparatrixStarts& starts, int start,
+                                 const TraceOptions& options) {
   if (field.rows() != mesh.vertexCount()) throw std::invalid_argument("trace separatrix: field size != vertex count");
   Tracer tracer(mesh, field, singularities, starts, options);
   return tracer.trace(start);
 }
 
 TracedSeparatrices traceAllSeparatrices(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
-                                        const SingularityResult& singularities,
-                                        const SeparatrixStarts& starts, const TraceOptions& options) {
+                                        const SingularityResult& singularities, const SeparatrixStarts& starts,
+                                        const TraceOptions& options) {
   if (field.rows() != mesh.vertexCount()) throw std::invalid_argument("trace separatrix: field size != vertex count");
   Tracer tracer(mesh, field, singularities, starts, options);
   TracedSeparatrices out;
@@ -646,7 +649,8 @@ TracedSeparatrices traceAllSeparatrices(const TriangleMesh& mesh, const Eigen::M
       // Every start of that singularity is a candidate: the closest is the one this
       // line came in along (at most 60 degrees off for valence 3, 36 for valence 5).
       const int st = singularities.singularities[line.endSingularity].triangle;
-      const double reach = triSize.empty() || st < 0 ? reachAbs : std::max(2 * options.singularitySnapLocal * triSize[st], 1e-9);
+      const double reach =
+          triSize.empty() || st < 0 ? reachAbs : std::max(2 * options.singularitySnapLocal * triSize[st], 1e-9);
       mark = closestStart(starts, starts.singularityStarts[line.endSingularity], backDirection(line, reach), kPi);
     } else if (line.end == TraceEnd::Corner && line.endVertex >= 0) {
       for (std::size_t ci = 0; ci < singularities.concaveCorners.size(); ++ci)

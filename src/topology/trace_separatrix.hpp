@@ -73,7 +73,7 @@ struct InterfacePassage {
   std::size_t pointIndex = 0;  ///< index in the polyline of the crossing point
   int edge = -1;               ///< mesh edge crossed (param along edge(e)[0] -> edge(e)[1]) ...
   double param = 0;
-  int vertex = -1;             ///< ... or mesh vertex passed through
+  int vertex = -1;  ///< ... or mesh vertex passed through
 };
 
 struct TracedSeparatrix {
@@ -93,16 +93,16 @@ struct TracedSeparatrix {
 
 /// Traces start `start` of `starts`.
 TracedSeparatrix traceSeparatrix(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
-                                 const SingularityResult& singularities, const SeparatrixStarts& starts,
-                                 int start, const TraceOptions& options);
+                                 const SingularityResult& singularities, const SeparatrixStarts& starts, int start,
+                                 const TraceOptions& options);
 
 /// A field line that is no separatrix (the layout repairs, build_block_layout.hpp):
 /// from `point` in `domain` (a boundary vertex when `vertex` >= 0) along the cross
 /// branch closest to `direction`, with the same stops as a separatrix.
 TracedSeparatrix traceStreamline(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
                                  const SingularityResult& singularities, const SeparatrixStarts& starts,
-                                 const Eigen::Vector2d& point, const Eigen::Vector2d& direction, int domain,
-                                 int vertex, const TraceOptions& options);
+                                 const Eigen::Vector2d& point, const Eigen::Vector2d& direction, int domain, int vertex,
+                                 const TraceOptions& options);
 
 /// The mean edge length of every triangle (the local h of the snap radii).
 std::vector<double> triangleSizes(const TriangleMesh& mesh);
@@ -118,7 +118,7 @@ struct TracedSeparatrices {
 /// arrived along (a line ending at a singularity or concave corner marks the start
 /// of that point whose direction is closest to the way back along the line).
 TracedSeparatrices traceAllSeparatrices(const TriangleMesh& mesh, const Eigen::MatrixX2d& field,
-                                        const SingularityResult& singularities,
-                                        const SeparatrixStarts& starts, const TraceOptions& options);
+                                        const SingularityResult& singularities, const SeparatrixStarts& starts,
+                                        const TraceOptions& options);
 
 }  // namespace crossquad

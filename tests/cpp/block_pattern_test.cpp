@@ -110,7 +110,8 @@ TEST(BlockPattern, AnyEvenSubdivisionOfTheSidesMeshes) {
       ++trials;
       converted += m.patternConversions > 0;
     }
-  std::printf("[figures] %d fixed subdivisions meshed, %d needed another pattern than the default\n", trials, converted);
+  std::printf("[figures] %d fixed subdivisions meshed, %d needed another pattern than the default\n", trials,
+              converted);
   EXPECT_GT(converted, 0);  // the ladder was exercised
 }
 

@@ -21,8 +21,10 @@ TEST(EdgeDiscretisation, SnapsOntoTheCurveButRefusesAJumpAcrossIt) {
     ++calls;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (curves[i] != 0) continue;
-      if (std::abs(points[i].x() - 0.5) < 1e-9) points[i].y() = 0.9;
-      else points[i].y() -= 1e-4;
+      if (std::abs(points[i].x() - 0.5) < 1e-9)
+        points[i].y() = 0.9;
+      else
+        points[i].y() -= 1e-4;
     }
   };
   const EdgeDiscretisation d = discretiseEdges(layout, segments, hook);
@@ -40,7 +42,8 @@ TEST(EdgeDiscretisation, SnapsOntoTheCurveButRefusesAJumpAcrossIt) {
     }
   }
   EXPECT_EQ(kept, 1);
-  EXPECT_EQ(moved, 8);  // the bottom side's 9 interior points but the refused one (the corners are on two curves: not snapped)
+  EXPECT_EQ(moved,
+            8);  // the bottom side's 9 interior points but the refused one (the corners are on two curves: not snapped)
 }
 
 // The bottom side of the unit square bent 4.6 degrees at (0.55, -0.02), below any

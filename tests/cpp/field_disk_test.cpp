@@ -38,9 +38,7 @@ void expectDiskPattern(const SolvedField& s, Eigen::Vector2d centre, double R) {
   }
 }
 
-TEST(FieldDisk, FourValence3Symmetric) {
-  expectDiskPattern(solveField(disk({0, 0}, 1, 0, 0.042)), {0, 0}, 1);
-}
+TEST(FieldDisk, FourValence3Symmetric) { expectDiskPattern(solveField(disk({0, 0}, 1, 0, 0.042)), {0, 0}, 1); }
 
 TEST(FieldDisk, OffCentreAndAnotherStartAngle) {
   expectDiskPattern(solveField(disk({3.5, -1.25}, 1, 0, 0.042)), {3.5, -1.25}, 1);

@@ -38,8 +38,8 @@ TEST(CotangentLaplacian, EnergyOfALinearFunctionIsAreaTimesGradient) {
 
 TEST(CotangentLaplacian, TestMeshesHaveNonNegativeWeights) {
   // The energy argument of section 2.4 needs it (DESIGN.md); the generator promises it.
-  for (const auto& in : {disk({0, 0}, 1, 0, 0.042), plateWithHole(0.05),
-                         testing::quarterCircleRectangle(0.032), testing::lShape(0.045)}) {
+  for (const auto& in : {disk({0, 0}, 1, 0, 0.042), plateWithHole(0.05), testing::quarterCircleRectangle(0.032),
+                         testing::lShape(0.045)}) {
     const TriangleMesh mesh(in);
     const Eigen::SparseMatrix<double> K = cotangentLaplacian(mesh);
     for (int c = 0; c < K.outerSize(); ++c)

@@ -93,9 +93,9 @@ TEST(Multigrid, ConjugateGradientIterationsDoNotGrowWithTheMesh) {
     const MultigridPreconditioner mg(sys.Kff, levels);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.Kff.rows());
     const Eigen::VectorXd b = sys.rhs.col(0);
-    const ConjugateGradientResult r = conjugateGradient(
-        [&](const Eigen::VectorXd& v) { return Eigen::VectorXd(sys.Kff * v); },
-        [&](const Eigen::VectorXd& v) { return mg.apply(v); }, b, x, 1e-10, 200);
+    const ConjugateGradientResult r =
+        conjugateGradient([&](const Eigen::VectorXd& v) { return Eigen::VectorXd(sys.Kff * v); },
+                          [&](const Eigen::VectorXd& v) { return mg.apply(v); }, b, x, 1e-10, 200);
     EXPECT_TRUE(r.converged);
     EXPECT_LT((sys.Kff * x - b).norm(), 1e-9 * b.norm());
     iterations.push_back(r.iterations);
@@ -124,7 +124,8 @@ TEST(Multigrid, LinearFieldAgreesWithTheDirectSolve) {
   direct.solver = LinearSolver::SimplicialLDLT;
   mg.solver = LinearSolver::Multigrid;
   automatic.iterativeAboveNonZeros = 0;  // Auto picks multigrid for any size
-  const LinearFieldResult a = linearField(sys, bc, direct), b = linearField(sys, bc, mg), c = linearField(sys, bc, automatic);
+  const LinearFieldResult a = linearField(sys, bc, direct), b = linearField(sys, bc, mg),
+                          c = linearField(sys, bc, automatic);
   EXPECT_EQ(b.solver, LinearSolver::Multigrid);
   EXPECT_EQ(c.solver, LinearSolver::Multigrid);
   EXPECT_EQ(linearField(sys, bc).solver, LinearSolver::SimplicialLDLT);  // small: Auto stays direct
@@ -147,7 +148,8 @@ TEST(Multigrid, IterativeNewtonFindsTheSameFieldAsTheDirectOne) {
     EXPECT_EQ(b.solver, "newton+CG+multigrid");
     EXPECT_GT(b.cgIterations, 0);
     EXPECT_NEAR(b.energyFinal, a.energyFinal, 1e-6 * a.energyFinal);
-    for (std::size_t k = 2; k < b.energyHistory.size(); ++k) EXPECT_LE(b.energyHistory[k], b.energyHistory[k - 1] * (1 + 1e-12));
+    for (std::size_t k = 2; k < b.energyHistory.size(); ++k)
+      EXPECT_LE(b.energyHistory[k], b.energyHistory[k - 1] * (1 + 1e-12));
     const SingularityResult sa = computeSingularities(mesh, a.field), sb = computeSingularities(mesh, b.field);
     EXPECT_EQ(sa.valence3, sb.valence3);
     EXPECT_EQ(sa.valence5, sb.valence5);
@@ -172,7 +174,8 @@ TEST(Multigrid, LargeCoarseLevelsArePassedThrough) {
     ASSERT_GT(a.levelUnknowns[1], 500);  // a level to pass through
     EXPECT_TRUE(a.converged);
     EXPECT_LT(a.coarseLinearSolves, b.coarseLinearSolves);
-    for (std::size_t k = 2; k < a.energyHistory.size(); ++k) EXPECT_LE(a.energyHistory[k], a.energyHistory[k - 1] * (1 + 1e-12));
+    for (std::size_t k = 2; k < a.energyHistory.size(); ++k)
+      EXPECT_LE(a.energyHistory[k], a.energyHistory[k - 1] * (1 + 1e-12));
     EXPECT_NEAR(a.energyFinal, b.energyFinal, 0.01 * b.energyFinal);
     const SingularityResult sa = computeSingularities(mesh, a.field), sb = computeSingularities(mesh, b.field);
     EXPECT_EQ(sa.valence3, sb.valence3);

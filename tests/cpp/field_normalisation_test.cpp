@@ -7,10 +7,10 @@
 #include <stdexcept>
 
 #include "field/cotangent_laplacian.hpp"
+#include "field/cross_field.hpp"
 #include "field/linear_field.hpp"
 #include "field/normalisation.hpp"
 #include "field/singularities.hpp"
-#include "field/cross_field.hpp"
 #include "test_meshes.hpp"
 
 namespace crossquad {
@@ -20,8 +20,11 @@ using namespace crossquad::testing;
 
 struct FieldProblem {
   explicit FieldProblem(const TriangleMeshInput& in)
-      : mesh(in), bc(boundaryConditions(mesh)), K(cotangentLaplacian(mesh)),
-        sys(reduceToFreeVertices(K, bc)), linear(linearField(sys, bc).field) {}
+      : mesh(in),
+        bc(boundaryConditions(mesh)),
+        K(cotangentLaplacian(mesh)),
+        sys(reduceToFreeVertices(K, bc)),
+        linear(linearField(sys, bc).field) {}
   TriangleMesh mesh;
   BoundaryConditions bc;
   Eigen::SparseMatrix<double> K;
@@ -84,9 +87,8 @@ TEST(FieldNormalisation, NewtonAndThePaperIterationFindTheSameSingularities) {
     TriangleMeshInput in;
     double h;
   };
-  const std::vector<Case> cases = {{disk({0, 0}, 1, 0, 0.045), 0.045},
-                                   {plateWithHole(0.05), 0.05},
-                                   {quarterCircleRectangle(0.032), 0.032}};
+  const std::vector<Case> cases = {
+      {disk({0, 0}, 1, 0, 0.045), 0.045}, {plateWithHole(0.05), 0.05}, {quarterCircleRectangle(0.032), 0.032}};
   for (const Case& c : cases) {
     const SolvedField newton = solveField(c.in, Normalisation::Newton, /*multilevel=*/false);
     const SolvedField paper = solveField(c.in, Normalisation::PaperTangent);
@@ -106,7 +108,8 @@ TEST(FieldNormalisation, NewtonAndThePaperIterationFindTheSameSingularities) {
 // is rotation invariant) it may end at another one than the paper's iteration, but
 // never a worse one, and with the same singularities.
 TEST(FieldNormalisation, MultilevelNewtonReachesAnEnergyAtLeastAsLowAsThePaperIteration) {
-  const std::vector<TriangleMeshInput> cases = {disk({0, 0}, 1, 0, 0.045), plateWithHole(0.05), quarterCircleRectangle(0.032)};
+  const std::vector<TriangleMeshInput> cases = {disk({0, 0}, 1, 0, 0.045), plateWithHole(0.05),
+                                                quarterCircleRectangle(0.032)};
   for (const TriangleMeshInput& in : cases) {
     const SolvedField multilevel = solveField(in, Normalisation::Newton);
     const SolvedField paper = solveField(in, Normalisation::PaperTangent);
@@ -125,7 +128,8 @@ TEST(FieldNormalisation, MultilevelNewtonReachesAnEnergyAtLeastAsLowAsThePaperIt
 // (J 48.09 against 48.00 there: a nearby minimum; the disk's is lower, 97.48 against
 // 97.62). On the examples: paper case 36 -> 31, aerofoil 86 -> 63, disk 66 -> 49.
 TEST(FieldNormalisation, SweepsOnTheProlongatedFieldSaveLinearSolves) {
-  const std::vector<TriangleMeshInput> cases = {disk({0, 0}, 1, 0, 0.045), plateWithHole(0.05), quarterCircleRectangle(0.032)};
+  const std::vector<TriangleMeshInput> cases = {disk({0, 0}, 1, 0, 0.045), plateWithHole(0.05),
+                                                quarterCircleRectangle(0.032)};
   int withSweeps = 0, without = 0;
   for (const TriangleMeshInput& in : cases) {
     TriangleMesh mesh(in);

@@ -69,7 +69,8 @@ TEST(LayoutDefectKinds, KindsMatchMessagesOnRealMeshes) {
       // The aerofoil's lines pass the trailing edges a hair outside (crossings made
       // nodes, the pieces outside removed); its far field has a corner at a step.
       {"aerofoil_3element",
-       {LayoutDefectKind::DanglingEnd, LayoutDefectKind::Crossing, LayoutDefectKind::Lens, LayoutDefectKind::WeakCorners}},
+       {LayoutDefectKind::DanglingEnd, LayoutDefectKind::Crossing, LayoutDefectKind::Lens,
+        LayoutDefectKind::WeakCorners}},
   };
   for (const auto& [name, kinds] : expected) {
     Pipeline p(readMeshInputFile(std::string(CROSSQUAD_SOURCE_DIR) + "/tests/data/" + name + ".cqmesh"));

@@ -133,7 +133,7 @@ TEST(LayoutHalfEdgeOrder, TwoLinesLeavingANodeAlmostTogetherAreOrderedWhereTheyS
   // cross nowhere, and further along "up" is the counter-clockwise one: that order
   // gives the three faces, the other winds the walk round one.
   Square square(1.0);
-  square.addLine({{2, 0}, {2.5, 0.3}, {2.4, 1.0}, {2, 4}}, square.bottom, square.top, 0);    // up
+  square.addLine({{2, 0}, {2.5, 0.3}, {2.4, 1.0}, {2, 4}}, square.bottom, square.top, 0);      // up
   square.addLine({{2, 0}, {2.45, 0.32}, {3.0, 0.5}, {4, 1}}, square.bottom, square.right, 1);  // right
   expectThreeBlocks(square.finish());
 }
@@ -163,7 +163,8 @@ TEST(LayoutHalfEdgeOrder, TwoLinesCrossingWithNoNodeThereGetOne) {
   square.addLine({{4, 1}, {3, 1}, {1, 1}, {1, 0.5}, {2, 0}}, square.right, square.bottom, 1);  // hook
   std::vector<LayoutDefect> defects;
   const BlockLayout layout = square.graph.finish(options(), defects);
-  EXPECT_TRUE(std::any_of(defects.begin(), defects.end(), [](const LayoutDefect& d) { return d.kind == LayoutDefectKind::Crossing; }));
+  EXPECT_TRUE(std::any_of(defects.begin(), defects.end(),
+                          [](const LayoutDefect& d) { return d.kind == LayoutDefectKind::Crossing; }));
   EXPECT_EQ(layout.blocks.size(), 4u);
   double total = 0;
   for (const Block& blk : layout.blocks) {

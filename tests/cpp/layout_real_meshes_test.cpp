@@ -49,10 +49,11 @@ void checkExample(const std::string& name, LayoutMode mode = LayoutMode::Joint, 
   QuadMeshOptions qo;
   qo.size = d.h;
   const QuadMesh& q = p.meshBlocks(qo);
-  std::printf("[layout-real] %-28s v3 %d v5 %d concave %zu  separatrices %zu  blocks %zu (3-sided %d)  repaired %d"
-              "  min side %.2f h  quads %d  min SJ %.3f\n",
-              name.c_str(), s.valence3, s.valence5, s.concaveCorners.size(), l.separatrices.size(), l.blocks.size(),
-              d.threeSided, repaired, smallest / d.h, q.quality.quads, q.quality.scaledJacobian.min);
+  std::printf(
+      "[layout-real] %-28s v3 %d v5 %d concave %zu  separatrices %zu  blocks %zu (3-sided %d)  repaired %d"
+      "  min side %.2f h  quads %d  min SJ %.3f\n",
+      name.c_str(), s.valence3, s.valence5, s.concaveCorners.size(), l.separatrices.size(), l.blocks.size(),
+      d.threeSided, repaired, smallest / d.h, q.quality.quads, q.quality.scaledJacobian.min);
   EXPECT_GT(q.quality.quads, 0);
   EXPECT_EQ(q.quality.triangles, 0);
   EXPECT_EQ(q.quality.inverted, 0);

@@ -39,14 +39,15 @@ LayoutRun runLayout(const std::string& name, const TriangleMeshInput& input, Lay
   r.layout = buildBlockLayout(r.mesh, field, r.sing, opt, &r.details);
   int unrepaired = 0;
   for (const auto& d : r.layout.defects) unrepaired += d.repaired ? 0 : 1;
-  std::printf("[layout] %-22s vertices %5d  sing v3 %d v5 %d concave %zu  separatrices %zu  blocks %zu (3-sided %d)"
-              "  defects %zu (unrepaired %d)  min side %.2f h  field %.0f ms  trace %.1f ms  layout %.1f ms\n",
-              name.c_str(), r.mesh.vertexCount(), r.sing.valence3, r.sing.valence5, r.sing.concaveCorners.size(),
-              r.layout.separatrices.size(), r.layout.blocks.size(), r.details.threeSided, r.layout.defects.size(),
-              unrepaired, r.details.smallestBlockSide / r.details.h,
-              std::chrono::duration<double, std::milli>(t1 - t0).count(), 1e3 * r.details.secondsSeparatrices,
-              1e3 * r.details.secondsLayout);
-  for (const auto& d : r.layout.defects) std::printf("[layout]   defect%s: %s\n", d.repaired ? " (repaired)" : "", d.what.c_str());
+  std::printf(
+      "[layout] %-22s vertices %5d  sing v3 %d v5 %d concave %zu  separatrices %zu  blocks %zu (3-sided %d)"
+      "  defects %zu (unrepaired %d)  min side %.2f h  field %.0f ms  trace %.1f ms  layout %.1f ms\n",
+      name.c_str(), r.mesh.vertexCount(), r.sing.valence3, r.sing.valence5, r.sing.concaveCorners.size(),
+      r.layout.separatrices.size(), r.layout.blocks.size(), r.details.threeSided, r.layout.defects.size(), unrepaired,
+      r.details.smallestBlockSide / r.details.h, std::chrono::duration<double, std::milli>(t1 - t0).count(),
+      1e3 * r.details.secondsSeparatrices, 1e3 * r.details.secondsLayout);
+  for (const auto& d : r.layout.defects)
+    std::printf("[layout]   defect%s: %s\n", d.repaired ? " (repaired)" : "", d.what.c_str());
   std::ofstream("layout_" + name + ".svg") << layoutSvg(r.layout);
   return r;
 }
@@ -186,7 +187,7 @@ TEST(Layout, RotatedInputsGiveTheSameBlockCount) {
     const LayoutRun base = runLayout(std::string("rot0_") + c.name, c.input);
     for (double deg : {17.0, 45.0}) {
       const LayoutRun rot = runLayout(std::string("rot") + std::to_string(static_cast<int>(deg)) + "_" + c.name,
-                                testing::rotatedInput(c.input, deg * kPi / 180, c.centre));
+                                      testing::rotatedInput(c.input, deg * kPi / 180, c.centre));
       expectSoundLayout(rot);
       EXPECT_EQ(rot.layout.blocks.size(), base.layout.blocks.size()) << c.name << " rotated " << deg;
     }

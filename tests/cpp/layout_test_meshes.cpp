@@ -52,7 +52,8 @@ TriangleMeshInput glueDomains(const std::vector<TriangleMeshInput>& parts) {
     }
     for (std::size_t i = 0; i < in.tangentVertex.size(); ++i) {
       const int v = map[in.tangentVertex[i]];
-      const int c = curveMap.count(in.tangentCurve[i]) ? curveMap[in.tangentCurve[i]] : in.tangentCurve[i] + curveOffset;
+      const int c =
+          curveMap.count(in.tangentCurve[i]) ? curveMap[in.tangentCurve[i]] : in.tangentCurve[i] + curveOffset;
       if (!tangentSeen.insert({v, c}).second) continue;
       out.tangentVertex.push_back(static_cast<std::uint32_t>(v));
       out.tangentCurve.push_back(c);
@@ -72,9 +73,8 @@ TriangleMeshInput glueDomains(const std::vector<TriangleMeshInput>& parts) {
 
 TriangleMeshInput squareWithDisk(double h) {
   constexpr double kPi = 3.14159265358979323846;
-  TriangleMeshInput outer = meshShape({polygonLoop({{0, 0}, {2, 0}, {2, 2}, {0, 2}}),
-                                       {TestCurve::circleArc({1, 1}, 0.5, 0, -2 * kPi)}},
-                                      h);
+  TriangleMeshInput outer =
+      meshShape({polygonLoop({{0, 0}, {2, 0}, {2, 2}, {0, 2}}), {TestCurve::circleArc({1, 1}, 0.5, 0, -2 * kPi)}}, h);
   TriangleMeshInput inner = meshShape({{TestCurve::circleArc({1, 1}, 0.5, 0, 2 * kPi)}}, h);
   return glueDomains({outer, inner});
 }

@@ -21,12 +21,12 @@ BlockLayout halfSquare(double axisEnd) {
     n.kind = k;
     l.nodes.push_back(n);
   };
-  node(0, 0, LayoutNodeKind::BoundaryCorner);    // 0
-  node(1, 0, LayoutNodeKind::BoundaryCorner);    // 1: the axis meets the bottom
+  node(0, 0, LayoutNodeKind::BoundaryCorner);     // 0
+  node(1, 0, LayoutNodeKind::BoundaryCorner);     // 1: the axis meets the bottom
   node(1, axisEnd, LayoutNodeKind::BoundaryEnd);  // 2: the line ends on the axis
-  node(1, 1, LayoutNodeKind::BoundaryCorner);    // 3
-  node(0, 1, LayoutNodeKind::BoundaryCorner);    // 4
-  node(0, 0.5, LayoutNodeKind::BoundaryEnd);     // 5: the line's start
+  node(1, 1, LayoutNodeKind::BoundaryCorner);     // 3
+  node(0, 1, LayoutNodeKind::BoundaryCorner);     // 4
+  node(0, 0.5, LayoutNodeKind::BoundaryEnd);      // 5: the line's start
   auto edge = [&](int a, int b, int curve, int separatrix) {
     LayoutEdge e;
     e.from = a;

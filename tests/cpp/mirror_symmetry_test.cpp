@@ -47,9 +47,11 @@ MirrorAxis horizontalAxis(int curve) {
 
 /// The left half of [0,2]^2 minus the disk of radius 0.4 at (1, 1).
 TriangleMeshInput plateHalf(double h) {
-  testing::TestLoop loop{TestCurve::line({0, 0}, {1, 0}),       TestCurve::line({1, 0}, {1, 0.6}),
+  testing::TestLoop loop{TestCurve::line({0, 0}, {1, 0}),
+                         TestCurve::line({1, 0}, {1, 0.6}),
                          TestCurve::circleArc({1, 1}, 0.4, -kPi / 2, -3 * kPi / 2),
-                         TestCurve::line({1, 1.4}, {1, 2}),     TestCurve::line({1, 2}, {0, 2}),
+                         TestCurve::line({1, 1.4}, {1, 2}),
+                         TestCurve::line({1, 2}, {0, 2}),
                          TestCurve::line({0, 2}, {0, 0})};
   return relabelled(testing::meshShape({loop}, h), {0, 5, 4, 5, 2, 3}, 6);
 }
@@ -129,11 +131,12 @@ TEST(MirrorSymmetry, TheHalfPlateUnfoldsIntoAMirrorSymmetricLayout) {
   const MirrorRun a = run(half), b = run(full);
   EXPECT_NEAR(a.area, 4 - kPi * 0.16, 0.01);  // the full plate (chords of the hole: within 1%)
   EXPECT_EQ(half.mesh().curveCount(), 5);
-  EXPECT_EQ(a.vertices, 2 * half.solveMesh().vertexCount() - [&] {
-    int onAxis = 0;
-    for (bool x : half.unfolding().steps[0].onAxis) onAxis += x ? 1 : 0;
-    return onAxis;
-  }());
+  EXPECT_EQ(
+      a.vertices, 2 * half.solveMesh().vertexCount() - [&] {
+        int onAxis = 0;
+        for (bool x : half.unfolding().steps[0].onAxis) onAxis += x ? 1 : 0;
+        return onAxis;
+      }());
   // No axis edge is left constrained: every boundary edge is on the plate's curves.
   for (int e = 0; e < half.mesh().edgeCount(); ++e) EXPECT_LT(half.mesh().edgeCurve(e), 5);
   EXPECT_EQ(a.singularities.valence3, b.singularities.valence3);

@@ -55,8 +55,9 @@ TEST(FoldoverFreeUntangling, UnfoldsAScrambledGrid) {
   // A 12 x 12 grid of the unit square whose interior nodes are thrown anywhere in it.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> any(0.05, 0.95);
-  Patch p = grid(12, [](double u, double v) { return Eigen::Vector2d(u, v); },
-                 [&](double, double) { return Eigen::Vector2d(any(rng), any(rng)); });
+  Patch p = grid(
+      12, [](double u, double v) { return Eigen::Vector2d(u, v); },
+      [&](double, double) { return Eigen::Vector2d(any(rng), any(rng)); });
   const std::vector<Eigen::Vector2d> start = p.x;
   const int before = inverted(p);
   ASSERT_GT(before, 30);
@@ -90,7 +91,9 @@ TEST(FoldoverFreeUntangling, UnfoldsAShakenGridUnderANotch) {
   };
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> shake(-0.15, 0.15);
-  Patch p = grid(n, boundary, [&](double u, double v) { return Eigen::Vector2d(tfi(u, v) + Eigen::Vector2d(shake(rng), shake(rng))); });
+  Patch p = grid(n, boundary, [&](double u, double v) {
+    return Eigen::Vector2d(tfi(u, v) + Eigen::Vector2d(shake(rng), shake(rng)));
+  });
   ASSERT_GT(inverted(p), 20);
   Patch q = p;
   untangleAndSmooth(q.x, q.quads, q.freeVertices, SmoothingOptions{});
@@ -107,8 +110,9 @@ TEST(FoldoverFreeUntangling, GivesBackTheStartWhenNoValidPositionExists) {
   // One free vertex in a 2 x 2 grid whose right-hand middle boundary node is pulled
   // across to the left: the boundary polygon crosses itself, no position of the
   // centre makes all four quads valid.
-  Patch p = grid(2, [](double u, double v) { return Eigen::Vector2d(u, v); },
-                 [](double, double) { return Eigen::Vector2d(0.5, 0.5); });
+  Patch p = grid(
+      2, [](double u, double v) { return Eigen::Vector2d(u, v); },
+      [](double, double) { return Eigen::Vector2d(0.5, 0.5); });
   p.x[5] = {-0.5, 0.5};  // vertex (2, 1)
   const std::vector<Eigen::Vector2d> start = p.x;
   const int before = inverted(p);

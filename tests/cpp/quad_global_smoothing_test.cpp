@@ -115,10 +115,10 @@ TEST(GlobalSmoothing, SteepestAscentOfTheMinimumDoesAtLeastAsWellAsTheWorstCorne
   const QuadMesh hull = meshBlocks(layout, o);
   o.smoothing.optimiserActiveBand = 0;
   const QuadMesh worst = meshBlocks(layout, o);
-  std::printf("[figures] slotted SJ min %.4f (%d minimum-pass moves) with the hull of the gradients, %.4f (%d) with "
-              "the worst corner's\n",
-              hull.quality.scaledJacobian.min, hull.globalMinMoves, worst.quality.scaledJacobian.min,
-              worst.globalMinMoves);
+  std::printf(
+      "[figures] slotted SJ min %.4f (%d minimum-pass moves) with the hull of the gradients, %.4f (%d) with "
+      "the worst corner's\n",
+      hull.quality.scaledJacobian.min, hull.globalMinMoves, worst.quality.scaledJacobian.min, worst.globalMinMoves);
   EXPECT_GT(hull.quality.scaledJacobian.min, worst.quality.scaledJacobian.min + 0.03);
   EXPECT_EQ(hull.quality.inverted, 0);
 }

@@ -7,8 +7,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "quad/quad_mesh.hpp"
 #include "quad/interval_assignment.hpp"
+#include "quad/quad_mesh.hpp"
 #include "quad/transfinite_interpolation.hpp"
 #include "quad_test_layouts.hpp"
 
@@ -19,10 +19,11 @@ using testing::circleProjector;
 
 void printFigures(const char* name, const QuadMesh& m) {
   const QuadQuality& q = m.quality;
-  std::printf("[figures] %-10s quads %d vertices %d irregular %d inverted %d conforming %d  SJ min %.4f mean %.4f "
-              "p5 %.4f  angle min %.2f mean %.2f p5 %.2f\n",
-              name, q.quads, q.vertices, q.irregularInterior, q.inverted, q.conforming ? 1 : 0, q.scaledJacobian.min,
-              q.scaledJacobian.mean, q.scaledJacobian.p5, q.minAngleDeg.min, q.minAngleDeg.mean, q.minAngleDeg.p5);
+  std::printf(
+      "[figures] %-10s quads %d vertices %d irregular %d inverted %d conforming %d  SJ min %.4f mean %.4f "
+      "p5 %.4f  angle min %.2f mean %.2f p5 %.2f\n",
+      name, q.quads, q.vertices, q.irregularInterior, q.inverted, q.conforming ? 1 : 0, q.scaledJacobian.min,
+      q.scaledJacobian.mean, q.scaledJacobian.p5, q.minAngleDeg.min, q.minAngleDeg.mean, q.minAngleDeg.p5);
 }
 
 // Every quad counter-clockwise and valid, every quad's block and domain set.

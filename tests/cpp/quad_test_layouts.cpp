@@ -71,7 +71,8 @@ int LayoutBuilder::block(int domain, const std::vector<int>& corners, const std:
       }
       side.edges.push_back(e);
     }
-    if (at != corners[(s + 1) % corners.size()]) throw std::invalid_argument("LayoutBuilder::block: side does not end at the next corner");
+    if (at != corners[(s + 1) % corners.size()])
+      throw std::invalid_argument("LayoutBuilder::block: side does not end at the next corner");
     b.sides.push_back(side);
   }
   layout.blocks.push_back(b);
@@ -100,7 +101,8 @@ BlockLayout tJunctionSquareLayout(double t) {
   using K = LayoutNodeKind;
   LayoutBuilder lb;
   const int p00 = lb.node(0, 0), pt0 = lb.node(t, 0, K::BoundaryEnd), p10 = lb.node(1, 0);
-  const int p0m = lb.node(0, 0.5, K::BoundaryEnd), ptm = lb.node(t, 0.5, K::Crossing), p1m = lb.node(1, 0.5, K::BoundaryEnd);
+  const int p0m = lb.node(0, 0.5, K::BoundaryEnd), ptm = lb.node(t, 0.5, K::Crossing),
+            p1m = lb.node(1, 0.5, K::BoundaryEnd);
   const int p0h = lb.node(0, 0.8, K::BoundaryEnd), p1h = lb.node(1, 0.8, K::BoundaryEnd);
   const int p01 = lb.node(0, 1), p11 = lb.node(1, 1);
   // curves: 0 bottom, 1 right, 2 top, 3 left

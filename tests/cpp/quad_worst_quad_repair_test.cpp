@@ -57,11 +57,12 @@ TEST(WorstQuadRepair, SlidesSeparatrixEndsThatMeetTheBoundaryObliquely) {
   // quads below 0.5; on the corpus it is what lifted the United States 0.014 -> 0.29.
   const BlockLayout layout = obliqueSeparatrixLayout();
   const QuadMesh without = run(layout, false), fixedEnds = run(layout, true, false), with = run(layout, true);
-  std::printf("[figures] oblique separatrix SJ min %.4f without the repair, %.4f with it and fixed ends, %.4f sliding "
-              "(%d quads below, %d of %d clusters kept, %d vertices slid)\n",
-              without.quality.scaledJacobian.min, fixedEnds.quality.scaledJacobian.min,
-              with.quality.scaledJacobian.min, with.worstQuadRepair.quadsBelow, with.worstQuadRepair.improved,
-              with.worstQuadRepair.clusters, with.worstQuadRepair.slidVertices);
+  std::printf(
+      "[figures] oblique separatrix SJ min %.4f without the repair, %.4f with it and fixed ends, %.4f sliding "
+      "(%d quads below, %d of %d clusters kept, %d vertices slid)\n",
+      without.quality.scaledJacobian.min, fixedEnds.quality.scaledJacobian.min, with.quality.scaledJacobian.min,
+      with.worstQuadRepair.quadsBelow, with.worstQuadRepair.improved, with.worstQuadRepair.clusters,
+      with.worstQuadRepair.slidVertices);
   EXPECT_LT(without.quality.scaledJacobian.min, 0.35);
   EXPECT_GT(fixedEnds.quality.scaledJacobian.min, 0.45);
   EXPECT_GE(with.quality.scaledJacobian.min, fixedEnds.quality.scaledJacobian.min);

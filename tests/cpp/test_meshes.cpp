@@ -25,8 +25,7 @@ struct Segment {
 };
 
 /// Even-odd rule over all boundary segments.
-bool inside(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& pts,
-            const std::vector<Segment>& segs) {
+bool inside(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& pts, const std::vector<Segment>& segs) {
   bool in = false;
   for (const Segment& s : segs) {
     const Eigen::Vector2d &a = pts[s.a], &b = pts[s.b];
@@ -191,7 +190,8 @@ TriangleMeshInput meshShape(const std::vector<TestLoop>& loops, double h) {
   std::vector<int> order;
   for (int v = boundaryCount; v < pointCount; ++v) order.push_back(v);
   // Boundary samples in a scrambled (deterministic) order, not along the curve.
-  for (int k = 0; k < boundaryCount; ++k) order.push_back(static_cast<int>((static_cast<long long>(k) * 7919) % boundaryCount));
+  for (int k = 0; k < boundaryCount; ++k)
+    order.push_back(static_cast<int>((static_cast<long long>(k) * 7919) % boundaryCount));
   std::vector<std::array<int, 3>> all = delaunay(P, pointCount, order);
 
   std::set<std::pair<int, int>> edges;
@@ -207,7 +207,9 @@ TriangleMeshInput meshShape(const std::vector<TestLoop>& loops, double h) {
   }
   for (const Segment& s : segs) {
     if (!edges.count({std::min(s.a, s.b), std::max(s.a, s.b)}))
-      throw std::runtime_error("test mesh: boundary segment " + std::to_string(s.a) + "-" + std::to_string(s.b) + " at (" + std::to_string(P[s.a].x()) + "," + std::to_string(P[s.a].y()) + ") is not a Delaunay edge");
+      throw std::runtime_error("test mesh: boundary segment " + std::to_string(s.a) + "-" + std::to_string(s.b) +
+                               " at (" + std::to_string(P[s.a].x()) + "," + std::to_string(P[s.a].y()) +
+                               ") is not a Delaunay edge");
     in.constrainedEdges.push_back(static_cast<std::uint32_t>(s.a));
     in.constrainedEdges.push_back(static_cast<std::uint32_t>(s.b));
     in.constrainedEdgeCurve.push_back(s.curve);
@@ -250,18 +252,14 @@ TriangleMeshInput equilateralTriangle(double h) {
 }
 
 TriangleMeshInput plateWithHole(double h) {
-  return meshShape({polygonLoop({{0, 0}, {2, 0}, {2, 2}, {0, 2}}),
-                    {TestCurve::circleArc({1, 1}, 0.4, 0, -2 * kPi)}},
+  return meshShape({polygonLoop({{0, 0}, {2, 0}, {2, 2}, {0, 2}}), {TestCurve::circleArc({1, 1}, 0.4, 0, -2 * kPi)}},
                    h);
 }
 
 TriangleMeshInput quarterCircleRectangle(double h) {
-  TestLoop loop{TestCurve::line({0.5, 0}, {1.5, 0}),
-                TestCurve::circleArc({2, 0}, 0.5, kPi, kPi / 2),
-                TestCurve::line({2, 0.5}, {2, 1}),
-                TestCurve::line({2, 1}, {0, 1}),
-                TestCurve::line({0, 1}, {0, 0.5}),
-                TestCurve::circleArc({0, 0}, 0.5, kPi / 2, 0)};
+  TestLoop loop{TestCurve::line({0.5, 0}, {1.5, 0}), TestCurve::circleArc({2, 0}, 0.5, kPi, kPi / 2),
+                TestCurve::line({2, 0.5}, {2, 1}),   TestCurve::line({2, 1}, {0, 1}),
+                TestCurve::line({0, 1}, {0, 0.5}),   TestCurve::circleArc({0, 0}, 0.5, kPi / 2, 0)};
   return meshShape({loop}, h);
 }
 

@@ -74,8 +74,8 @@ struct SolvedField {
   SingularityResult singularities;
 };
 
-inline SolvedField solveField(const TriangleMeshInput& in,
-                              Normalisation method = Normalisation::Newton, bool multilevel = true) {
+inline SolvedField solveField(const TriangleMeshInput& in, Normalisation method = Normalisation::Newton,
+                              bool multilevel = true) {
   TriangleMesh mesh(in);
   CrossFieldOptions options;
   options.normalisation.method = method;

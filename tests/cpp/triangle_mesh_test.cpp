@@ -168,7 +168,6 @@ TEST(TriangleMesh, KeepsTangentsPerVertex) {
   EXPECT_FALSE(mesh.isConstrainedVertex(4));
 }
 
-
 TEST(MeshSummary, GridFigures) {
   const TriangleMesh mesh(gridInput(4, 3, 2));
   const MeshSummary s = summarizeMesh(mesh);

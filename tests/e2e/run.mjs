@@ -33,8 +33,17 @@ const base = server.resolvedUrls.local[0];
 const browser = await chromium.launch({
   executablePath,
   headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  args: [
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+  ],
 });
 
 const results = [];
@@ -54,7 +63,9 @@ async function test(name, body, viewport = { width: 1280, height: 800 }) {
   } catch (error) {
     results.push({ name, ok: false });
     await page.screenshot({ path: `${outDir}/failed-${results.length}.png` }).catch(() => {});
-    console.log(`  FAIL ${name}: ${error instanceof Error ? error.message : error}${errors.length ? `\n       page errors: ${errors.join(' | ')}` : ''}`);
+    console.log(
+      `  FAIL ${name}: ${error instanceof Error ? error.message : error}${errors.length ? `\n       page errors: ${errors.join(' | ')}` : ''}`,
+    );
   } finally {
     await page.close();
   }
@@ -95,10 +106,12 @@ async function pixelCounts(page, extra = []) {
   return page.evaluate((extra) => {
     const canvas = document.querySelector('#view canvas');
     const gl = canvas.getContext('webgl2');
-    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const w = gl.drawingBufferWidth,
+      h = gl.drawingBufferHeight;
     const data = new Uint8Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, data);
-    const near = (i, [r, g, b], tol = 14) => Math.abs(data[i] - r) < tol && Math.abs(data[i + 1] - g) < tol && Math.abs(data[i + 2] - b) < tol;
+    const near = (i, [r, g, b], tol = 14) =>
+      Math.abs(data[i] - r) < tol && Math.abs(data[i + 1] - g) < tol && Math.abs(data[i + 2] - b) < tol;
     const out = { fill: 0, dark: 0, white: 0, teal: 0, total: w * h, extra: extra.map(() => 0) };
     for (let i = 0; i < data.length; i += 4) {
       if (data[i + 1] - data[i] > 40 && data[i + 2] - data[i] > 40 && data[i] < 150) out.teal++;
@@ -117,7 +130,14 @@ async function toggleLayer(page, name, on) {
 
 /** The background stage on its own: triangles, edges and the field, no quads on top. */
 async function showBackgroundStage(page) {
-  for (const [name, on] of Object.entries({ quads: false, quadEdges: false, triangles: true, triangleEdges: true, crosses: true, singularities: true }))
+  for (const [name, on] of Object.entries({
+    quads: false,
+    quadEdges: false,
+    triangles: true,
+    triangleEdges: true,
+    crosses: true,
+    singularities: true,
+  }))
     await toggleLayer(page, name, on);
 }
 
@@ -169,17 +189,26 @@ await test('layers switch on and off (pixels change)', async (page) => {
   assert(noCross.dark < 0.6 * all.dark, `dark pixels ${all.dark} -> ${noCross.dark} without crosses and edges`);
   await toggleLayer(page, 'singularities', false);
   const blue = [0x1f, 0x5f, 0xd6];
-  const withSing = await (async () => { await toggleLayer(page, 'singularities', true); return pixelCounts(page, [blue]); })();
+  const withSing = await (async () => {
+    await toggleLayer(page, 'singularities', true);
+    return pixelCounts(page, [blue]);
+  })();
   await toggleLayer(page, 'singularities', false);
   const withoutSing = await pixelCounts(page, [blue]);
-  assert(withSing.extra[0] > withoutSing.extra[0] + 50, `valence-5 blue pixels ${withSing.extra[0]} vs ${withoutSing.extra[0]} without the layer`);
+  assert(
+    withSing.extra[0] > withoutSing.extra[0] + 50,
+    `valence-5 blue pixels ${withSing.extra[0]} vs ${withoutSing.extra[0]} without the layer`,
+  );
 });
 
 await test('a preset switch meshes the new geometry', async (page) => {
   await page.goto(base);
   const first = await settled(page, "window.crossquadDemo.state === 'ready'");
   await page.selectOption('#example', 'l_shape');
-  const demo = await settled(page, "window.crossquadDemo.example === 'l_shape' && window.crossquadDemo.result && window.crossquadDemo.result.geometry.name === 'l_shape'");
+  const demo = await settled(
+    page,
+    "window.crossquadDemo.example === 'l_shape' && window.crossquadDemo.result && window.crossquadDemo.result.geometry.name === 'l_shape'",
+  );
   assert(demo.state === 'ready', `state ${demo.state}: ${demo.error}`);
   assert(demo.report.input.concaveCorners === 1, `l_shape has ${demo.report.input.concaveCorners} concave corners`);
   assert(demo.report.triangulation.triangles !== first.report.triangulation.triangles, 'the triangulation did not change');
@@ -191,69 +220,84 @@ await test('a preset switch meshes the new geometry', async (page) => {
 // Issue 19 item 1: the walkthrough. Every section (data-section) draws into its own
 // canvas, and its control changes what it shows; the controls have labels and work
 // from the keyboard.
-await test('the walkthrough: every section draws and reacts to its control', async (page, errors) => {
-  await page.goto(`${base}learn.html`);
-  const ready = "window.crossquadLearn && window.crossquadLearn.state === 'ready' && !window.crossquadLearn.busy";
-  await page.waitForFunction(`${ready} && (window.crossquadLearn.drawn['2.4'] ?? 0) > 0`, null, { timeout: READY_TIMEOUT });
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  /** Non-white pixels of a section's first canvas (WebGL or 2D). */
-  const ink = (section) =>
-    page.evaluate((section) => {
-      const canvas = document.querySelector(`section[data-section="${section}"] canvas`);
-      let data;
-      const gl = canvas.getContext('webgl2');
-      if (gl) {
-        data = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
-        gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, data);
-      } else data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-      let n = 0, sum = 0;
-      for (let i = 0; i < data.length; i += 4) {
-        const white = data[i] > 245 && data[i + 1] > 245 && data[i + 2] > 245;
-        const clear = data[i + 3] === 0;
-        if (!white && !clear) ++n;
-        sum = (sum * 31 + data[i] * 7 + data[i + 1] * 3 + data[i + 2]) % 1000000007;
-      }
-      return { n, hash: sum, total: data.length / 4 };
-    }, section);
-  const sections = await page.evaluate(() => [...document.querySelectorAll('section[data-section]')].map((s) => s.dataset.section));
-  assert(sections.join(' ') === '1.2 2.2 2.3 2.4 3.1 3.2 3.3 4 quality', `sections: ${sections.join(' ')}`);
-  for (const s of sections) {
-    const p = await ink(s);
-    assert(p.n > 0.02 * p.total, `section ${s} draws ${p.n} of ${p.total} pixels`);
-  }
-  // Every control of a section has a label.
-  const unlabelled = await page.evaluate(() =>
-    [...document.querySelectorAll('input, select')].filter((c) => !c.id || !document.querySelector(`label[for="${c.id}"]`)).map((c) => c.id || c.outerHTML));
-  assert(unlabelled.length === 0, `controls without a label: ${unlabelled.join(', ')}`);
-  // 2.2 from the keyboard: the cross turns.
-  const before22 = await ink('2.2');
-  await page.focus('#theta');
-  for (let i = 0; i < 10; ++i) await page.keyboard.press('ArrowRight');
-  const after22 = await ink('2.2');
-  assert(after22.hash !== before22.hash, 'the cross did not turn with the keyboard');
-  // 2.4: another iteration shows another field.
-  const before24 = await ink('2.4');
-  await page.focus('#iteration');
-  await page.keyboard.press('Home');
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const after24 = await ink('2.4');
-  const iterationText = await page.textContent('#iteration-value');
-  assert(after24.hash !== before24.hash && /^0 of/.test(iterationText), `iteration 0 not shown (${iterationText})`);
-  // 3.1 and 3.2: clicks in the views.
-  for (const [id, check] of [['#view-singularities', 'window.crossquadLearn.clickedTriangle !== undefined'], ['#view-separatrices', 'window.crossquadLearn.tracedLines >= 4']]) {
-    await page.locator(id).scrollIntoViewIfNeeded();
-    const box = await page.locator(id).boundingBox();
-    await page.mouse.click(box.x + box.width * 0.3, box.y + box.height * 0.7);
-    await page.waitForFunction(check, null, { timeout: READY_TIMEOUT });
-  }
-  // 4: a larger quad size gives fewer quads, every section drawn again.
-  const quadsBefore = await page.evaluate(() => window.crossquadLearn.result.report.quad.quads);
-  await page.focus('#quad-scale');
-  await page.keyboard.press('End');
-  await page.waitForFunction(`${ready} && window.crossquadLearn.result.report.quad.quads < ${quadsBefore}`, null, { timeout: READY_TIMEOUT });
-  assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
-  console.log(`       walkthrough: ${sections.length} sections drawn; quads ${quadsBefore} -> ${await page.evaluate(() => window.crossquadLearn.result.report.quad.quads)} at 2 x the quad size`);
-}, { width: 1200, height: 900 });
+await test(
+  'the walkthrough: every section draws and reacts to its control',
+  async (page, errors) => {
+    await page.goto(`${base}learn.html`);
+    const ready = "window.crossquadLearn && window.crossquadLearn.state === 'ready' && !window.crossquadLearn.busy";
+    await page.waitForFunction(`${ready} && (window.crossquadLearn.drawn['2.4'] ?? 0) > 0`, null, { timeout: READY_TIMEOUT });
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    /** Non-white pixels of a section's first canvas (WebGL or 2D). */
+    const ink = (section) =>
+      page.evaluate((section) => {
+        const canvas = document.querySelector(`section[data-section="${section}"] canvas`);
+        let data;
+        const gl = canvas.getContext('webgl2');
+        if (gl) {
+          data = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+          gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, data);
+        } else data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+        let n = 0,
+          sum = 0;
+        for (let i = 0; i < data.length; i += 4) {
+          const white = data[i] > 245 && data[i + 1] > 245 && data[i + 2] > 245;
+          const clear = data[i + 3] === 0;
+          if (!white && !clear) ++n;
+          sum = (sum * 31 + data[i] * 7 + data[i + 1] * 3 + data[i + 2]) % 1000000007;
+        }
+        return { n, hash: sum, total: data.length / 4 };
+      }, section);
+    const sections = await page.evaluate(() => [...document.querySelectorAll('section[data-section]')].map((s) => s.dataset.section));
+    assert(sections.join(' ') === '1.2 2.2 2.3 2.4 3.1 3.2 3.3 4 quality', `sections: ${sections.join(' ')}`);
+    for (const s of sections) {
+      const p = await ink(s);
+      assert(p.n > 0.02 * p.total, `section ${s} draws ${p.n} of ${p.total} pixels`);
+    }
+    // Every control of a section has a label.
+    const unlabelled = await page.evaluate(() =>
+      [...document.querySelectorAll('input, select')]
+        .filter((c) => !c.id || !document.querySelector(`label[for="${c.id}"]`))
+        .map((c) => c.id || c.outerHTML),
+    );
+    assert(unlabelled.length === 0, `controls without a label: ${unlabelled.join(', ')}`);
+    // 2.2 from the keyboard: the cross turns.
+    const before22 = await ink('2.2');
+    await page.focus('#theta');
+    for (let i = 0; i < 10; ++i) await page.keyboard.press('ArrowRight');
+    const after22 = await ink('2.2');
+    assert(after22.hash !== before22.hash, 'the cross did not turn with the keyboard');
+    // 2.4: another iteration shows another field.
+    const before24 = await ink('2.4');
+    await page.focus('#iteration');
+    await page.keyboard.press('Home');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const after24 = await ink('2.4');
+    const iterationText = await page.textContent('#iteration-value');
+    assert(after24.hash !== before24.hash && /^0 of/.test(iterationText), `iteration 0 not shown (${iterationText})`);
+    // 3.1 and 3.2: clicks in the views.
+    for (const [id, check] of [
+      ['#view-singularities', 'window.crossquadLearn.clickedTriangle !== undefined'],
+      ['#view-separatrices', 'window.crossquadLearn.tracedLines >= 4'],
+    ]) {
+      await page.locator(id).scrollIntoViewIfNeeded();
+      const box = await page.locator(id).boundingBox();
+      await page.mouse.click(box.x + box.width * 0.3, box.y + box.height * 0.7);
+      await page.waitForFunction(check, null, { timeout: READY_TIMEOUT });
+    }
+    // 4: a larger quad size gives fewer quads, every section drawn again.
+    const quadsBefore = await page.evaluate(() => window.crossquadLearn.result.report.quad.quads);
+    await page.focus('#quad-scale');
+    await page.keyboard.press('End');
+    await page.waitForFunction(`${ready} && window.crossquadLearn.result.report.quad.quads < ${quadsBefore}`, null, {
+      timeout: READY_TIMEOUT,
+    });
+    assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+    console.log(
+      `       walkthrough: ${sections.length} sections drawn; quads ${quadsBefore} -> ${await page.evaluate(() => window.crossquadLearn.result.report.quad.quads)} at 2 x the quad size`,
+    );
+  },
+  { width: 1200, height: 900 },
+);
 
 // Issue 19 item 2: a teacher's link. The geometry and the options go into the address;
 // opening it restores both; a damaged link says so and the page still meshes.
@@ -264,7 +308,7 @@ await test('a shared link restores the geometry and the options; a damaged one i
   await settled(page, "window.crossquadDemo.result && window.crossquadDemo.result.geometry.name === 'l_shape'");
   await page.fill('#quad-size', '0.15');
   await page.dispatchEvent('#quad-size', 'change');
-  const before = await settled(page, "window.crossquadDemo.result && window.crossquadDemo.result.options.size === 0.15");
+  const before = await settled(page, 'window.crossquadDemo.result && window.crossquadDemo.result.options.size === 0.15');
   await page.click('#share-link');
   await page.waitForFunction('window.crossquadDemo.shareUrl !== undefined', null, { timeout: READY_TIMEOUT });
   const url = await page.evaluate(() => window.crossquadDemo.shareUrl);
@@ -275,8 +319,11 @@ await test('a shared link restores the geometry and the options; a damaged one i
     const after = await settled(other, "window.crossquadDemo.state === 'ready' && window.crossquadDemo.result !== undefined");
     assert(after.example === 'shared link', `example ${after.example}`);
     assert((await other.inputValue('#quad-size')) === '0.15', 'the quad size did not come back');
-    assert(after.report.quad.quads === before.report.quad.quads && after.report.triangulation.triangles === before.report.triangulation.triangles,
-      `restored ${after.report.quad.quads} quads / ${after.report.triangulation.triangles} triangles, shared ${before.report.quad.quads} / ${before.report.triangulation.triangles}`);
+    assert(
+      after.report.quad.quads === before.report.quad.quads &&
+        after.report.triangulation.triangles === before.report.triangulation.triangles,
+      `restored ${after.report.quad.quads} quads / ${after.report.triangulation.triangles} triangles, shared ${before.report.quad.quads} / ${before.report.triangulation.triangles}`,
+    );
     // A query makes it a new document (a fragment change alone would not reload).
     await other.goto(`${base}?damaged#s=${url.split('#s=')[1].slice(0, 40)}`);
     const broken = await settled(other, "window.crossquadDemo.state === 'ready'");
@@ -296,7 +343,12 @@ await test('a sketch drawn by clicking meshes, and a loop drawn inside it become
   await page.click('#new-sketch');
   await page.waitForFunction(() => window.crossquadDemo.state === 'error' && /nothing to mesh/.test(window.crossquadDemo.error));
   const at = (x, y) => page.evaluate(([x, y]) => window.crossquadDemo.clientOf(x, y), [x, y]);
-  for (const [x, y] of [[-0.8, -0.7], [0.8, -0.7], [0.9, 0.6], [-0.6, 0.8]]) {
+  for (const [x, y] of [
+    [-0.8, -0.7],
+    [0.8, -0.7],
+    [0.9, 0.6],
+    [-0.6, 0.8],
+  ]) {
     const p = await at(x, y);
     await page.mouse.click(p.clientX, p.clientY);
   }
@@ -308,12 +360,17 @@ await test('a sketch drawn by clicking meshes, and a loop drawn inside it become
   const pixels = await pixelCounts(page);
   assert(pixels.fill > 0.05 * pixels.total, `sketch fill: ${pixels.fill} pixels`);
   // A quadrilateral inside: a hole of the first domain (Enter closes).
-  for (const [x, y] of [[-0.25, -0.25], [0.25, -0.25], [0.25, 0.25], [-0.25, 0.25]]) {
+  for (const [x, y] of [
+    [-0.25, -0.25],
+    [0.25, -0.25],
+    [0.25, 0.25],
+    [-0.25, 0.25],
+  ]) {
     const p = await at(x, y);
     await page.mouse.click(p.clientX, p.clientY);
   }
   await page.keyboard.press('Enter');
-  demo = await settled(page, "window.crossquadDemo.result.geometry.domains[0].loops.length === 2");
+  demo = await settled(page, 'window.crossquadDemo.result.geometry.domains[0].loops.length === 2');
   assert(demo.state === 'ready', `with a hole: ${demo.state}: ${demo.error}`);
   // Fill the hole: a second domain with an interface.
   await page.click('#loops button:has-text("fill")');
@@ -345,11 +402,18 @@ await test('dragging a vertex re-meshes (live, in the worker)', async (page) => 
   assert(Math.hypot(moved[0] - corner[0], moved[1] - corner[1]) > 1e-3, `vertex did not move: ${moved}`);
   const bbox = await page.evaluate(() => {
     const p = window.crossquadDemo.result.triangulation.positions;
-    let minX = Infinity, maxY = -Infinity;
-    for (let i = 0; i < p.length; i += 2) { minX = Math.min(minX, p[i]); maxY = Math.max(maxY, p[i + 1]); }
+    let minX = Infinity,
+      maxY = -Infinity;
+    for (let i = 0; i < p.length; i += 2) {
+      minX = Math.min(minX, p[i]);
+      maxY = Math.max(maxY, p[i + 1]);
+    }
     return { minX, maxY };
   });
-  assert(Math.abs(bbox.minX - Math.min(moved[0], 0)) < 1e-6 || bbox.minX < 0 || moved[0] > 0, `mesh does not follow the vertex: ${JSON.stringify(bbox)} vs ${moved}`);
+  assert(
+    Math.abs(bbox.minX - Math.min(moved[0], 0)) < 1e-6 || bbox.minX < 0 || moved[0] > 0,
+    `mesh does not follow the vertex: ${JSON.stringify(bbox)} vs ${moved}`,
+  );
   assert(after.report.triangulation.triangles !== before.report.triangulation.triangles || bbox.minX !== 0, 'the mesh did not change');
   console.log(`       runs: ${JSON.stringify(after.runs)}`);
 });
@@ -381,7 +445,30 @@ await test('bad input shows the error text and the page recovers', async (page) 
   await page.dispatchEvent('#size', 'change');
   await settled(page, "window.crossquadDemo.state === 'ready'");
   // An open loop pasted as JSON: the geometry reader's message is shown.
-  await page.fill('#paste', JSON.stringify({ curves: [{ id: 'a', type: 'line', points: [[0, 0], [1, 0]] }, { id: 'b', type: 'line', points: [[1, 0], [1, 1]] }], domains: [{ id: 'd', loops: [['a', 'b']] }] }));
+  await page.fill(
+    '#paste',
+    JSON.stringify({
+      curves: [
+        {
+          id: 'a',
+          type: 'line',
+          points: [
+            [0, 0],
+            [1, 0],
+          ],
+        },
+        {
+          id: 'b',
+          type: 'line',
+          points: [
+            [1, 0],
+            [1, 1],
+          ],
+        },
+      ],
+      domains: [{ id: 'd', loops: [['a', 'b']] }],
+    }),
+  );
   await page.click('#load-paste');
   await page.waitForFunction(() => window.crossquadDemo.state === 'error' && !window.crossquadDemo.busy);
   const open = await page.textContent('#status');
@@ -431,10 +518,19 @@ await test('export buttons download files that parse (.json, .svg, .png, geometr
   assert(parsed.report.triangulation.triangles === demo.report.triangulation.triangles, 'exported report differs');
   const svg = await grab('#export-svg');
   const svgText = svg.bytes.toString('utf8');
-  assert(/^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/.test(svgText) && svgText.trim().endsWith('</svg>'), 'SVG export is not an SVG document');
-  assert((svgText.match(/<circle/g) ?? []).length >= demo.report.singularities.valence3 + demo.report.singularities.valence5, 'SVG lacks the singularities');
+  assert(
+    /^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/.test(svgText) && svgText.trim().endsWith('</svg>'),
+    'SVG export is not an SVG document',
+  );
+  assert(
+    (svgText.match(/<circle/g) ?? []).length >= demo.report.singularities.valence3 + demo.report.singularities.valence5,
+    'SVG lacks the singularities',
+  );
   const png = await grab('#export-png');
-  assert(png.bytes.subarray(0, 8).equals(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a])) && png.bytes.length > 5000, 'PNG export is not a PNG');
+  assert(
+    png.bytes.subarray(0, 8).equals(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a])) && png.bytes.length > 5000,
+    'PNG export is not a PNG',
+  );
   const geometry = await grab('#export-geometry');
   const g = JSON.parse(geometry.bytes.toString('utf8'));
   assert(g.curves.length === 5 && g.domains[0].id === 'plate', 'geometry export differs from plate_with_hole');
@@ -455,14 +551,25 @@ await test('createWorkerMesher: results, typed errors, cancellation, snapshots',
   const c = await page.evaluate(() => window.workerMesherChecks);
   assert(c.ok, `checks failed: ${c.error}`);
   assert(c.mesh.triangles > 1000 && c.mesh.domains === 1 && c.mesh.fieldLength === 2 * c.mesh.vertices, `mesh: ${JSON.stringify(c.mesh)}`);
-  assert(c.mesh.iterations >= 1 && c.mesh.iterations === c.mesh.reportedIterations, `onFieldIteration called ${c.mesh.iterations} times, report says ${c.mesh.reportedIterations}`);
-  assert(c.geometryError.isGeometryError && c.geometryError.kind && /loop|open/i.test(c.geometryError.message), `geometry error: ${JSON.stringify(c.geometryError)}`);
+  assert(
+    c.mesh.iterations >= 1 && c.mesh.iterations === c.mesh.reportedIterations,
+    `onFieldIteration called ${c.mesh.iterations} times, report says ${c.mesh.reportedIterations}`,
+  );
+  assert(
+    c.geometryError.isGeometryError && c.geometryError.kind && /loop|open/i.test(c.geometryError.message),
+    `geometry error: ${JSON.stringify(c.geometryError)}`,
+  );
   assert(c.inputError.isInputError && /backgroundSize/.test(c.inputError.message), `input error: ${JSON.stringify(c.inputError)}`);
   assert(c.cancel.slow === 'aborted' && c.cancel.queued === 'aborted', `cancel: ${JSON.stringify(c.cancel)}`);
   assert(c.cancel.workersStartedAfter === c.cancel.workersStartedBefore + 1, `workers: ${JSON.stringify(c.cancel)}`);
   assert(c.cancel.nextRunTriangles === c.mesh.triangles, 'the run after a cancel differs from the first');
-  assert(c.snapshots.count >= 3 && c.snapshots.first === 0 && c.snapshots.last === c.snapshots.total && c.snapshots.energyDecreases, `snapshots: ${JSON.stringify(c.snapshots)}`);
-  console.log(`       worker mesh ${c.mesh.ms} ms (${c.mesh.framesWhileMeshing} frames meanwhile); cancel -> next result ${c.cancel.msToNextResult} ms`);
+  assert(
+    c.snapshots.count >= 3 && c.snapshots.first === 0 && c.snapshots.last === c.snapshots.total && c.snapshots.energyDecreases,
+    `snapshots: ${JSON.stringify(c.snapshots)}`,
+  );
+  console.log(
+    `       worker mesh ${c.mesh.ms} ms (${c.mesh.framesWhileMeshing} frames meanwhile); cancel -> next result ${c.cancel.msToNextResult} ms`,
+  );
 });
 
 // The static build, served by a plain static file server (no Vite).
@@ -470,8 +577,14 @@ await test('the static build (vite build) works from a plain static server', asy
   const dist = `${outDir}/demo-dist`;
   await build({ configFile: `${repo}web/demo/vite.config.ts`, logLevel: 'error', build: { outDir: dist, emptyOutDir: true } });
   const files = (await import('node:fs')).readdirSync(`${dist}/assets`);
-  assert(files.some((f) => f.endsWith('.wasm')), `no .wasm in the build: ${files.join(', ')}`);
-  assert(files.some((f) => /worker/.test(f)), `no worker bundle in the build: ${files.join(', ')}`);
+  assert(
+    files.some((f) => f.endsWith('.wasm')),
+    `no .wasm in the build: ${files.join(', ')}`,
+  );
+  assert(
+    files.some((f) => /worker/.test(f)),
+    `no worker bundle in the build: ${files.join(', ')}`,
+  );
   const staticServer = await serveStatic(dist);
   try {
     await page.goto(`${staticServer.url}index.html`);
@@ -482,7 +595,11 @@ await test('the static build (vite build) works from a plain static server', asy
     assert(pixels.fill > 0.08 * pixels.total, `static build draws ${pixels.fill} fill pixels`);
     // The walkthrough is in the same build and works from it too.
     await page.goto(`${staticServer.url}learn.html`);
-    await page.waitForFunction("window.crossquadLearn && window.crossquadLearn.state === 'ready' && (window.crossquadLearn.drawn['2.4'] ?? 0) > 0", null, { timeout: READY_TIMEOUT });
+    await page.waitForFunction(
+      "window.crossquadLearn && window.crossquadLearn.state === 'ready' && (window.crossquadLearn.drawn['2.4'] ?? 0) > 0",
+      null,
+      { timeout: READY_TIMEOUT },
+    );
     assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
     console.log(`       static build: first mesh ${demo.firstMeshMs} ms after page start; learn.html ready`);
   } finally {
@@ -496,7 +613,8 @@ await test('the static build (vite build) works from a plain static server', asy
 await test('the static build runs under a strict CSP: no eval, no request off its origin', async (page, errors) => {
   const dist = `${outDir}/demo-dist`;
   assert(existsSync(`${dist}/index.html`), 'the static build test must run first');
-  const csp = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; worker-src 'self' blob:; " +
+  const csp =
+    "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; worker-src 'self' blob:; " +
     "connect-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'; object-src 'none'; base-uri 'none'";
   const staticServer = await serveStatic(dist, 0, { 'content-security-policy': csp });
   const requests = [];
@@ -513,9 +631,7 @@ await test('the static build runs under a strict CSP: no eval, no request off it
     for (const started = Date.now(); Date.now() - started < READY_TIMEOUT; await page.waitForTimeout(200)) {
       demo = await page.evaluate(() => {
         const d = window.crossquadDemo;
-        return d && d.state !== 'loading' && !d.busy
-          ? { state: d.state, quads: d.result?.report?.quad?.quads ?? 0 }
-          : undefined;
+        return d && d.state !== 'loading' && !d.busy ? { state: d.state, quads: d.result?.report?.quad?.quads ?? 0 } : undefined;
       });
       if (demo) break;
     }
@@ -552,17 +668,23 @@ await test('<crossquad-view> on a blank page: one script tag, src or inline geom
   const staticServer = await serveStatic(dist);
   try {
     await page.goto(`${staticServer.url}embed-test.html`);
-    await page.waitForFunction("['a', 'b', 'c'].every((id) => ['ready', 'error'].includes(document.getElementById(id).dataset.state))", null, { timeout: READY_TIMEOUT });
+    await page.waitForFunction(
+      "['a', 'b', 'c'].every((id) => ['ready', 'error'].includes(document.getElementById(id).dataset.state))",
+      null,
+      { timeout: READY_TIMEOUT },
+    );
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     const info = await page.evaluate(() => {
       const stats = (id) => {
         const el = document.getElementById(id);
         const canvas = el.querySelector('canvas');
         const gl = canvas.getContext('webgl2');
-        const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+        const w = gl.drawingBufferWidth,
+          h = gl.drawingBufferHeight;
         const data = new Uint8Array(w * h * 4);
         gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, data);
-        let teal = 0, white = 0;
+        let teal = 0,
+          white = 0;
         for (let i = 0; i < data.length; i += 4) {
           if (Math.abs(data[i] - 51) < 30 && Math.abs(data[i + 1] - 153) < 30 && Math.abs(data[i + 2] - 191) < 30) teal++;
           if (data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250) white++;
@@ -573,7 +695,10 @@ await test('<crossquad-view> on a blank page: one script tag, src or inline geom
     });
     assert(info.a.state === 'ready' && info.a.quads > 100, `element a: ${JSON.stringify(info.a)}`);
     assert(info.a.teal > 0.1 * info.a.total, `element a draws ${info.a.teal} quad-coloured pixels of ${info.a.total}`);
-    assert(info.b.state === 'ready' && info.b.teal < 0.01 * info.b.total && info.b.white < 0.98 * info.b.total, `element b (field, no quads): ${JSON.stringify(info.b)}`);
+    assert(
+      info.b.state === 'ready' && info.b.teal < 0.01 * info.b.total && info.b.white < 0.98 * info.b.total,
+      `element b (field, no quads): ${JSON.stringify(info.b)}`,
+    );
     assert(info.c.state === 'error' && /unknown layer "nonsense"/.test(info.c.text), `element c: ${JSON.stringify(info.c)}`);
     assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
     console.log(`       <crossquad-view>: ${info.a.quads} quads from src, ${info.b.quads} inline; a bad layer name reported`);
@@ -590,11 +715,21 @@ await test('an app installs the tarball with three.js, builds with Vite and draw
   const { mkdtempSync, writeFileSync } = await import('node:fs');
   const { tmpdir } = await import('node:os');
   const app = mkdtempSync(`${tmpdir()}/crossquad-viewer-app-`);
-  const tarball = execFileSync('npm', ['pack', '--ignore-scripts', '--pack-destination', app], { cwd: repo, encoding: 'utf8' }).trim().split('\n').pop();
+  const tarball = execFileSync('npm', ['pack', '--ignore-scripts', '--pack-destination', app], { cwd: repo, encoding: 'utf8' })
+    .trim()
+    .split('\n')
+    .pop();
   const three = JSON.parse(readFileSync(`${repo}node_modules/three/package.json`, 'utf8')).version;
   writeFileSync(`${app}/package.json`, JSON.stringify({ name: 'viewer-app', version: '1.0.0', type: 'module', private: true }));
-  execFileSync('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', '--loglevel=error', `${app}/${tarball}`, `three@${three}`], { cwd: app, encoding: 'utf8', timeout: 600_000 });
-  writeFileSync(`${app}/index.html`, '<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0"><div id="view" style="width:640px;height:480px"></div><script type="module" src="./main.js"></script></body></html>');
+  execFileSync(
+    'npm',
+    ['install', '--prefer-offline', '--no-audit', '--no-fund', '--loglevel=error', `${app}/${tarball}`, `three@${three}`],
+    { cwd: app, encoding: 'utf8', timeout: 600_000 },
+  );
+  writeFileSync(
+    `${app}/index.html`,
+    '<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0"><div id="view" style="width:640px;height:480px"></div><script type="module" src="./main.js"></script></body></html>',
+  );
   writeFileSync(
     `${app}/main.js`,
     `import { createMesher } from 'crossquad';
@@ -609,14 +744,22 @@ viewer.render();
 window.viewerApp = { quads: result.quads.quads.length / 4, layers: [...availableLayers(result)], good: jacobianRgb(1) };
 `,
   );
-  await build({ root: app, base: './', logLevel: 'error', build: { outDir: `${app}/dist`, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2000 } });
+  await build({
+    root: app,
+    base: './',
+    logLevel: 'error',
+    build: { outDir: `${app}/dist`, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2000 },
+  });
   const staticServer = await serveStatic(`${app}/dist`);
   try {
     await page.goto(`${staticServer.url}index.html`);
     await page.waitForFunction('window.viewerApp !== undefined', null, { timeout: READY_TIMEOUT });
     const info = await page.evaluate(() => window.viewerApp);
     assert(info.quads > 100, `the app meshed ${info.quads} quads`);
-    assert(['quads', 'quadEdges', 'blocks', 'separatrices'].every((l) => info.layers.includes(l)), `layers: ${info.layers.join(', ')}`);
+    assert(
+      ['quads', 'quadEdges', 'blocks', 'separatrices'].every((l) => info.layers.includes(l)),
+      `layers: ${info.layers.join(', ')}`,
+    );
     // The quads are drawn: pixels of the good end of the scaled Jacobian map (the
     // plate's quads are nearly all above 0.9) cover much of the view.
     const good = info.good.map((c) => Math.round(255 * c));
@@ -630,14 +773,19 @@ window.viewerApp = { quads: result.quads.quads.length / 4, layers: [...available
 });
 
 if (updateDocs) {
-  await test('screenshots for the README (docs/demo*.png)', async (page) => {
-    mkdirSync(`${repo}docs`, { recursive: true });
-    await page.goto(base);
-    await settled(page, "window.crossquadDemo.state === 'ready'");
-    await page.waitForTimeout(300);
-    await page.screenshot({ path: `${repo}docs/demo.png` });
-    for (const name of ['demo-sketch.png', 'demo-step.png']) if (existsSync(`${outDir}/${name}`)) copyFileSync(`${outDir}/${name}`, `${repo}docs/${name}`);
-  }, { width: 1400, height: 860 });
+  await test(
+    'screenshots for the README (docs/demo*.png)',
+    async (page) => {
+      mkdirSync(`${repo}docs`, { recursive: true });
+      await page.goto(base);
+      await settled(page, "window.crossquadDemo.state === 'ready'");
+      await page.waitForTimeout(300);
+      await page.screenshot({ path: `${repo}docs/demo.png` });
+      for (const name of ['demo-sketch.png', 'demo-step.png'])
+        if (existsSync(`${outDir}/${name}`)) copyFileSync(`${outDir}/${name}`, `${repo}docs/${name}`);
+    },
+    { width: 1400, height: 860 },
+  );
 }
 
 await browser.close();

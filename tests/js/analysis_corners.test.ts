@@ -16,7 +16,15 @@ const key = (c: GeometricCorner) => `${c.domain} ${c.point[0].toFixed(9)} ${c.po
 const sorted = (cs: GeometricCorner[]) => cs.map(key).sort();
 
 /** The L-shape [0,2]x[0,1] + [0,1]x[1,2], counter-clockwise, closed. */
-const L: P[] = [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2], [0, 0]];
+const L: P[] = [
+  [0, 0],
+  [2, 0],
+  [2, 1],
+  [1, 1],
+  [1, 2],
+  [0, 2],
+  [0, 0],
+];
 const reversed = (pts: P[]) => [...pts].reverse();
 
 function lShape(points: P[]) {
@@ -63,14 +71,28 @@ describe('geometric corners whatever the direction of the loops', () => {
   });
 
   it('a clockwise L-shape started at its concave corner', () => {
-    const start: P[] = [[1, 1], [2, 1], [2, 0], [0, 0], [0, 2], [1, 2], [1, 1]];
+    const start: P[] = [
+      [1, 1],
+      [2, 1],
+      [2, 0],
+      [0, 0],
+      [0, 2],
+      [1, 2],
+      [1, 1],
+    ];
     expectLCorners(findGeometricCorners(lShape(start)));
   });
 
   it('a hole given clockwise or counter-clockwise: the same corners and angles', () => {
     // A square plate with an L-shaped hole; on the domain's side the hole's convex
     // corners are concave (270 degrees) and its notch corner is convex (90 degrees).
-    const outer = polyline('o', [[-1, -1], [4, -1], [4, 4], [-1, 4], [-1, -1]]);
+    const outer = polyline('o', [
+      [-1, -1],
+      [4, -1],
+      [4, 4],
+      [-1, 4],
+      [-1, -1],
+    ]);
     const build = (outerPts: P[], holePts: P[]) =>
       parseGeometry({ curves: [polyline('o', outerPts), polyline('h', holePts)], domains: [{ id: 'plate', loops: [['o'], ['h']] }] });
     const O = outer.points as P[];
@@ -98,12 +120,21 @@ describe('geometric corners whatever the direction of the loops', () => {
   it('a hole of lines and an arc, given either way: the corners where the arc meets the lines', () => {
     // A half-disc hole: its diameter and its arc meet at two corners of 90 degrees inside
     // the hole, 270 on the domain's side.
-    const outer = polyline('o', [[-2, -2], [2, -2], [2, 2], [-2, 2], [-2, -2]]);
+    const outer = polyline('o', [
+      [-2, -2],
+      [2, -2],
+      [2, 2],
+      [-2, 2],
+      [-2, -2],
+    ]);
     const arc = { id: 'arc', type: 'arc', center: [0, 0], radius: 1, start_deg: 0, end_deg: 180 };
     const diameter = line('dia', [-1, 0], [1, 0]);
     const ccw = parseGeometry({ curves: [outer, arc, diameter], domains: [{ id: 'p', loops: [['o'], ['arc', 'dia']] }] });
     // The diameter drawn from (1, 0) and listed first: the loop runs the arc backwards.
-    const cw = parseGeometry({ curves: [outer, arc, line('dia', [1, 0], [-1, 0])], domains: [{ id: 'p', loops: [['o'], ['dia', 'arc']] }] });
+    const cw = parseGeometry({
+      curves: [outer, arc, line('dia', [1, 0], [-1, 0])],
+      domains: [{ id: 'p', loops: [['o'], ['dia', 'arc']] }],
+    });
     expect(ccw.domains[0]!.loops[1]!.signedArea).toBeCloseTo(Math.PI / 2, 9);
     expect(cw.domains[0]!.loops[1]!.signedArea).toBeCloseTo(-Math.PI / 2, 9);
     const want = sorted(findGeometricCorners(ccw));

@@ -15,9 +15,19 @@ import type { P } from './geometry_helpers.js';
 const polyline = (id: string, points: P[]) => ({ id, type: 'polyline', points });
 
 /** A 4 x 4 square whose bottom edge has a vertex at (2, 0) (as in reader_pinch.test.ts). */
-const SQUARE = polyline('square', [[0, 0], [2, 0], [4, 0], [4, 4], [0, 4], [0, 0]]);
+const SQUARE = polyline('square', [
+  [0, 0],
+  [2, 0],
+  [4, 0],
+  [4, 4],
+  [0, 4],
+  [0, 0],
+]);
 /** A triangular hole with its apex on (2, 0) and the given two other corners. */
-const apexInput = (b: P, c: P) => ({ curves: [SQUARE, polyline('triangle', [[2, 0], b, c, [2, 0]])], domains: [{ id: 'plate', loops: [['square'], ['triangle']] }] });
+const apexInput = (b: P, c: P) => ({
+  curves: [SQUARE, polyline('triangle', [[2, 0], b, c, [2, 0]])],
+  domains: [{ id: 'plate', loops: [['square'], ['triangle']] }],
+});
 /** The input of reader_pinch.test.ts: the triangle (2, 0), (3, 2), (1, 2). */
 const apex = () => apexInput([3, 2], [1, 2]);
 
@@ -32,8 +42,26 @@ describe('the loop gap at a pinch', () => {
   });
 
   it('the same whichever way the loops run', () => {
-    const reversedSquare = polyline('square', [[0, 0], [0, 4], [4, 4], [4, 0], [2, 0], [0, 0]]);
-    const g = parseGeometry({ curves: [reversedSquare, polyline('triangle', [[2, 0], [1, 2], [3, 2], [2, 0]])], domains: [{ id: 'plate', loops: [['square'], ['triangle']] }] });
+    const reversedSquare = polyline('square', [
+      [0, 0],
+      [0, 4],
+      [4, 4],
+      [4, 0],
+      [2, 0],
+      [0, 0],
+    ]);
+    const g = parseGeometry({
+      curves: [
+        reversedSquare,
+        polyline('triangle', [
+          [2, 0],
+          [1, 2],
+          [3, 2],
+          [2, 0],
+        ]),
+      ],
+      domains: [{ id: 'plate', loops: [['square'], ['triangle']] }],
+    });
     expect(defaultBackgroundSize(g)).toBeCloseTo(g.diagonal / 100, 12);
   });
 
@@ -62,7 +90,18 @@ describe('the loop gap at a pinch', () => {
 
   it('loops that do not share the vertex still measure the full gap (touching by a vertex on an edge is refused by the reader)', () => {
     // A hole whose apex stops 0.001 above the bottom edge: a narrow gap of 0.001.
-    const g = parseGeometry({ curves: [SQUARE, polyline('triangle', [[2, 0.001], [3, 2], [1, 2], [2, 0.001]])], domains: [{ id: 'plate', loops: [['square'], ['triangle']] }] });
+    const g = parseGeometry({
+      curves: [
+        SQUARE,
+        polyline('triangle', [
+          [2, 0.001],
+          [3, 2],
+          [1, 2],
+          [2, 0.001],
+        ]),
+      ],
+      domains: [{ id: 'plate', loops: [['square'], ['triangle']] }],
+    });
     const gap = narrowestLoopGap(g, g.diagonal / 150);
     expect(gap!.width).toBeCloseTo(0.001, 12);
     expect(defaultBackgroundSize(g)).toBeCloseTo(g.diagonal / 400, 12);

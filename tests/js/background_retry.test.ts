@@ -26,7 +26,12 @@ const text = (path: string): string => readFileSync(join(repo, path), 'utf8');
 describe('the background size ladder', () => {
   it('starts with the requested size and follows the factors', () => {
     const sizes = backgroundSizeLadder(0.1, 3, 0);
-    expect(sizes).toEqual([0.1, 0.1 * BACKGROUND_RETRY_FACTORS[0]!, 0.1 * BACKGROUND_RETRY_FACTORS[1]!, 0.1 * BACKGROUND_RETRY_FACTORS[2]!]);
+    expect(sizes).toEqual([
+      0.1,
+      0.1 * BACKGROUND_RETRY_FACTORS[0]!,
+      0.1 * BACKGROUND_RETRY_FACTORS[1]!,
+      0.1 * BACKGROUND_RETRY_FACTORS[2]!,
+    ]);
     expect(backgroundSizeLadder(0.1, 0, 0)).toEqual([0.1]);
     expect(backgroundSizeLadder(0.1, 100, 0)).toHaveLength(BACKGROUND_RETRY_FACTORS.length + 1);
   });
@@ -145,7 +150,9 @@ describe('retried runs', () => {
     expect(error).toBeInstanceOf(InternalError);
     const e = error as InternalError;
     const first = defaultBackgroundSize(parseGeometry(input));
-    expect(e.message).toMatch(new RegExp(`^quad mesh: refused on purpose at background size ${first} \\(also failed on 12 other background size\\(s\\): `));
+    expect(e.message).toMatch(
+      new RegExp(`^quad mesh: refused on purpose at background size ${first} \\(also failed on 12 other background size\\(s\\): `),
+    );
     expect(e.stage).toBe('quads');
     expect(e.partialReport?.retries).toHaveLength(12);
     expect(e.partialReport?.error?.message).toBe(e.message);

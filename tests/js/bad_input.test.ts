@@ -36,7 +36,10 @@ function box(prefix: string, x0: number, y0: number, x1: number, y1: number) {
 }
 const ids = (prefix: string) => [`${prefix}b`, `${prefix}r`, `${prefix}t`, `${prefix}l`];
 /** A 4 x 4 plate with extra curves and hole loops. */
-const plate = (extra: object[], holes: string[][]) => ({ curves: [...box('', 0, 0, 4, 4), ...extra], domains: [{ id: 'plate', loops: [ids(''), ...holes] }] });
+const plate = (extra: object[], holes: string[][]) => ({
+  curves: [...box('', 0, 0, 4, 4), ...extra],
+  domains: [{ id: 'plate', loops: [ids(''), ...holes] }],
+});
 
 interface BadCase {
   name: string;
@@ -54,26 +57,46 @@ const CASES: BadCase[] = [
   { name: 'unknown id', input: plate([], [['ghost']]), kind: 'unknown-id', names: ['"ghost"', 'loop 2 of domain "plate"'] },
   {
     name: 'open loop',
-    input: { curves: [line('bottom', [0, 0], [2, 0]), line('right', [2, 0], [2, 2]), line('top', [2, 2], [0, 2]), line('left', [0, 3], [0, 0])], domains: [{ id: 'sq', loops: [['bottom', 'right', 'top', 'left']] }] },
+    input: {
+      curves: [line('bottom', [0, 0], [2, 0]), line('right', [2, 0], [2, 2]), line('top', [2, 2], [0, 2]), line('left', [0, 3], [0, 0])],
+      domains: [{ id: 'sq', loops: [['bottom', 'right', 'top', 'left']] }],
+    },
     kind: 'open-loop',
     names: ['loop 1 of domain "sq"', '"top"', '"left"'],
   },
   {
     name: 'self-intersection (bow tie)',
-    input: { curves: [line('a', [0, 0], [2, 2]), line('b', [2, 2], [2, 0]), line('c', [2, 0], [0, 2]), line('d', [0, 2], [0, 0])], domains: [{ id: 'bow', loops: [['a', 'b', 'c', 'd']] }] },
+    input: {
+      curves: [line('a', [0, 0], [2, 2]), line('b', [2, 2], [2, 0]), line('c', [2, 0], [0, 2]), line('d', [0, 2], [0, 0])],
+      domains: [{ id: 'bow', loops: [['a', 'b', 'c', 'd']] }],
+    },
     kind: 'self-intersection',
     names: ['domain "bow"', '"a"', '"c"'],
   },
-  { name: 'hole outside its domain', input: plate([circle('far', [10, 10], 1)], [['far']]), kind: 'hole-outside', names: ['loop 2 of domain "plate"'] },
+  {
+    name: 'hole outside its domain',
+    input: plate([circle('far', [10, 10], 1)], [['far']]),
+    kind: 'hole-outside',
+    names: ['loop 2 of domain "plate"'],
+  },
   {
     name: 'overlapping domains',
-    input: { curves: [...box('a', 0, 0, 2, 2), ...box('b', 1, 1, 3, 3)], domains: [{ id: 'A', loops: [ids('a')] }, { id: 'B', loops: [ids('b')] }] },
+    input: {
+      curves: [...box('a', 0, 0, 2, 2), ...box('b', 1, 1, 3, 3)],
+      domains: [
+        { id: 'A', loops: [ids('a')] },
+        { id: 'B', loops: [ids('b')] },
+      ],
+    },
     kind: 'overlapping-domains',
     names: ['"A"', '"B"'],
   },
   {
     name: 'NaN',
-    input: { curves: [line('nan', [0, 0], [NaN, 1]), line('n2', [NaN, 1], [0, 1]), line('n3', [0, 1], [0, 0])], domains: [{ id: 'd', loops: [['nan', 'n2', 'n3']] }] },
+    input: {
+      curves: [line('nan', [0, 0], [NaN, 1]), line('n2', [NaN, 1], [0, 1]), line('n3', [0, 1], [0, 0])],
+      domains: [{ id: 'd', loops: [['nan', 'n2', 'n3']] }],
+    },
     kind: 'non-finite',
     names: ['curve "nan"'],
     // JSON has no NaN: the file carries the literal, which is not JSON.
@@ -82,7 +105,21 @@ const CASES: BadCase[] = [
   { name: 'zero-length curve', input: plate([line('dot', [1, 1], [1, 1])], [['dot']]), kind: 'zero-length', names: ['curve "dot"'] },
   {
     name: 'fewer than 3 distinct points',
-    input: plate([{ id: 'ring', type: 'polyline', points: [[1, 1], [2, 2], [2, 2], [1, 1]] }], [['ring']]),
+    input: plate(
+      [
+        {
+          id: 'ring',
+          type: 'polyline',
+          points: [
+            [1, 1],
+            [2, 2],
+            [2, 2],
+            [1, 1],
+          ],
+        },
+      ],
+      [['ring']],
+    ),
     kind: 'too-few-points',
     names: ['curve "ring"'],
   },
@@ -93,17 +130,37 @@ const CASES: BadCase[] = [
     kind: 'duplicate-id',
     names: ['curve id "t"'],
   },
-  { name: 'a loop listed twice', input: plate([circle('h', [2, 2], 1)], [['h'], ['h']]), kind: 'loop-twice', names: ['domain "plate"', '"h"'] },
+  {
+    name: 'a loop listed twice',
+    input: plate([circle('h', [2, 2], 1)], [['h'], ['h']]),
+    kind: 'loop-twice',
+    names: ['domain "plate"', '"h"'],
+  },
   {
     name: 'a curve used by three domains',
-    input: { curves: [circle('c', [0, 0], 1)], domains: [{ id: 'a', loops: [['c']] }, { id: 'b', loops: [['c']] }, { id: 'third', loops: [['c']] }] },
+    input: {
+      curves: [circle('c', [0, 0], 1)],
+      domains: [
+        { id: 'a', loops: [['c']] },
+        { id: 'b', loops: [['c']] },
+        { id: 'third', loops: [['c']] },
+      ],
+    },
     kind: 'curve-used-thrice',
     names: ['curve "c"', '"third"'],
   },
-  { name: 'overlapping holes', input: plate([circle('h1', [1.5, 2], 1), circle('h2', [2.5, 2], 1)], [['h1'], ['h2']]), kind: 'holes-overlap', names: ['domain "plate"', '"h1"', '"h2"'] },
+  {
+    name: 'overlapping holes',
+    input: plate([circle('h1', [1.5, 2], 1), circle('h2', [2.5, 2], 1)], [['h1'], ['h2']]),
+    kind: 'holes-overlap',
+    names: ['domain "plate"', '"h1"', '"h2"'],
+  },
   {
     name: 'a hole touching the outer boundary',
-    input: plate([line('h1', [2, 0], [3, 1]), line('h2', [3, 1], [2, 2]), line('h3', [2, 2], [1, 1]), line('h4', [1, 1], [2, 0])], [['h1', 'h2', 'h3', 'h4']]),
+    input: plate(
+      [line('h1', [2, 0], [3, 1]), line('h2', [3, 1], [2, 2]), line('h3', [2, 2], [1, 1]), line('h4', [1, 1], [2, 0])],
+      [['h1', 'h2', 'h3', 'h4']],
+    ),
     kind: 'hole-outside',
     names: ['loop 2 of domain "plate"', 'touches'],
   },
@@ -156,7 +213,10 @@ function runCli(args: string[]): Promise<{ status: number | null; stdout: string
   });
 }
 
-const text = (input: object | string): string => (typeof input === 'string' ? input : JSON.stringify(input, (_k, v) => (typeof v === 'number' && Number.isNaN(v) ? '__NaN__' : v)).replace(/"__NaN__"/g, 'NaN'));
+const text = (input: object | string): string =>
+  typeof input === 'string'
+    ? input
+    : JSON.stringify(input, (_k, v) => (typeof v === 'number' && Number.isNaN(v) ? '__NaN__' : v)).replace(/"__NaN__"/g, 'NaN');
 
 describe('bad input through the library', () => {
   it.each(CASES)('$name: a GeometryError naming the fault', ({ input, kind, names }) => {
@@ -177,7 +237,9 @@ describe('bad input through the library', () => {
     let e: GeometryError;
     try {
       e = thrown(() => mesher.mesh(huge)) as GeometryError;
-      expect(parse.mock.calls.filter(([t]) => typeof t === 'string' && t.length >= huge.length).length, 'the 100 MB text was parsed').toBe(0);
+      expect(parse.mock.calls.filter(([t]) => typeof t === 'string' && t.length >= huge.length).length, 'the 100 MB text was parsed').toBe(
+        0,
+      );
     } finally {
       parse.mockRestore();
     }
@@ -203,7 +265,9 @@ describe('bad input through the library', () => {
         return Reflect.get(target, key, receiver) as unknown;
       },
     });
-    const e = thrown(() => mesher.mesh({ curves: [{ id: 'ring', type: 'polyline', points: counted }], domains: [{ id: 'd', loops: [['ring']] }] })) as GeometryError;
+    const e = thrown(() =>
+      mesher.mesh({ curves: [{ id: 'ring', type: 'polyline', points: counted }], domains: [{ id: 'd', loops: [['ring']] }] }),
+    ) as GeometryError;
     expect(e).toBeInstanceOf(GeometryError);
     expect(e.kind).toBe('too-large');
     expect(e.message).toContain('curve "ring"');

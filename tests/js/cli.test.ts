@@ -12,7 +12,9 @@ import { assertReportMatchesSchema } from './setup/report_validation.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const cli = join(repo, 'bin/crossquad.mjs');
-const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
+const examples = readdirSync(join(repo, 'examples'))
+  .filter((f) => f.endsWith('.json'))
+  .sort();
 
 /**
  * A fuzz input whose block layout the partition stage cannot complete at the default
@@ -58,8 +60,16 @@ describe('crossquad mesh', () => {
 
   it('has the paper cases as examples', () => {
     for (const name of [
-      'unit_square', 'disk', 'l_shape', 'rect_two_quarter_circles_sym', 'rect_two_quarter_circles_asym_13',
-      'rect_two_quarter_circles_asym_16', 'plate_with_hole', 'aerofoil_3element', 'two_domains_shared_curve', 'symmetric_holes',
+      'unit_square',
+      'disk',
+      'l_shape',
+      'rect_two_quarter_circles_sym',
+      'rect_two_quarter_circles_asym_13',
+      'rect_two_quarter_circles_asym_16',
+      'plate_with_hole',
+      'aerofoil_3element',
+      'two_domains_shared_curve',
+      'symmetric_holes',
     ])
       expect(examples).toContain(`${name}.json`);
   });
@@ -88,7 +98,9 @@ describe('crossquad mesh', () => {
 
   it('honours --size and --background-size', () => {
     const coarse = JSON.parse(run(['mesh', 'examples/unit_square.json', '--background-size', '0.1', '--report', '-']).stdout);
-    const fine = JSON.parse(run(['mesh', 'examples/unit_square.json', '--background-size', '0.05', '--size', '0.2', '--report', '-']).stdout);
+    const fine = JSON.parse(
+      run(['mesh', 'examples/unit_square.json', '--background-size', '0.05', '--size', '0.2', '--report', '-']).stdout,
+    );
     expect(coarse.options.backgroundSize).toBe(0.1);
     expect(fine.options.size).toBe(0.2);
     // Halving h about quadruples the triangle count.
@@ -122,7 +134,22 @@ describe('crossquad mesh', () => {
   it('exits 2 naming the fault for bad input', () => {
     const dir = mkdtempSync(join(tmpdir(), 'crossquad-cli-'));
     const bad = join(dir, 'bad.json');
-    writeFileSync(bad, JSON.stringify({ curves: [{ id: 'a', type: 'line', points: [[0, 0], [1, 0]] }], domains: [{ id: 'd', loops: [['a', 'zzz']] }] }));
+    writeFileSync(
+      bad,
+      JSON.stringify({
+        curves: [
+          {
+            id: 'a',
+            type: 'line',
+            points: [
+              [0, 0],
+              [1, 0],
+            ],
+          },
+        ],
+        domains: [{ id: 'd', loops: [['a', 'zzz']] }],
+      }),
+    );
     const r = run(['mesh', bad, '--report', '-']);
     expect(r.status).toBe(2);
     expect(r.stdout).toBe('');

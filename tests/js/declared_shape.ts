@@ -8,7 +8,14 @@
 import ts from 'typescript';
 
 const typedArrays = new Set([
-  'Float64Array', 'Float32Array', 'Int32Array', 'Uint32Array', 'Int16Array', 'Uint16Array', 'Int8Array', 'Uint8Array',
+  'Float64Array',
+  'Float32Array',
+  'Int32Array',
+  'Uint32Array',
+  'Int16Array',
+  'Uint16Array',
+  'Int8Array',
+  'Uint8Array',
 ]);
 
 export class DeclaredShapes {

@@ -11,7 +11,16 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 
 import { Session } from '../../web/lib/core/session.js';
-import { coreMeshInput, createMesher, parseGeometry, quadMeshSvg, resolveMeshOptions, triangulate, writeMsh, writeVtk } from '../../web/lib/index.js';
+import {
+  coreMeshInput,
+  createMesher,
+  parseGeometry,
+  quadMeshSvg,
+  resolveMeshOptions,
+  triangulate,
+  writeMsh,
+  writeVtk,
+} from '../../web/lib/index.js';
 import { writeCoreMeshFile } from '../../web/lib/io/core_mesh_file.js';
 import { resultJson } from '../../web/lib/io/result_json.js';
 
@@ -20,20 +29,24 @@ const nativeTool = join(repo, 'build-native/crossquad_layout_picture');
 const text = (name: string): string => readFileSync(join(repo, 'examples', `${name}.json`), 'utf8');
 
 describe('determinism', () => {
-  it.each(['plate_with_hole', 'two_domains_shared_curve', 'gear12'])('%s: byte-identical outputs from two modules', async (name) => {
-    const outputs = async (): Promise<string[]> => {
-      const mesher = await createMesher();
-      const r = mesher.mesh(text(name));
-      const names = { domains: r.geometry.domains.map((d) => d.id), curves: r.geometry.curves.map((c) => c.id) };
-      const json = resultJson(r) as { report?: { timingsMs?: unknown } };
-      // Timings are the one thing allowed to differ.
-      if (json.report) json.report.timingsMs = undefined;
-      return [JSON.stringify(json), writeMsh(r.quads, names), writeVtk(r.quads), quadMeshSvg(r.quads), r.layoutSvg];
-    };
-    const [a, b] = [await outputs(), await outputs()];
-    expect(a.length).toBe(5);
-    for (let k = 0; k < a.length; ++k) expect(a[k] === b[k], `output ${k} differs`).toBe(true);
-  }, 600_000);
+  it.each(['plate_with_hole', 'two_domains_shared_curve', 'gear12'])(
+    '%s: byte-identical outputs from two modules',
+    async (name) => {
+      const outputs = async (): Promise<string[]> => {
+        const mesher = await createMesher();
+        const r = mesher.mesh(text(name));
+        const names = { domains: r.geometry.domains.map((d) => d.id), curves: r.geometry.curves.map((c) => c.id) };
+        const json = resultJson(r) as { report?: { timingsMs?: unknown } };
+        // Timings are the one thing allowed to differ.
+        if (json.report) json.report.timingsMs = undefined;
+        return [JSON.stringify(json), writeMsh(r.quads, names), writeVtk(r.quads), quadMeshSvg(r.quads), r.layoutSvg];
+      };
+      const [a, b] = [await outputs(), await outputs()];
+      expect(a.length).toBe(5);
+      for (let k = 0; k < a.length; ++k) expect(a[k] === b[k], `output ${k} differs`).toBe(true);
+    },
+    600_000,
+  );
 
   it.each(['disk', 'plate_with_hole', 'symmetric_holes', 'two_domains_shared_curve', 'rect_two_quarter_circles_sym'])(
     '%s: native and WebAssembly builds give the same singularities and blocks',
@@ -44,7 +57,9 @@ describe('determinism', () => {
       const input = coreMeshInput(geometry, triangulate(geometry, { size: options.backgroundSize }));
       const file = join(mkdtempSync(join(tmpdir(), 'crossquad-det-')), `${name}.cqmesh`);
       writeFileSync(file, writeCoreMeshFile(input));
-      const native = JSON.parse(execFileSync(nativeTool, [file, `${file}.svg`, '--summary'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] })) as {
+      const native = JSON.parse(
+        execFileSync(nativeTool, [file, `${file}.svg`, '--summary'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }),
+      ) as {
         singularities: [number, number, number][];
         blocks: [number, number][][];
       };

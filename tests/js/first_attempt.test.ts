@@ -27,7 +27,9 @@ function transformed(f: (p: number[]) => number[], boxOnly: boolean): Json {
 }
 
 const rotate = (deg: number) => {
-  const a = (deg * Math.PI) / 180, c = Math.cos(a), s = Math.sin(a);
+  const a = (deg * Math.PI) / 180,
+    c = Math.cos(a),
+    s = Math.sin(a);
   return ([x, y]: number[]) => [c * x! - s * y!, s * x! + c * y!];
 };
 
@@ -63,7 +65,9 @@ describe('real-world corpus: glyphs and CFD shapes stay valid', () => {
   };
   const byFile = new Map(record.shapes.map((s) => [s.file, s]));
   for (const family of ['glyphs', 'cfd']) {
-    const files = readdirSync(join(repo, 'bench/corpus', family)).filter((f) => f.endsWith('.json')).sort();
+    const files = readdirSync(join(repo, 'bench/corpus', family))
+      .filter((f) => f.endsWith('.json'))
+      .sort();
     it(`${family}: every shape recorded valid at the first attempt still is (${files.length} shapes)`, () => {
       let checked = 0;
       const failures: string[] = [];

@@ -24,23 +24,33 @@ const sampleBoundMs = Math.min((COUNT + 1) * HANG_SECONDS * 1000, MAX_TIMER_MS -
 describe('fuzz sample', () => {
   let summary: FuzzSummary;
 
-  it(`meshes ${COUNT} random domains (seed ${SEED}) without crash, hang or silent invalid mesh`, async () => {
-    ({ summary } = await runFuzz(['--count', String(COUNT), '--seed', String(SEED), '--coarse', '--timeout', String(HANG_SECONDS)], sampleBoundMs));
-    expect(summary.count).toBe(COUNT);
-    const bad = summary.cases.filter((c) => c.outcome === 'crash' || c.outcome === 'hang' || c.outcome === 'invalid');
-    expect(describeCases(bad), 'crash, hang or invalid mesh returned as valid (replay files listed)').toBe('');
-  }, sampleBoundMs + 60_000);
+  it(
+    `meshes ${COUNT} random domains (seed ${SEED}) without crash, hang or silent invalid mesh`,
+    async () => {
+      ({ summary } = await runFuzz(
+        ['--count', String(COUNT), '--seed', String(SEED), '--coarse', '--timeout', String(HANG_SECONDS)],
+        sampleBoundMs,
+      ));
+      expect(summary.count).toBe(COUNT);
+      const bad = summary.cases.filter((c) => c.outcome === 'crash' || c.outcome === 'hang' || c.outcome === 'invalid');
+      expect(describeCases(bad), 'crash, hang or invalid mesh returned as valid (replay files listed)').toBe('');
+    },
+    sampleBoundMs + 60_000,
+  );
 
   it('every case that is not a valid mesh is an error that says what went wrong', () => {
     expect(summary, 'the sample did not run').toBeDefined();
-    const silent = summary.cases.filter((c) => c.outcome !== 'valid' && c.outcome !== 'valid-so-far' && !(c.message && c.message.trim().length > 10));
+    const silent = summary.cases.filter(
+      (c) => c.outcome !== 'valid' && c.outcome !== 'valid-so-far' && !(c.message && c.message.trim().length > 10),
+    );
     expect(describeCases(silent)).toBe('');
   });
 
   it('covers every family with rotated and mirrored copies', () => {
     expect(summary, 'the sample did not run').toBeDefined();
     const families = new Set(summary.cases.map((c) => c.family));
-    for (const f of ['star', 'random_simple', 'holes', 'arcs_splines', 'multi_domain', 'thin', 'corners', 'short_edges', 'scale']) expect(families).toContain(f);
+    for (const f of ['star', 'random_simple', 'holes', 'arcs_splines', 'multi_domain', 'thin', 'corners', 'short_edges', 'scale'])
+      expect(families).toContain(f);
     const variants = new Set(summary.cases.map((c) => c.variant.split(':')[0]));
     for (const v of ['identity', 'rotated', 'mirrored', 'rotated+mirrored']) expect(variants).toContain(v);
   });

@@ -37,7 +37,13 @@ describe('fuzz harness', () => {
     const mesher = await createMesher();
     const line = (id: string, a: number[], b: number[]) => ({ id, type: 'line', points: [a, b] });
     const geometry = {
-      curves: [line('b', [0, 0], [4, 0]), line('r', [4, 0], [4, 2]), line('t', [4, 2], [0, 2]), line('l', [0, 2], [0, 0]), { id: 'hole', type: 'arc', center: [1, 1], radius: 0.5 }],
+      curves: [
+        line('b', [0, 0], [4, 0]),
+        line('r', [4, 0], [4, 2]),
+        line('t', [4, 2], [0, 2]),
+        line('l', [0, 2], [0, 0]),
+        { id: 'hole', type: 'arc', center: [1, 1], radius: 0.5 },
+      ],
       domains: [{ id: 'plate', loops: [['b', 'r', 't', 'l'], ['hole']] }],
     };
     const result = mesher.mesh(geometry, { backgroundSize: 0.1, size: 0.2 });
@@ -52,7 +58,10 @@ describe('fuzz harness', () => {
     expect(check(geometry, flipped).failures.join()).toMatch(/triangulation: 1 triangles not counter-clockwise/);
 
     // A missing triangle: a hole in the mesh.
-    const fewer = { ...result, triangulation: { ...result.triangulation, triangles: t.slice(3), triangleDomain: result.triangulation.triangleDomain.slice(1) } };
+    const fewer = {
+      ...result,
+      triangulation: { ...result.triangulation, triangles: t.slice(3), triangleDomain: result.triangulation.triangleDomain.slice(1) },
+    };
     expect(check(geometry, fewer).failures.join()).toMatch(/triangulation: .*(area|boundary edges)/);
 
     const quads = (result as { quads?: { quads: Uint32Array; quadDomain: Int32Array; scaledJacobian: Float64Array } }).quads;
@@ -61,7 +70,12 @@ describe('fuzz harness', () => {
       const q = Uint32Array.from(quads.quads);
       [q[1], q[3]] = [q[3]!, q[1]!];
       expect(check(geometry, { ...result, quads: { ...quads, quads: q } }).failures.join()).toMatch(/quads: .*scaled Jacobian <= 0/);
-      const gone = { ...quads, quads: quads.quads.slice(4), quadDomain: quads.quadDomain.slice(1), scaledJacobian: quads.scaledJacobian.slice(1) };
+      const gone = {
+        ...quads,
+        quads: quads.quads.slice(4),
+        quadDomain: quads.quadDomain.slice(1),
+        scaledJacobian: quads.scaledJacobian.slice(1),
+      };
       expect(check(geometry, { ...result, quads: gone }).failures.join()).toMatch(/quads: .*(area|off the input curves)/);
     }
   });

@@ -32,7 +32,9 @@ export interface FuzzSummary {
 export function runFuzz(args: string[], timeoutMs: number): Promise<{ summary: FuzzSummary; stderr: string }> {
   const out = mkdtempSync(join(tmpdir(), 'crossquad-fuzz-'));
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [join(repo, 'bench/fuzz/run.mjs'), ...args, '--out', out, '--json', '-', '--quiet'], { cwd: repo });
+    const child = spawn(process.execPath, [join(repo, 'bench/fuzz/run.mjs'), ...args, '--out', out, '--json', '-', '--quiet'], {
+      cwd: repo,
+    });
     let stdout = '';
     let stderr = '';
     child.stdout.on('data', (d) => (stdout += d));

@@ -106,7 +106,18 @@ describe('polyline', () => {
   });
 
   it('is closed when its first and last points coincide', () => {
-    const g = loopOf([{ id: 'tri', type: 'polyline', points: [[0, 0], [1, 0], [0, 1], [0, 0]] }]);
+    const g = loopOf([
+      {
+        id: 'tri',
+        type: 'polyline',
+        points: [
+          [0, 0],
+          [1, 0],
+          [0, 1],
+          [0, 0],
+        ],
+      },
+    ]);
     expect(g.curves[0]!.closed).toBe(true);
     expect(g.curves[0]!.pieces).toHaveLength(3);
     expect(g.vertices).toHaveLength(1);

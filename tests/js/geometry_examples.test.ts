@@ -8,7 +8,9 @@ import { parseGeometry } from '../../web/lib/geometry/parse_geometry.js';
 import type { Geometry } from '../../web/lib/geometry/types.js';
 
 const dir = fileURLToPath(new URL('../../examples/', import.meta.url));
-const files = readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
+const files = readdirSync(dir)
+  .filter((f) => f.endsWith('.json'))
+  .sort();
 const load = (name: string): Geometry => parseGeometry(readFileSync(join(dir, name), 'utf8'));
 const area = (g: Geometry, d = 0): number =>
   g.domains[d]!.loops.reduce((s, l, i) => s + (i === 0 ? Math.abs(l.signedArea) : -Math.abs(l.signedArea)), 0);
@@ -16,10 +18,21 @@ const area = (g: Geometry, d = 0): number =>
 describe('examples', () => {
   it('the required examples exist', () => {
     for (const f of [
-      'unit_square', 'disk', 'l_shape', 'rect_two_quarter_circles_sym', 'rect_two_quarter_circles_asym_13',
-      'rect_two_quarter_circles_asym_16', 'plate_with_hole', 'aerofoil_3element', 'two_domains_shared_curve',
-      'symmetric_holes', 'u_shape', 'triangle', 'gear12',
-    ]) expect(files).toContain(`${f}.json`);
+      'unit_square',
+      'disk',
+      'l_shape',
+      'rect_two_quarter_circles_sym',
+      'rect_two_quarter_circles_asym_13',
+      'rect_two_quarter_circles_asym_16',
+      'plate_with_hole',
+      'aerofoil_3element',
+      'two_domains_shared_curve',
+      'symmetric_holes',
+      'u_shape',
+      'triangle',
+      'gear12',
+    ])
+      expect(files).toContain(`${f}.json`);
   });
 
   it.each(files)('%s parses', (f) => {

@@ -8,8 +8,7 @@ import { mergeShortSvgSegments, parseSvgPath } from '../../web/lib/geometry/svg_
 import { mergeShortSegments } from '../../web/lib/geometry/polyline.js';
 import type { Geometry } from '../../web/lib/geometry/types.js';
 
-const svgLoop = (d: string): Geometry =>
-  parseGeometry({ curves: [{ id: 'p', type: 'svg', d }], domains: [{ id: 'd', loops: [['p']] }] });
+const svgLoop = (d: string): Geometry => parseGeometry({ curves: [{ id: 'p', type: 'svg', d }], domains: [{ id: 'd', loops: [['p']] }] });
 
 /** Corners of the geometry (joints between pieces of its closed curves). */
 const cornerCount = (g: Geometry): number => g.curves.reduce((n, c) => n + c.pieces.length, 0);
@@ -70,8 +69,9 @@ describe('small features of the drawing', () => {
     // half circle of radius 12: the line before the step takes it.
     const g = svgLoop('M 0 0 L 23.999 0 L 23.999 12 L 24.001 12 A 12 12 0 0 1 0 12 Z');
     let top = -Infinity;
-    for (const c of g.curves) for (const piece of c.pieces) for (let k = 0; k <= 200; ++k) top = Math.max(top, piece.evaluate(k / 200).point[1]);
-    expect(top).toBeCloseTo(24, 2);  // 24.0005: the chord is 24.001 > 2r, the radius grows (SVG F.6.6); moving the arc gave 23.89
+    for (const c of g.curves)
+      for (const piece of c.pieces) for (let k = 0; k <= 200; ++k) top = Math.max(top, piece.evaluate(k / 200).point[1]);
+    expect(top).toBeCloseTo(24, 2); // 24.0005: the chord is 24.001 > 2r, the radius grows (SVG F.6.6); moving the arc gave 23.89
   });
 
   it('a cubic loop with a short chord but a long length stays', () => {
@@ -80,11 +80,31 @@ describe('small features of the drawing', () => {
   });
 
   it('polylines drop a point closer than the size to the one kept before it; the ends stay', () => {
-    const pts: [number, number][] = [[0, 0], [1, 0], [1.00001, 0.00001], [1, 1], [0, 1], [0.00001, 0], [0, 0]];
+    const pts: [number, number][] = [
+      [0, 0],
+      [1, 0],
+      [1.00001, 0.00001],
+      [1, 1],
+      [0, 1],
+      [0.00001, 0],
+      [0, 0],
+    ];
     const merged = mergeShortSegments(pts, 1e-4, 4);
-    expect(merged).toEqual([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]);
+    expect(merged).toEqual([
+      [0, 0],
+      [1, 0],
+      [1, 1],
+      [0, 1],
+      [0, 0],
+    ]);
     // Never below the points a closed polyline needs.
-    const tiny: [number, number][] = [[0, 0], [0.00001, 0], [0.00001, 0.00001], [0, 0.00001], [0, 0]];
+    const tiny: [number, number][] = [
+      [0, 0],
+      [0.00001, 0],
+      [0.00001, 0.00001],
+      [0, 0.00001],
+      [0, 0],
+    ];
     expect(mergeShortSegments(tiny, 1e-4, 4)).toBe(tiny);
   });
 });

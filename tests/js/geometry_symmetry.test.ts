@@ -115,7 +115,11 @@ function axesOf(g: Geometry, options: { relativeTolerance?: number } = {}): Mirr
 function regularPolygon(n: number, as: 'polyline' | 'lines'): Geometry {
   const pts = Array.from({ length: n }, (_, k): [number, number] => [Math.cos((2 * Math.PI * k) / n), Math.sin((2 * Math.PI * k) / n)]);
   if (as === 'polyline') {
-    return parseGeometry({ name: `${n}-gon`, curves: [{ id: 'p', type: 'polyline', points: [...pts, pts[0]] }], domains: [{ id: 'd', loops: [['p']] }] });
+    return parseGeometry({
+      name: `${n}-gon`,
+      curves: [{ id: 'p', type: 'polyline', points: [...pts, pts[0]] }],
+      domains: [{ id: 'd', loops: [['p']] }],
+    });
   }
   const lines = pts.map((p, i) => ({ id: `e${i}`, type: 'line', points: [p, pts[(i + 1) % n]] }));
   return parseGeometry({ name: `${n}-gon`, curves: lines, domains: [{ id: 'd', loops: [lines.map((c) => c.id)] }] });
@@ -126,7 +130,9 @@ function timedAxes(label: string, g: Geometry): MirrorAxis[] {
   axesOf(g);
   const t0 = performance.now();
   const axes = axesOf(g);
-  console.log(`findMirrorAxes ${label}: ${(performance.now() - t0).toFixed(1)} ms, axes at ${JSON.stringify(axes.map((a) => Number(angleDeg(a).toFixed(9))))} degrees`);
+  console.log(
+    `findMirrorAxes ${label}: ${(performance.now() - t0).toFixed(1)} ms, axes at ${JSON.stringify(axes.map((a) => Number(angleDeg(a).toFixed(9))))} degrees`,
+  );
   return axes;
 }
 
@@ -143,8 +149,22 @@ describe('findMirrorAxes', () => {
     expect(horizontal.point[1]).toBeCloseTo(1, 9);
     expect(Math.abs(vertical.direction[0])).toBeLessThan(1e-9);
     expect(vertical.point[0]).toBeCloseTo(2, 9);
-    expect(idMirror(g, horizontal)).toEqual({ outline: 'outline', hole1: 'hole3', hole2: 'hole4', hole3: 'hole1', hole4: 'hole2', hole_centre: 'hole_centre' });
-    expect(idMirror(g, vertical)).toEqual({ outline: 'outline', hole1: 'hole2', hole2: 'hole1', hole3: 'hole4', hole4: 'hole3', hole_centre: 'hole_centre' });
+    expect(idMirror(g, horizontal)).toEqual({
+      outline: 'outline',
+      hole1: 'hole3',
+      hole2: 'hole4',
+      hole3: 'hole1',
+      hole4: 'hole2',
+      hole_centre: 'hole_centre',
+    });
+    expect(idMirror(g, vertical)).toEqual({
+      outline: 'outline',
+      hole1: 'hole2',
+      hole2: 'hole1',
+      hole3: 'hole4',
+      hole4: 'hole3',
+      hole_centre: 'hole_centre',
+    });
   });
 
   // Expected by the shapes: a disk, a square (with or without a centred hole) have the
@@ -219,7 +239,10 @@ describe('findMirrorAxes', () => {
     const perturbed = (name: string, curve: string, edit: (c: Json, d: number) => void, relative: number): Geometry => {
       const json = raw(name);
       const d = load(name).diagonal * relative;
-      edit((json.curves as Json[]).find((c) => c.id === curve)!, d);
+      edit(
+        (json.curves as Json[]).find((c) => c.id === curve)!,
+        d,
+      );
       return parseGeometry(json);
     };
     const grow = (c: Json, d: number): void => void (c.radius = (c.radius as number) + d);
@@ -234,7 +257,13 @@ describe('findMirrorAxes', () => {
   });
 
   it('an axis through a shallow corner is rejected (a roof apex of 20 degrees: a vertex, or a knot of a polyline)', () => {
-    const pts: [number, number][] = [[0, 0], [2, 0], [2, 1], [1, 1.18], [0, 1]];
+    const pts: [number, number][] = [
+      [0, 0],
+      [2, 0],
+      [2, 1],
+      [1, 1.18],
+      [0, 1],
+    ];
     const lines = pts.map((p, i) => ({ id: `e${i}`, type: 'line', points: [p, pts[(i + 1) % pts.length]] }));
     const house = parseGeometry({ name: 'house', curves: lines, domains: [{ id: 'd', loops: [lines.map((c) => c.id)] }] });
     expect(axesOf(house)).toEqual([]);
@@ -244,9 +273,30 @@ describe('findMirrorAxes', () => {
     expect(axesOf(knotted)).toEqual([]);
     // Control: with a rounded roof (a smooth arc over the axis) the vertical axis is accepted.
     const arcs = [
-      { id: 'b', type: 'line', points: [[0, 1], [0, 0]] },
-      { id: 'c', type: 'line', points: [[0, 0], [2, 0]] },
-      { id: 'd', type: 'line', points: [[2, 0], [2, 1]] },
+      {
+        id: 'b',
+        type: 'line',
+        points: [
+          [0, 1],
+          [0, 0],
+        ],
+      },
+      {
+        id: 'c',
+        type: 'line',
+        points: [
+          [0, 0],
+          [2, 0],
+        ],
+      },
+      {
+        id: 'd',
+        type: 'line',
+        points: [
+          [2, 0],
+          [2, 1],
+        ],
+      },
       { id: 'roof', type: 'svg', d: 'M 2 1 A 1.5 1.5 0 0 1 0 1' },
     ];
     const rounded = parseGeometry({ name: 'rounded', curves: arcs, domains: [{ id: 'd', loops: [['b', 'c', 'd', 'roof']] }] });
@@ -291,8 +341,12 @@ describe('findMirrorAxes', () => {
     // Isotropic area, no corner anywhere: without the holes' centres as candidate
     // directions, only the arbitrary start points of the circles would be tried.
     const holes = [90, 210, 330].map((deg, i) => ({
-      id: `h${i}`, type: 'arc', center: [0.5 * Math.cos((deg * Math.PI) / 180), 0.5 * Math.sin((deg * Math.PI) / 180)], radius: 0.15,
-      start_deg: 17 * i + 5, end_deg: 17 * i + 365,
+      id: `h${i}`,
+      type: 'arc',
+      center: [0.5 * Math.cos((deg * Math.PI) / 180), 0.5 * Math.sin((deg * Math.PI) / 180)],
+      radius: 0.15,
+      start_deg: 17 * i + 5,
+      end_deg: 17 * i + 365,
     }));
     const g = parseGeometry({
       name: 'three_holes',
@@ -334,7 +388,16 @@ describe('findMirrorAxes', () => {
     const failure = new Error('evaluate failed');
     const failing = {
       ...g,
-      curves: g.curves.map((c) => ({ ...c, pieces: c.pieces.map((p) => ({ ...p, length: p.length, evaluate: (): never => { throw failure; } })) })),
+      curves: g.curves.map((c) => ({
+        ...c,
+        pieces: c.pieces.map((p) => ({
+          ...p,
+          length: p.length,
+          evaluate: (): never => {
+            throw failure;
+          },
+        })),
+      })),
     } as Geometry;
     const errors: unknown[] = [];
     expect(findMirrorAxes(failing, { onError: (e) => errors.push(e) })).toEqual([]);

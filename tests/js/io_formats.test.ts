@@ -13,20 +13,24 @@ import type { QuadMeshData } from '../../web/lib/quad_mesh.js';
 
 /** A 3 x 2 grid of unit quads; columns 0-1 domain 0, column 2 domain 1; boundary curves 0..3, interface curve 4. */
 function gridQuads(): QuadMeshData {
-  const nx = 3, ny = 2;
+  const nx = 3,
+    ny = 2;
   const id = (i: number, j: number): number => j * (nx + 1) + i;
   const positions: number[] = [];
   for (let j = 0; j <= ny; ++j) for (let i = 0; i <= nx; ++i) positions.push(i, j);
-  const quads: number[] = [], domain: number[] = [], block: number[] = [];
+  const quads: number[] = [],
+    domain: number[] = [],
+    block: number[] = [];
   for (let j = 0; j < ny; ++j)
     for (let i = 0; i < nx; ++i) {
       quads.push(id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
       domain.push(i < 2 ? 0 : 1);
       block.push(i < 2 ? 0 : 1);
     }
-  const edges: number[] = [], curves: number[] = [];
-  for (let i = 0; i < nx; ++i) edges.push(id(i, 0), id(i + 1, 0), id(i, ny), id(i + 1, ny)), curves.push(0, 2);
-  for (let j = 0; j < ny; ++j) edges.push(id(nx, j), id(nx, j + 1), id(0, j), id(0, j + 1), id(2, j), id(2, j + 1)), curves.push(1, 3, 4);
+  const edges: number[] = [],
+    curves: number[] = [];
+  for (let i = 0; i < nx; ++i) (edges.push(id(i, 0), id(i + 1, 0), id(i, ny), id(i + 1, ny)), curves.push(0, 2));
+  for (let j = 0; j < ny; ++j) (edges.push(id(nx, j), id(nx, j + 1), id(0, j), id(0, j + 1), id(2, j), id(2, j + 1)), curves.push(1, 3, 4));
   return {
     positions: new Float64Array(positions),
     quads: new Uint32Array(quads),
@@ -46,7 +50,8 @@ describe('MSH 4.1', () => {
     const back = readMsh(writeMsh(mesh, names));
     expect(back.positions).toEqual(mesh.positions);
     // Quads are written grouped by domain: compare as sets of vertex quadruples.
-    const quadSet = (q: Uint32Array): string[] => Array.from({ length: q.length / 4 }, (_, k) => q.subarray(4 * k, 4 * k + 4).join(',')).sort();
+    const quadSet = (q: Uint32Array): string[] =>
+      Array.from({ length: q.length / 4 }, (_, k) => q.subarray(4 * k, 4 * k + 4).join(',')).sort();
     expect(quadSet(mshElements(back, MSH_TYPES.QUAD4))).toEqual(quadSet(mesh.quads));
     expect(mshElements(back, MSH_TYPES.LINE2).length).toBe(mesh.curveEdges.length);
     expect(back.physicalNames.map((p) => `${p.dim}:${p.name}`).sort()).toEqual(

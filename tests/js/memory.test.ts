@@ -41,18 +41,35 @@ describe('run control', () => {
   it('reports every stage and stops when the signal is aborted', async () => {
     const mesher = await createMesher();
     const stages: string[] = [];
-    mesher.mesh(disk, { size: 0.15, backgroundSize: 0.1 }, { onProgress: (stage, done, total) => stages.push(`${stage} ${done}/${total}`) });
+    mesher.mesh(
+      disk,
+      { size: 0.15, backgroundSize: 0.1 },
+      { onProgress: (stage, done, total) => stages.push(`${stage} ${done}/${total}`) },
+    );
     expect(stages).toEqual(['triangulate 1/5', 'field 2/5', 'singularities 3/5', 'separatrices 4/5', 'quads 5/5']);
     const heap = mesher.module.HEAP8.buffer.byteLength;
     const controller = new AbortController();
     const reason = new Error('user cancelled');
     expect(() =>
-      mesher.mesh(disk, { size: 0.15, backgroundSize: 0.1 }, { signal: controller.signal, onProgress: (stage) => stage === 'field' && controller.abort(reason) }),
+      mesher.mesh(
+        disk,
+        { size: 0.15, backgroundSize: 0.1 },
+        { signal: controller.signal, onProgress: (stage) => stage === 'field' && controller.abort(reason) },
+      ),
     ).toThrow(reason);
     // Aborted inside the field iterations too.
     const inField = new AbortController();
     expect(() =>
-      mesher.mesh(disk, { size: 0.15, backgroundSize: 0.1, field: { method: 'paper-tangent' }, onFieldIteration: (i) => void (i.iteration === 3 && inField.abort(reason)) }, { signal: inField.signal }),
+      mesher.mesh(
+        disk,
+        {
+          size: 0.15,
+          backgroundSize: 0.1,
+          field: { method: 'paper-tangent' },
+          onFieldIteration: (i) => void (i.iteration === 3 && inField.abort(reason)),
+        },
+        { signal: inField.signal },
+      ),
     ).toThrow(reason);
     expect(mesher.module.HEAP8.buffer.byteLength).toBe(heap);
   });

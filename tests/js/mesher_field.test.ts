@@ -52,9 +52,13 @@ describe('cross field and singularities through the .wasm', () => {
   it('places the disk singularities symmetrically, near 0.8 R', () => {
     const r = fieldOf('disk');
     const g = r.geometry;
-    const cx = 0.5 * (g.bbox.min[0] + g.bbox.max[0]), cy = 0.5 * (g.bbox.min[1] + g.bbox.max[1]);
+    const cx = 0.5 * (g.bbox.min[0] + g.bbox.max[0]),
+      cy = 0.5 * (g.bbox.min[1] + g.bbox.max[1]);
     const radius = 0.5 * (g.bbox.max[0] - g.bbox.min[0]);
-    const polar = r.singularities!.singularities.map((s) => ({ r: Math.hypot(s.x - cx, s.y - cy) / radius, a: Math.atan2(s.y - cy, s.x - cx) }));
+    const polar = r.singularities!.singularities.map((s) => ({
+      r: Math.hypot(s.x - cx, s.y - cy) / radius,
+      a: Math.atan2(s.y - cy, s.x - cx),
+    }));
     const mean = polar.reduce((s, p) => s + p.r, 0) / polar.length;
     for (const p of polar) expect(Math.abs(p.r - mean) / mean).toBeLessThan(0.05);
     expect(mean).toBeGreaterThan(0.7);

@@ -18,7 +18,8 @@ const example = (name: string): string => readFileSync(join(repo, 'examples', na
 
 type Axis = { point: [number, number]; direction: [number, number] };
 const reflect = (a: Axis, x: number, y: number): [number, number] => {
-  const rx = x - a.point[0], ry = y - a.point[1];
+  const rx = x - a.point[0],
+    ry = y - a.point[1];
   const d = rx * a.direction[0] + ry * a.direction[1];
   return [a.point[0] + 2 * d * a.direction[0] - rx, a.point[1] + 2 * d * a.direction[1] - ry];
 };
@@ -36,7 +37,8 @@ function mirrorGap(points: ArrayLike<number>, axis: Axis): number {
   for (let i = 0; i < points.length; i += 2) {
     const [x, y] = reflect(axis, points[i]!, points[i + 1]!);
     let best = Infinity;
-    const cx = Math.round(x / cell), cy = Math.round(y / cell);
+    const cx = Math.round(x / cell),
+      cy = Math.round(y / cell);
     for (let dx = -1; dx <= 1; ++dx)
       for (let dy = -1; dy <= 1; ++dy)
         for (const j of grid.get(`${cx + dx},${cy + dy}`) ?? []) best = Math.min(best, Math.hypot(points[j]! - x, points[j + 1]! - y));
@@ -53,9 +55,11 @@ function blockCorners(r: MeshResult): number[] {
 
 /** Blocks whose corner centroid lies strictly on each side of the axis. */
 function blocksPerSide(r: MeshResult, axis: Axis): [number, number] {
-  let left = 0, right = 0;
+  let left = 0,
+    right = 0;
   for (const b of r.layout.blocks) {
-    let x = 0, y = 0;
+    let x = 0,
+      y = 0;
     for (const c of b.corners) {
       x += r.layout.nodes[c]!.x / b.corners.length;
       y += r.layout.nodes[c]!.y / b.corners.length;

@@ -17,7 +17,9 @@ import { mshElements, MSH_TYPES, readMsh } from '../../web/lib/io/msh.js';
 import { readVtk } from '../../web/lib/io/vtk.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
-const examples = readdirSync(join(repo, 'examples')).filter((f) => f.endsWith('.json')).sort();
+const examples = readdirSync(join(repo, 'examples'))
+  .filter((f) => f.endsWith('.json'))
+  .sort();
 /** Every example meshes, at the first attempt (cli.test.ts). */
 const meshable = examples;
 
@@ -29,9 +31,13 @@ function geometryText(name: string): string {
 function scaledJacobian(p: Float64Array, v: ArrayLike<number>): number {
   let m = Infinity;
   for (let k = 0; k < 4; ++k) {
-    const a = v[k]!, n = v[(k + 1) % 4]!, pr = v[(k + 3) % 4]!;
-    const e1x = p[2 * n]! - p[2 * a]!, e1y = p[2 * n + 1]! - p[2 * a + 1]!;
-    const e2x = p[2 * pr]! - p[2 * a]!, e2y = p[2 * pr + 1]! - p[2 * a + 1]!;
+    const a = v[k]!,
+      n = v[(k + 1) % 4]!,
+      pr = v[(k + 3) % 4]!;
+    const e1x = p[2 * n]! - p[2 * a]!,
+      e1y = p[2 * n + 1]! - p[2 * a + 1]!;
+    const e2x = p[2 * pr]! - p[2 * a]!,
+      e2y = p[2 * pr + 1]! - p[2 * a + 1]!;
     const l = Math.hypot(e1x, e1y) * Math.hypot(e2x, e2y);
     m = Math.min(m, l > 0 ? (e1x * e2y - e1y * e2x) / l : 0);
   }
@@ -56,7 +62,10 @@ const key = (a: number, b: number): string => (a < b ? `${a},${b}` : `${b},${a}`
 function check(positions: Float64Array, quads: Uint32Array, reportedSj?: Float64Array, keep?: (q: number) => boolean): IndependentCheck {
   const uses = new Map<string, { n: number; dir: number }>();
   const neighbours = new Map<number, Set<number>>();
-  let inverted = 0, sjMin = Infinity, maxSjDifference = 0, count = 0;
+  let inverted = 0,
+    sjMin = Infinity,
+    maxSjDifference = 0,
+    count = 0;
   for (let q = 0; q < quads.length / 4; ++q) {
     if (keep && !keep(q)) continue;
     ++count;
@@ -66,12 +75,16 @@ function check(positions: Float64Array, quads: Uint32Array, reportedSj?: Float64
     if (sj <= 0) ++inverted;
     sjMin = Math.min(sjMin, sj);
     for (let k = 0; k < 4; ++k) {
-      const a = v[k]!, b = v[(k + 1) % 4]!;
+      const a = v[k]!,
+        b = v[(k + 1) % 4]!;
       const u = uses.get(key(a, b)) ?? { n: 0, dir: 0 };
       u.n += 1;
       u.dir += a < b ? 1 : -1;
       uses.set(key(a, b), u);
-      for (const [x, y] of [[a, b], [b, a]] as const) {
+      for (const [x, y] of [
+        [a, b],
+        [b, a],
+      ] as const) {
         if (!neighbours.has(x)) neighbours.set(x, new Set());
         neighbours.get(x)!.add(y);
       }
@@ -136,7 +149,8 @@ describe('quad mesh through the pipeline (issue 5)', () => {
     // Every vertex on the 0.1 lattice, every lattice point used once.
     const lattice = new Set<string>();
     for (let v = 0; v < q.positions.length / 2; ++v) {
-      const i = q.positions[2 * v]! / 0.1, j = q.positions[2 * v + 1]! / 0.1;
+      const i = q.positions[2 * v]! / 0.1,
+        j = q.positions[2 * v + 1]! / 0.1;
       expect(Math.abs(i - Math.round(i))).toBeLessThan(1e-9);
       expect(Math.abs(j - Math.round(j))).toBeLessThan(1e-9);
       lattice.add(`${Math.round(i)},${Math.round(j)}`);
@@ -187,7 +201,13 @@ describe('quad mesh through the pipeline (issue 5)', () => {
     );
   });
 
-  const singularityCases = ['l_shape.json', 'plate_with_hole.json', 'rect_two_quarter_circles_asym_13.json', 'rect_two_quarter_circles_asym_16.json', 'rect_two_quarter_circles_sym.json'];
+  const singularityCases = [
+    'l_shape.json',
+    'plate_with_hole.json',
+    'rect_two_quarter_circles_asym_13.json',
+    'rect_two_quarter_circles_asym_16.json',
+    'rect_two_quarter_circles_sym.json',
+  ];
   it.each(singularityCases)('%s: irregular interior vertices = field singularities', (file) => {
     const r = mesh(file);
     expect(check(r.quads.positions, r.quads.quads).irregularInterior).toBe(singularities(r));
@@ -199,12 +219,17 @@ describe('quad mesh through the pipeline (issue 5)', () => {
     expect(check(r.quads.positions, r.quads.quads).irregularInterior).toBe(singularities(r));
   });
 
-  it.each(meshable.filter((f) => !singularityCases.includes(f) && f !== 'disk.json'))('%s: irregular vs singularities (reported)', (file) => {
-    const r = mesh(file);
-    const irregular = check(r.quads.positions, r.quads.quads).irregularInterior;
-    console.log(`[figures] ${file}: ${irregular} irregular interior vertices, ${singularities(r)} field singularities, ${r.report.layout.threeSided} three-sided blocks`);
-    expect(irregular).toBeGreaterThanOrEqual(0);
-  });
+  it.each(meshable.filter((f) => !singularityCases.includes(f) && f !== 'disk.json'))(
+    '%s: irregular vs singularities (reported)',
+    (file) => {
+      const r = mesh(file);
+      const irregular = check(r.quads.positions, r.quads.quads).irregularInterior;
+      console.log(
+        `[figures] ${file}: ${irregular} irregular interior vertices, ${singularities(r)} field singularities, ${r.report.layout.threeSided} three-sided blocks`,
+      );
+      expect(irregular).toBeGreaterThanOrEqual(0);
+    },
+  );
 
   it('joint mode: the interface of the two-domain example has one set of nodes, shared by both domains', () => {
     const r = mesh('two_domains_shared_curve.json');
@@ -240,18 +265,23 @@ describe('quad mesh through the pipeline (issue 5)', () => {
     expect(r.report.quad.perDomain?.left?.quads).toBeGreaterThan(0);
   });
 
-  it.each(['plate_with_hole.json', 'rect_two_quarter_circles_sym.json'])('%s: halving h quadruples the quads, blocks and singularities unchanged', (file) => {
-    const coarse = mesh(file);
-    const h = coarse.options.size;
-    const fine = mesh(file, { size: h / 2, backgroundSize: coarse.options.backgroundSize });
-    const ratio = fine.report.quad.quads / coarse.report.quad.quads;
-    console.log(`[figures] ${file}: h ${h.toFixed(4)} -> ${coarse.report.quad.quads} quads, h/2 -> ${fine.report.quad.quads} (x${ratio.toFixed(2)})`);
-    expect(ratio).toBeGreaterThan(3.4);
-    expect(ratio).toBeLessThan(4.6);
-    expect(fine.report.layout.blocks).toBe(coarse.report.layout.blocks);
-    expect(singularities(fine)).toBe(singularities(coarse));
-    expect(fine.report.quad.irregularInterior).toBe(coarse.report.quad.irregularInterior);
-  });
+  it.each(['plate_with_hole.json', 'rect_two_quarter_circles_sym.json'])(
+    '%s: halving h quadruples the quads, blocks and singularities unchanged',
+    (file) => {
+      const coarse = mesh(file);
+      const h = coarse.options.size;
+      const fine = mesh(file, { size: h / 2, backgroundSize: coarse.options.backgroundSize });
+      const ratio = fine.report.quad.quads / coarse.report.quad.quads;
+      console.log(
+        `[figures] ${file}: h ${h.toFixed(4)} -> ${coarse.report.quad.quads} quads, h/2 -> ${fine.report.quad.quads} (x${ratio.toFixed(2)})`,
+      );
+      expect(ratio).toBeGreaterThan(3.4);
+      expect(ratio).toBeLessThan(4.6);
+      expect(fine.report.layout.blocks).toBe(coarse.report.layout.blocks);
+      expect(singularities(fine)).toBe(singularities(coarse));
+      expect(fine.report.quad.irregularInterior).toBe(coarse.report.quad.irregularInterior);
+    },
+  );
 
   it.each([
     ['plate_with_hole.json', 2 * 1.2 * 2 * 1.2 - Math.PI * 0.3 * 0.3],
@@ -259,11 +289,13 @@ describe('quad mesh through the pipeline (issue 5)', () => {
   ] as const)('%s: the interval assignment gives about area / h^2 quads', (file, fallbackArea) => {
     const r = mesh(file);
     // Area from the mesh itself (shoelace over the quads), the expected count area / h^2.
-    const p = r.quads.positions, v = r.quads.quads;
+    const p = r.quads.positions,
+      v = r.quads.quads;
     let area = 0;
     for (let k = 0; k < v.length / 4; ++k)
       for (let j = 0; j < 4; ++j) {
-        const a = v[4 * k + j]!, b = v[4 * k + ((j + 1) % 4)]!;
+        const a = v[4 * k + j]!,
+          b = v[4 * k + ((j + 1) % 4)]!;
         area += 0.5 * (p[2 * a]! * p[2 * b + 1]! - p[2 * b]! * p[2 * a + 1]!);
       }
     expect(area).toBeGreaterThan(0);
@@ -285,7 +317,21 @@ describe('files written by the CLI (issue 5, outputs)', () => {
   beforeAll(() => {
     const r = spawnSync(
       process.execPath,
-      [cli, 'mesh', `examples/${file}`, '--report', join(dir, 'r.json'), '--out', join(dir, 'm.msh'), '--out', join(dir, 'm.vtk'), '--out', join(dir, 'm.svg'), '--out', join(dir, 'm.json')],
+      [
+        cli,
+        'mesh',
+        `examples/${file}`,
+        '--report',
+        join(dir, 'r.json'),
+        '--out',
+        join(dir, 'm.msh'),
+        '--out',
+        join(dir, 'm.vtk'),
+        '--out',
+        join(dir, 'm.svg'),
+        '--out',
+        join(dir, 'm.json'),
+      ],
       { cwd: repo, encoding: 'utf8', timeout: 600_000 },
     );
     expect(r.status, r.stderr).toBe(0);

@@ -17,12 +17,27 @@ function quadMesh(points: [number, number][], quads: number[][], sj: number[]): 
   };
 }
 
-const corner = (x: number, y: number, angleDeg: number): GeometricCorner => ({ point: [x, y], domain: 0, angleDeg, concave: angleDeg > 180 });
+const corner = (x: number, y: number, angleDeg: number): GeometricCorner => ({
+  point: [x, y],
+  domain: 0,
+  angleDeg,
+  concave: angleDeg > 180,
+});
 
 describe('the quality floor', () => {
   // Two quads side by side; vertex 0 at (0, 0), vertex 5 at (2, 1).
-  const points: [number, number][] = [[0, 0], [1, 0], [2, 0], [0, 1], [1, 1], [2, 1]];
-  const quads = [[0, 1, 4, 3], [1, 2, 5, 4]];
+  const points: [number, number][] = [
+    [0, 0],
+    [1, 0],
+    [2, 0],
+    [0, 1],
+    [1, 1],
+    [2, 1],
+  ];
+  const quads = [
+    [0, 1, 4, 3],
+    [1, 2, 5, 4],
+  ];
 
   it('counts a poor quad away from any corner and names it', () => {
     const check = checkQualityFloor(quadMesh(points, quads, [0.9, 0.2]), [corner(0, 0, 90)]);

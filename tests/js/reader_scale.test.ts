@@ -14,13 +14,26 @@ const SCALES = [1e-6, 1e-3, 1, 1e3, 1e6];
 
 const sp = (p: P, s: number): P => [p[0] * s, p[1] * s];
 const line = (id: string, a: P, b: P, s: number) => ({ id, type: 'line', points: [sp(a, s), sp(b, s)] });
-const arc = (id: string, c: P, r: number, s: number, start = 0, end = 360) => ({ id, type: 'arc', center: sp(c, s), radius: r * s, start_deg: start, end_deg: end });
+const arc = (id: string, c: P, r: number, s: number, start = 0, end = 360) => ({
+  id,
+  type: 'arc',
+  center: sp(c, s),
+  radius: r * s,
+  start_deg: start,
+  end_deg: end,
+});
 
 /** The README's plate: a 2 x 2 square with a full-circle hole of radius 0.4. */
 function plate(s: number) {
   return {
     name: 'plate_with_hole',
-    curves: [line('bottom', [0, 0], [2, 0], s), line('right', [2, 0], [2, 2], s), line('top', [2, 2], [0, 2], s), line('left', [0, 2], [0, 0], s), arc('hole', [1, 1], 0.4, s)],
+    curves: [
+      line('bottom', [0, 0], [2, 0], s),
+      line('right', [2, 0], [2, 2], s),
+      line('top', [2, 2], [0, 2], s),
+      line('left', [0, 2], [0, 0], s),
+      arc('hole', [1, 1], 0.4, s),
+    ],
     domains: [{ id: 'plate', loops: [['bottom', 'right', 'top', 'left'], ['hole']] }],
   };
 }
@@ -35,8 +48,29 @@ function mixed(s: number) {
   return {
     name: 'mixed',
     curves: [
-      { id: 'outline', type: 'polyline', points: [[4, 3], [0, 3], [0, 0], [2, 0], [4, 0.1]].map((p) => sp(p as P, s)) },
-      { id: 'blob', type: 'spline', points: [[1, 1], [1.6, 0.8], [2, 1.3], [1.5, 2], [0.9, 1.7], [1, 1]].map((p) => sp(p as P, s)) },
+      {
+        id: 'outline',
+        type: 'polyline',
+        points: [
+          [4, 3],
+          [0, 3],
+          [0, 0],
+          [2, 0],
+          [4, 0.1],
+        ].map((p) => sp(p as P, s)),
+      },
+      {
+        id: 'blob',
+        type: 'spline',
+        points: [
+          [1, 1],
+          [1.6, 0.8],
+          [2, 1.3],
+          [1.5, 2],
+          [0.9, 1.7],
+          [1, 1],
+        ].map((p) => sp(p as P, s)),
+      },
       arc('ring', [3, 2], 0.3, s, 172.151, 532.151),
       line('shared', [4, 0.1], [4, 3], s),
       line('e1', [4, 3], [5, 3], s),
@@ -62,7 +96,45 @@ function svgD(tokens: readonly (string | number | [number])[], s: number): strin
  */
 function svgShape(s: number) {
   const outline = svgD(
-    ['M', 0, 0, 'L', 3, 0, 'q', 1, 0, 1, 1, 'V', 2, 'C', 4, 3, 3, 3.5, 2, 3, 'S', 0.5, 3, 0, 2.5, 'a', 0.5, 0.5, [0], [0], [1], 0, -1, 'T', 0, 0.5, 'Z'],
+    [
+      'M',
+      0,
+      0,
+      'L',
+      3,
+      0,
+      'q',
+      1,
+      0,
+      1,
+      1,
+      'V',
+      2,
+      'C',
+      4,
+      3,
+      3,
+      3.5,
+      2,
+      3,
+      'S',
+      0.5,
+      3,
+      0,
+      2.5,
+      'a',
+      0.5,
+      0.5,
+      [0],
+      [0],
+      [1],
+      0,
+      -1,
+      'T',
+      0,
+      0.5,
+      'Z',
+    ],
     s,
   );
   const hole = svgD(['M', 2.6, 1.5, 'A', 0.6, 0.6, [0], [0], [1], 1.4, 1.5, 'A', 0.6, 0.6, [0], [0], [1], 2.6, 1.5, 'Z'], s);
@@ -78,14 +150,35 @@ function svgShape(s: number) {
 
 /** A pinch (pinch.ts): a polyline figure-eight, two squares meeting at one corner. */
 function eight(s: number) {
-  const pts: P[] = [[0, 0], [1, 0], [1, 1], [2, 1], [2, 2], [1, 2], [1, 1], [0, 1], [0, 0]];
-  return { name: 'eight', curves: [{ id: 'eight', type: 'polyline', points: pts.map((p) => sp(p, s)) }], domains: [{ id: 'd', loops: [['eight']] }] };
+  const pts: P[] = [
+    [0, 0],
+    [1, 0],
+    [1, 1],
+    [2, 1],
+    [2, 2],
+    [1, 2],
+    [1, 1],
+    [0, 1],
+    [0, 0],
+  ];
+  return {
+    name: 'eight',
+    curves: [{ id: 'eight', type: 'polyline', points: pts.map((p) => sp(p, s)) }],
+    domains: [{ id: 'd', loops: [['eight']] }],
+  };
 }
 
 /** What must not depend on the scale: topology exactly, geometry divided by the scale to 1e-9. */
 function structure(g: Geometry) {
   return {
-    curves: g.curves.map((c) => ({ id: c.id, type: c.type, closed: c.closed, pieces: c.pieces.length, start: c.startVertex, end: c.endVertex })),
+    curves: g.curves.map((c) => ({
+      id: c.id,
+      type: c.type,
+      closed: c.closed,
+      pieces: c.pieces.length,
+      start: c.startVertex,
+      end: c.endVertex,
+    })),
     vertices: g.vertices.map((v) => v.curves),
     domains: g.domains.map((d) => ({ id: d.id, loops: d.loops.map((l) => ({ curves: l.curves, ccw: l.signedArea > 0 })) })),
     corners: findGeometricCorners(g).map((c) => ({ domain: c.domain, angle: Number(c.angleDeg.toFixed(6)), concave: c.concave })),
@@ -106,12 +199,19 @@ function expectScaleFree(make: (s: number) => object): Geometry {
     expectRelative(g.diagonal / s, base.diagonal, `diagonal at scale ${s}`);
     g.curves.forEach((c, i) => expectRelative(c.length / s, base.curves[i]!.length, `length of "${c.id}" at scale ${s}`));
     g.domains.forEach((d, di) =>
-      d.loops.forEach((l, li) => expectRelative(l.signedArea / (s * s), base.domains[di]!.loops[li]!.signedArea, `area of loop ${li + 1} of "${d.id}" at scale ${s}`)),
+      d.loops.forEach((l, li) =>
+        expectRelative(
+          l.signedArea / (s * s),
+          base.domains[di]!.loops[li]!.signedArea,
+          `area of loop ${li + 1} of "${d.id}" at scale ${s}`,
+        ),
+      ),
     );
     g.vertices.forEach((v, i) => {
       const b = base.vertices[i]!.point;
       // Points near 0 have no relative digits: compare to the diagonal.
-      for (const k of [0, 1] as const) expect(Math.abs(v.point[k] / s - b[k]), `vertex ${i} at scale ${s}`).toBeLessThanOrEqual(1e-12 * base.diagonal);
+      for (const k of [0, 1] as const)
+        expect(Math.abs(v.point[k] / s - b[k]), `vertex ${i} at scale ${s}`).toBeLessThanOrEqual(1e-12 * base.diagonal);
     });
   }
   return base;
@@ -181,11 +281,19 @@ describe('arcs: any start angle, a sweep of 360 to rounding is a full circle', (
   const c: P = [1, 2];
   const r = 0.5;
   const at = (deg: number): P => [c[0] + r * Math.cos(rad(deg)), c[1] + r * Math.sin(rad(deg))];
-  const fullCircle = (start: number, end: number) => parseGeometry({ curves: [{ id: 'a', type: 'arc', center: c, radius: r, start_deg: start, end_deg: end }], domains: [{ id: 'd', loops: [['a']] }] });
+  const fullCircle = (start: number, end: number) =>
+    parseGeometry({
+      curves: [{ id: 'a', type: 'arc', center: c, radius: r, start_deg: start, end_deg: end }],
+      domains: [{ id: 'd', loops: [['a']] }],
+    });
   /** A sector: the arc and two lines through the centre. */
   const sector = (start: number, end: number) =>
     parseGeometry({
-      curves: [{ id: 'a', type: 'arc', center: c, radius: r, start_deg: start, end_deg: end }, { id: 'in', type: 'line', points: [at(end), c] }, { id: 'out', type: 'line', points: [c, at(start)] }],
+      curves: [
+        { id: 'a', type: 'arc', center: c, radius: r, start_deg: start, end_deg: end },
+        { id: 'in', type: 'line', points: [at(end), c] },
+        { id: 'out', type: 'line', points: [c, at(start)] },
+      ],
       domains: [{ id: 'd', loops: [['a', 'in', 'out']] }],
     });
 
@@ -200,7 +308,11 @@ describe('arcs: any start angle, a sweep of 360 to rounding is a full circle', (
   });
 
   it.each(STARTS)('start %s: a full circle given one rounding step off 360, either way, and as start - 360', (start) => {
-    for (const end of [start + 360 + 1e-12 * Math.max(1, Math.abs(start)), start + 360 - 1e-12 * Math.max(1, Math.abs(start)), start - 360]) {
+    for (const end of [
+      start + 360 + 1e-12 * Math.max(1, Math.abs(start)),
+      start + 360 - 1e-12 * Math.max(1, Math.abs(start)),
+      start - 360,
+    ]) {
       const g = fullCircle(start, end);
       expect(g.curves[0]!.closed, `end ${end}`).toBe(true);
       expect(g.domains[0]!.loops[0]!.signedArea).toBeCloseTo(Math.PI * r * r, 12);
@@ -228,9 +340,34 @@ describe('arcs: any start angle, a sweep of 360 to rounding is a full circle', (
 
   it('a sweep truly above 360 stays an error naming the arc, whatever the start', () => {
     for (const start of STARTS) {
-      expectGeometryError({ curves: [{ id: 'big', type: 'arc', center: c, radius: r, start_deg: start, end_deg: start + 361 }], domains: [{ id: 'd', loops: [['big']] }] }, 'bad-arc', 'arc "big"', 'sweeps 361', 'at most 360');
-      expectGeometryError({ curves: [{ id: 'neg', type: 'arc', center: c, radius: r, start_deg: start, end_deg: start - 361 }], domains: [{ id: 'd', loops: [['neg']] }] }, 'bad-arc', 'arc "neg"', 'sweeps -361');
-      expectGeometryError({ curves: [{ id: 'dot', type: 'arc', center: c, radius: r, start_deg: start, end_deg: start }], domains: [{ id: 'd', loops: [['dot']] }] }, 'bad-arc', 'arc "dot"', 'zero sweep');
+      expectGeometryError(
+        {
+          curves: [{ id: 'big', type: 'arc', center: c, radius: r, start_deg: start, end_deg: start + 361 }],
+          domains: [{ id: 'd', loops: [['big']] }],
+        },
+        'bad-arc',
+        'arc "big"',
+        'sweeps 361',
+        'at most 360',
+      );
+      expectGeometryError(
+        {
+          curves: [{ id: 'neg', type: 'arc', center: c, radius: r, start_deg: start, end_deg: start - 361 }],
+          domains: [{ id: 'd', loops: [['neg']] }],
+        },
+        'bad-arc',
+        'arc "neg"',
+        'sweeps -361',
+      );
+      expectGeometryError(
+        {
+          curves: [{ id: 'dot', type: 'arc', center: c, radius: r, start_deg: start, end_deg: start }],
+          domains: [{ id: 'd', loops: [['dot']] }],
+        },
+        'bad-arc',
+        'arc "dot"',
+        'zero sweep',
+      );
     }
   });
 });

@@ -17,7 +17,10 @@ import { beforeAll, describe, expect, it } from 'vitest';
 
 import { describeCases, repo, runFuzz, type FuzzSummary } from './fuzz_helpers.js';
 
-const jsonIn = (dir: string): string[] => readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
+const jsonIn = (dir: string): string[] =>
+  readdirSync(dir)
+    .filter((f) => f.endsWith('.json'))
+    .sort();
 
 /** Per case: no answer after this long is a hang, never a slow case (seconds). */
 const HANG_SECONDS = 600;
@@ -31,10 +34,13 @@ for (const [title, dir, retries] of [
   const files = jsonIn(dir);
   describe(title, () => {
     let summary: FuzzSummary;
-    beforeAll(async () => {
-      const args = ['--timeout', String(HANG_SECONDS), ...retries, '--replay', ...files.map((f) => join(dir, f))];
-      ({ summary } = await runFuzz(args, replayBoundMs(files.length)));
-    }, replayBoundMs(files.length) + 60_000);
+    beforeAll(
+      async () => {
+        const args = ['--timeout', String(HANG_SECONDS), ...retries, '--replay', ...files.map((f) => join(dir, f))];
+        ({ summary } = await runFuzz(args, replayBoundMs(files.length)));
+      },
+      replayBoundMs(files.length) + 60_000,
+    );
 
     it('has regression inputs', () => expect(files.length).toBeGreaterThan(0));
 

@@ -28,14 +28,18 @@ describe('field lines', () => {
     for (let i = 0; i < n; ++i) expect(Math.abs(line[2 * i + 1]! - 0.5)).toBeLessThan(1e-3);
     expect(line[2 * (n - 1)]!).toBeGreaterThan(0.98);
     const up = traceStreamline(r.triangulation, r.field.field, locator, [0.3, 0.5], [0.1, 1], { step: 0.01 });
-    expect(up[up.length - 1]!).toBeGreaterThan(0.98);  // the vertical arm, to the top side
+    expect(up[up.length - 1]!).toBeGreaterThan(0.98); // the vertical arm, to the top side
     expect(traceStreamline(r.triangulation, r.field.field, locator, [2, 2], [1, 0], { step: 0.01 }).length).toBe(0);
   });
 
   it('stay inside the disk and stop within their step bound', () => {
     const r = mesher.mesh(example('disk'));
     const locator = new TriangleLocator(r.triangulation);
-    for (const start of [[0.1, 0.2], [-0.5, 0.3], [0.6, -0.6]] as [number, number][]) {
+    for (const start of [
+      [0.1, 0.2],
+      [-0.5, 0.3],
+      [0.6, -0.6],
+    ] as [number, number][]) {
       const line = traceStreamline(r.triangulation, r.field.field, locator, start, [1, 0], { step: 0.02, maxSteps: 400 });
       expect(line.length / 2).toBeLessThanOrEqual(401);
       for (let i = 0; i < line.length; i += 2) expect(locator.locate(line[i]!, line[i + 1]!)).toBeDefined();

@@ -30,10 +30,14 @@ describe('triangulate on hand-made fixtures', () => {
       let mn = 180;
       let atApex = false;
       for (let k = 0; k < 3; k++) {
-        const a = T[3 * t + k]!, b = T[3 * t + ((k + 1) % 3)]!, c = T[3 * t + ((k + 2) % 3)]!;
+        const a = T[3 * t + k]!,
+          b = T[3 * t + ((k + 1) % 3)]!,
+          c = T[3 * t + ((k + 2) % 3)]!;
         if (Math.hypot(P[2 * c]!, P[2 * c + 1]!) < 1e-12) atApex = true;
-        const ux = P[2 * a]! - P[2 * c]!, uy = P[2 * a + 1]! - P[2 * c + 1]!;
-        const wx = P[2 * b]! - P[2 * c]!, wy = P[2 * b + 1]! - P[2 * c + 1]!;
+        const ux = P[2 * a]! - P[2 * c]!,
+          uy = P[2 * a + 1]! - P[2 * c + 1]!;
+        const wx = P[2 * b]! - P[2 * c]!,
+          wy = P[2 * b + 1]! - P[2 * c + 1]!;
         mn = Math.min(mn, (Math.abs(Math.atan2(ux * wy - uy * wx, ux * wx + uy * wy)) * 180) / Math.PI);
       }
       if (!atApex) expect(mn).toBeGreaterThanOrEqual(28);
@@ -49,8 +53,10 @@ describe('triangulate on hand-made fixtures', () => {
     const P = tr.positions;
     let shortest = Infinity;
     for (let i = 0; i < tr.constrainedEdgeCurve.length; i++) {
-      const a = tr.constrainedEdges[2 * i]!, b = tr.constrainedEdges[2 * i + 1]!;
-      const mx = 0.5 * (P[2 * a]! + P[2 * b]!), my = 0.5 * (P[2 * a + 1]! + P[2 * b + 1]!);
+      const a = tr.constrainedEdges[2 * i]!,
+        b = tr.constrainedEdges[2 * i + 1]!;
+      const mx = 0.5 * (P[2 * a]! + P[2 * b]!),
+        my = 0.5 * (P[2 * a + 1]! + P[2 * b + 1]!);
       if (Math.hypot(mx - (2 + gap / 2), my - 1) < 2 * gap) {
         shortest = Math.min(shortest, Math.hypot(P[2 * b]! - P[2 * a]!, P[2 * b + 1]! - P[2 * a + 1]!));
       }
@@ -61,7 +67,14 @@ describe('triangulate on hand-made fixtures', () => {
   });
 
   it('is scale and offset invariant', () => {
-    for (const name of ['square', 'plate_with_hole', 'two_domains_shared_curve', 'narrow_gaps', 'wedge10', 'nested_disk'] as FixtureName[]) {
+    for (const name of [
+      'square',
+      'plate_with_hole',
+      'two_domains_shared_curve',
+      'narrow_gaps',
+      'wedge10',
+      'nested_disk',
+    ] as FixtureName[]) {
       const base = makeFixture(name);
       const n0 = triangulate(base.geometry, { size: base.h }).quality.triangles;
       for (const tr of [
@@ -72,7 +85,13 @@ describe('triangulate on hand-made fixtures', () => {
         const f = makeFixture(name, tr);
         const t = triangulate(f.geometry, { size: f.h });
         expect(t.quality.triangles, `${name} x${tr.scale} +${tr.offset[0]}`).toBe(n0);
-        checkTriangulation(t, f.geometry, { h: f.h, areas: f.areas, uniform: f.uniform, areaRelTol: 1e-6, minAngleDeg: name === 'wedge10' ? 9.99 : 28 });
+        checkTriangulation(t, f.geometry, {
+          h: f.h,
+          areas: f.areas,
+          uniform: f.uniform,
+          areaRelTol: 1e-6,
+          minAngleDeg: name === 'wedge10' ? 9.99 : 28,
+        });
       }
       // tiny and far away: only the input precision (1e-16 x 1e6 vs h ~ 1e-8) limits the output
       const far = makeFixture(name, { scale: 1e-6, offset: [1e6, 3e6] });

@@ -45,9 +45,12 @@ export function checkTriangulation(tr: Triangulation, g: Geometry, o: CheckOptio
   let badOrient = 0;
   const used = new Uint8Array(nv);
   for (let t = 0; t < nt; t++) {
-    const a = T[3 * t]!, b = T[3 * t + 1]!, c = T[3 * t + 2]!;
+    const a = T[3 * t]!,
+      b = T[3 * t + 1]!,
+      c = T[3 * t + 2]!;
     used[a] = used[b] = used[c] = 1;
-    const ar = 0.5 * ((P[2 * b]! - P[2 * a]!) * (P[2 * c + 1]! - P[2 * a + 1]!) - (P[2 * b + 1]! - P[2 * a + 1]!) * (P[2 * c]! - P[2 * a]!));
+    const ar =
+      0.5 * ((P[2 * b]! - P[2 * a]!) * (P[2 * c + 1]! - P[2 * a + 1]!) - (P[2 * b + 1]! - P[2 * a + 1]!) * (P[2 * c]! - P[2 * a]!));
     if (!(ar > 0)) badOrient++;
     const d = D[t]!;
     expect(d >= 0 && d < g.domains.length).toBe(true);
@@ -108,9 +111,13 @@ export function checkTriangulation(tr: Triangulation, g: Geometry, o: CheckOptio
   let maxLen = 0;
   for (let t = 0; t < nt; t++) {
     for (let k = 0; k < 3; k++) {
-      const a = T[3 * t + k]!, b = T[3 * t + ((k + 1) % 3)]!, c = T[3 * t + ((k + 2) % 3)]!;
-      const ux = P[2 * a]! - P[2 * c]!, uy = P[2 * a + 1]! - P[2 * c + 1]!;
-      const wx = P[2 * b]! - P[2 * c]!, wy = P[2 * b + 1]! - P[2 * c + 1]!;
+      const a = T[3 * t + k]!,
+        b = T[3 * t + ((k + 1) % 3)]!,
+        c = T[3 * t + ((k + 2) % 3)]!;
+      const ux = P[2 * a]! - P[2 * c]!,
+        uy = P[2 * a + 1]! - P[2 * c + 1]!;
+      const wx = P[2 * b]! - P[2 * c]!,
+        wy = P[2 * b + 1]! - P[2 * c + 1]!;
       const ang = (Math.abs(Math.atan2(ux * wy - uy * wx, ux * wx + uy * wy)) * 180) / Math.PI;
       if (consd.has(key(a, b)) && ang > 90 + 1e-6) obtuse++;
       minAngle = Math.min(minAngle, ang);
@@ -128,7 +135,10 @@ export function checkTriangulation(tr: Triangulation, g: Geometry, o: CheckOptio
   expect(Math.abs(maxLen / o.h - tr.quality.maxEdgeOverH)).toBeLessThan(1e-6);
 
   // tangents: unit, per (vertex, curve, piece); turn between consecutive samples <= maxTurn
-  const tv = tr.tangentVertex, tc = tr.tangentCurve, tp = tr.tangentPiece, td = tr.tangentDirection;
+  const tv = tr.tangentVertex,
+    tc = tr.tangentCurve,
+    tp = tr.tangentPiece,
+    td = tr.tangentDirection;
   expect(tc.length).toBe(tv.length);
   expect(tp.length).toBe(tv.length);
   expect(td.length).toBe(2 * tv.length);
@@ -142,7 +152,9 @@ export function checkTriangulation(tr: Triangulation, g: Geometry, o: CheckOptio
   let worstTurn = 0;
   let worstChordTangent = 0;
   for (let i = 0; i < ne; i++) {
-    const a = E[2 * i]!, b = E[2 * i + 1]!, c = EC[i]!;
+    const a = E[2 * i]!,
+      b = E[2 * i + 1]!,
+      c = EC[i]!;
     let found = false;
     for (let p = 0; p < g.curves[c]!.pieces.length; p++) {
       const ta = tan.get(`${a}:${c}:${p}`);
@@ -150,7 +162,8 @@ export function checkTriangulation(tr: Triangulation, g: Geometry, o: CheckOptio
       if (!ta || !tb) continue;
       found = true;
       worstTurn = Math.max(worstTurn, angleBetweenLines(ta[0], ta[1], tb[0], tb[1]));
-      const cx = P[2 * b]! - P[2 * a]!, cy = P[2 * b + 1]! - P[2 * a + 1]!;
+      const cx = P[2 * b]! - P[2 * a]!,
+        cy = P[2 * b + 1]! - P[2 * a + 1]!;
       worstChordTangent = Math.max(worstChordTangent, angleBetweenLines(ta[0], ta[1], cx, cy), angleBetweenLines(tb[0], tb[1], cx, cy));
     }
     expect(found).toBe(true);
@@ -180,7 +193,9 @@ export function checkTriangulation(tr: Triangulation, g: Geometry, o: CheckOptio
   const curveDomains: number[][] = g.curves.map(() => []);
   for (const d of g.domains) for (const l of d.loops) for (const lc of l.curves) curveDomains[lc.curve]!.push(d.index);
   for (let i = 0; i < ne; i++) {
-    const a = E[2 * i]!, b = E[2 * i + 1]!, c = EC[i]!;
+    const a = E[2 * i]!,
+      b = E[2 * i + 1]!,
+      c = EC[i]!;
     const L2 = (P[2 * b]! - P[2 * a]!) ** 2 + (P[2 * b + 1]! - P[2 * a + 1]!) ** 2;
     let turn = 0;
     for (let p = 0; p < g.curves[c]!.pieces.length; p++) {

@@ -5,7 +5,9 @@ import { triangulate } from '../../web/lib/triangulation/triangulate.js';
 import { checkTriangulation } from './triangulation_checks.js';
 
 const dir = new URL('../../examples/', import.meta.url);
-const files = readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
+const files = readdirSync(dir)
+  .filter((f) => f.endsWith('.json'))
+  .sort();
 const mod = { parseGeometry };
 
 describe('triangulate on examples/*.json', () => {
@@ -23,7 +25,11 @@ describe('triangulate on examples/*.json', () => {
       expect(Array.from(again.triangles)).toEqual(Array.from(tr.triangles));
       // scale / offset invariance
       if (!g.curves.some((c) => c.type === 'svg')) {
-        for (const [s, ox] of [[1e-6, 0], [1e6, 0], [1, 1e6]] as const) {
+        for (const [s, ox] of [
+          [1e-6, 0],
+          [1e6, 0],
+          [1, 1e6],
+        ] as const) {
           const json = JSON.parse(readFileSync(new URL(file, dir), 'utf8')) as unknown;
           const scaled = mod.parseGeometry(transformJson(json, s, ox));
           const t2 = triangulate(scaled, { size: h * s });

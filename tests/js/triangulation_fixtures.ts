@@ -109,13 +109,18 @@ export function buildGeometry(name: string, curveSpecs: CurveSpec[], domainSpecs
   };
   const curvesT = curveSpecs.map((c) => c.pieces.map((p) => transformPiece(p, tr)));
   // bbox from dense sampling
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
   for (const ps of curvesT) {
     for (const p of ps) {
       for (let i = 0; i <= 256; i++) {
         const q = p.evaluate(i / 256).point;
-        x0 = Math.min(x0, q[0]); y0 = Math.min(y0, q[1]);
-        x1 = Math.max(x1, q[0]); y1 = Math.max(y1, q[1]);
+        x0 = Math.min(x0, q[0]);
+        y0 = Math.min(y0, q[1]);
+        x1 = Math.max(x1, q[0]);
+        y1 = Math.max(y1, q[1]);
       }
     }
   }
@@ -182,14 +187,7 @@ function polygonCurves(prefix: string, pts: Vec2[]): CurveSpec[] {
 const deg = Math.PI / 180;
 
 export type FixtureName =
-  | 'square'
-  | 'disk'
-  | 'plate_with_hole'
-  | 'two_domains_shared_curve'
-  | 'wedge10'
-  | 'narrow_gaps'
-  | 'rounded_rect'
-  | 'nested_disk';
+  'square' | 'disk' | 'plate_with_hole' | 'two_domains_shared_curve' | 'wedge10' | 'narrow_gaps' | 'rounded_rect' | 'nested_disk';
 
 export const FIXTURE_NAMES: FixtureName[] = [
   'square',
@@ -213,7 +211,12 @@ export function makeFixture(name: FixtureName, tr: Transform = IDENTITY): Fixtur
   });
   switch (name) {
     case 'square': {
-      const cs = polygonCurves('s', [[0, 0], [1, 0], [1, 1], [0, 1]]);
+      const cs = polygonCurves('s', [
+        [0, 0],
+        [1, 0],
+        [1, 1],
+        [0, 1],
+      ]);
       return fin(buildGeometry(name, cs, [{ id: 'sq', loops: [cs.map((c) => c.id)] }], tr), [1], false, true);
     }
     case 'disk': {
@@ -221,7 +224,12 @@ export function makeFixture(name: FixtureName, tr: Transform = IDENTITY): Fixtur
       return fin(buildGeometry(name, cs, [{ id: 'disk', loops: [['circle']] }], tr), [Math.PI], true, true);
     }
     case 'plate_with_hole': {
-      const cs = polygonCurves('p', [[-1, -1], [1, -1], [1, 1], [-1, 1]]);
+      const cs = polygonCurves('p', [
+        [-1, -1],
+        [1, -1],
+        [1, 1],
+        [-1, 1],
+      ]);
       cs.push({ id: 'hole', type: 'arc', closed: true, pieces: [arcPiece([0, 0], 0.4, 0, 2 * Math.PI)] });
       const g = buildGeometry(name, cs, [{ id: 'plate', loops: [['p0', 'p1', 'p2', 'p3'], ['-hole']] }], tr);
       return fin(g, [4 - Math.PI * 0.16], true, true);
@@ -254,12 +262,21 @@ export function makeFixture(name: FixtureName, tr: Transform = IDENTITY): Fixtur
       return fin(g, [1 + seg, 1 - seg], true, true);
     }
     case 'wedge10': {
-      const cs = polygonCurves('w', [[0, 0], [1, 0], [Math.cos(10 * deg), Math.sin(10 * deg)]]);
+      const cs = polygonCurves('w', [
+        [0, 0],
+        [1, 0],
+        [Math.cos(10 * deg), Math.sin(10 * deg)],
+      ]);
       const area = 0.5 * Math.sin(10 * deg);
       return fin(buildGeometry(name, cs, [{ id: 'wedge', loops: [cs.map((c) => c.id)] }], tr), [area], false, false);
     }
     case 'narrow_gaps': {
-      const cs = polygonCurves('p', [[0, 0], [4, 0], [4, 2], [0, 2]]);
+      const cs = polygonCurves('p', [
+        [0, 0],
+        [4, 0],
+        [4, 2],
+        [0, 2],
+      ]);
       const h = Math.hypot(4, 2) / 50;
       const gap = h / 6;
       cs.push({ id: 'h1', type: 'arc', closed: true, pieces: [arcPiece([1.5, 1], 0.5, 0, 2 * Math.PI)] });
@@ -289,7 +306,12 @@ export function makeFixture(name: FixtureName, tr: Transform = IDENTITY): Fixtur
       return fin(buildGeometry(name, cs, [{ id: 'rr', loops: [['rr']] }], tr), [area], true, true);
     }
     case 'nested_disk': {
-      const cs = polygonCurves('p', [[-1, -1], [1, -1], [1, 1], [-1, 1]]);
+      const cs = polygonCurves('p', [
+        [-1, -1],
+        [1, -1],
+        [1, 1],
+        [-1, 1],
+      ]);
       cs.push({ id: 'circle', type: 'arc', closed: true, pieces: [arcPiece([0.1, 0], 0.5, 0, 2 * Math.PI)] });
       const g = buildGeometry(
         name,

@@ -10,11 +10,25 @@ import { triangulate } from '../../web/lib/triangulation/triangulate.js';
 describe('knots of smooth pieces', () => {
   it('keeps every gently turning polyline vertex as a boundary sample', () => {
     // Bottom edge bends by 10 and 6 degrees at x = 0.37 and 0.71 (below the 30 degree corner angle).
-    const bend = [[0, 0], [0.37, -0.0326], [0.71, -0.0326 + 0.34 * Math.tan((-4 * Math.PI) / 180)], [1, 0]];
+    const bend = [
+      [0, 0],
+      [0.37, -0.0326],
+      [0.71, -0.0326 + 0.34 * Math.tan((-4 * Math.PI) / 180)],
+      [1, 0],
+    ];
     const geometry = parseGeometry({
       curves: [
         { id: 'bottom', type: 'polyline', points: bend },
-        { id: 'rest', type: 'polyline', points: [[1, 0], [1, 1], [0, 1], [0, 0]] },
+        {
+          id: 'rest',
+          type: 'polyline',
+          points: [
+            [1, 0],
+            [1, 1],
+            [0, 1],
+            [0, 0],
+          ],
+        },
       ],
       domains: [{ id: 'd', loops: [['bottom', 'rest']] }],
     });
@@ -28,13 +42,15 @@ describe('knots of smooth pieces', () => {
     const polygon = [...bend, [1, 1], [0, 1]];
     let exact = 0;
     for (let i = 0; i < polygon.length; ++i) {
-      const [ax, ay] = polygon[i]!, [bx, by] = polygon[(i + 1) % polygon.length]!;
+      const [ax, ay] = polygon[i]!,
+        [bx, by] = polygon[(i + 1) % polygon.length]!;
       exact += ax! * by! - bx! * ay!;
     }
     let area = 0;
     for (let k = 0; k < t.triangles.length; k += 3) {
       const [a, b, c] = [t.triangles[k]!, t.triangles[k + 1]!, t.triangles[k + 2]!];
-      area += (t.positions[2 * b]! - t.positions[2 * a]!) * (t.positions[2 * c + 1]! - t.positions[2 * a + 1]!) -
+      area +=
+        (t.positions[2 * b]! - t.positions[2 * a]!) * (t.positions[2 * c + 1]! - t.positions[2 * a + 1]!) -
         (t.positions[2 * c]! - t.positions[2 * a]!) * (t.positions[2 * b + 1]! - t.positions[2 * a + 1]!);
     }
     expect(area / 2).toBeCloseTo(exact / 2, 12);

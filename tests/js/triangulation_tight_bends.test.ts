@@ -24,7 +24,8 @@ import type { Triangulation } from '../../web/lib/triangulation/types.js';
 import { checkTriangulation, domainAreasFromLoops } from './triangulation_checks.js';
 import { buildGeometry, linePiece } from './triangulation_fixtures.js';
 
-const icon = (name: string): Geometry => parseGeometry(JSON.parse(readFileSync(new URL(`../../bench/corpus/icons/${name}.json`, import.meta.url), 'utf8')));
+const icon = (name: string): Geometry =>
+  parseGeometry(JSON.parse(readFileSync(new URL(`../../bench/corpus/icons/${name}.json`, import.meta.url), 'utf8')));
 
 /** The background sizes the mesher tries: the default, then the retry ladder. */
 const ladder = (g: Geometry): number[] => [1, ...BACKGROUND_RETRY_FACTORS].map((f) => f * defaultBackgroundSize(g));
@@ -39,10 +40,16 @@ function expectSound(tr: Triangulation, g: Geometry, what: string): void {
   let bad = 0;
   for (let t = 0; t < T.length / 3; t++) {
     const [a, b, c] = [T[3 * t]!, T[3 * t + 1]!, T[3 * t + 2]!];
-    const ar = 0.5 * ((P[2 * b]! - P[2 * a]!) * (P[2 * c + 1]! - P[2 * a + 1]!) - (P[2 * b + 1]! - P[2 * a + 1]!) * (P[2 * c]! - P[2 * a]!));
+    const ar =
+      0.5 * ((P[2 * b]! - P[2 * a]!) * (P[2 * c + 1]! - P[2 * a + 1]!) - (P[2 * b + 1]! - P[2 * a + 1]!) * (P[2 * c]! - P[2 * a]!));
     if (!(ar > 0)) bad++;
     areas[tr.triangleDomain[t]!]! += ar;
-    for (const [x, y] of [[a, b], [b, c], [c, a]] as const) edges.add(x < y ? x * nv + y : y * nv + x);
+    for (const [x, y] of [
+      [a, b],
+      [b, c],
+      [c, a],
+    ] as const)
+      edges.add(x < y ? x * nv + y : y * nv + x);
   }
   expect(bad, `${what}: inverted triangles`).toBe(0);
   let missing = 0;
@@ -53,7 +60,8 @@ function expectSound(tr: Triangulation, g: Geometry, what: string): void {
   }
   expect(missing, `${what}: constrained edges missing or of zero length`).toBe(0);
   const exact = domainAreasFromLoops(g);
-  for (let d = 0; d < exact.length; d++) expect(Math.abs(areas[d]! - exact[d]!) / exact[d]!, `${what}: area of domain ${d}`).toBeLessThan(1e-2);
+  for (let d = 0; d < exact.length; d++)
+    expect(Math.abs(areas[d]! - exact[d]!) / exact[d]!, `${what}: area of domain ${d}`).toBeLessThan(1e-2);
 }
 
 /** No two boundary vertices of the triangulation at one point (normalised distance). */
@@ -99,7 +107,11 @@ describe('icons with control points on their end points triangulate', () => {
   });
 
   it('the triangulations that failed pass every triangulation check', () => {
-    for (const [name, factor, maxTurnDeg] of [['github', 1, undefined], ['soundcloud', 0.88, undefined], ['lamborghini', 0.85, 36]] as const) {
+    for (const [name, factor, maxTurnDeg] of [
+      ['github', 1, undefined],
+      ['soundcloud', 0.88, undefined],
+      ['lamborghini', 0.85, 36],
+    ] as const) {
       const g = icon(name);
       const h = factor * defaultBackgroundSize(g);
       const tr = triangulate(g, { size: h });
@@ -127,7 +139,15 @@ describe('icons with control points on their end points triangulate', () => {
       }
       return `${d} Z`;
     };
-    const refused = [[5, 43, 0.3, 90], [5, 43, 1.1, 130], [7, 30, 0, 90], [7, 28, 1.1, 90], [7, 31, 0, 90], [7, 31, 0.3, 130], [7, 31, 1.1, 100]] as const;
+    const refused = [
+      [5, 43, 0.3, 90],
+      [5, 43, 1.1, 130],
+      [7, 30, 0, 90],
+      [7, 28, 1.1, 90],
+      [7, 31, 0, 90],
+      [7, 31, 0.3, 130],
+      [7, 31, 1.1, 100],
+    ] as const;
     for (const [n, alpha, rot, k] of refused) {
       const g = parseGeometry({ curves: [{ id: 'c1', type: 'svg', d: blob(n, alpha, rot) }], domains: [{ id: 'd', loops: [['c1']] }] });
       expect(g.curves[0]!.pieces, 'one smooth piece: the joints are knots').toHaveLength(1);
@@ -197,7 +217,16 @@ describe('a curve that really touches itself is still refused', () => {
   };
 
   it('a notch whose tip touches the same curve inside a straight piece', () => {
-    const pts: Vec2[] = [[0, 0], [4, 0], [4, 4], [2.5, 4], [2, 0], [1.5, 4], [0, 4], [0, 0]];
+    const pts: Vec2[] = [
+      [0, 0],
+      [4, 0],
+      [4, 4],
+      [2.5, 4],
+      [2, 0],
+      [1.5, 4],
+      [0, 4],
+      [0, 0],
+    ];
     const pieces = pts.slice(1).map((q, i) => linePiece(pts[i]!, q));
     expectSelfTouch(buildGeometry('notch', [{ id: 'c1', closed: true, pieces }], [{ id: 'd', loops: [['c1']] }]));
   });
@@ -216,7 +245,12 @@ describe('a curve that really touches itself is still refused', () => {
   });
 
   it('a cubic loop crossing itself', () => {
-    const pieces = [cubicPiece([0, 0], [3, 3], [-2, 3], [1, 0]), linePiece([1, 0], [1, -1]), linePiece([1, -1], [0, -1]), linePiece([0, -1], [0, 0])];
+    const pieces = [
+      cubicPiece([0, 0], [3, 3], [-2, 3], [1, 0]),
+      linePiece([1, 0], [1, -1]),
+      linePiece([1, -1], [0, -1]),
+      linePiece([0, -1], [0, 0]),
+    ];
     expectSelfTouch(buildGeometry('loop', [{ id: 'c1', closed: true, pieces }], [{ id: 'd', loops: [['c1']] }]));
   });
 });

@@ -54,7 +54,8 @@ export function parseArguments(argv: readonly string[]): CliArguments {
       case '--retries': {
         const text = value();
         const n = Number(text);
-        if (text === undefined || !Number.isInteger(n) || n < 0) throw new UsageError(`--retries must be a non-negative integer, got "${text ?? ''}"`);
+        if (text === undefined || !Number.isInteger(n) || n < 0)
+          throw new UsageError(`--retries must be a non-negative integer, got "${text ?? ''}"`);
         options.retries = n;
         break;
       }

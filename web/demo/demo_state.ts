@@ -34,7 +34,13 @@ declare global {
 
 /** Creates window.crossquadDemo for a page that starts on `example`. */
 export function createDemoState(example: string): DemoState {
-  window.crossquadDemo = { state: 'loading', example, busy: false, runs: { started: 0, finished: 0, cancelled: 0, failed: 0 }, workersStarted: 0 };
+  window.crossquadDemo = {
+    state: 'loading',
+    example,
+    busy: false,
+    runs: { started: 0, finished: 0, cancelled: 0, failed: 0 },
+    workersStarted: 0,
+  };
   return window.crossquadDemo;
 }
 

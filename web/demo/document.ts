@@ -53,7 +53,8 @@ export function cloneGeometry(g: GeometryJson): GeometryJson {
 
 /** Checks the outer shape enough for the editor to work on it (the library checks the rest). */
 export function asGeometryJson(value: unknown): GeometryJson {
-  if (typeof value !== 'object' || value === null || Array.isArray(value)) throw new DocumentError('geometry JSON must be an object with "curves" and "domains"');
+  if (typeof value !== 'object' || value === null || Array.isArray(value))
+    throw new DocumentError('geometry JSON must be an object with "curves" and "domains"');
   const g = value as Partial<GeometryJson>;
   if (!Array.isArray(g.curves) || !Array.isArray(g.domains)) throw new DocumentError('geometry JSON needs "curves" and "domains" arrays');
   return { ...(g as GeometryJson), name: typeof g.name === 'string' ? g.name : 'loaded' };
@@ -114,7 +115,8 @@ export function outlineOf(g: GeometryJson): XY[][] {
   for (const c of g.curves) {
     if (Array.isArray(c.points) && c.points.length >= 2) out.push(c.points.map((p) => [p[0], p[1]]));
     else if (c.type === 'arc' && c.center && typeof c.radius === 'number') {
-      const a0 = ((c.start_deg ?? 0) * Math.PI) / 180, a1 = ((c.end_deg ?? 360) * Math.PI) / 180;
+      const a0 = ((c.start_deg ?? 0) * Math.PI) / 180,
+        a1 = ((c.end_deg ?? 360) * Math.PI) / 180;
       const steps = Math.max(8, Math.ceil((Math.abs(a1 - a0) / (2 * Math.PI)) * 96));
       const pts: XY[] = [];
       for (let i = 0; i <= steps; ++i) {
@@ -132,12 +134,22 @@ export function outlineOf(g: GeometryJson): XY[][] {
 /** Adds a drawn polygon as a closed polyline: a hole of `insideDomain` if given, else a new domain. Returns the curve id. */
 export function addLoop(g: GeometryJson, points: readonly XY[], insideDomain: string | undefined): string {
   if (points.length < 3) throw new DocumentError('a loop needs at least 3 points');
-  const id = freshId(g.curves.map((c) => c.id), 'loop');
+  const id = freshId(
+    g.curves.map((c) => c.id),
+    'loop',
+  );
   const closed = [...points.map((p): XY => [p[0], p[1]]), [points[0]![0], points[0]![1]] as XY];
   g.curves.push({ id, type: 'polyline', points: closed });
   const host = insideDomain === undefined ? undefined : g.domains.find((d) => d.id === insideDomain);
   if (host) host.loops.push([id]);
-  else g.domains.push({ id: freshId(g.domains.map((d) => d.id), 'domain'), loops: [[id]] });
+  else
+    g.domains.push({
+      id: freshId(
+        g.domains.map((d) => d.id),
+        'domain',
+      ),
+      loops: [[id]],
+    });
   return id;
 }
 
@@ -156,13 +168,18 @@ const loopKey = (curves: readonly string[]): string => [...curves].sort().join('
 export function loopRows(g: GeometryJson): LoopRow[] {
   const outerOf = new Map<string, string>();
   const holeOf = new Map<string, string>();
-  for (const d of g.domains)
-    d.loops.forEach((loop, i) => (i === 0 ? outerOf : holeOf).set(loopKey(loop), d.id));
+  for (const d of g.domains) d.loops.forEach((loop, i) => (i === 0 ? outerOf : holeOf).set(loopKey(loop), d.id));
   const rows: LoopRow[] = [];
   for (const d of g.domains)
     d.loops.forEach((loop, i) => {
       const key = loopKey(loop);
-      rows.push({ domain: d.id, loopIndex: i, curves: loop, role: i === 0 ? 'outer' : 'hole', partner: i === 0 ? holeOf.get(key) : outerOf.get(key) });
+      rows.push({
+        domain: d.id,
+        loopIndex: i,
+        curves: loop,
+        role: i === 0 ? 'outer' : 'hole',
+        partner: i === 0 ? holeOf.get(key) : outerOf.get(key),
+      });
     });
   return rows;
 }
@@ -172,7 +189,12 @@ export function fillHole(g: GeometryJson, domain: string, loopIndex: number, new
   const d = g.domains.find((x) => x.id === domain);
   const loop = d?.loops[loopIndex];
   if (!d || !loop || loopIndex === 0) throw new DocumentError(`domain "${domain}" has no hole ${loopIndex}`);
-  const id = newDomain ?? freshId(g.domains.map((x) => x.id), 'domain');
+  const id =
+    newDomain ??
+    freshId(
+      g.domains.map((x) => x.id),
+      'domain',
+    );
   if (g.domains.some((x) => x.id === id)) throw new DocumentError(`there is already a domain "${id}"`);
   g.domains.push({ id, loops: [[...loop]] });
   return id;
@@ -217,7 +239,9 @@ function absoluteD(segments: readonly SvgSegment[], closed: boolean, flip: boole
     else if (s.kind === 'C') parts.push(`C ${P(s.c1)} ${P(s.c2)} ${P(s.to)}`);
     else if (s.kind === 'Q') parts.push(`Q ${P(s.c)} ${P(s.to)}`);
     else
-      parts.push(`A ${fmt(s.rx)} ${fmt(s.ry)} ${fmt(flip ? -s.phiDeg : s.phiDeg)} ${s.largeArc ? 1 : 0} ${(flip ? !s.sweep : s.sweep) ? 1 : 0} ${P(s.to)}`);
+      parts.push(
+        `A ${fmt(s.rx)} ${fmt(s.ry)} ${fmt(flip ? -s.phiDeg : s.phiDeg)} ${s.largeArc ? 1 : 0} ${(flip ? !s.sweep : s.sweep) ? 1 : 0} ${P(s.to)}`,
+      );
   }
   if (closed) parts.push('Z');
   return parts.join(' ');
@@ -244,10 +268,16 @@ export function svgSubpaths(d: string, flipY: boolean): { d: string; bboxArea: n
     if (segs.length === 0) return;
     const first = segs[0]!.from;
     pen = path.closedByZ ? [first[0], first[1]] : [segs[segs.length - 1]!.to[0], segs[segs.length - 1]!.to[1]];
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    let minX = Infinity,
+      minY = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity;
     for (const s of segs)
       for (const p of [s.from, s.to]) {
-        minX = Math.min(minX, p[0]); maxX = Math.max(maxX, p[0]); minY = Math.min(minY, p[1]); maxY = Math.max(maxY, p[1]);
+        minX = Math.min(minX, p[0]);
+        maxX = Math.max(maxX, p[0]);
+        minY = Math.min(minY, p[1]);
+        maxY = Math.max(maxY, p[1]);
       }
     out.push({ d: absoluteD(segs, true, flipY), bboxArea: (maxX - minX) * (maxY - minY) });
   });
@@ -256,7 +286,9 @@ export function svgSubpaths(d: string, flipY: boolean): { d: string; bboxArea: n
 
 /** One domain from an SVG path (or all `d` attributes of an SVG file): the largest subpath is the outer loop, the others holes. */
 export function geometryFromSvg(text: string, flipY: boolean, name = 'svg'): GeometryJson {
-  const ds = /<svg[\s>]/i.test(text) ? [...text.matchAll(/\sd\s*=\s*("([^"]*)"|'([^']*)')/g)].map((m) => m[2] ?? m[3] ?? '') : [text.trim()];
+  const ds = /<svg[\s>]/i.test(text)
+    ? [...text.matchAll(/\sd\s*=\s*("([^"]*)"|'([^']*)')/g)].map((m) => m[2] ?? m[3] ?? '')
+    : [text.trim()];
   if (ds.length === 0) throw new DocumentError('no <path d="..."> found in the SVG');
   const subpaths = ds.flatMap((d) => svgSubpaths(d.trim(), flipY));
   if (subpaths.length === 0) throw new DocumentError('the SVG path draws nothing');

@@ -59,20 +59,35 @@ export function createEditor(viewer: Viewer, host: EditorHost): Editor {
       // The outline only while it differs from the meshed boundary (during a drag) or when nothing is meshed.
       const outline = active || !host.meshed() ? polylineSegments(outlineOf(g)) : new Float64Array(0);
       if (outline.length) group.add(thickLines(outline, COLOURS.sketch, 1.6));
-      if (handles.length && mode === 'edit') group.add(markers(handles.flatMap((h) => [h.x, h.y]), COLOURS.handle, 9, COLOURS.handleRing));
+      if (handles.length && mode === 'edit')
+        group.add(
+          markers(
+            handles.flatMap((h) => [h.x, h.y]),
+            COLOURS.handle,
+            9,
+            COLOURS.handleRing,
+          ),
+        );
       if (active) group.add(markers([active.x, active.y], COLOURS.handleRing, 13, '#ffffff'));
     }
     if (draft.length) {
       const line = cursor ? [...draft, cursor] : draft;
       if (line.length >= 2) group.add(thickLines(polylineSegments([line]), COLOURS.sketchDraft, 2));
-      group.add(markers(draft.flatMap((p) => p), COLOURS.sketchDraft, 9));
+      group.add(
+        markers(
+          draft.flatMap((p) => p),
+          COLOURS.sketchDraft,
+          9,
+        ),
+      );
     }
     viewer.setLayer('sketch', group.children.length ? group : undefined);
   }
 
   function nearestHandle(p: WorldPoint): Handle | undefined {
     const r = PICK_RADIUS_PX * viewer.worldPerPixel();
-    let best: Handle | undefined, bestD = r * r;
+    let best: Handle | undefined,
+      bestD = r * r;
     for (const h of handles) {
       const d = (h.x - p.x) ** 2 + (h.y - p.y) ** 2;
       if (d <= bestD) {
@@ -100,7 +115,11 @@ export function createEditor(viewer: Viewer, host: EditorHost): Editor {
     draft = [];
     cursor = undefined;
     const id = addLoop(host.geometry(), pts, inside);
-    host.message(inside ? `added loop "${id}" as a hole of domain "${inside}" (use "fill" in Loops to give it a domain)` : `added loop "${id}" as a new domain`);
+    host.message(
+      inside
+        ? `added loop "${id}" as a hole of domain "${inside}" (use "fill" in Loops to give it a domain)`
+        : `added loop "${id}" as a new domain`,
+    );
     redraw();
     host.changed(false);
   }

@@ -59,13 +59,23 @@ function polygonPath(xy: ArrayLike<number>): string {
 export function resultSvg(result: MeshResult, visible: ReadonlySet<LayerName>, view?: FieldView, pixelWidth = 1200): string {
   const t = result.triangulation;
   const p = t.positions;
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
   for (let i = 0; i < p.length; i += 2) {
-    minX = Math.min(minX, p[i]!); maxX = Math.max(maxX, p[i]!); minY = Math.min(minY, p[i + 1]!); maxY = Math.max(maxY, p[i + 1]!);
+    minX = Math.min(minX, p[i]!);
+    maxX = Math.max(maxX, p[i]!);
+    minY = Math.min(minY, p[i + 1]!);
+    maxY = Math.max(maxY, p[i + 1]!);
   }
   const pad = 0.03 * Math.max(maxX - minX, maxY - minY);
-  minX -= pad; minY -= pad; maxX += pad; maxY += pad;
-  const width = maxX - minX, height = maxY - minY;
+  minX -= pad;
+  minY -= pad;
+  maxX += pad;
+  maxY += pad;
+  const width = maxX - minX,
+    height = maxY - minY;
   const out: string[] = [
     `<svg xmlns="http://www.w3.org/2000/svg" width="${pixelWidth}" height="${Math.round((pixelWidth * height) / width)}" viewBox="${num(minX)} ${num(-maxY)} ${num(width)} ${num(height)}">`,
     `<title>crossquad: ${result.geometry.name}</title>`,
@@ -84,15 +94,20 @@ export function resultSvg(result: MeshResult, visible: ReadonlySet<LayerName>, v
     }
     // A hairline stroke in the fill colour hides the anti-aliasing seams between triangles.
     for (const [d, paths] of byDomain)
-      out.push(`<path fill="${domainColour(d)}" stroke="${domainColour(d)}" stroke-width="0.5" vector-effect="non-scaling-stroke" d="${paths.join('')}"/>`);
+      out.push(
+        `<path fill="${domainColour(d)}" stroke="${domainColour(d)}" stroke-width="0.5" vector-effect="non-scaling-stroke" d="${paths.join('')}"/>`,
+      );
   }
   const layout = layoutDrawing(result.layout);
   if (visible.has('blocks') && layout)
     layout.blockPolygons.forEach((poly, b) => out.push(`<path fill="${blockColour(b)}" d="${polygonPath(poly)}"/>`));
-  const quads = (result.quads?.quads.length ? result.quads : undefined);
+  const quads = result.quads?.quads.length ? result.quads : undefined;
   if (visible.has('quads') && quads) {
     for (let i = 0; i < quads.quads.length / 4; ++i) {
-      const xy = [0, 1, 2, 3].flatMap((k) => [quads.positions[2 * quads.quads[4 * i + k]!]!, quads.positions[2 * quads.quads[4 * i + k]! + 1]!]);
+      const xy = [0, 1, 2, 3].flatMap((k) => [
+        quads.positions[2 * quads.quads[4 * i + k]!]!,
+        quads.positions[2 * quads.quads[4 * i + k]! + 1]!,
+      ]);
       out.push(`<path fill="${rgbCss(jacobianRgb(quads.scaledJacobian[i] ?? 1))}" d="${polygonPath(xy)}"/>`);
     }
   }
@@ -111,12 +126,17 @@ export function resultSvg(result: MeshResult, visible: ReadonlySet<LayerName>, v
   }
   if (visible.has('singularities') && singularities) {
     const r = 0.006 * Math.max(width, height);
-    for (const c of singularities.concaveCorners) out.push(`<circle cx="${num(c.x)}" cy="${num(c.y)}" r="${num(0.7 * r)}" fill="${COLOURS.concaveCorner}" stroke="#fff" stroke-width="1" vector-effect="non-scaling-stroke"/>`);
+    for (const c of singularities.concaveCorners)
+      out.push(
+        `<circle cx="${num(c.x)}" cy="${num(c.y)}" r="${num(0.7 * r)}" fill="${COLOURS.concaveCorner}" stroke="#fff" stroke-width="1" vector-effect="non-scaling-stroke"/>`,
+      );
     for (const valence of [3, 5]) {
       const xy = singularityXY(singularities, valence);
       const colour = valence === 3 ? COLOURS.valence3 : COLOURS.valence5;
       for (let i = 0; i < xy.length; i += 2)
-        out.push(`<circle cx="${num(xy[i]!)}" cy="${num(xy[i + 1]!)}" r="${num(r)}" fill="${colour}" stroke="#fff" stroke-width="1.5" vector-effect="non-scaling-stroke"><title>valence ${valence}</title></circle>`);
+        out.push(
+          `<circle cx="${num(xy[i]!)}" cy="${num(xy[i + 1]!)}" r="${num(r)}" fill="${colour}" stroke="#fff" stroke-width="1.5" vector-effect="non-scaling-stroke"><title>valence ${valence}</title></circle>`,
+        );
     }
   }
   out.push('</g></svg>');
@@ -136,7 +156,7 @@ export function meshNames(result: MeshResult): { domains: string[]; curves: stri
 }
 
 export function quadExports(result: MeshResult): { msh: () => string; vtk: () => string } | undefined {
-  const quads = (result.quads?.quads.length ? result.quads : undefined);
+  const quads = result.quads?.quads.length ? result.quads : undefined;
   if (!quads) return undefined;
   return { msh: () => writeMsh(quads, meshNames(result)), vtk: () => writeVtk(quads, `crossquad ${result.geometry.name}`) };
 }

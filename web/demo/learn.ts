@@ -50,7 +50,8 @@ const learn: LearnState = (window.crossquadLearn = { state: 'loading', busy: fal
 const drawn = (section: string): void => void (learn.drawn[section] = (learn.drawn[section] ?? 0) + 1);
 
 // ---- equations and the table of contents ----
-for (const el of document.querySelectorAll<HTMLElement>('[data-tex]')) katex.render(el.dataset.tex!, el, { displayMode: true, throwOnError: false });
+for (const el of document.querySelectorAll<HTMLElement>('[data-tex]'))
+  katex.render(el.dataset.tex!, el, { displayMode: true, throwOnError: false });
 $('#toc').innerHTML = [...document.querySelectorAll<HTMLElement>('section[data-section]')]
   .map((s) => `<a href="#${s.id}">${s.dataset.section}</a>`)
   .join('');
@@ -142,7 +143,8 @@ function drawAll(r: MeshResult): void {
 // ---- 1.2 ----
 function triangulationSection(r: MeshResult): void {
   const t = r.report.triangulation;
-  $('#out-triangulation').textContent = `h = ${r.options.backgroundSize.toPrecision(3)}: ${t.vertices} vertices, ${t.triangles} triangles, smallest angle ${t.minAngleDeg.toFixed(1)}°`;
+  $('#out-triangulation').textContent =
+    `h = ${r.options.backgroundSize.toPrecision(3)}: ${t.vertices} vertices, ${t.triangles} triangles, smallest angle ${t.minAngleDeg.toFixed(1)}°`;
   drawn('1.2');
 }
 
@@ -150,7 +152,8 @@ function triangulationSection(r: MeshResult): void {
 function representationSection(): void {
   const canvas = $<HTMLCanvasElement>('#view-representation');
   const theta = (Number($<HTMLInputElement>('#theta').value) * Math.PI) / 180;
-  $('#theta-value').textContent = `${$<HTMLInputElement>('#theta').value}° (4θ = ${(4 * Number($<HTMLInputElement>('#theta').value)) % 360}°)`;
+  $('#theta-value').textContent =
+    `${$<HTMLInputElement>('#theta').value}° (4θ = ${(4 * Number($<HTMLInputElement>('#theta').value)) % 360}°)`;
   const ratio = window.devicePixelRatio || 1;
   canvas.width = 460 * ratio;
   canvas.height = 340 * ratio;
@@ -189,8 +192,12 @@ function laplaceSection(r: MeshResult): void {
   const norm = new Float64Array(n);
   let min = Infinity;
   for (let i = 0; i < n; ++i) min = Math.min(min, (norm[i] = Math.hypot(lin[2 * i]!, lin[2 * i + 1]!)));
-  views.laplace.setLayer('triangles', vertexScalarFill(r.triangulation, norm, (s) => [0.15 + 0.85 * s, 0.2 + 0.8 * s, 0.35 + 0.65 * s]));
-  $('#out-laplace').textContent = `|u| from ${min.toFixed(3)} to 1 (J = ${r.field.energyLinear.toPrecision(4)}); ${r.singularities.singularities.length} singularities after the normalisation`;
+  views.laplace.setLayer(
+    'triangles',
+    vertexScalarFill(r.triangulation, norm, (s) => [0.15 + 0.85 * s, 0.2 + 0.8 * s, 0.35 + 0.65 * s]),
+  );
+  $('#out-laplace').textContent =
+    `|u| from ${min.toFixed(3)} to 1 (J = ${r.field.energyLinear.toPrecision(4)}); ${r.singularities.singularities.length} singularities after the normalisation`;
   drawn('2.3');
 }
 
@@ -211,8 +218,13 @@ function showSnapshot(r: MeshResult): void {
   const s = snapshots.snapshots[k]!;
   showField(views.normalisation, r, { field: s.field, singularities: s.singularities });
   $('#iteration-value').textContent = `${s.iteration} of ${snapshots.totalIterations}`;
-  $('#out-normalisation').textContent = `iteration ${s.iteration}: J = ${s.energy.toPrecision(6)}, ${s.singularities.singularities.length} singularities`;
-  drawEnergyPlot($<HTMLCanvasElement>('#plot-energy'), { history: snapshots.energyHistory, linear: r.field.energyLinear, marker: s.iteration });
+  $('#out-normalisation').textContent =
+    `iteration ${s.iteration}: J = ${s.energy.toPrecision(6)}, ${s.singularities.singularities.length} singularities`;
+  drawEnergyPlot($<HTMLCanvasElement>('#plot-energy'), {
+    history: snapshots.energyHistory,
+    linear: r.field.energyLinear,
+    marker: s.iteration,
+  });
   drawn('2.4');
 }
 $('#iteration').addEventListener('input', () => result && showSnapshot(result));
@@ -223,7 +235,8 @@ let locator: TriangleLocator | undefined;
 function singularitiesSection(r: MeshResult): void {
   locator = new TriangleLocator(r.triangulation);
   const s = r.singularities.singularities;
-  const v3 = s.filter((x) => x.valence === 3).length, v5 = s.filter((x) => x.valence === 5).length;
+  const v3 = s.filter((x) => x.valence === 3).length,
+    v5 = s.filter((x) => x.valence === 5).length;
   let rhs = 0;
   r.geometry.domains.forEach((domain, d) => {
     rhs += 4 * (2 - domain.loops.length);
@@ -231,7 +244,9 @@ function singularitiesSection(r: MeshResult): void {
   });
   $('#out-singularities').textContent =
     `valence 3: ${v3}, valence 5: ${v5}: ${v3} − ${v5} = ${v3 - v5};  4χ − Σ(2 − n_c) = ${rhs}` +
-    (learn.clickedTriangle ? `\ntriangle ${learn.clickedTriangle.triangle}: u turns by ${learn.clickedTriangle.winding} × 2π` : '\nclick a triangle');
+    (learn.clickedTriangle
+      ? `\ntriangle ${learn.clickedTriangle.triangle}: u turns by ${learn.clickedTriangle.winding} × 2π`
+      : '\nclick a triangle');
   drawn('3.1');
 }
 views.singularities.setHooks({
@@ -239,10 +254,12 @@ views.singularities.setHooks({
     if (!result || !locator) return;
     const hit = locator.locate(p.x, p.y);
     if (!hit) return;
-    const tri = result.triangulation.triangles, f = result.field.field;
+    const tri = result.triangulation.triangles,
+      f = result.field.field;
     let turn = 0;
     for (let j = 0; j < 3; ++j) {
-      const a = tri[3 * hit.triangle + j]!, b = tri[3 * hit.triangle + ((j + 1) % 3)]!;
+      const a = tri[3 * hit.triangle + j]!,
+        b = tri[3 * hit.triangle + ((j + 1) % 3)]!;
       let d = Math.atan2(f[2 * b + 1]!, f[2 * b]!) - Math.atan2(f[2 * a + 1]!, f[2 * a]!);
       while (d > Math.PI) d -= 2 * Math.PI;
       while (d < -Math.PI) d += 2 * Math.PI;
@@ -254,7 +271,8 @@ views.singularities.setHooks({
     const xy = at.flatMap((v) => [result!.triangulation.positions[2 * v]!, result!.triangulation.positions[2 * v + 1]!]);
     views.singularities.setLayer('sketch', markers(xy, winding === 0 ? '#999999' : winding > 0 ? COLOURS.valence3 : COLOURS.valence5, 9));
     singularitiesSection(result);
-    $('#out-singularities').textContent += winding === 0 ? ': regular' : winding === 1 ? ': valence 3' : winding === -1 ? ': valence 5' : '';
+    $('#out-singularities').textContent +=
+      winding === 0 ? ': regular' : winding === 1 ? ': valence 3' : winding === -1 ? ': valence 5' : '';
   },
 });
 
@@ -269,8 +287,10 @@ views.separatrices.setHooks({
     if (!result || !locator) return;
     const hit = locator.locate(p.x, p.y);
     if (!hit) return;
-    const f = result.field.field, tri = result.triangulation.triangles;
-    let ux = 0, uy = 0;
+    const f = result.field.field,
+      tri = result.triangulation.triangles;
+    let ux = 0,
+      uy = 0;
     for (let j = 0; j < 3; ++j) {
       ux += hit.weights[j]! * f[2 * tri[3 * hit.triangle + j]!]!;
       uy += hit.weights[j]! * f[2 * tri[3 * hit.triangle + j]! + 1]!;
@@ -279,7 +299,12 @@ views.separatrices.setHooks({
     const lines: Float64Array[] = [];
     for (let k = 0; k < 4; ++k) {
       const a = base + (k * Math.PI) / 2;
-      lines.push(traceStreamline(result.triangulation, f, locator, [p.x, p.y], [Math.cos(a), Math.sin(a)], { step: result.options.backgroundSize / 3, maxSteps: 4000 }));
+      lines.push(
+        traceStreamline(result.triangulation, f, locator, [p.x, p.y], [Math.cos(a), Math.sin(a)], {
+          step: result.options.backgroundSize / 3,
+          maxSteps: 4000,
+        }),
+      );
     }
     const segments: number[] = [];
     for (const l of lines) for (let i = 0; i + 3 < l.length; i += 2) segments.push(l[i]!, l[i + 1]!, l[i + 2]!, l[i + 3]!);
@@ -296,7 +321,8 @@ function blocksSection(r: MeshResult): void {
   r.layout.blocks.forEach((b, i) => {
     if (!b.threeSided || !drawing) return;
     const poly = drawing.blockPolygons[i]!;
-    let x = 0, y = 0;
+    let x = 0,
+      y = 0;
     for (let k = 0; k < poly.length; k += 2) {
       x += poly[k]!;
       y += poly[k + 1]!;
@@ -311,10 +337,12 @@ function blocksSection(r: MeshResult): void {
 // ---- 4: quads ----
 function quadsSection(r: MeshResult): void {
   const seg = r.quads.edgeSegments;
-  let lo = Infinity, hi = 0;
+  let lo = Infinity,
+    hi = 0;
   for (const s of seg) if (s > 0) ((lo = Math.min(lo, s)), (hi = Math.max(hi, s)));
   $('#quad-scale-value').textContent = $<HTMLInputElement>('#quad-scale').value;
-  $('#out-quads').textContent = `quad size ${r.options.size.toPrecision(3)}: ${r.report.quad?.quads ?? 0} quads; segments per layout edge ${lo} to ${hi}`;
+  $('#out-quads').textContent =
+    `quad size ${r.options.size.toPrecision(3)}: ${r.report.quad?.quads ?? 0} quads; segments per layout edge ${lo} to ${hi}`;
   drawn('4');
 }
 
@@ -324,7 +352,8 @@ function qualitySection(r: MeshResult): void {
   const order = [...sj.keys()].sort((a, b) => sj[a]! - sj[b]!).slice(0, 5);
   const centres: number[] = [];
   for (const q of order) {
-    let x = 0, y = 0;
+    let x = 0,
+      y = 0;
     for (let j = 0; j < 4; ++j) {
       const v = r.quads.quads[4 * q + j]!;
       x += r.quads.positions[2 * v]! / 4;
@@ -335,7 +364,14 @@ function qualitySection(r: MeshResult): void {
   views.quality.setLayer('sketch', markers(centres, 'rgba(0,0,0,0)', 18, '#d62728'));
   const stats = r.report.quad?.scaledJacobian;
   $('#out-quality').textContent = stats ? `scaled Jacobian min ${stats.min.toFixed(3)}, mean ${stats.mean.toFixed(3)}` : '';
-  drawHistogram($<HTMLCanvasElement>('#plot-quality'), { values: Float64Array.from(sj), min: 0, max: 1, bins: 25, label: 'quad scaled Jacobian', colour: (x) => rgbCss(jacobianRgb(x)) });
+  drawHistogram($<HTMLCanvasElement>('#plot-quality'), {
+    values: Float64Array.from(sj),
+    min: 0,
+    max: 1,
+    bins: 25,
+    label: 'quad scaled Jacobian',
+    colour: (x) => rgbCss(jacobianRgb(x)),
+  });
   drawn('quality');
 }
 

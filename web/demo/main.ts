@@ -27,10 +27,12 @@ const DEFAULT_EXAMPLE = 'plate_with_hole';
 // ---- presets ----
 const exampleModules = import.meta.glob<{ default: unknown }>('../../examples/*.json', { eager: true });
 const presets = new Map<string, GeometryJson>();
-for (const [path, module] of Object.entries(exampleModules)) presets.set(path.replace(/^.*\/(.*)\.json$/, '$1'), asGeometryJson(module.default));
+for (const [path, module] of Object.entries(exampleModules))
+  presets.set(path.replace(/^.*\/(.*)\.json$/, '$1'), asGeometryJson(module.default));
 
 const requested = new URLSearchParams(location.search).get('example');
-const firstExample = requested && presets.has(requested) ? requested : presets.has(DEFAULT_EXAMPLE) ? DEFAULT_EXAMPLE : [...presets.keys()][0]!;
+const firstExample =
+  requested && presets.has(requested) ? requested : presets.has(DEFAULT_EXAMPLE) ? DEFAULT_EXAMPLE : [...presets.keys()][0]!;
 for (const name of [...presets.keys()].sort()) elements.select.add(new Option(name.replace(/_/g, ' '), name, false, name === firstExample));
 
 const pageStart = performance.now();
@@ -99,7 +101,9 @@ const editor = createEditor(viewer, {
     const t = result.triangulation;
     const P = t.positions;
     for (let i = 0; i < t.triangles.length; i += 3) {
-      const a = t.triangles[i]!, b = t.triangles[i + 1]!, c = t.triangles[i + 2]!;
+      const a = t.triangles[i]!,
+        b = t.triangles[i + 1]!,
+        c = t.triangles[i + 2]!;
       const s1 = (P[2 * b]! - P[2 * a]!) * (p.y - P[2 * a + 1]!) - (P[2 * b + 1]! - P[2 * a + 1]!) * (p.x - P[2 * a]!);
       const s2 = (P[2 * c]! - P[2 * b]!) * (p.y - P[2 * b + 1]!) - (P[2 * c + 1]! - P[2 * b + 1]!) * (p.x - P[2 * b]!);
       const s3 = (P[2 * a]! - P[2 * c]!) * (p.y - P[2 * c + 1]!) - (P[2 * a + 1]! - P[2 * c + 1]!) * (p.x - P[2 * c]!);
@@ -142,17 +146,33 @@ function setGeometry(g: GeometryJson, name: string, fit = true): void {
 }
 
 function fitToGeometry(): void {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
   const outline = model.result?.triangulation.positions;
   if (outline?.length) {
     for (let i = 0; i < outline.length; i += 2) {
-      minX = Math.min(minX, outline[i]!); maxX = Math.max(maxX, outline[i]!); minY = Math.min(minY, outline[i + 1]!); maxY = Math.max(maxY, outline[i + 1]!);
+      minX = Math.min(minX, outline[i]!);
+      maxX = Math.max(maxX, outline[i]!);
+      minY = Math.min(minY, outline[i + 1]!);
+      maxY = Math.max(maxY, outline[i + 1]!);
     }
   }
   for (const c of model.geometry.curves) {
-    const pts = c.points ?? (c.center && c.radius ? [[c.center[0] - c.radius, c.center[1] - c.radius], [c.center[0] + c.radius, c.center[1] + c.radius]] : []);
+    const pts =
+      c.points ??
+      (c.center && c.radius
+        ? [
+            [c.center[0] - c.radius, c.center[1] - c.radius],
+            [c.center[0] + c.radius, c.center[1] + c.radius],
+          ]
+        : []);
     for (const p of pts) {
-      minX = Math.min(minX, p[0]!); maxX = Math.max(maxX, p[0]!); minY = Math.min(minY, p[1]!); maxY = Math.max(maxY, p[1]!);
+      minX = Math.min(minX, p[0]!);
+      maxX = Math.max(maxX, p[0]!);
+      minY = Math.min(minY, p[1]!);
+      maxY = Math.max(maxY, p[1]!);
     }
   }
   if (Number.isFinite(minX)) viewer.fit({ minX, minY, maxX, maxY });
@@ -270,7 +290,11 @@ function setTool(tool: 'edit' | 'draw'): void {
   $('#tool-edit').classList.toggle('on', tool === 'edit');
   $('#tool-draw').classList.toggle('on', tool === 'draw');
   $<HTMLButtonElement>('#tool-close').disabled = tool !== 'draw';
-  message(tool === 'draw' ? 'click to add points; click the first point, double-click or Enter to close' : 'drag a vertex to move it; drag the background to pan, wheel to zoom');
+  message(
+    tool === 'draw'
+      ? 'click to add points; click the first point, double-click or Enter to close'
+      : 'drag a vertex to move it; drag the background to pan, wheel to zoom',
+  );
 }
 $('#tool-edit').addEventListener('click', () => setTool('edit'));
 $('#tool-draw').addEventListener('click', () => setTool('draw'));
@@ -290,10 +314,19 @@ window.addEventListener('keydown', (e) => {
 
 // ---- exports ----
 const baseName = (): string => (model.result?.geometry.name || model.source).replace(/[^\w.-]+/g, '_');
-$('#export-svg').addEventListener('click', () => model.result && download(`${baseName()}.svg`, resultSvg(model.result, panels.visibleLayers(), panels.snapshotView()), 'image/svg+xml'));
+$('#export-svg').addEventListener(
+  'click',
+  () =>
+    model.result && download(`${baseName()}.svg`, resultSvg(model.result, panels.visibleLayers(), panels.snapshotView()), 'image/svg+xml'),
+);
 $('#export-png').addEventListener('click', () => downloadDataUrl(`${baseName()}.png`, viewer.toPng()));
-$('#export-json').addEventListener('click', () => model.result && download(`${baseName()}.json`, resultJsonText(model.result), 'application/json'));
-$('#export-geometry').addEventListener('click', () => download(`${baseName()}_geometry.json`, JSON.stringify(model.geometry, null, 1), 'application/json'));
+$('#export-json').addEventListener(
+  'click',
+  () => model.result && download(`${baseName()}.json`, resultJsonText(model.result), 'application/json'),
+);
+$('#export-geometry').addEventListener('click', () =>
+  download(`${baseName()}_geometry.json`, JSON.stringify(model.geometry, null, 1), 'application/json'),
+);
 $('#export-msh').addEventListener('click', () => {
   const q = model.result && quadExports(model.result);
   if (q) download(`${baseName()}.msh`, q.msh());

@@ -111,17 +111,25 @@ export class Panels {
     const parts: string[] = [];
     const visible = this.visibleLayers();
     if (result && visible.has('triangles'))
-      result.geometry.domains.forEach((d, i) => parts.push(`<div><span class="swatch" style="background:${domainColour(i)}"></span> domain ${escapeHtml(d.id)}</div>`));
+      result.geometry.domains.forEach((d, i) =>
+        parts.push(`<div><span class="swatch" style="background:${domainColour(i)}"></span> domain ${escapeHtml(d.id)}</div>`),
+      );
     const s = this.snapshotView()?.singularities ?? result?.singularities;
     if (s && visible.has('singularities')) {
       parts.push(`<div><span class="dot" style="background:${COLOURS.valence3}"></span> valence 3 singularity (${s.valence3})</div>`);
       parts.push(`<div><span class="dot" style="background:${COLOURS.valence5}"></span> valence 5 singularity (${s.valence5})</div>`);
-      if (s.concaveCorners.length) parts.push(`<div><span class="dot" style="background:${COLOURS.concaveCorner}"></span> concave corner (${s.concaveCorners.length})</div>`);
+      if (s.concaveCorners.length)
+        parts.push(
+          `<div><span class="dot" style="background:${COLOURS.concaveCorner}"></span> concave corner (${s.concaveCorners.length})</div>`,
+        );
     }
-    if (result && visible.has('separatrices')) parts.push(`<div><span class="swatch" style="background:${COLOURS.separatrix}"></span> separatrix</div>`);
+    if (result && visible.has('separatrices'))
+      parts.push(`<div><span class="swatch" style="background:${COLOURS.separatrix}"></span> separatrix</div>`);
     const symmetry = result?.report.symmetry;
     if (symmetry && visible.has('mirrorAxes'))
-      parts.push(`<div><span class="swatch" style="background:${COLOURS.mirrorAxis}"></span> mirror axis (${symmetry.copies === 4 ? 'quarter' : 'half'} solved)</div>`);
+      parts.push(
+        `<div><span class="swatch" style="background:${COLOURS.mirrorAxis}"></span> mirror axis (${symmetry.copies === 4 ? 'quarter' : 'half'} solved)</div>`,
+      );
     if (result && visible.has('quads'))
       parts.push(
         `<div>scaled Jacobian</div><div class="bar" style="background:${jacobianGradientCss()}"></div><div class="ticks"><span>0</span><span>0.5</span><span>1</span></div>` +
@@ -138,7 +146,10 @@ export class Panels {
     if (result) {
       const r = result.report;
       group('input');
-      rows.push(['domains / curves', `${r.input.domains} / ${r.input.curves}`], ['corners (concave)', `${r.input.corners} (${r.input.concaveCorners})`]);
+      rows.push(
+        ['domains / curves', `${r.input.domains} / ${r.input.curves}`],
+        ['corners (concave)', `${r.input.corners} (${r.input.concaveCorners})`],
+      );
       if (r.triangulation) {
         group('background triangulation');
         rows.push(
@@ -193,7 +204,11 @@ export class Panels {
       if (this.demo.firstMeshMs !== undefined) rows.push(['page load → first mesh', String(this.demo.firstMeshMs)]);
     }
     elements.figures.innerHTML = rows
-      .map(([k, v]) => (k.startsWith('#') ? `<tr class="group"><td colspan="2">${escapeHtml(k.slice(1))}</td></tr>` : `<tr><td>${escapeHtml(k)}</td><td>${escapeHtml(v)}</td></tr>`))
+      .map(([k, v]) =>
+        k.startsWith('#')
+          ? `<tr class="group"><td colspan="2">${escapeHtml(k.slice(1))}</td></tr>`
+          : `<tr><td>${escapeHtml(k)}</td><td>${escapeHtml(v)}</td></tr>`,
+      )
       .join('');
     elements.report.textContent = result ? JSON.stringify(result.report, null, 2) : '';
   }
@@ -203,18 +218,41 @@ export class Panels {
     const snapshot = this.snapshot();
     drawEnergyPlot(
       elements.energyPlot,
-      result?.field ? { history: result.field.energyHistory, linear: result.field.energyLinear, ...(snapshot ? { marker: snapshot.iteration } : {}) } : undefined,
+      result?.field
+        ? { history: result.field.energyHistory, linear: result.field.energyLinear, ...(snapshot ? { marker: snapshot.iteration } : {}) }
+        : undefined,
     );
     drawHistogram(
       elements.angleHistogram,
       result
-        ? { values: triangleMinAngles(result.triangulation), min: 0, max: 60, bins: 30, label: 'triangle min angle (°)', colour: (x) => (x < 20 ? '#d62728' : '#6c9bd2') }
+        ? {
+            values: triangleMinAngles(result.triangulation),
+            min: 0,
+            max: 60,
+            bins: 30,
+            label: 'triangle min angle (°)',
+            colour: (x) => (x < 20 ? '#d62728' : '#6c9bd2'),
+          }
         : undefined,
     );
     const quads = result?.quads?.quads.length ? result.quads : undefined;
     if (quads) {
-      drawHistogram(elements.jacobianHistogram, { values: Float64Array.from(quads.scaledJacobian), min: 0, max: 1, bins: 25, label: 'quad scaled Jacobian', colour: (x) => rgbCss(jacobianRgb(x)) });
-      drawHistogram(elements.angleHistogram, { values: quadMinAngles(quads), min: 0, max: 90, bins: 30, label: 'quad min angle (°)', colour: (x) => (x < 30 ? '#d62728' : '#6c9bd2') });
+      drawHistogram(elements.jacobianHistogram, {
+        values: Float64Array.from(quads.scaledJacobian),
+        min: 0,
+        max: 1,
+        bins: 25,
+        label: 'quad scaled Jacobian',
+        colour: (x) => rgbCss(jacobianRgb(x)),
+      });
+      drawHistogram(elements.angleHistogram, {
+        values: quadMinAngles(quads),
+        min: 0,
+        max: 90,
+        bins: 30,
+        label: 'quad min angle (°)',
+        colour: (x) => (x < 30 ? '#d62728' : '#6c9bd2'),
+      });
     } else drawHistogram(elements.jacobianHistogram, undefined);
   }
 

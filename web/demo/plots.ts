@@ -3,7 +3,8 @@
 
 function prepare(canvas: HTMLCanvasElement): { g: CanvasRenderingContext2D; w: number; h: number } {
   const ratio = window.devicePixelRatio || 1;
-  const w = canvas.clientWidth || canvas.width, h = canvas.clientHeight || canvas.height;
+  const w = canvas.clientWidth || canvas.width,
+    h = canvas.clientHeight || canvas.height;
   canvas.width = Math.round(w * ratio);
   canvas.height = Math.round(h * ratio);
   const g = canvas.getContext('2d')!;
@@ -30,7 +31,10 @@ export interface EnergyPlot {
 
 export function drawEnergyPlot(canvas: HTMLCanvasElement, plot: EnergyPlot | undefined): void {
   const { g, w, h } = prepare(canvas);
-  const left = 44, right = 8, top = 8, bottom = 20;
+  const left = 44,
+    right = 8,
+    top = 8,
+    bottom = 20;
   g.strokeStyle = '#bbb';
   g.strokeRect(left, top, w - left - right, h - top - bottom);
   if (!plot || plot.history.length === 0) {
@@ -39,7 +43,8 @@ export function drawEnergyPlot(canvas: HTMLCanvasElement, plot: EnergyPlot | und
     return;
   }
   const values = [...plot.history, ...(plot.linear !== undefined ? [plot.linear] : [])].filter(Number.isFinite);
-  let lo = Math.min(...values), hi = Math.max(...values);
+  let lo = Math.min(...values),
+    hi = Math.max(...values);
   if (hi - lo < 1e-12 * Math.max(1, Math.abs(hi))) {
     lo -= 0.5 * Math.max(1e-9, Math.abs(lo) * 0.01);
     hi += 0.5 * Math.max(1e-9, Math.abs(hi) * 0.01);
@@ -98,7 +103,10 @@ export interface Histogram {
 /** Counts per bin (fractions of the total) drawn as bars, with the minimum marked. */
 export function drawHistogram(canvas: HTMLCanvasElement, hist: Histogram | undefined): void {
   const { g, w, h } = prepare(canvas);
-  const left = 30, right = 8, top = 14, bottom = 20;
+  const left = 30,
+    right = 8,
+    top = 14,
+    bottom = 20;
   g.strokeStyle = '#bbb';
   g.strokeRect(left, top, w - left - right, h - top - bottom);
   if (!hist || hist.values.length === 0) {

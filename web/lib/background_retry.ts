@@ -78,7 +78,7 @@ export function isRetriable(error: unknown): boolean {
   if (error instanceof InputError || error instanceof GeometryError) return false;
   if (error instanceof InternalError && error.retriable === false) return false;
   if (typeof WebAssembly !== 'undefined' && error instanceof WebAssembly.RuntimeError) return false;
-  if (error instanceof RangeError) return false;  // e.g. "Array buffer allocation failed"
+  if (error instanceof RangeError) return false; // e.g. "Array buffer allocation failed"
   return true;
 }
 

@@ -156,8 +156,8 @@ export class Mesher {
     const sizes = backgroundSizeLadder(resolved.backgroundSize, retries, geometry.diagonal / 4000);
     const attempts: RetryAttempt[] = [];
     let firstError: unknown;
-    let firstTriangles = 0;  // of the first attempt's background triangulation
-    let spent = 0;           // estimated triangles of the retries so far (RETRY_TRIANGLE_BUDGET)
+    let firstTriangles = 0; // of the first attempt's background triangulation
+    let spent = 0; // estimated triangles of the retries so far (RETRY_TRIANGLE_BUDGET)
     let skipped = 0;
     for (const backgroundSize of sizes) {
       if (attempts.length > 0) {
@@ -252,7 +252,13 @@ export class Mesher {
       if (wrapped instanceof InternalError && !isRetriable(error)) wrapped.retriable = false;
       wrapped.partialReport = { ...partial, error: { message } };
       // Typed arrays of the stages that ran, so a viewer can still draw them.
-      wrapped.partialResults = { triangulation: run.triangulation, field: run.field, singularities: run.singularities, layout: run.layout, layoutSvg };
+      wrapped.partialResults = {
+        triangulation: run.triangulation,
+        field: run.field,
+        singularities: run.singularities,
+        layout: run.layout,
+        layoutSvg,
+      };
       throw wrapped;
     } finally {
       run.dispose();
@@ -265,7 +271,8 @@ function withRetries(error: unknown, later: RetryAttempt[], skipped: number): un
   if ((later.length === 0 && skipped === 0) || !(error instanceof InternalError)) return error;
   const sizes = later.map((a) => a.backgroundSize.toPrecision(3)).join(', ');
   const tried = later.length > 0 ? `also failed on ${later.length} other background size(s): ${sizes}` : 'not retried';
-  const budget = skipped > 0 ? `; ${skipped} other size(s) not tried: the retries' budget of ${RETRY_TRIANGLE_BUDGET} background triangles` : '';
+  const budget =
+    skipped > 0 ? `; ${skipped} other size(s) not tried: the retries' budget of ${RETRY_TRIANGLE_BUDGET} background triangles` : '';
   const wrapped = new InternalError(`${error.message} (${tried}${budget})`);
   wrapped.stage = error.stage;
   wrapped.partialResults = error.partialResults;

@@ -28,8 +28,22 @@ export const COLOURS = {
 
 /** One pastel colour per block, cycled (distinct neighbours are likely, not guaranteed). */
 export const BLOCK_COLOURS = [
-  '#8dd3c7', '#ffffb3', '#bebada', '#fb8072', '#80b1d3', '#fdb462', '#b3de69', '#fccde5',
-  '#d9d9d9', '#bc80bd', '#ccebc5', '#ffed6f', '#a6cee3', '#b2df8a', '#fdbf6f', '#cab2d6',
+  '#8dd3c7',
+  '#ffffb3',
+  '#bebada',
+  '#fb8072',
+  '#80b1d3',
+  '#fdb462',
+  '#b3de69',
+  '#fccde5',
+  '#d9d9d9',
+  '#bc80bd',
+  '#ccebc5',
+  '#ffed6f',
+  '#a6cee3',
+  '#b2df8a',
+  '#fdbf6f',
+  '#cab2d6',
 ];
 
 export function domainColour(domain: number): string {
@@ -69,7 +83,10 @@ export function jacobianRgb(j: number): [number, number, number] {
 }
 
 export function rgbCss([r, g, b]: [number, number, number]): string {
-  const h = (v: number): string => Math.round(Math.max(0, Math.min(1, v)) * 255).toString(16).padStart(2, '0');
+  const h = (v: number): string =>
+    Math.round(Math.max(0, Math.min(1, v)) * 255)
+      .toString(16)
+      .padStart(2, '0');
   return `#${h(r)}${h(g)}${h(b)}`;
 }
 

@@ -97,7 +97,9 @@ function mirrorAxesOf(geometry: Geometry): { axes: MirrorAxis[]; error?: string 
 }
 
 /** Milliseconds each stage took. */
-export type StageTimings = Partial<Record<'symmetry' | 'triangulate' | 'mesh' | 'field' | 'singularities' | 'separatrices' | 'layout' | 'quads', number>>;
+export type StageTimings = Partial<
+  Record<'symmetry' | 'triangulate' | 'mesh' | 'field' | 'singularities' | 'separatrices' | 'layout' | 'quads', number>
+>;
 
 export class PipelineRun {
   readonly geometry: Geometry;
@@ -141,7 +143,9 @@ export class PipelineRun {
   /** The background triangulation T_h (paper 1.2), checked by the core. */
   triangulate(): Triangulation {
     this.dispose();
-    const found: { axes: MirrorAxis[]; error?: string } = this.options.symmetry ? this.timed('symmetry', () => mirrorAxesOf(this.geometry)) : { axes: [] };
+    const found: { axes: MirrorAxis[]; error?: string } = this.options.symmetry
+      ? this.timed('symmetry', () => mirrorAxesOf(this.geometry))
+      : { axes: [] };
     this.mirrorAxes = found.axes;
     this.symmetryError = found.error;
     this.fundamentalTriangulation = undefined;
@@ -159,7 +163,10 @@ export class PipelineRun {
       return { domain, half: triangulate(domain.geometry, { size: this.options.backgroundSize }) };
     });
     this.fundamentalTriangulation = half;
-    const session = this.timed('mesh', () => new Session(this.module, fundamentalCoreInput(coreMeshInput(this.geometry, half), domain, axes)));
+    const session = this.timed(
+      'mesh',
+      () => new Session(this.module, fundamentalCoreInput(coreMeshInput(this.geometry, half), domain, axes)),
+    );
     this.session = session;
     if (!session.mesh) throw new Error('the core did not return the unfolded mesh of the fundamental domain');
     this.triangulation = unfoldedTriangulation(half, session.mesh);

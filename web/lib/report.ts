@@ -91,7 +91,10 @@ export interface QuadReport {
   minAngleDeg: MinMeanP5;
   scaledJacobian: MinMeanP5;
   /** Added: the same figures per domain (by id), and what the interval assignment could not honour. */
-  perDomain: Record<string, { quads: number; irregularInterior: number; inverted: number; minAngleDeg: MinMeanP5; scaledJacobian: MinMeanP5 }>;
+  perDomain: Record<
+    string,
+    { quads: number; irregularInterior: number; inverted: number; minAngleDeg: MinMeanP5; scaledJacobian: MinMeanP5 }
+  >;
   smoothedBlocks: number;
   /**
    * Added: per pattern (grid, midpoint, lens, corner-cut, ring-lens), the blocks meshed

@@ -10,7 +10,9 @@ function warningsOf(run: PipelineRun): string[] {
   const warnings: string[] = [];
   const { field, singularities, layout, quads, triangulation, geometry } = run;
   if (triangulation && triangulation.quality.obtuseOppositeConstrained > 0)
-    warnings.push(`${triangulation.quality.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`);
+    warnings.push(
+      `${triangulation.quality.obtuseOppositeConstrained} triangles have an obtuse angle opposite a boundary or interface edge`,
+    );
   if (run.symmetryError) warnings.push(`mirror symmetry not used (the input is meshed whole): ${run.symmetryError}`);
   const summary = run.coreSummary;
   if (summary && summary.narrowPassageEdges > 0)
@@ -134,7 +136,13 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
       perDomain: Object.fromEntries(
         q.domains.map((d) => [
           domainId(d.domain),
-          { quads: d.quads, irregularInterior: d.irregularInterior, inverted: d.inverted, minAngleDeg: d.minAngleDeg, scaledJacobian: d.scaledJacobian },
+          {
+            quads: d.quads,
+            irregularInterior: d.irregularInterior,
+            inverted: d.inverted,
+            minAngleDeg: d.minAngleDeg,
+            scaledJacobian: d.scaledJacobian,
+          },
         ]),
       ),
       smoothedBlocks: quads.blockGrids.filter((b) => b.smoothed).length,
@@ -146,7 +154,9 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
 }
 
 /** Blocks and added irregular vertices per pattern, keyed by pattern name. */
-function patternUses(grids: readonly { pattern: string; patternIrregular: number }[]): Record<string, { faces: number; irregular: number }> {
+function patternUses(
+  grids: readonly { pattern: string; patternIrregular: number }[],
+): Record<string, { faces: number; irregular: number }> {
   const uses: Record<string, { faces: number; irregular: number }> = {};
   for (const g of grids) {
     const u = (uses[g.pattern] ??= { faces: 0, irregular: 0 });

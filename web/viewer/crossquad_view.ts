@@ -34,7 +34,10 @@ const LAYER_WORDS: Record<string, readonly LayerName[]> = {
  */
 export function layerNamesOf(attribute: string | null): Set<LayerName> {
   const out = new Set<LayerName>(['boundary']);
-  const words = (attribute ?? 'quads').split(',').map((w) => w.trim()).filter(Boolean);
+  const words = (attribute ?? 'quads')
+    .split(',')
+    .map((w) => w.trim())
+    .filter(Boolean);
   for (const word of words) {
     const names = LAYER_WORDS[word] ?? ((LAYER_ORDER as readonly string[]).includes(word) ? [word as LayerName] : undefined);
     if (!names)
@@ -97,7 +100,7 @@ export class CrossquadViewElement extends HTMLElement {
       const geometry = await this.geometry();
       sharedMesher ??= createMesher();
       const mesher = await sharedMesher;
-      if (generation !== this.generation || !this.viewer) return;  // a newer run took over
+      if (generation !== this.generation || !this.viewer) return; // a newer run took over
       const size = this.getAttribute('size');
       const result = mesher.mesh(geometry, size ? { size: Number(size) } : {});
       this.result = result;

@@ -16,7 +16,8 @@ import type { Segments } from './stage_data.js';
 export function thinLines(segments: Segments, colour: string, opacity = 1): THREE.LineSegments {
   const count = segments.length / 4;
   const positions = new Float32Array(6 * count);
-  for (let i = 0; i < count; ++i) positions.set([segments[4 * i]!, segments[4 * i + 1]!, 0, segments[4 * i + 2]!, segments[4 * i + 3]!, 0], 6 * i);
+  for (let i = 0; i < count; ++i)
+    positions.set([segments[4 * i]!, segments[4 * i + 1]!, 0, segments[4 * i + 2]!, segments[4 * i + 3]!, 0], 6 * i);
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
   return new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: colour, transparent: opacity < 1, opacity }));
@@ -26,7 +27,8 @@ export function thinLines(segments: Segments, colour: string, opacity = 1): THRE
 export function thickLines(segments: Segments, colour: string | Float32Array, widthPx: number): LineSegments2 {
   const count = segments.length / 4;
   const positions = new Float32Array(6 * count);
-  for (let i = 0; i < count; ++i) positions.set([segments[4 * i]!, segments[4 * i + 1]!, 0, segments[4 * i + 2]!, segments[4 * i + 3]!, 0], 6 * i);
+  for (let i = 0; i < count; ++i)
+    positions.set([segments[4 * i]!, segments[4 * i + 1]!, 0, segments[4 * i + 2]!, segments[4 * i + 3]!, 0], 6 * i);
   const geometry = new LineSegmentsGeometry();
   geometry.setPositions(positions);
   const perSegment = typeof colour !== 'string';

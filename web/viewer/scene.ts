@@ -89,17 +89,26 @@ export function showResult(viewer: Viewer, result: ViewableResult, view?: FieldV
   else for (const name of ['crosses', 'vectors', 'singularities'] as const) viewer.setLayer(name, undefined);
 
   const layout = layoutDrawing(result.layout);
-  viewer.setLayer('separatrices', layout?.separatrices.length ? thickLines(polylineSegments(layout.separatrices), COLOURS.separatrix, 2.4) : undefined);
+  viewer.setLayer(
+    'separatrices',
+    layout?.separatrices.length ? thickLines(polylineSegments(layout.separatrices), COLOURS.separatrix, 2.4) : undefined,
+  );
   viewer.setLayer('blocks', layout?.blockPolygons.length ? blockFill(layout.blockPolygons) : undefined);
   if (layout?.edges.length) {
     const segments = polylineSegments(layout.edges);
-    viewer.setLayer('blockEdges', thickLines(segments, segmentColours(new Array<string>(segments.length / 4).fill(COLOURS.blockEdge)), 1.8));
+    viewer.setLayer(
+      'blockEdges',
+      thickLines(segments, segmentColours(new Array<string>(segments.length / 4).fill(COLOURS.blockEdge)), 1.8),
+    );
   } else viewer.setLayer('blockEdges', undefined);
 
   // Mirror axes: the stages ran on the part on one side of each, then were reflected.
   const axes = result.report?.symmetry?.axes ?? [];
   const { min, max } = result.geometry.bbox;
-  viewer.setLayer('mirrorAxes', axes.length ? thickLines(axisSegments(axes, min, max, 0.03 * result.geometry.diagonal), COLOURS.mirrorAxis, 1.6) : undefined);
+  viewer.setLayer(
+    'mirrorAxes',
+    axes.length ? thickLines(axisSegments(axes, min, max, 0.03 * result.geometry.diagonal), COLOURS.mirrorAxis, 1.6) : undefined,
+  );
 
   const quads = result.quads?.quads.length ? result.quads : undefined;
   viewer.setLayer('quads', quads ? quadFill(quads) : undefined);
@@ -108,7 +117,20 @@ export function showResult(viewer: Viewer, result: ViewableResult, view?: FieldV
 }
 
 export function clearResult(viewer: Viewer): void {
-  const names: LayerName[] = ['triangles', 'triangleEdges', 'boundary', 'crosses', 'vectors', 'singularities', 'separatrices', 'mirrorAxes', 'blocks', 'blockEdges', 'quads', 'quadEdges'];
+  const names: LayerName[] = [
+    'triangles',
+    'triangleEdges',
+    'boundary',
+    'crosses',
+    'vectors',
+    'singularities',
+    'separatrices',
+    'mirrorAxes',
+    'blocks',
+    'blockEdges',
+    'quads',
+    'quadEdges',
+  ];
   for (const name of names) viewer.setLayer(name, undefined);
 }
 

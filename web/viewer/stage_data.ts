@@ -16,7 +16,8 @@ export function triangleEdgeSegments(t: Triangulation): Segments {
   const p = t.positions;
   for (let i = 0; i < t.triangles.length; i += 3)
     for (let k = 0; k < 3; ++k) {
-      const a = t.triangles[i + k]!, b = t.triangles[i + ((k + 1) % 3)]!;
+      const a = t.triangles[i + k]!,
+        b = t.triangles[i + ((k + 1) % 3)]!;
       const key = Math.min(a, b) * n + Math.max(a, b);
       if (seen.has(key)) continue;
       seen.add(key);
@@ -31,7 +32,8 @@ export function boundarySegments(t: Triangulation): Segments {
   const out = new Float64Array(4 * k);
   const p = t.positions;
   for (let i = 0; i < k; ++i) {
-    const a = t.constrainedEdges[2 * i]!, b = t.constrainedEdges[2 * i + 1]!;
+    const a = t.constrainedEdges[2 * i]!,
+      b = t.constrainedEdges[2 * i + 1]!;
     out.set([p[2 * a]!, p[2 * a + 1]!, p[2 * b]!, p[2 * b + 1]!], 4 * i);
   }
   return out;
@@ -44,8 +46,10 @@ export function boundarySegments(t: Triangulation): Segments {
 export function glyphVertices(positions: Float64Array, spacing: number): Uint32Array {
   const best = new Map<string, { v: number; d: number }>();
   for (let v = 0; v < positions.length / 2; ++v) {
-    const x = positions[2 * v]! / spacing, y = positions[2 * v + 1]! / spacing;
-    const i = Math.floor(x), j = Math.floor(y);
+    const x = positions[2 * v]! / spacing,
+      y = positions[2 * v + 1]! / spacing;
+    const i = Math.floor(x),
+      j = Math.floor(y);
     const d = (x - i - 0.5) ** 2 + (y - j - 0.5) ** 2;
     const key = `${i},${j}`;
     const old = best.get(key);
@@ -61,9 +65,11 @@ export function glyphVertices(positions: Float64Array, spacing: number): Uint32A
 export function crossSegments(positions: Float64Array, field: Float64Array, vertices: Uint32Array, armLength: number): Segments {
   const out = new Float64Array(8 * vertices.length);
   vertices.forEach((v, i) => {
-    const x = positions[2 * v]!, y = positions[2 * v + 1]!;
+    const x = positions[2 * v]!,
+      y = positions[2 * v + 1]!;
     const theta = Math.atan2(field[2 * v + 1]!, field[2 * v]!) / 4;
-    const c = Math.cos(theta) * armLength, s = Math.sin(theta) * armLength;
+    const c = Math.cos(theta) * armLength,
+      s = Math.sin(theta) * armLength;
     out.set([x - c, y - s, x + c, y + s, x + s, y - c, x - s, y + c], 8 * i);
   });
   return out;
@@ -73,12 +79,17 @@ export function crossSegments(positions: Float64Array, field: Float64Array, vert
 export function vectorSegments(positions: Float64Array, field: Float64Array, vertices: Uint32Array, length: number): Segments {
   const out = new Float64Array(12 * vertices.length);
   vertices.forEach((v, i) => {
-    const x = positions[2 * v]!, y = positions[2 * v + 1]!;
-    const ux = field[2 * v]! * length, uy = field[2 * v + 1]! * length;
-    const tx = x + ux, ty = y + uy;
+    const x = positions[2 * v]!,
+      y = positions[2 * v + 1]!;
+    const ux = field[2 * v]! * length,
+      uy = field[2 * v + 1]! * length;
+    const tx = x + ux,
+      ty = y + uy;
     // Arrow head: two short strokes back from the tip at +-25 degrees.
-    const hx = -ux * 0.3, hy = -uy * 0.3;
-    const c = Math.cos(0.45), s = Math.sin(0.45);
+    const hx = -ux * 0.3,
+      hy = -uy * 0.3;
+    const c = Math.cos(0.45),
+      s = Math.sin(0.45);
     out.set([x, y, tx, ty, tx, ty, tx + c * hx - s * hy, ty + s * hx + c * hy, tx, ty, tx + c * hx + s * hy, ty - s * hx + c * hy], 12 * i);
   });
   return out;
@@ -99,14 +110,19 @@ export function axisSegments(
 ): Segments {
   const out: number[] = [];
   for (const { point, direction } of axes) {
-    let t0 = -Infinity, t1 = Infinity;
+    let t0 = -Infinity,
+      t1 = Infinity;
     for (let k = 0; k < 2; ++k) {
-      const lo = min[k]! - margin, hi = max[k]! + margin, p = point[k]!, d = direction[k]!;
+      const lo = min[k]! - margin,
+        hi = max[k]! + margin,
+        p = point[k]!,
+        d = direction[k]!;
       if (Math.abs(d) < 1e-15) {
-        if (p < lo || p > hi) t1 = -Infinity;  // parallel to this slab and outside it
+        if (p < lo || p > hi) t1 = -Infinity; // parallel to this slab and outside it
         continue;
       }
-      const a = (lo - p) / d, b = (hi - p) / d;
+      const a = (lo - p) / d,
+        b = (hi - p) / d;
       t0 = Math.max(t0, Math.min(a, b));
       t1 = Math.min(t1, Math.max(a, b));
     }
@@ -162,7 +178,8 @@ export function layoutDrawing(layout: CoreLayout | undefined): LayoutDrawing | u
         const m = p.length / 2;
         for (let i = 0; i < m; ++i) {
           const j = reversed ? m - 1 - i : i;
-          const x = p[2 * j]!, y = p[2 * j + 1]!;
+          const x = p[2 * j]!,
+            y = p[2 * j + 1]!;
           const last = pts.length;
           if (last >= 2 && pts[last - 2] === x && pts[last - 1] === y) continue;
           pts.push(x, y);
@@ -182,7 +199,8 @@ export function quadEdgeSegments(q: QuadMeshData): Segments {
   const out: number[] = [];
   for (let i = 0; i < q.quads.length; i += 4)
     for (let k = 0; k < 4; ++k) {
-      const a = q.quads[i + k]!, b = q.quads[i + ((k + 1) % 4)]!;
+      const a = q.quads[i + k]!,
+        b = q.quads[i + ((k + 1) % 4)]!;
       const key = Math.min(a, b) * n + Math.max(a, b);
       if (seen.has(key)) continue;
       seen.add(key);
@@ -199,9 +217,13 @@ export function triangleMinAngles(t: Triangulation): Float64Array {
   for (let i = 0; i < m; ++i) {
     let smallest = 180;
     for (let k = 0; k < 3; ++k) {
-      const a = t.triangles[3 * i + k]!, b = t.triangles[3 * i + ((k + 1) % 3)]!, c = t.triangles[3 * i + ((k + 2) % 3)]!;
-      const ux = p[2 * b]! - p[2 * a]!, uy = p[2 * b + 1]! - p[2 * a + 1]!;
-      const vx = p[2 * c]! - p[2 * a]!, vy = p[2 * c + 1]! - p[2 * a + 1]!;
+      const a = t.triangles[3 * i + k]!,
+        b = t.triangles[3 * i + ((k + 1) % 3)]!,
+        c = t.triangles[3 * i + ((k + 2) % 3)]!;
+      const ux = p[2 * b]! - p[2 * a]!,
+        uy = p[2 * b + 1]! - p[2 * a + 1]!;
+      const vx = p[2 * c]! - p[2 * a]!,
+        vy = p[2 * c + 1]! - p[2 * a + 1]!;
       const angle = (Math.atan2(Math.abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180) / Math.PI;
       smallest = Math.min(smallest, angle);
     }
@@ -218,9 +240,13 @@ export function quadMinAngles(q: QuadMeshData): Float64Array {
   for (let i = 0; i < count; ++i) {
     let smallest = 180;
     for (let k = 0; k < 4; ++k) {
-      const a = q.quads[4 * i + k]!, b = q.quads[4 * i + ((k + 1) % 4)]!, c = q.quads[4 * i + ((k + 3) % 4)]!;
-      const ux = p[2 * b]! - p[2 * a]!, uy = p[2 * b + 1]! - p[2 * a + 1]!;
-      const vx = p[2 * c]! - p[2 * a]!, vy = p[2 * c + 1]! - p[2 * a + 1]!;
+      const a = q.quads[4 * i + k]!,
+        b = q.quads[4 * i + ((k + 1) % 4)]!,
+        c = q.quads[4 * i + ((k + 3) % 4)]!;
+      const ux = p[2 * b]! - p[2 * a]!,
+        uy = p[2 * b + 1]! - p[2 * a + 1]!;
+      const vx = p[2 * c]! - p[2 * a]!,
+        vy = p[2 * c + 1]! - p[2 * a + 1]!;
       smallest = Math.min(smallest, (Math.atan2(Math.abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180) / Math.PI);
     }
     out[i] = smallest;

@@ -177,7 +177,8 @@ export function createViewer(container: HTMLElement): Viewer {
   }
 
   function fit(b: Bounds): void {
-    const w = Math.max(1e-12, b.maxX - b.minX), h = Math.max(1e-12, b.maxY - b.minY);
+    const w = Math.max(1e-12, b.maxX - b.minX),
+      h = Math.max(1e-12, b.maxY - b.minY);
     centre = new THREE.Vector2((b.minX + b.maxX) / 2, (b.minY + b.maxY) / 2);
     halfHeight = 0.54 * Math.max(h, w / (width() / height()));
     updateCamera();
@@ -211,8 +212,7 @@ export function createViewer(container: HTMLElement): Viewer {
 
   // Pointer: a press goes to the editor first; if it does not take it, drag pans.
   let press:
-    | { id: number; x: number; y: number; moved: boolean; handler: PressHandler | undefined; panFrom: { x: number; y: number } }
-    | undefined;
+    { id: number; x: number; y: number; moved: boolean; handler: PressHandler | undefined; panFrom: { x: number; y: number } } | undefined;
   canvas.addEventListener('pointerdown', (e) => {
     if (e.button !== 0 && e.button !== 1) return;
     const handler = e.button === 0 ? hooks.press?.(worldFromClient(e.clientX, e.clientY), e) : undefined;

@@ -49,10 +49,27 @@ async function checks(): Promise<Record<string, unknown>> {
   };
 
   try {
-    await mesher.mesh({ curves: [{ id: 'a', type: 'line', points: [[0, 0], [1, 0]] }], domains: [{ id: 'd', loops: [['a']] }] });
+    await mesher.mesh({
+      curves: [
+        {
+          id: 'a',
+          type: 'line',
+          points: [
+            [0, 0],
+            [1, 0],
+          ],
+        },
+      ],
+      domains: [{ id: 'd', loops: [['a']] }],
+    });
     out['geometryError'] = 'no error';
   } catch (e) {
-    out['geometryError'] = { isGeometryError: e instanceof GeometryError, name: (e as Error).name, kind: (e as GeometryError).kind, message: (e as Error).message };
+    out['geometryError'] = {
+      isGeometryError: e instanceof GeometryError,
+      name: (e as Error).name,
+      kind: (e as GeometryError).kind,
+      message: (e as Error).message,
+    };
   }
   try {
     await mesher.mesh(plate, { backgroundSize: -1 });
@@ -107,5 +124,6 @@ checks().then(
     w.workerMesherChecks = { ok: true, ...result };
     status.textContent = JSON.stringify(w.workerMesherChecks);
   },
-  (error: unknown) => (w.workerMesherChecks = { ok: false, error: error instanceof Error ? `${error.name}: ${error.message}` : String(error) }),
+  (error: unknown) =>
+    (w.workerMesherChecks = { ok: false, error: error instanceof Error ? `${error.name}: ${error.message}` : String(error) }),
 );

@@ -35,7 +35,8 @@ function curvePoints(geometry: Geometry, curve: number, perPiece: number): Vec2[
 }
 
 function pointSegment(p: Vec2, a: Vec2, b: Vec2): { d: number; q: Vec2 } {
-  const abx = b[0] - a[0], aby = b[1] - a[1];
+  const abx = b[0] - a[0],
+    aby = b[1] - a[1];
   const l2 = abx * abx + aby * aby;
   const t = l2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * abx + (p[1] - a[1]) * aby) / l2)) : 0;
   const q: Vec2 = [a[0] + t * abx, a[1] + t * aby];
@@ -89,7 +90,8 @@ export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 6
     const key = (x: number, y: number): string => `${Math.floor(x / reach)},${Math.floor(y / reach)}`;
     for (const [li, pts] of loops.entries())
       for (let i = 0; i + 1 < pts.length; ++i) {
-        const a = pts[i]!, b = pts[i + 1]!;
+        const a = pts[i]!,
+          b = pts[i + 1]!;
         // Cells of both ends and the midpoint: segments are shorter than a cell here.
         for (const p of [a, b, [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] as Vec2]) {
           const k = key(p[0], p[1]);
@@ -100,7 +102,8 @@ export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 6
       }
     for (const [li, pts] of loops.entries())
       for (const p of pts) {
-        const cx = Math.floor(p[0] / reach), cy = Math.floor(p[1] / reach);
+        const cx = Math.floor(p[0] / reach),
+          cy = Math.floor(p[1] / reach);
         for (let dx = -1; dx <= 1; ++dx)
           for (let dy = -1; dy <= 1; ++dy)
             for (const s of cells.get(`${cx + dx},${cy + dy}`) ?? []) {

@@ -16,23 +16,29 @@ const REFINED_MINIMA = 3;
 const REFINE_ITERATIONS = 60;
 
 function distanceSquared(a: Vec2, b: Vec2): number {
-  const dx = a[0] - b[0], dy = a[1] - b[1];
+  const dx = a[0] - b[0],
+    dy = a[1] - b[1];
   return dx * dx + dy * dy;
 }
 
 /** Golden-section search of the distance to p over [lo, hi] of the piece: the best point found. */
 function refine(evaluate: (u: number) => Vec2, p: Vec2, lo: number, hi: number): { point: Vec2; d: number } {
   const g = (Math.sqrt(5) - 1) / 2;
-  let a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+  let a = hi - g * (hi - lo),
+    b = lo + g * (hi - lo);
   let fa = distanceSquared(evaluate(a), p);
   let fb = distanceSquared(evaluate(b), p);
   for (let i = 0; i < REFINE_ITERATIONS && hi - lo > 1e-15; ++i) {
     if (fa < fb) {
-      hi = b; b = a; fb = fa;
+      hi = b;
+      b = a;
+      fb = fa;
       a = hi - g * (hi - lo);
       fa = distanceSquared(evaluate(a), p);
     } else {
-      lo = a; a = b; fa = fb;
+      lo = a;
+      a = b;
+      fa = fb;
       b = lo + g * (hi - lo);
       fb = distanceSquared(evaluate(b), p);
     }
@@ -69,13 +75,19 @@ function sampledPieces(curve: Curve): readonly SampledPiece[] {
     const at = (u: number): Vec2 => piece.evaluate(u).point;
     const n = COARSE_SAMPLES;
     const xy = new Float64Array(2 * (n + 1));
-    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, chord = 0;
+    let x0 = Infinity,
+      y0 = Infinity,
+      x1 = -Infinity,
+      y1 = -Infinity,
+      chord = 0;
     for (let k = 0; k <= n; ++k) {
       const q = at(k / n);
       xy[2 * k] = q[0];
       xy[2 * k + 1] = q[1];
-      x0 = Math.min(x0, q[0]); y0 = Math.min(y0, q[1]);
-      x1 = Math.max(x1, q[0]); y1 = Math.max(y1, q[1]);
+      x0 = Math.min(x0, q[0]);
+      y0 = Math.min(y0, q[1]);
+      x1 = Math.max(x1, q[0]);
+      y1 = Math.max(y1, q[1]);
       if (k > 0) chord = Math.max(chord, Math.hypot(q[0] - xy[2 * k - 2]!, q[1] - xy[2 * k - 1]!));
     }
     return { at, xy, box: [x0 - chord, y0 - chord, x1 + chord, y1 + chord] as const };
@@ -111,7 +123,8 @@ export function projectToCurve(curve: Curve, p: Vec2): Vec2 {
     const n = COARSE_SAMPLES;
     const xy = piece.xy;
     for (let k = 0; k <= n; ++k) {
-      const dx = xy[2 * k]! - p[0], dy = xy[2 * k + 1]! - p[1];
+      const dx = xy[2 * k]! - p[0],
+        dy = xy[2 * k + 1]! - p[1];
       const dk = dx * dx + dy * dy;
       distances[k] = dk;
       if (dk < bestD) {

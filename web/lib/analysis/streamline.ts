@@ -15,10 +15,15 @@ export class TriangleLocator {
 
   constructor(private readonly t: Triangulation) {
     const p = t.positions;
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    let minX = Infinity,
+      minY = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity;
     for (let i = 0; i < p.length; i += 2) {
-      minX = Math.min(minX, p[i]!); maxX = Math.max(maxX, p[i]!);
-      minY = Math.min(minY, p[i + 1]!); maxY = Math.max(maxY, p[i + 1]!);
+      minX = Math.min(minX, p[i]!);
+      maxX = Math.max(maxX, p[i]!);
+      minY = Math.min(minY, p[i + 1]!);
+      maxY = Math.max(maxY, p[i + 1]!);
     }
     const triangles = t.triangles.length / 3;
     // About two triangles per cell.
@@ -27,11 +32,16 @@ export class TriangleLocator {
     this.minY = minY;
     this.columns = Math.max(1, Math.ceil((maxX - minX) / this.cell) + 1);
     for (let k = 0; k < triangles; ++k) {
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      let x0 = Infinity,
+        y0 = Infinity,
+        x1 = -Infinity,
+        y1 = -Infinity;
       for (let j = 0; j < 3; ++j) {
         const v = t.triangles[3 * k + j]!;
-        x0 = Math.min(x0, p[2 * v]!); x1 = Math.max(x1, p[2 * v]!);
-        y0 = Math.min(y0, p[2 * v + 1]!); y1 = Math.max(y1, p[2 * v + 1]!);
+        x0 = Math.min(x0, p[2 * v]!);
+        x1 = Math.max(x1, p[2 * v]!);
+        y0 = Math.min(y0, p[2 * v + 1]!);
+        y1 = Math.max(y1, p[2 * v + 1]!);
       }
       for (let i = this.column(x0); i <= this.column(x1); ++i)
         for (let j = this.row(y0); j <= this.row(y1); ++j) {
@@ -54,10 +64,18 @@ export class TriangleLocator {
   locate(x: number, y: number): { triangle: number; weights: [number, number, number] } | undefined {
     const list = this.cells.get(this.row(y) * this.columns + this.column(x));
     if (!list) return undefined;
-    const p = this.t.positions, tri = this.t.triangles;
+    const p = this.t.positions,
+      tri = this.t.triangles;
     for (const k of list) {
-      const a = tri[3 * k]!, b = tri[3 * k + 1]!, c = tri[3 * k + 2]!;
-      const ax = p[2 * a]!, ay = p[2 * a + 1]!, bx = p[2 * b]!, by = p[2 * b + 1]!, cx = p[2 * c]!, cy = p[2 * c + 1]!;
+      const a = tri[3 * k]!,
+        b = tri[3 * k + 1]!,
+        c = tri[3 * k + 2]!;
+      const ax = p[2 * a]!,
+        ay = p[2 * a + 1]!,
+        bx = p[2 * b]!,
+        by = p[2 * b + 1]!,
+        cx = p[2 * c]!,
+        cy = p[2 * c + 1]!;
       const d = (by - cy) * (ax - cx) + (cx - bx) * (ay - cy);
       if (d === 0) continue;
       const wa = ((by - cy) * (x - cx) + (cx - bx) * (y - cy)) / d;
@@ -99,7 +117,8 @@ export function traceStreamline(
   const arm = (x: number, y: number, dx: number, dy: number): [number, number] | undefined => {
     const hit = locator.locate(x, y);
     if (!hit) return undefined;
-    let ux = 0, uy = 0;
+    let ux = 0,
+      uy = 0;
     for (let j = 0; j < 3; ++j) {
       const v = t.triangles[3 * hit.triangle + j]!;
       ux += hit.weights[j]! * field[2 * v]!;
@@ -107,7 +126,8 @@ export function traceStreamline(
     }
     if (Math.hypot(ux, uy) < minNorm) return undefined;
     const base = Math.atan2(uy, ux) / 4;
-    let best: [number, number] = [1, 0], bestDot = -Infinity;
+    let best: [number, number] = [1, 0],
+      bestDot = -Infinity;
     for (let k = 0; k < 4; ++k) {
       const a = base + (k * Math.PI) / 2;
       const c: [number, number] = [Math.cos(a), Math.sin(a)];
@@ -120,7 +140,8 @@ export function traceStreamline(
     return best;
   };
   const out: number[] = [start[0], start[1]];
-  let x = start[0], y = start[1];
+  let x = start[0],
+    y = start[1];
   let d = arm(x, y, direction[0], direction[1]);
   if (!d) return locator.locate(x, y) ? Float64Array.from(out) : new Float64Array(0);
   const h = options.step;
@@ -129,7 +150,8 @@ export function traceStreamline(
     if (!d1) break;
     const d2 = arm(x + 0.5 * h * d1[0], y + 0.5 * h * d1[1], d1[0], d1[1]);
     if (!d2) break;
-    const nx = x + h * d2[0], ny = y + h * d2[1];
+    const nx = x + h * d2[0],
+      ny = y + h * d2[1];
     if (!locator.locate(nx, ny)) break;
     x = nx;
     y = ny;

@@ -27,8 +27,7 @@ export function circleArcPiece(center: Vec2, radius: number, a0: number, sweep: 
     start: pos(a0),
     end: pos(a1),
     // Integral of x dy - y dx = r cx dsin - r cy dcos + r^2 dtheta, in closed form.
-    areaTerm:
-      radius * cx * (Math.sin(a1) - Math.sin(a0)) - radius * cy * (Math.cos(a1) - Math.cos(a0)) + radius * radius * sweep,
+    areaTerm: radius * cx * (Math.sin(a1) - Math.sin(a0)) - radius * cy * (Math.cos(a1) - Math.cos(a0)) + radius * radius * sweep,
     totalTurn: Math.abs(sweep),
     evaluate(u) {
       const t = angle(u);
@@ -51,22 +50,13 @@ export function circleArcPiece(center: Vec2, radius: number, a0: number, sweep: 
  */
 export const FULL_CIRCLE_RELATIVE = 1e-9;
 
-export function buildArc(
-  id: string,
-  center: Vec2,
-  radius: number,
-  startDeg: number,
-  endDeg: number,
-): CurveShape {
+export function buildArc(id: string, center: Vec2, radius: number, startDeg: number, endDeg: number): CurveShape {
   if (!(radius > 0)) throw new GeometryError('bad-arc', `arc "${id}" has radius ${fmt(radius)}; it must be > 0`);
   const angles = `start_deg ${fmt(startDeg)}, end_deg ${fmt(endDeg)}`;
   const slack = FULL_CIRCLE_RELATIVE * Math.max(360, Math.abs(startDeg), Math.abs(endDeg));
   let sweepDeg = endDeg - startDeg;
   if (Math.abs(sweepDeg) > 360 + slack) {
-    throw new GeometryError(
-      'bad-arc',
-      `arc "${id}" sweeps ${fmt(sweepDeg)} degrees (${angles}); at most 360 is allowed`,
-    );
+    throw new GeometryError('bad-arc', `arc "${id}" sweeps ${fmt(sweepDeg)} degrees (${angles}); at most 360 is allowed`);
   }
   // 360 within rounding, either way round, and a wrap that lands there, is the full circle.
   if (Math.abs(Math.abs(sweepDeg) - 360) <= slack) sweepDeg = 360;

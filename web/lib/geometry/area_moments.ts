@@ -54,7 +54,7 @@ export function areaMoments(geometry: Geometry, samplings: readonly CurveSamplin
   for (const d of geometry.domains) {
     for (const loop of d.loops) {
       // Run every loop with the domain on its left, so holes subtract.
-      const flip = loop.indexInDomain === 0 !== loop.signedArea > 0;
+      const flip = (loop.indexInDomain === 0) !== loop.signedArea > 0;
       for (const lc of loop.curves) {
         const curve = geometry.curves[lc.curve]!;
         const s = samplings[lc.curve]!;

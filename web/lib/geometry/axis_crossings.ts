@@ -66,7 +66,10 @@ function pieceZeros(
   const sd = (u: number): number => signedDistance(axis, piece.evaluate(u).point);
   const s: number[] = [];
   for (let i = 0; i <= n; i++) s.push(sd(i / n));
-  for (const [i, on] of [[0, ends[0]], [n, ends[1]]] as const) {
+  for (const [i, on] of [
+    [0, ends[0]],
+    [n, ends[1]],
+  ] as const) {
     if (on) s[i] = 0;
     else if (Math.abs(s[i]!) <= touchTol) throw new CrossingFailure(`${what} has a joint within the tolerance of the axis`);
   }
@@ -100,7 +103,15 @@ function pieceZeros(
 }
 
 /** Bisection of the sign change in [ua, ub] to rounding; the tangent on both sides of the zero must be normal to the axis. */
-function bisectZero(piece: SmoothPiece, axis: AxisLine, ua: number, sa: number, ub: number, sb: number, what: string): { u: number; point: Vec2 } {
+function bisectZero(
+  piece: SmoothPiece,
+  axis: AxisLine,
+  ua: number,
+  sa: number,
+  ub: number,
+  sb: number,
+  what: string,
+): { u: number; point: Vec2 } {
   let a = ua;
   let b = ub;
   let fa = sa;
@@ -161,10 +172,14 @@ function crossingsOrThrow(geometry: Geometry, axis: AxisLine, tol: number): Axis
   const vertexOnAxis = geometry.vertices.map((v) => Math.abs(signedDistance(axis, v.point)) <= zeroTol);
   /** Per curve: is the point at joint j (0 = start, np = end) on the axis. */
   const jointOn = geometry.curves.map((c) =>
-    c.pieces.map((p, j) => (j === 0 ? vertexOnAxis[c.startVertex]! : Math.abs(signedDistance(axis, p.evaluate(0).point)) <= zeroTol)).concat([vertexOnAxis[c.endVertex]!]),
+    c.pieces
+      .map((p, j) => (j === 0 ? vertexOnAxis[c.startVertex]! : Math.abs(signedDistance(axis, p.evaluate(0).point)) <= zeroTol))
+      .concat([vertexOnAxis[c.endVertex]!]),
   );
   const zeros: PieceZeros[][] = geometry.curves.map((c, ci) =>
-    used[ci] ? c.pieces.map((p, k) => pieceZeros(p, axis, [jointOn[ci]![k]!, jointOn[ci]![k + 1]!], zeroTol, tol, maxLen, `curve "${c.id}"`)) : [],
+    used[ci]
+      ? c.pieces.map((p, k) => pieceZeros(p, axis, [jointOn[ci]![k]!, jointOn[ci]![k + 1]!], zeroTol, tol, maxLen, `curve "${c.id}"`))
+      : [],
   );
   const cuts: AxisCut[][] = geometry.curves.map((c, ci) => {
     const out: AxisCut[] = [];
@@ -197,7 +212,11 @@ function crossingsOrThrow(geometry: Geometry, axis: AxisLine, tol: number): Axis
         const tin = runningTangent(geometry.curves[prev.curve]!.pieces[prev.piece]!, prev.reversed, true);
         const tout = runningTangent(curve.pieces[cur.piece]!, cur.reversed, false);
         const name = `curve "${curve.id}"`;
-        if (Math.abs(dot(tin, axis.direction)) > RIGHT_ANGLE_TOLERANCE || Math.abs(dot(tout, axis.direction)) > RIGHT_ANGLE_TOLERANCE || dot(tin, tout) <= 0) {
+        if (
+          Math.abs(dot(tin, axis.direction)) > RIGHT_ANGLE_TOLERANCE ||
+          Math.abs(dot(tout, axis.direction)) > RIGHT_ANGLE_TOLERANCE ||
+          dot(tin, tout) <= 0
+        ) {
           throw new CrossingFailure(`${name} meets the axis at a corner or not at a right angle`);
         }
         const zp = zeros[prev.curve]![prev.piece]!;

@@ -76,10 +76,7 @@ export function chainLoop(ctx: ChainContext, ids: readonly number[]): LoopCurve[
   }
   for (const i of ids) {
     if (cs[i]!.closed) {
-      throw new GeometryError(
-        'open-loop',
-        `${ctx.loopName}: curve "${cs[i]!.id}" is closed and must form a loop on its own`,
-      );
+      throw new GeometryError('open-loop', `${ctx.loopName}: curve "${cs[i]!.id}" is closed and must form a loop on its own`);
     }
   }
   const forward = tryChain(ctx, ids, false);

@@ -134,10 +134,16 @@ export function footOnCurve(index: CurveIndex, p: Vec2, reach: number, iteration
     const [u, d2] =
       pieceTurn(piece) === 0
         ? footOnStraightPiece(piece, p, ua, ub)
-        : goldenMinimum((x) => {
-            const q = piece.evaluate(x).point;
-            return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
-          }, ua, ub, iterations, squaredBelow(enough));
+        : goldenMinimum(
+            (x) => {
+              const q = piece.evaluate(x).point;
+              return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+            },
+            ua,
+            ub,
+            iterations,
+            squaredBelow(enough),
+          );
     const d = Math.sqrt(d2);
     if (best === undefined || d < best.distance) best = { piece: k, u, distance: d };
     if (d <= enough) return best;

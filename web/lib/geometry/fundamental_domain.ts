@@ -95,7 +95,13 @@ function runKept(curve: Curve, segments: readonly [number, number, number][], ax
 }
 
 /** The kept runs of one input curve as new curves (an uncut kept curve is kept whole, with its id). */
-function cutCurve(curve: Curve, geometry: Geometry, axes: readonly AxisLine[], crossings: readonly AxisCrossings[], vertices: VertexTable): NewCurve[] {
+function cutCurve(
+  curve: Curve,
+  geometry: Geometry,
+  axes: readonly AxisLine[],
+  crossings: readonly AxisCrossings[],
+  vertices: VertexTable,
+): NewCurve[] {
   const np = curve.pieces.length;
   const cuts = crossings.flatMap((c) => c.cuts[curve.index]!).sort((a, b) => a.piece - b.piece || a.u - b.u);
   const vStart = geometry.vertices[curve.startVertex]!;
@@ -108,7 +114,18 @@ function cutCurve(curve: Curve, geometry: Geometry, axes: readonly AxisLine[], c
     if (!runKept(curve, runSegments(np, start, end, false), axes)) return [];
     const sv = vertices.get(start.key, start.point);
     const ev = curve.closed ? sv : vertices.get(end.key, end.point);
-    return [{ id: curve.id, type: curve.type, closed: curve.closed, pieces: curve.pieces, startVertex: sv, endVertex: ev, size: curve.size, source: curve.index }];
+    return [
+      {
+        id: curve.id,
+        type: curve.type,
+        closed: curve.closed,
+        pieces: curve.pieces,
+        startVertex: sv,
+        endVertex: ev,
+        size: curve.size,
+        source: curve.index,
+      },
+    ];
   }
   const stops: Stop[] = cuts.map((c) => ({ piece: c.piece, u: c.u, point: c.point, key: c.key }));
   // A closed curve cut off its start runs from its last cut over the start to its first.
@@ -256,7 +273,8 @@ function chainDomainLoops(name: string, curves: readonly NewCurve[], edges: read
           if (turn > 0 && turn < best) [best, next] = [turn, k];
         }
       }
-      if (next === undefined) throw new Error(`fundamentalDomain: a loop of domain "${name}" does not close after curve "${curves[e.curve]!.id}"`);
+      if (next === undefined)
+        throw new Error(`fundamentalDomain: a loop of domain "${name}" does not close after curve "${curves[e.curve]!.id}"`);
       if (next === i) break;
       if (used[next]) throw new Error(`fundamentalDomain: the loops of domain "${name}" do not chain`);
       at = next;
@@ -265,7 +283,8 @@ function chainDomainLoops(name: string, curves: readonly NewCurve[], edges: read
     loops.push({ curves: run, signedArea });
   });
   const outer = loops.filter((l) => l.signedArea > 0);
-  if (outer.length !== 1) throw new Error(`fundamentalDomain: domain "${name}" has ${outer.length} outer loops on the kept side (expected 1)`);
+  if (outer.length !== 1)
+    throw new Error(`fundamentalDomain: domain "${name}" has ${outer.length} outer loops on the kept side (expected 1)`);
   const ordered = [outer[0]!, ...loops.filter((l) => !(l.signedArea > 0))];
   return ordered.map((l, indexInDomain) => ({ curves: l.curves, signedArea: l.signedArea, indexInDomain }));
 }
@@ -312,7 +331,7 @@ export function fundamentalDomain(geometry: Geometry, axes: readonly MirrorAxis[
   for (const d of geometry.domains) {
     for (const loop of d.loops) {
       // Run the loop with the domain on its left: outer counter-clockwise, holes clockwise.
-      const flip = loop.indexInDomain === 0 !== loop.signedArea > 0;
+      const flip = (loop.indexInDomain === 0) !== loop.signedArea > 0;
       const uses = flip ? [...loop.curves].reverse() : loop.curves;
       for (const lc of uses) {
         const reversed = lc.reversed !== flip;
@@ -363,7 +382,9 @@ export function fundamentalDomain(geometry: Geometry, axes: readonly MirrorAxis[
   });
   const outVertices: GeometryVertex[] = vertices.points.map((point, index) => ({ index, point, curves: users[index]! }));
   // The same dense sampling as the reader's (parseGeometry) box.
-  const bbox = boundingBox(curves.map((c) => denseCurvePoints(c.pieces as PieceImpl[], DENSE_LENGTH_FRACTION * geometry.diagonal).map((d) => d.p)));
+  const bbox = boundingBox(
+    curves.map((c) => denseCurvePoints(c.pieces as PieceImpl[], DENSE_LENGTH_FRACTION * geometry.diagonal).map((d) => d.p)),
+  );
   const diagonal = Math.hypot(bbox.max[0] - bbox.min[0], bbox.max[1] - bbox.min[1]);
   return {
     geometry: { name: geometry.name, curves: outCurves, vertices: outVertices, domains, bbox, diagonal },

@@ -56,7 +56,8 @@ const turnBetween = (ta: Vec2, tb: Vec2): number => Math.abs(turnAngle(ta, tb));
 function kinkedKnots(piece: SmoothPiece): Vec2[] {
   const out: Vec2[] = [];
   for (const u of piece.knots ?? []) {
-    if (turnBetween(piece.evaluate(u - KNOT_SIDE).tangent, piece.evaluate(u + KNOT_SIDE).tangent) > CORNER_TURN) out.push(piece.evaluate(u).point);
+    if (turnBetween(piece.evaluate(u - KNOT_SIDE).tangent, piece.evaluate(u + KNOT_SIDE).tangent) > CORNER_TURN)
+      out.push(piece.evaluate(u).point);
   }
   return out;
 }
@@ -248,7 +249,8 @@ function reflectsOnto(ctx: SymmetryContext, axis: AxisLine, i: number, j: number
   const curve = ctx.geometry.curves[i]!;
   const target = ctx.indexes[j]!;
   const iterations = tol > ctx.tol ? 30 : 60;
-  const onTarget = (p: Vec2): boolean => (footOnCurve(target, reflectPoint(axis, p), ctx.reach, iterations, tol)?.distance ?? Infinity) <= tol;
+  const onTarget = (p: Vec2): boolean =>
+    (footOnCurve(target, reflectPoint(axis, p), ctx.reach, iterations, tol)?.distance ?? Infinity) <= tol;
   // A straight piece onto a straight curve: the distance to a segment is convex along
   // a segment, so the piece's two ends within tol put all of it within tol (a polygon's
   // sides need 2 tests each, not every sample and midpoint).
@@ -517,7 +519,11 @@ function verifyAxis(ctx: SymmetryContext, s: ScreenedAxis): Int32Array | undefin
   return s.map ?? undefined;
 }
 
-const mirrorAxis = (s: ScreenedAxis, map: Int32Array): MirrorAxis => ({ point: s.axis.point, direction: s.axis.direction, curveMirror: map });
+const mirrorAxis = (s: ScreenedAxis, map: Int32Array): MirrorAxis => ({
+  point: s.axis.point,
+  direction: s.axis.direction,
+  curveMirror: map,
+});
 
 /**
  * Up to two axes: a perpendicular pair if there is one (the first, in angle order,
@@ -562,9 +568,12 @@ function closedCurveCentres(geometry: Geometry, indexes: readonly CurveIndex[]):
   geometry.curves.forEach((curve, i) => {
     const pts = indexes[i]?.sampling.points ?? [];
     if (!curve.closed || pts.length < 3) return;
-    let x = 0, y = 0, total = 0;
+    let x = 0,
+      y = 0,
+      total = 0;
     for (let k = 0; k < pts.length; ++k) {
-      const a = pts[k]!, b = pts[(k + 1) % pts.length]!;
+      const a = pts[k]!,
+        b = pts[(k + 1) % pts.length]!;
       const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
       x += 0.5 * (a[0] + b[0]) * len;
       y += 0.5 * (a[1] + b[1]) * len;
@@ -578,10 +587,11 @@ function closedCurveCentres(geometry: Geometry, indexes: readonly CurveIndex[]):
 function findAxesOrThrow(geometry: Geometry, relTol: number): MirrorAxis[] {
   if (!(geometry.diagonal > 0) || !Number.isFinite(geometry.diagonal) || geometry.curves.length === 0) return [];
   const ctx = buildContext(geometry, relTol);
-  const moments = areaMoments(geometry, ctx.indexes.map((ix) => ix.sampling), [
-    0.5 * (geometry.bbox.min[0] + geometry.bbox.max[0]),
-    0.5 * (geometry.bbox.min[1] + geometry.bbox.max[1]),
-  ]);
+  const moments = areaMoments(
+    geometry,
+    ctx.indexes.map((ix) => ix.sampling),
+    [0.5 * (geometry.bbox.min[0] + geometry.bbox.max[0]), 0.5 * (geometry.bbox.min[1] + geometry.bbox.max[1])],
+  );
   if (moments === undefined) return [];
   const centres = closedCurveCentres(geometry, ctx.indexes);
   return searchAxes(ctx, moments.centroid, candidateAngles(geometry, moments, ctx.features, centres, ctx.looseTol));

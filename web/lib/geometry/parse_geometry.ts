@@ -51,7 +51,10 @@ const PINCH_MODES: readonly PinchMode[] = ['split', 'split-all', 'refuse'];
 function pinchMode(options: GeometryOptions | undefined): PinchMode {
   const mode = options?.pinches ?? 'split';
   if (!PINCH_MODES.includes(mode)) {
-    throw new GeometryError('syntax', `option pinches must be one of ${PINCH_MODES.map((m) => `"${m}"`).join(', ')}, got ${JSON.stringify(mode)}`);
+    throw new GeometryError(
+      'syntax',
+      `option pinches must be one of ${PINCH_MODES.map((m) => `"${m}"`).join(', ')}, got ${JSON.stringify(mode)}`,
+    );
   }
   return mode;
 }
@@ -164,18 +167,16 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
   );
   const maxLen = DENSE_LENGTH_FRACTION * extent;
   const pinched = resolvePinches({
-    curves: shapes.map(
-      (s, i): ReaderCurve => ({
-        id: raw.curves[i]!.id,
-        type: s.type,
-        closed: s.closed,
-        pieces: s.pieces,
-        startVertex: table.startVertex[i]!,
-        endVertex: table.endVertex[i]!,
-        size: raw.curves[i]!.size,
-        sourceId: raw.curves[i]!.id,
-      }),
-    ),
+    curves: shapes.map((s, i): ReaderCurve => ({
+      id: raw.curves[i]!.id,
+      type: s.type,
+      closed: s.closed,
+      pieces: s.pieces,
+      startVertex: table.startVertex[i]!,
+      endVertex: table.endVertex[i]!,
+      size: raw.curves[i]!.size,
+      sourceId: raw.curves[i]!.id,
+    })),
     vertexPoints: table.points,
     domains: raw.domains.map((d, di) => ({ id: d.id, size: d.size, loops: chained[di]! })),
     tol,
@@ -219,9 +220,7 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
     id: d.id,
     index,
     size: d.size,
-    loops: d.loops.map(
-      (lcs, indexInDomain): Loop => ({ curves: lcs, signedArea: loopSignedArea(areaCurves, lcs), indexInDomain }),
-    ),
+    loops: d.loops.map((lcs, indexInDomain): Loop => ({ curves: lcs, signedArea: loopSignedArea(areaCurves, lcs), indexInDomain })),
   }));
   const bbox = boundingBox(curvePoints);
   const diagonal = Math.hypot(bbox.max[0] - bbox.min[0], bbox.max[1] - bbox.min[1]);

@@ -150,7 +150,12 @@ function closeToAnother(xs: Float64Array, ys: Float64Array, tol: number): { flag
   if (n < 2) return { flags, origin, span };
   const cell = Math.max(4 * tol, span / 2 ** 24, Number.MIN_VALUE);
   const keys = new Float64Array(n);
-  for (const [sx, sy] of [[0, 0], [0.5, 0], [0, 0.5], [0.5, 0.5]] as const) {
+  for (const [sx, sy] of [
+    [0, 0],
+    [0.5, 0],
+    [0, 0.5],
+    [0.5, 0.5],
+  ] as const) {
     for (let i = 0; i < n; i++) {
       keys[i] = (Math.floor((xs[i]! - x0) / cell + sx) + 1) * 2 ** 25 + Math.floor((ys[i]! - y0) / cell + sy) + 1;
     }
@@ -298,17 +303,31 @@ function passageCurves(curves: readonly ReaderCurve[], p: Passage): string {
 }
 
 /** The error for two passages of one domain that cross or run on together at `at`. */
-function passageError(curves: readonly ReaderCurve[], domainId: string, p: Passage, q: Passage, at: string, together: boolean): GeometryError {
+function passageError(
+  curves: readonly ReaderCurve[],
+  domainId: string,
+  p: Passage,
+  q: Passage,
+  at: string,
+  together: boolean,
+): GeometryError {
   const a = passageCurves(curves, p);
   const b = passageCurves(curves, q);
   const who = a === b ? `${a} passes there twice` : `${a} and ${b} pass there`;
   const how = together ? `${who}, in the same direction: not an isolated point` : `${who}, one across the other`;
   const what = together ? `touch tangentially or along a curve at ${at}` : `cross at ${at}`;
-  if (p.loop === q.loop) return new GeometryError('self-intersection', `${loopName(p.loop, domainId)} intersects itself: its passages ${what} (${how})`);
+  if (p.loop === q.loop)
+    return new GeometryError('self-intersection', `${loopName(p.loop, domainId)} intersects itself: its passages ${what} (${how})`);
   if (p.loop === 0 || q.loop === 0) {
-    return new GeometryError('hole-outside', `hole ${loopName(Math.max(p.loop, q.loop), domainId)} and its outer boundary ${what} (${how})`);
+    return new GeometryError(
+      'hole-outside',
+      `hole ${loopName(Math.max(p.loop, q.loop), domainId)} and its outer boundary ${what} (${how})`,
+    );
   }
-  return new GeometryError('holes-overlap', `holes ${Math.min(p.loop, q.loop) + 1} and ${Math.max(p.loop, q.loop) + 1} of domain "${domainId}" ${what} (${how})`);
+  return new GeometryError(
+    'holes-overlap',
+    `holes ${Math.min(p.loop, q.loop) + 1} and ${Math.max(p.loop, q.loop) + 1} of domain "${domainId}" ${what} (${how})`,
+  );
 }
 
 /**
@@ -316,7 +335,13 @@ function passageError(curves: readonly ReaderCurve[], domainId: string, p: Passa
  * and return those vertices. Passages of different domains are compared only at the
  * new vertices (at a vertex the input already had, the reader's other checks decide).
  */
-function checkPassages(input: PinchInput, curves: readonly ReaderCurve[], vertexPoints: readonly Vec2[], loops: readonly LoopCurve[][][], sites: ReadonlySet<number>): Set<number> {
+function checkPassages(
+  input: PinchInput,
+  curves: readonly ReaderCurve[],
+  vertexPoints: readonly Vec2[],
+  loops: readonly LoopCurve[][][],
+  sites: ReadonlySet<number>,
+): Set<number> {
   const at = new Map<number, Passage[]>();
   loops.forEach((domainLoops, di) =>
     domainLoops.forEach((loop, li) =>
@@ -324,7 +349,14 @@ function checkPassages(input: PinchInput, curves: readonly ReaderCurve[], vertex
         const from = loop[(k + loop.length - 1) % loop.length]!;
         const v = startOf(curves, to);
         const list = at.get(v) ?? [];
-        list.push({ domain: di, loop: li, from, to, rayIn: rayIn(curves[from.curve]!, from.reversed), rayOut: rayOut(curves[to.curve]!, to.reversed) });
+        list.push({
+          domain: di,
+          loop: li,
+          from,
+          to,
+          rayIn: rayIn(curves[from.curve]!, from.reversed),
+          rayOut: rayOut(curves[to.curve]!, to.reversed),
+        });
         at.set(v, list);
       }),
     ),
@@ -339,11 +371,21 @@ function checkPassages(input: PinchInput, curves: readonly ReaderCurve[], vertex
         const p = list[i]!;
         const q = list[j]!;
         if (p.domain !== q.domain) {
-          if (!isSite || p.from.curve === q.from.curve || p.from.curve === q.to.curve || p.to.curve === q.from.curve || p.to.curve === q.to.curve) continue;
+          if (
+            !isSite ||
+            p.from.curve === q.from.curve ||
+            p.from.curve === q.to.curve ||
+            p.to.curve === q.from.curve ||
+            p.to.curve === q.to.curve
+          )
+            continue;
           if (crosses(p, q) || leaveTogether(p, q)) {
             const da = input.domains[p.domain]!.id;
             const db = input.domains[q.domain]!.id;
-            throw new GeometryError('overlapping-domains', `domains "${da}" and "${db}" overlap: ${passageCurves(curves, p)} and ${passageCurves(curves, q)} cross or touch at ${point}`);
+            throw new GeometryError(
+              'overlapping-domains',
+              `domains "${da}" and "${db}" overlap: ${passageCurves(curves, p)} and ${passageCurves(curves, q)} cross or touch at ${point}`,
+            );
           }
           continue;
         }
@@ -433,7 +475,13 @@ function uniqueDomainId(wanted: string, taken: Set<string>): string {
  * the others appended as "<id>#2", ...; a sub-loop inside a lobe is a hole of it; a
  * hole's sub-loops are holes.
  */
-function splitDomains(input: PinchInput, curves: readonly ReaderCurve[], loops: readonly LoopCurve[][][], dense: (curve: number) => Vec2[], pinches: ReadonlySet<number>): ReaderDomain[] {
+function splitDomains(
+  input: PinchInput,
+  curves: readonly ReaderCurve[],
+  loops: readonly LoopCurve[][][],
+  dense: (curve: number) => Vec2[],
+  pinches: ReadonlySet<number>,
+): ReaderDomain[] {
   const out: ReaderDomain[] = [];
   const appended: ReaderDomain[] = [];
   const taken = new Set(input.domains.map((d) => d.id));
@@ -452,13 +500,19 @@ function splitDomains(input: PinchInput, curves: readonly ReaderCurve[], loops: 
     const outerDepth = depths(outer);
     const deep = outer.findIndex((_, i) => outerDepth[i]! > 1);
     if (deep >= 0) {
-      throw new GeometryError('self-intersection', `${loopName(0, d.id)} touches itself${at(outer[deep]!)} around a lobe inside a lobe inside it; give the inner part as a domain of its own`);
+      throw new GeometryError(
+        'self-intersection',
+        `${loopName(0, d.id)} touches itself${at(outer[deep]!)} around a lobe inside a lobe inside it; give the inner part as a domain of its own`,
+      );
     }
     holes.forEach((subs, h) => {
       const hd = depths(subs);
       const inner = subs.findIndex((_, i) => hd[i]! > 0);
       if (inner >= 0) {
-        throw new GeometryError('self-intersection', `hole ${loopName(h + 1, d.id)} touches itself${at(subs[inner]!)} around part of the domain; give that part as a domain of its own`);
+        throw new GeometryError(
+          'self-intersection',
+          `hole ${loopName(h + 1, d.id)} touches itself${at(subs[inner]!)} around part of the domain; give that part as a domain of its own`,
+        );
       }
     });
     const lobes = outer.filter((_, i) => outerDepth[i] === 0).sort((a, b) => a.first - b.first);
@@ -471,7 +525,11 @@ function splitDomains(input: PinchInput, curves: readonly ReaderCurve[], loops: 
     outer.filter((_, i) => outerDepth[i] === 1).forEach(place);
     for (const subs of holes) subs.forEach(place);
     lobes.forEach((lobe, k) => {
-      const domain: ReaderDomain = { id: k === 0 ? d.id : uniqueDomainId(`${d.id}#${k + 1}`, taken), size: d.size, loops: [lobe.curves, ...lobeHoles[k]!] };
+      const domain: ReaderDomain = {
+        id: k === 0 ? d.id : uniqueDomainId(`${d.id}#${k + 1}`, taken),
+        size: d.size,
+        loops: [lobe.curves, ...lobeHoles[k]!],
+      };
       (k === 0 ? out : appended).push(domain);
     });
   });
@@ -479,7 +537,11 @@ function splitDomains(input: PinchInput, curves: readonly ReaderCurve[], loops: 
 }
 
 /** Vertices renumbered to those the curves use, in their old order. */
-function compactVertices(curves: readonly ReaderCurve[], points: readonly Vec2[], pinches: ReadonlySet<number>): { curves: ReaderCurve[]; points: Vec2[]; pinches: Set<number> } {
+function compactVertices(
+  curves: readonly ReaderCurve[],
+  points: readonly Vec2[],
+  pinches: ReadonlySet<number>,
+): { curves: ReaderCurve[]; points: Vec2[]; pinches: Set<number> } {
   const used = new Array<boolean>(points.length).fill(false);
   for (const c of curves) used[c.startVertex] = used[c.endVertex] = true;
   const map = new Int32Array(points.length).fill(-1);
@@ -501,7 +563,12 @@ function compactVertices(curves: readonly ReaderCurve[], points: readonly Vec2[]
  * domains (see the file comment). Input without pinches comes back as it is.
  */
 export function resolvePinches(input: PinchInput): PinchResult {
-  const unchanged: PinchResult = { curves: input.curves, vertexPoints: input.vertexPoints, domains: input.domains, pinchVertices: new Set() };
+  const unchanged: PinchResult = {
+    curves: input.curves,
+    vertexPoints: input.vertexPoints,
+    domains: input.domains,
+    pinchVertices: new Set(),
+  };
   if (input.mode === 'refuse') return unchanged;
   const used = new Array<boolean>(input.curves.length).fill(false);
   for (const d of input.domains) for (const loop of d.loops) for (const lc of loop) used[lc.curve] = true;

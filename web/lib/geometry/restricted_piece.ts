@@ -43,7 +43,10 @@ export function restrictPiece(piece: SmoothPiece, u0: number, u1: number, start:
   }
   // Richardson on the chord sums: O(h^2) -> O(h^4).
   const length = (4 * fine - coarse) / 3;
-  const knots = (piece.knots ?? []).filter((k) => k > u0 && k < u1).map((k) => (k - u0) / span).filter((k) => k > 1e-12 && k < 1 - 1e-12);
+  const knots = (piece.knots ?? [])
+    .filter((k) => k > u0 && k < u1)
+    .map((k) => (k - u0) / span)
+    .filter((k) => k > 1e-12 && k < 1 - 1e-12);
   const restricted: PieceImpl = {
     length,
     start,

@@ -38,7 +38,7 @@ export function buildSpline(id: string, points: readonly Vec2[], ctx: BuildConte
   const { points: pts, closed } = closedPointList(id, 'spline', points, ctx.tol, 3);
   const n = pts.length; // for a closed list pts[n-1] === pts[0]
   const at = (i: number): Vec2 => {
-    if (closed) return pts[(((i % (n - 1)) + (n - 1)) % (n - 1))]!;
+    if (closed) return pts[((i % (n - 1)) + (n - 1)) % (n - 1)]!;
     if (i < 0) return mirror(pts[1]!, pts[0]!);
     if (i >= n) return mirror(pts[n - 2]!, pts[n - 1]!);
     return pts[i]!;

@@ -214,8 +214,7 @@ function ellipticalArcPiece(seg: Extract<SvgSegment, { kind: 'A' }>): PieceImpl 
   const cyp = (-coef * ry * x1p) / rx;
   const cx = cs * cxp - sn * cyp + (p1[0] + p2[0]) / 2;
   const cy = sn * cxp + cs * cyp + (p1[1] + p2[1]) / 2;
-  const angle = (ux: number, uy: number, vx: number, vy: number): number =>
-    Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  const angle = (ux: number, uy: number, vx: number, vy: number): number => Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy);
   const ux = (x1p - cxp) / rx;
   const uy = (y1p - cyp) / ry;
   const theta1 = angle(1, 0, ux, uy);
@@ -283,7 +282,7 @@ function withEnd(seg: SvgSegment, to: Vec2): SvgSegment {
 export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTol: number): readonly SvgSegment[] {
   if (!(featureTol > 0)) return segments;
   const out: SvgSegment[] = [];
-  let run: SvgSegment[] = [];  // the short segments since the last kept one
+  let run: SvgSegment[] = []; // the short segments since the last kept one
   for (const seg of segments) {
     const runStart = run[0]?.from ?? seg.from;
     if (segmentPiece(seg).length <= featureTol && dist(runStart, seg.to) <= featureTol) {
@@ -326,7 +325,8 @@ export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTo
  */
 function followsClosely(seg: SvgSegment, moved: SvgSegment, step: number): boolean {
   if (seg.kind !== 'A') return true;
-  const a = segmentPiece(seg), b = segmentPiece(moved);
+  const a = segmentPiece(seg),
+    b = segmentPiece(moved);
   return [0.25, 0.5, 0.75].every((u) => dist(a.evaluate(u).point, b.evaluate(u).point) <= 4 * step);
 }
 

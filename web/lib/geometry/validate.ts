@@ -45,9 +45,7 @@ const loopName = (loop: number, domainId: string): string => `loop ${loop + 1} o
 
 function curveUses(input: ValidationInput): Use[][] {
   const uses: Use[][] = input.curves.map(() => []);
-  input.domains.forEach((d, di) =>
-    d.loops.forEach((loop, li) => loop.forEach((lc) => uses[lc.curve]!.push({ domain: di, loop: li }))),
-  );
+  input.domains.forEach((d, di) => d.loops.forEach((loop, li) => loop.forEach((lc) => uses[lc.curve]!.push({ domain: di, loop: li }))));
   return uses;
 }
 

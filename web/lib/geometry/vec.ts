@@ -9,10 +9,7 @@ export const dot = (a: Vec2, b: Vec2): number => a[0] * b[0] + a[1] * b[1];
 export const cross = (a: Vec2, b: Vec2): number => a[0] * b[1] - a[1] * b[0];
 export const norm = (a: Vec2): number => Math.hypot(a[0], a[1]);
 export const dist = (a: Vec2, b: Vec2): number => Math.hypot(a[0] - b[0], a[1] - b[1]);
-export const lerp = (a: Vec2, b: Vec2, t: number): Vec2 => [
-  a[0] + (b[0] - a[0]) * t,
-  a[1] + (b[1] - a[1]) * t,
-];
+export const lerp = (a: Vec2, b: Vec2, t: number): Vec2 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
 
 /** Unit vector along a; the zero vector stays zero (callers check lengths first). */
 export function normalize(a: Vec2): Vec2 {

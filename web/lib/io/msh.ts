@@ -5,7 +5,10 @@
 import type { MeshNames, QuadMeshData } from '../quad_mesh.js';
 
 /** Gmsh element types used here. */
-const LINE2 = 1, TRIANGLE3 = 2, QUAD4 = 3, POINT1 = 15;
+const LINE2 = 1,
+  TRIANGLE3 = 2,
+  QUAD4 = 3,
+  POINT1 = 15;
 const NODES_PER_TYPE: Record<number, number> = { [LINE2]: 2, [TRIANGLE3]: 3, [QUAD4]: 4, [POINT1]: 1 };
 
 function quoted(name: string): string {
@@ -27,10 +30,17 @@ export function writeMsh(mesh: QuadMeshData, names: MeshNames): string {
   out.push('$EndPhysicalNames');
 
   const boxOf = (vertices: Iterable<number>): string => {
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    let minX = Infinity,
+      minY = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity;
     for (const v of vertices) {
-      const x = mesh.positions[2 * v]!, y = mesh.positions[2 * v + 1]!;
-      minX = Math.min(minX, x); maxX = Math.max(maxX, x); minY = Math.min(minY, y); maxY = Math.max(maxY, y);
+      const x = mesh.positions[2 * v]!,
+        y = mesh.positions[2 * v + 1]!;
+      minX = Math.min(minX, x);
+      maxX = Math.max(maxX, x);
+      minY = Math.min(minY, y);
+      maxY = Math.max(maxY, y);
     }
     return `${minX} ${minY} 0 ${maxX} ${maxY} 0`;
   };

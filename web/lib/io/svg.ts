@@ -11,7 +11,10 @@ interface Frame {
 }
 
 function frameOf(positions: Float64Array): Frame {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
   for (let i = 0; i < positions.length; i += 2) {
     minX = Math.min(minX, positions[i]!);
     maxX = Math.max(maxX, positions[i]!);
@@ -40,7 +43,9 @@ export function triangulationSvg(t: Triangulation, pixelWidth = 1000): string {
   const byDomain = new Map<number, string[]>();
   for (let i = 0; i < t.triangleDomain.length; ++i) {
     const d = t.triangleDomain[i]!;
-    const a = t.triangles[3 * i]!, b = t.triangles[3 * i + 1]!, c = t.triangles[3 * i + 2]!;
+    const a = t.triangles[3 * i]!,
+      b = t.triangles[3 * i + 1]!,
+      c = t.triangles[3 * i + 2]!;
     const path = `M${num(p[2 * a]!)} ${num(p[2 * a + 1]!)}L${num(p[2 * b]!)} ${num(p[2 * b + 1]!)}L${num(p[2 * c]!)} ${num(p[2 * c + 1]!)}Z`;
     if (!byDomain.has(d)) byDomain.set(d, []);
     byDomain.get(d)!.push(path);
@@ -53,7 +58,8 @@ export function triangulationSvg(t: Triangulation, pixelWidth = 1000): string {
   }
   const edges: string[] = [];
   for (let i = 0; i < t.constrainedEdgeCurve.length; ++i) {
-    const a = t.constrainedEdges[2 * i]!, b = t.constrainedEdges[2 * i + 1]!;
+    const a = t.constrainedEdges[2 * i]!,
+      b = t.constrainedEdges[2 * i + 1]!;
     edges.push(`M${num(p[2 * a]!)} ${num(p[2 * a + 1]!)}L${num(p[2 * b]!)} ${num(p[2 * b + 1]!)}`);
   }
   parts.push(`<path fill="none" stroke="#000" stroke-width="1.5" vector-effect="non-scaling-stroke" d="${edges.join('')}"/>`);
@@ -96,7 +102,8 @@ export function quadMeshSvg(q: QuadSvgInput, pixelWidth = 1000): string {
     parts.push(`<path fill="${colour}" stroke="#333" stroke-width="0.4" vector-effect="non-scaling-stroke" d="${paths.join('')}"/>`);
   const edges: string[] = [];
   for (let i = 0; i < q.curveEdges.length / 2; ++i) {
-    const a = q.curveEdges[2 * i]!, b = q.curveEdges[2 * i + 1]!;
+    const a = q.curveEdges[2 * i]!,
+      b = q.curveEdges[2 * i + 1]!;
     edges.push(`M${num(p[2 * a]!)} ${num(p[2 * a + 1]!)}L${num(p[2 * b]!)} ${num(p[2 * b + 1]!)}`);
   }
   parts.push(`<path fill="none" stroke="#000" stroke-width="1.5" vector-effect="non-scaling-stroke" d="${edges.join('')}"/>`, '</g>');
@@ -104,7 +111,9 @@ export function quadMeshSvg(q: QuadSvgInput, pixelWidth = 1000): string {
   const unit = f.width / pixelWidth;
   const y0 = -f.minY + 8 * unit;
   for (let i = 0; i < 10; ++i)
-    parts.push(`<rect x="${num(f.minX + (10 + 30 * i) * unit)}" y="${num(y0)}" width="${num(30 * unit)}" height="${num(12 * unit)}" fill="${qualityColour((i + 0.5) / 10)}"/>`);
+    parts.push(
+      `<rect x="${num(f.minX + (10 + 30 * i) * unit)}" y="${num(y0)}" width="${num(30 * unit)}" height="${num(12 * unit)}" fill="${qualityColour((i + 0.5) / 10)}"/>`,
+    );
   parts.push(
     `<text x="${num(f.minX + 320 * unit)}" y="${num(y0 + 11 * unit)}" font-size="${num(13 * unit)}" font-family="sans-serif">scaled Jacobian 0 … 1 (magenta: inverted)</text>`,
     '</svg>',

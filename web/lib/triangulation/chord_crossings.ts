@@ -40,8 +40,14 @@ export function chordsConflict(xy: Float64Array, ch: ChordSet, i: number, j: num
     const dot = ux * vx + uy * vy;
     return dot > 0 && Math.abs(cr) <= 1e-12 * Math.hypot(ux, uy) * Math.hypot(vx, vy);
   }
-  const ax = xy[2 * a]!, ay = xy[2 * a + 1]!, bx = xy[2 * b]!, by = xy[2 * b + 1]!;
-  const cx = xy[2 * c]!, cy = xy[2 * c + 1]!, dx = xy[2 * d]!, dy = xy[2 * d + 1]!;
+  const ax = xy[2 * a]!,
+    ay = xy[2 * a + 1]!,
+    bx = xy[2 * b]!,
+    by = xy[2 * b + 1]!;
+  const cx = xy[2 * c]!,
+    cy = xy[2 * c + 1]!,
+    dx = xy[2 * d]!,
+    dy = xy[2 * d + 1]!;
   const o1 = orient(ax, ay, bx, by, cx, cy);
   const o2 = orient(ax, ay, bx, by, dx, dy);
   const o3 = orient(cx, cy, dx, dy, ax, ay);

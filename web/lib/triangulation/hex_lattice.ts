@@ -18,12 +18,7 @@ export interface LatticeOptions {
 }
 
 /** Append the lattice points; returns how many were added. */
-export function addHexLattice(
-  points: PointStore,
-  chords: ChordSet,
-  curveUses: Int32Array,
-  opts: LatticeOptions,
-): number {
+export function addHexLattice(points: PointStore, chords: ChordSet, curveUses: Int32Array, opts: LatticeOptions): number {
   const { h, rotation } = opts;
   const xy = points.xy;
   const nb = points.n;

@@ -29,9 +29,12 @@ export function computeQuality(
     const i0 = triangles[3 * t]!;
     const i1 = triangles[3 * t + 1]!;
     const i2 = triangles[3 * t + 2]!;
-    const x0 = xy[2 * i0]!, y0 = xy[2 * i0 + 1]!;
-    const x1 = xy[2 * i1]!, y1 = xy[2 * i1 + 1]!;
-    const x2 = xy[2 * i2]!, y2 = xy[2 * i2 + 1]!;
+    const x0 = xy[2 * i0]!,
+      y0 = xy[2 * i0 + 1]!;
+    const x1 = xy[2 * i1]!,
+      y1 = xy[2 * i1 + 1]!;
+    const x2 = xy[2 * i2]!,
+      y2 = xy[2 * i2 + 1]!;
     // edge k runs from vertex k to k+1; the angle opposite it sits at vertex k+2
     len2[0] = (x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0);
     len2[1] = (x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1);

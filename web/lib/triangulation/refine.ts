@@ -65,13 +65,7 @@ function orient(xy: Float64Array, a: number, b: number, px: number, py: number):
 }
 
 /** Walk from triangle t towards (cx, cy) without crossing a constraint. */
-function walk(
-  cdt: CDT,
-  t: number,
-  cx: number,
-  cy: number,
-  maxSteps: number,
-): { tri: number; chord: number } {
+function walk(cdt: CDT, t: number, cx: number, cy: number, maxSteps: number): { tri: number; chord: number } {
   const { triangles, halfedges, edgeChord, coords } = cdt;
   let px = 0;
   let py = 0;
@@ -225,9 +219,12 @@ export function findRefinementWork(
     const i0 = triangles[3 * t]!;
     const i1 = triangles[3 * t + 1]!;
     const i2 = triangles[3 * t + 2]!;
-    const x0 = coords[2 * i0]!, y0 = coords[2 * i0 + 1]!;
-    const x1 = coords[2 * i1]!, y1 = coords[2 * i1 + 1]!;
-    const x2 = coords[2 * i2]!, y2 = coords[2 * i2 + 1]!;
+    const x0 = coords[2 * i0]!,
+      y0 = coords[2 * i0 + 1]!;
+    const x1 = coords[2 * i1]!,
+      y1 = coords[2 * i1 + 1]!;
+    const x2 = coords[2 * i2]!,
+      y2 = coords[2 * i2 + 1]!;
     const l01 = (x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0);
     const l12 = (x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1);
     const l20 = (x0 - x2) * (x0 - x2) + (y0 - y2) * (y0 - y2);
@@ -279,9 +276,12 @@ export function findRefinementWork(
       const i0 = triangles[3 * t]!;
       const i1 = triangles[3 * t + 1]!;
       const i2 = triangles[3 * t + 2]!;
-      const ax = coords[2 * i0]!, ay = coords[2 * i0 + 1]!;
-      const bx = coords[2 * i1]! - ax, by = coords[2 * i1 + 1]! - ay;
-      const cx = coords[2 * i2]! - ax, cy = coords[2 * i2 + 1]! - ay;
+      const ax = coords[2 * i0]!,
+        ay = coords[2 * i0 + 1]!;
+      const bx = coords[2 * i1]! - ax,
+        by = coords[2 * i1 + 1]! - ay;
+      const cx = coords[2 * i2]! - ax,
+        cy = coords[2 * i2 + 1]! - ay;
       const dd = 2 * (bx * cy - by * cx);
       if (dd === 0) continue;
       const b2 = bx * bx + by * by;
@@ -301,9 +301,7 @@ export function findRefinementWork(
           const b = chords.b[c]!;
           const mx = 0.5 * (coords[2 * a]! + coords[2 * b]!);
           const my = 0.5 * (coords[2 * a + 1]! + coords[2 * b + 1]!);
-          const r2 =
-            0.25 *
-            ((coords[2 * b]! - coords[2 * a]!) ** 2 + (coords[2 * b + 1]! - coords[2 * a + 1]!) ** 2);
+          const r2 = 0.25 * ((coords[2 * b]! - coords[2 * a]!) ** 2 + (coords[2 * b + 1]! - coords[2 * a + 1]!) ** 2);
           if ((px - mx) ** 2 + (py - my) ** 2 < r2 * (1 - 1e-9)) {
             encroached = true;
             splitChord(c);

@@ -207,7 +207,8 @@ function samplePiece(
     return [p[0] * scale, p[1] * scale];
   };
   const distance = (a: number, b: number): number => {
-    const p = at(a), q = at(b);
+    const p = at(a),
+      q = at(b);
     return Math.hypot(q[0] - p[0], q[1] - p[1]);
   };
   const knots = piece.knots ?? [];
@@ -284,7 +285,8 @@ export function includeKnots(
     if (!(k > 0 && k < 1)) continue;
     let i = 1;
     while (i < all.length - 1 && all[i]! < k) i++;
-    const prev = all[i - 1]!, next = all[i]!;
+    const prev = all[i - 1]!,
+      next = all[i]!;
     if (next === k || prev === k) continue;
     const toPrev = distance(prev, k);
     const toNext = distance(k, next);
@@ -303,12 +305,7 @@ export interface SamplingOptions {
   maxTurn: number;
 }
 
-export function sampleCurves(
-  geometry: Geometry,
-  norm: Normalisation,
-  points: PointStore,
-  opts: SamplingOptions,
-): Boundary {
+export function sampleCurves(geometry: Geometry, norm: Normalisation, points: PointStore, opts: SamplingOptions): Boundary {
   const nc = geometry.curves.length;
   const curveUses = new Int32Array(nc);
   const curveSize = new Float64Array(nc).fill(Infinity);
@@ -336,7 +333,13 @@ export function sampleCurves(
       if (vertexPoint[v] === -1) {
         const gv = geometry.vertices[v];
         if (!gv) throw new TriangulationError('degenerate', `curve '${c.id}' refers to a missing vertex ${v}`);
-        vertexPoint[v] = points.add((gv.point[0] - norm.cx) * norm.scale, (gv.point[1] - norm.cy) * norm.scale, true, gv.point[0], gv.point[1]);
+        vertexPoint[v] = points.add(
+          (gv.point[0] - norm.cx) * norm.scale,
+          (gv.point[1] - norm.cy) * norm.scale,
+          true,
+          gv.point[0],
+          gv.point[1],
+        );
       }
     }
   }

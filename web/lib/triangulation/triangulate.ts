@@ -180,8 +180,7 @@ function assemble(
     const b = map[tri[3 * t + 1]!]!;
     const c = map[tri[3 * t + 2]!]!;
     const area =
-      (xyN[2 * b]! - xyN[2 * a]!) * (xyN[2 * c + 1]! - xyN[2 * a + 1]!) -
-      (xyN[2 * b + 1]! - xyN[2 * a + 1]!) * (xyN[2 * c]! - xyN[2 * a]!);
+      (xyN[2 * b]! - xyN[2 * a]!) * (xyN[2 * c + 1]! - xyN[2 * a + 1]!) - (xyN[2 * b + 1]! - xyN[2 * a + 1]!) * (xyN[2 * c]! - xyN[2 * a]!);
     if (area > 0) {
       triangles[3 * m] = a;
       triangles[3 * m + 1] = b;

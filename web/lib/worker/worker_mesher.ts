@@ -147,9 +147,13 @@ export class WorkerMesher {
         worker.removeEventListener('message', onInit);
       };
       worker.addEventListener('message', onInit);
-      worker.addEventListener('error', (event) => reject(new InternalError(`crossquad worker failed to start: ${event.message || 'script error'}`)), {
-        once: true,
-      });
+      worker.addEventListener(
+        'error',
+        (event) => reject(new InternalError(`crossquad worker failed to start: ${event.message || 'script error'}`)),
+        {
+          once: true,
+        },
+      );
     });
     this.ready.catch(() => undefined); // reported to the job that waits for it
     worker.addEventListener('message', (event: MessageEvent<FromWorker>) => this.route(worker, event.data));

@@ -290,6 +290,8 @@ export interface QuadMeshCoreOptions {
   size: number;
   curveSizes?: Float64Array;
   domainSizes?: Float64Array;
+  /** By curve: the exact segment count of the whole curve ("segments" in the geometry JSON), 0 where free. */
+  curveSegments?: Int32Array;
   /** x, y pairs: where the exact curves bend without a corner (knots of their smooth pieces); the mesh puts a point on each where it can. */
   kinkPoints?: Float64Array;
 }

@@ -508,7 +508,7 @@ class CoreSession {
     });
   }
 
-  /// options: {size, curveSizes?, domainSizes?, kinkPoints?}; snapToCurves(curves: Int32Array,
+  /// options: {size, curveSizes?, domainSizes?, curveSegments?, kinkPoints?}; snapToCurves(curves: Int32Array,
   /// points: Float64Array) => Float64Array is called once with every point placed on
   /// a boundary or interface curve and returns them moved onto the exact curves.
   val meshBlocks(val options, val snapToCurves) {
@@ -518,6 +518,7 @@ class CoreSession {
       if (!(o.size > 0)) throw std::invalid_argument("quad mesh: size must be positive");
       if (!options["curveSizes"].isUndefined()) o.curveSizes = arrayField<double>(options, "curveSizes");
       if (!options["domainSizes"].isUndefined()) o.domainSizes = arrayField<double>(options, "domainSizes");
+      if (!options["curveSegments"].isUndefined()) o.curveSegments = arrayField<int>(options, "curveSegments");
       if (!options["kinkPoints"].isUndefined()) {
         const std::vector<double> xy = arrayField<double>(options, "kinkPoints");
         if (xy.size() % 2 != 0) throw std::invalid_argument("quad mesh: kinkPoints must hold x, y pairs");

@@ -98,13 +98,14 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
   QuadMesh mesh = fundamental_ ? meshFundamentalBlocks(options) : crossquad::meshBlocks(l, options);
   QuadCoverOptions cover;
   cover.size = options.size;
+  cover.curveSegments = options.curveSegments;
   std::vector<std::string> problems = checkQuadMeshCoversDomains(mesh_, mesh, cover);
   // A mesh that misses area along curves (balancing coarsened a curved edge: the small
   // inner domains of multi-domain inputs, icons) is meshed again with twice the
   // segments on the curve edges whose chords leave their curve, twice at most.
   for (int round = 0; !problems.empty() && !fundamental_ && round < kCurveRefineRounds; ++round) {
     QuadMeshOptions refined = options;
-    refined.minimumSegments = curvedEdgesToRefine(l, mesh);
+    refined.minimumSegments = curvedEdgesToRefine(l, mesh, options.curveSegments);
     if (refined.minimumSegments.empty()) break;
     QuadMesh again = crossquad::meshBlocks(l, refined);
     std::vector<std::string> againProblems = checkQuadMeshCoversDomains(mesh_, again, cover);

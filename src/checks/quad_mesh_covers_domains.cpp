@@ -119,7 +119,19 @@ std::vector<std::string> checkQuadMeshCoversDomains(const TriangleMesh& backgrou
   const double bound = chordBound(q.vertices, quadSegments) + chordBound(background.points(), triangleSegments);
   // What chords of the requested size would cost (the background's curves at chord
   // `size`): a coarse mesh of a curved domain may be off by that much and be right.
-  const double requested = options.size > 0 ? chordBound(background.points(), triangleSegments, options.size) : 0;
+  // On a curve with a fixed count the chords are the user's, however coarse: their
+  // own bound counts there (the mesh's segments of those curves), not chords of `size`.
+  const auto fixedCurve = [&](int c) {
+    return c >= 0 && c < static_cast<int>(options.curveSegments.size()) && options.curveSegments[c] > 0;
+  };
+  std::vector<std::array<int, 3>> freeTriangleSegments, fixedQuadSegments;
+  for (const auto& s : triangleSegments)
+    if (!fixedCurve(s[2])) freeTriangleSegments.push_back(s);
+  for (const auto& s : quadSegments)
+    if (fixedCurve(s[2])) fixedQuadSegments.push_back(s);
+  const double requested =
+      (options.size > 0 ? chordBound(background.points(), freeTriangleSegments, options.size) : 0) +
+      chordBound(q.vertices, fixedQuadSegments);
   for (int d = 0; d < background.domainCount(); ++d) {
     const double expected = triangleArea[d];
     const double tolerance =

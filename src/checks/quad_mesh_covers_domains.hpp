@@ -29,6 +29,10 @@ struct QuadCoverOptions {
   /// turning by theta, summed over both meshes' curve segments): a block reaching
   /// over a hole by less than 1% of the area is caught too (fuzz thin-s1-i1418).
   double chordBoundFactor = 3.0;
+  /// By curve: a fixed segment count ("segments"; 0 or absent: none). Such a curve's
+  /// chords are the user's, however coarse: the requested chord bound takes the mesh's
+  /// own segments there instead of chords of `size`.
+  std::vector<int> curveSegments;
 };
 
 /// Problems found (empty when the mesh is valid):

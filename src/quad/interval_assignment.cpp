@@ -254,6 +254,11 @@ std::vector<int> blockSideTotals(const BlockLayout& layout, int block, const std
   return totals;
 }
 
+bool onFixedCurve(const BlockLayout& layout, const std::vector<int>& curveSegments, int e) {
+  const int c = layout.edges[e].curve;
+  return c >= 0 && c < static_cast<int>(curveSegments.size()) && curveSegments[c] > 0;
+}
+
 IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssignmentOptions& options,
                                    const std::vector<BlockPattern>& patternsIn) {
   if (!(options.size > 0) || !std::isfinite(options.size))
@@ -318,6 +323,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     minimum[e] = minimumSegments(layout.edges[e], options.maxTurnPerSegmentDeg);
     if (e < static_cast<int>(options.minimumSegments.size()))
       minimum[e] = std::max(minimum[e], options.minimumSegments[e]);
+    if (onFixedCurve(layout, options.curveSegments, e)) minimum[e] = 1;
     const int curve = layout.edges[e].curve;
     double h = sizeOf(options.curveSizes, curve);
     if (h == 0) h = edgeDomainSize[e];
@@ -325,6 +331,20 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     out.edgeSize[e] = h;
     out.edgeTarget[e] = layout.edges[e].length() / h;
     target[e] = out.edgeTarget[e];
+  }
+  // On a curve with a fixed count N the size is the curve's length over N, so that
+  // N is shared among its edges by length.
+  if (!options.curveSegments.empty()) {
+    std::vector<double> curveLength(options.curveSegments.size(), 0.0);
+    for (int e = 0; e < nEdges; ++e)
+      if (edgeUsed[e] && onFixedCurve(layout, options.curveSegments, e))
+        curveLength[layout.edges[e].curve] += layout.edges[e].length();
+    for (int e = 0; e < nEdges; ++e) {
+      if (!edgeUsed[e] || !onFixedCurve(layout, options.curveSegments, e)) continue;
+      const int c = layout.edges[e].curve;
+      out.edgeSize[e] = curveLength[c] / options.curveSegments[c];
+      out.edgeTarget[e] = target[e] = layout.edges[e].length() / out.edgeSize[e];
+    }
   }
   for (int b = 0; b < nBlocks; ++b) {
     if (variableBase[b] < 0) continue;
@@ -438,13 +458,14 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
 
   // The remaining constraints, over the classes: sum_c a_c n_c = 0 per row.
   struct Row {
-    int block;
+    int block;                 // the block whose row it is; -1 - c: the fixed count of curve c
     std::map<int, int> a;      // class -> coefficient, zeros removed
     std::vector<int> touched;  // every class of the row, cancelled ones too
+    int constant = 0;          // sum_c a_c n_c = constant
   };
   std::vector<Row> rows;
-  auto addRow = [&](int b, const std::map<int, int>& countCoefficients) {
-    Row r{b, {}, {}};
+  auto addRow = [&](int b, const std::map<int, int>& countCoefficients, int constant = 0) {
+    Row r{b, {}, {}, constant};
     for (auto [k, a] : countCoefficients) {
       r.a[classOf[k]] += a;
       r.touched.push_back(classOf[k]);
@@ -454,6 +475,12 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   };
   for (int b = 0; b < nBlocks; ++b)
     for (const auto& a : blockRows(b)) addRow(b, a);
+  // A curve's fixed count: the sum over its edges (each once, also an interface's).
+  std::vector<std::map<int, int>> curveRows(options.curveSegments.size());
+  for (int e = 0; e < nEdges; ++e)
+    if (edgeUsed[e] && onFixedCurve(layout, options.curveSegments, e)) curveRows[layout.edges[e].curve][e] += 1;
+  for (std::size_t c = 0; c < curveRows.size(); ++c)
+    if (!curveRows[c].empty()) addRow(-1 - static_cast<int>(c), curveRows[c], options.curveSegments[c]);
 
   // Connected components of the classes through the rows: independent programs.
   UnionFind uf(std::max(1, nClasses));
@@ -464,7 +491,8 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   for (std::size_t r = 0; r < rows.size(); ++r) {
     ComponentProgram& p = programs[uf.find(rows[r].a.begin()->first)];
     p.rowBlock.push_back(rows[r].block);
-    if (std::find(p.blocks.begin(), p.blocks.end(), rows[r].block) == p.blocks.end()) p.blocks.push_back(rows[r].block);
+    if (rows[r].block >= 0 && std::find(p.blocks.begin(), p.blocks.end(), rows[r].block) == p.blocks.end())
+      p.blocks.push_back(rows[r].block);
   }
   for (auto& entry : programs) {
     auto& p = entry.second;
@@ -483,7 +511,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   for (const Row& r : rows) {
     ComponentProgram& p = programs[uf.find(r.a.begin()->first)];
     std::vector<std::pair<int, double>> row;
-    double rhs = 0;
+    double rhs = r.constant;
     for (auto [c, a] : r.a) {
       const ClassVariable& cv = classes[c];
       for (std::size_t j = 0; j < cv.pieces.size(); ++j)
@@ -498,7 +526,6 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
   out.components = static_cast<int>(programs.size());
   std::vector<int> classValueOf(nClasses, 1);
   for (auto& [root, p] : programs) {
-    (void)root;
     const int nc = static_cast<int>(p.counts.size());
     if (p.lp.rows.empty()) {  // an unconstrained chord: the integer nearest its optimum
       for (int c : p.counts) {
@@ -587,8 +614,9 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
           trial.sense.clear();
           trial.rhs.clear();
           for (std::size_t r = 0; r < p.lp.rows.size(); ++r) {
-            const int b = p.rowBlock[r];
-            if (b == conflict[i] || std::find(conflict.begin(), conflict.end(), b) == conflict.end()) continue;
+            const int b = p.rowBlock[r];  // a curve's row (b < 0) stays: it is the user's
+            if (b >= 0 && (b == conflict[i] || std::find(conflict.begin(), conflict.end(), b) == conflict.end()))
+              continue;
             trial.rows.push_back(p.lp.rows[r]);
             trial.sense.push_back(p.lp.sense[r]);
             trial.rhs.push_back(p.lp.rhs[r]);
@@ -601,9 +629,11 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       }
       // The blocks whose equalities the presolve merged into the classes involved.
       std::vector<char> involved(nClasses, 0);
-      for (std::size_t r = 0; r < rows.size(); ++r)
-        if (std::find(conflict.begin(), conflict.end(), rows[r].block) != conflict.end())
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        const bool fixedCurveRow = rows[r].block < 0 && uf.find(rows[r].a.begin()->first) == root;
+        if (fixedCurveRow || std::find(conflict.begin(), conflict.end(), rows[r].block) != conflict.end())
           for (int c : rows[r].touched) involved[c] = 1;
+      }
       for (auto [b, e] : presolved)
         if (involved[classOf[e]] && std::find(conflict.begin(), conflict.end(), b) == conflict.end())
           conflict.push_back(b);
@@ -619,17 +649,24 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
                      : " (four-sided blocks only: a chain of opposite sides closes on itself with unequal ends, "
                        "e.g. a ring of blocks closed through a T-junction, so some edge would need 0 segments: a "
                        "layout defect)";
+      std::ostringstream fixedCurves;
+      for (int b : p.rowBlock)
+        if (b < 0 && fixedCurves.str().find("#" + std::to_string(-1 - b) + " ") == std::string::npos)
+          fixedCurves << (fixedCurves.str().empty() ? "" : ", ") << "curve #" << -1 - b << " ("
+                      << options.curveSegments[-1 - b] << ")";
       std::ostringstream near;
       near.precision(4);
       if (!conflict.empty() && !layout.blocks[conflict.front()].corners.empty()) {
         const Eigen::Vector2d& c = layout.nodes[layout.blocks[conflict.front()].corners.front()].point;
         near << ", near (" << c.x() << ", " << c.y() << ")";
       }
-      throw IntervalInfeasible("interval assignment: infeasible: block" +
-                                   std::string(conflict.size() > 1 ? "s " : " ") + blockList(layout, conflict) +
-                                   " cannot all have opposite sides of equal totals with every edge count >= 1" + why +
-                                   near.str(),
-                               conflict);
+      throw IntervalInfeasible(
+          "interval assignment: infeasible: block" + std::string(conflict.size() > 1 ? "s " : " ") +
+              blockList(layout, conflict) +
+              " cannot all have opposite sides of equal totals with every edge count >= 1" +
+              (fixedCurves.str().empty() ? why : " and keep the segment counts asked for " + fixedCurves.str()) +
+              near.str(),
+          conflict);
     }
     if (truncated)
       out.warnings.push_back(
@@ -665,6 +702,14 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     if (!ok)
       throw std::runtime_error("interval assignment: internal error, block " + std::to_string(b) + " unbalanced");
   }
+  for (std::size_t c = 0; c < curveRows.size(); ++c) {
+    if (curveRows[c].empty()) continue;
+    int sum = 0;
+    for (auto [e, a] : curveRows[c]) sum += a * value[e];
+    if (sum != options.curveSegments[c])
+      throw std::runtime_error("interval assignment: internal error, curve #" + std::to_string(c) + " has " +
+                               std::to_string(sum) + " segments, not " + std::to_string(options.curveSegments[c]));
+  }
   for (int e = 0; e < nEdges; ++e) {
     if (!edgeUsed[e]) {
       out.warnings.push_back("interval assignment: edge " + std::to_string(e) + " belongs to no block; not meshed");
@@ -673,7 +718,7 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
     if (out.edgeSegments[e] < 1) throw std::runtime_error("interval assignment: internal error, edge count < 1");
     const double t = out.edgeTarget[e];
     const double miss = std::abs(out.edgeSegments[e] - t);
-    if (miss > 1 && miss > options.sizeTolerance * t) {
+    if (miss > 1 && miss > options.sizeTolerance * t && !onFixedCurve(layout, options.curveSegments, e)) {
       std::ostringstream s;
       s << "interval assignment: edge " << e;
       if (layout.edges[e].curve >= 0) s << " (curve " << layout.edges[e].curve << ")";

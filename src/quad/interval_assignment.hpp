@@ -62,7 +62,17 @@ struct IntervalAssignmentOptions {
   std::vector<int> fixedSegments;
   /// By layout edge: a least segment count beside the turn bound (0 or absent: none).
   std::vector<int> minimumSegments;
+  /// By input curve: the segments the whole curve must get, over all its layout edges
+  /// (0 or absent: free). A row sum(edges of the curve) = N; the turn bound and the
+  /// least counts do not apply to those edges (the user's count wins). The rows of the
+  /// blocks are homogeneous and these are not, so a fixed count can make the solve
+  /// infeasible (an odd total round a domain, opposite sides that conflict):
+  /// IntervalInfeasible then names the curves as "curve #c".
+  std::vector<int> curveSegments;
 };
+
+/// Whether layout edge `e` lies on a curve with a fixed segment count.
+bool onFixedCurve(const BlockLayout& layout, const std::vector<int>& curveSegments, int e);
 
 struct IntervalAssignment {
   std::vector<int> edgeSegments;   ///< per layout edge, >= 1 (0 for an edge no block uses)

@@ -419,6 +419,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   io.maxBranchNodes = options.maxBranchNodes;
   io.fixedSegments = options.fixedSegments;
   io.minimumSegments = options.minimumSegments;
+  io.curveSegments = options.curveSegments;
   std::vector<std::string> thinWarnings;
   // 1-2. Interval assignment, then the points on the edges, once, snapped onto the
   // curves. A block whose discretised boundary comes out clockwise or of zero area
@@ -456,6 +457,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
         if (n <= 0 || target < options.maxCoarsening || n * options.maxCoarsening >= target) continue;
         const auto& p = layout.edges[e].polyline;
         if (layout.edges[e].curve < 0 || layout.edges[e].tangentTurnDeg() <= 20.0) continue;
+        if (onFixedCurve(layout, options.curveSegments, static_cast<int>(e))) continue;
         const Eigen::Vector2d mid = p[p.size() / 2];
         std::ostringstream m;
         m << "interval assignment: layout edge " << e << " near (" << mid.x() << ", " << mid.y() << ") gets " << n
@@ -861,9 +863,11 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options) {
   }
 }
 
-std::vector<int> curvedEdgesToRefine(const BlockLayout& layout, const QuadMesh& mesh) {
+std::vector<int> curvedEdgesToRefine(const BlockLayout& layout, const QuadMesh& mesh,
+                                     const std::vector<int>& curveSegments) {
   std::vector<int> least;
   for (std::size_t e = 0; e < layout.edges.size() && e < mesh.edgeSegments.size(); ++e) {
+    if (onFixedCurve(layout, curveSegments, static_cast<int>(e))) continue;
     if (chordDeviation(layout.edges[e], mesh.edgeSegments[e]).empty()) continue;
     if (least.empty()) least.assign(layout.edges.size(), 0);
     least[e] = 2 * mesh.edgeSegments[e];

@@ -40,6 +40,10 @@ struct QuadMeshOptions {
   double sizeTolerance = 0.3;        ///< see IntervalAssignmentOptions
   std::vector<int> fixedSegments;    ///< by layout edge, see IntervalAssignmentOptions
   std::vector<int> minimumSegments;  ///< by layout edge: least counts (see curvedEdgesToRefine)
+  /// By input curve: the exact segment count of the whole curve (0 or absent: free);
+  /// see IntervalAssignmentOptions::curveSegments. Those edges are left out of the
+  /// coarsening rounds below and of curvedEdgesToRefine: the user's count stands.
+  std::vector<int> curveSegments;
   /// A curved layout edge (on a curve, turning by more than 20 degrees along it)
   /// that balancing makes more than this many times coarser than its target gets at
   /// least its target count, and the counts are solved again (the mesh boundary
@@ -124,6 +128,7 @@ QuadMesh meshBlocks(const BlockLayout& layout, const QuadMeshOptions& options);
 /// `mesh` loses area along curves: every curve edge whose chords pass farther from
 /// the curve than a chord turning by 27 degrees would (the warning of meshBlocks) gets
 /// twice its count; empty when there is none.
-std::vector<int> curvedEdgesToRefine(const BlockLayout& layout, const QuadMesh& mesh);
+std::vector<int> curvedEdgesToRefine(const BlockLayout& layout, const QuadMesh& mesh,
+                                     const std::vector<int>& curveSegments = {});
 
 }  // namespace crossquad

@@ -141,5 +141,45 @@ TEST(QuadIntervals, CurveSizeIsHonouredOrReported) {
   EXPECT_EQ(ad.edgeSegments, (std::vector<int>{20, 20, 20, 20}));
 }
 
+// Issue 20 item 1: a fixed count on a whole curve split into several layout edges
+// (the bottom of the T-junction square is two edges, its right side three) is a row
+// sum(edges) = N: kept exactly, shared among the edges by length, the blocks balanced.
+TEST(QuadIntervals, FixedCurveCountsAreKeptOverTheirEdges) {
+  IntervalAssignmentOptions o;
+  o.size = 0.1;
+  o.curveSegments = {7, 12, 0, 0};
+  const BlockLayout layout = testing::tJunctionSquareLayout(0.43);
+  const IntervalAssignment a = assignIntervals(layout, o);
+  EXPECT_EQ(a.edgeSegments[0] + a.edgeSegments[1], 7);
+  EXPECT_EQ(a.edgeSegments[0], 3);  // 0.43 of 7: 3 + 4
+  int right = 0;
+  for (std::size_t e = 0; e < layout.edges.size(); ++e)
+    if (layout.edges[e].curve == 1) right += a.edgeSegments[e];
+  EXPECT_EQ(right, 12);
+  for (int b = 0; b < static_cast<int>(layout.blocks.size()); ++b) {
+    const std::vector<int> t = blockSideTotals(layout, b, a.edgeSegments);
+    EXPECT_EQ(t[0], t[2]) << "block " << b;
+    EXPECT_EQ(t[1], t[3]) << "block " << b;
+  }
+}
+
+// The top of that square is tied to its bottom through every block (all grids): 7 and
+// 6 cannot both hold. The error names both curves and the blocks that tie them.
+TEST(QuadIntervals, ConflictingFixedCountsNameTheCurves) {
+  IntervalAssignmentOptions o;
+  o.size = 0.1;
+  o.curveSegments = {7, 0, 6, 0};
+  const BlockLayout layout = testing::tJunctionSquareLayout(0.43);
+  try {
+    assignIntervals(layout, o);
+    FAIL() << "7 on the bottom and 6 on the top were both accepted";
+  } catch (const IntervalInfeasible& e) {
+    EXPECT_NE(std::string(e.what()).find("keep the segment counts asked for curve #0 (7), curve #2 (6)"),
+              std::string::npos)
+        << e.what();
+    EXPECT_FALSE(e.blocks.empty());
+  }
+}
+
 }  // namespace
 }  // namespace crossquad

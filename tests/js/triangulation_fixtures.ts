@@ -144,6 +144,7 @@ export function buildGeometry(name: string, curveSpecs: CurveSpec[], domainSpecs
       startVertex: sv,
       endVertex: ev,
       size: c.size === undefined ? undefined : c.size * tr.scale,
+      segments: undefined,
     };
   });
   const byId = new Map(curves.map((c) => [c.id, c]));

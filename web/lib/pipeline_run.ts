@@ -212,17 +212,27 @@ export class PipelineRun {
   /** Section 4: the conforming block-structured quad mesh, boundary points on the exact curves. */
   meshBlocks(): CoreQuadMesh {
     const curves = this.geometry.curves;
-    this.quads = this.timed('quads', () =>
-      this.core.meshBlocks(
-        {
-          size: this.options.size,
-          curveSizes: sizesOf(curves),
-          domainSizes: sizesOf(this.geometry.domains),
-          kinkPoints: kinkPointsOf(curves),
-        },
-        (curveOfPoint, points) => projectPointsToCurves(curves, curveOfPoint, points),
-      ),
-    );
+    const fixed = curves.some((c) => c.segments !== undefined);
+    try {
+      this.quads = this.timed('quads', () =>
+        this.core.meshBlocks(
+          {
+            size: this.options.size,
+            curveSizes: sizesOf(curves),
+            domainSizes: sizesOf(this.geometry.domains),
+            ...(fixed ? { curveSegments: Int32Array.from(curves, (c) => c.segments ?? 0) } : {}),
+            kinkPoints: kinkPointsOf(curves),
+          },
+          (curveOfPoint, points) => projectPointsToCurves(curves, curveOfPoint, points),
+        ),
+      );
+    } catch (error) {
+      // The core names curves by index ("curve #3 (7)"); the user's counts that the
+      // blocks cannot keep are the user's to change: an InputError naming the curves.
+      if (fixed && error instanceof Error && /keep the segment counts asked for/.test(error.message))
+        throw new InputError(error.message.replace(/curve #(\d+)/g, (_, k: string) => `curve "${curves[Number(k)]?.id ?? k}"`));
+      throw error;
+    }
     return this.quads;
   }
 

@@ -374,6 +374,9 @@ export function fundamentalDomain(geometry: Geometry, axes: readonly MirrorAxis[
     startVertex: c.startVertex,
     endVertex: c.endVertex,
     size: c.size,
+    // Inputs with fixed counts are meshed whole (resolveMeshOptions): a count on a
+    // curve the axis cuts would have to be halved.
+    segments: undefined,
   }));
   const users: number[][] = vertices.points.map(() => []);
   outCurves.forEach((c) => {

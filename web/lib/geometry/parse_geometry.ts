@@ -26,6 +26,7 @@ import { readInput, type RawDomain, type RawGeometry } from './read_input.js';
 import { validateGeometry } from './validate.js';
 import { mergeEndpoints } from './vertices.js';
 import { resolvePinches, type ReaderCurve } from './pinch.js';
+import { checkSegmentParity } from './segment_parity.js';
 import { fmt } from './vec.js';
 
 /** Relative tolerance: points closer than this x the extent are one point. */
@@ -175,6 +176,7 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
       startVertex: table.startVertex[i]!,
       endVertex: table.endVertex[i]!,
       size: raw.curves[i]!.size,
+      segments: raw.curves[i]!.segments,
       sourceId: raw.curves[i]!.id,
     })),
     vertexPoints: table.points,
@@ -209,6 +211,7 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
     startVertex: c.startVertex,
     endVertex: c.endVertex,
     size: c.size,
+    segments: c.segments,
   }));
   const users: number[][] = vertexPoints.map(() => []);
   curves.forEach((c, i) => {
@@ -222,6 +225,7 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
     size: d.size,
     loops: d.loops.map((lcs, indexInDomain): Loop => ({ curves: lcs, signedArea: loopSignedArea(areaCurves, lcs), indexInDomain })),
   }));
+  checkSegmentParity(curves, domains);
   const bbox = boundingBox(curvePoints);
   const diagonal = Math.hypot(bbox.max[0] - bbox.min[0], bbox.max[1] - bbox.min[1]);
   return { name: raw.name, curves, vertices, domains, bbox, diagonal };

@@ -32,6 +32,8 @@ export interface ReaderCurve {
   readonly startVertex: number;
   readonly endVertex: number;
   readonly size: number | undefined;
+  /** The exact segment count of the whole curve (`"segments"`), if asked for. */
+  readonly segments: number | undefined;
   /** The input curve this is (part of): its id names it in messages. */
   readonly sourceId: string;
 }
@@ -226,6 +228,9 @@ function cutCurves(input: PinchInput, leaves: readonly (PieceImpl[] | undefined)
         startVertex: sv,
         endVertex: ev,
         size: c.size,
+        // A curve cut at a pinch into parts: which part gets how many is not the
+        // user's to say any more; the parts are free (a closed curve cut once keeps it).
+        segments: runs.length === 1 ? c.segments : undefined,
         sourceId: c.sourceId,
       };
       // The first part keeps the curve's place (its index tags the mesh edges); the others go last.

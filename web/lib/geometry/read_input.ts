@@ -8,10 +8,14 @@ import { parseSvgPath, type SvgPath } from './svg_path.js';
 /** Inputs past these sizes are refused before any work ('too-large'). */
 export const MAX_INPUT_CHARS = 50 * 1024 * 1024;
 export const MAX_POINTS = 4_000_000;
+/** The largest `"segments"` a curve may ask for. */
+export const MAX_CURVE_SEGMENTS = 100_000;
 
 interface RawCurveBase {
   readonly id: string;
   readonly size: number | undefined;
+  /** `"segments"`: the exact number of mesh edges along the whole curve. */
+  readonly segments: number | undefined;
 }
 export type RawCurve = RawCurveBase &
   (
@@ -69,6 +73,14 @@ function optionalSize(v: unknown, where: string): number | undefined {
   return s;
 }
 
+function optionalSegments(v: unknown, where: string): number | undefined {
+  if (v === undefined) return undefined;
+  const n = finiteNumber(v, where);
+  if (!Number.isInteger(n) || n < 1 || n > MAX_CURVE_SEGMENTS)
+    throw syntax(`${where} must be a whole number from 1 to ${MAX_CURVE_SEGMENTS}, got ${n}`);
+  return n;
+}
+
 function readCurve(v: unknown, i: number, pointBudget: { left: number }): RawCurve {
   if (!isRecord(v)) throw syntax(`curves[${i}] must be an object, got ${describe(v)}`);
   const id = v['id'];
@@ -77,6 +89,7 @@ function readCurve(v: unknown, i: number, pointBudget: { left: number }): RawCur
   }
   const at = `curve "${id}"`;
   const size = optionalSize(v['size'], `${at}: "size"`);
+  const segments = optionalSegments(v['segments'], `${at}: "segments"`);
   const type = v['type'];
   switch (type) {
     case 'line':
@@ -86,20 +99,20 @@ function readCurve(v: unknown, i: number, pointBudget: { left: number }): RawCur
       if (!Array.isArray(pts)) throw syntax(`${at}: "points" must be an array of [x, y], got ${describe(pts)}`);
       pointBudget.left -= pts.length;
       if (pointBudget.left < 0) throw new GeometryError('too-large', `${at}: more than ${MAX_POINTS} points in total`);
-      return { id, size, type, points: pts.map((p, k) => point(p, `${at}: points[${k}]`)) };
+      return { id, size, segments, type, points: pts.map((p, k) => point(p, `${at}: points[${k}]`)) };
     }
     case 'arc': {
       const center = point(v['center'], `${at}: "center"`);
       const radius = finiteNumber(v['radius'], `${at}: "radius"`);
       const startDeg = finiteNumber(v['start_deg'] ?? 0, `${at}: "start_deg"`);
       const endDeg = finiteNumber(v['end_deg'] ?? 360, `${at}: "end_deg"`);
-      return { id, size, type, center, radius, startDeg, endDeg };
+      return { id, size, segments, type, center, radius, startDeg, endDeg };
     }
     case 'svg': {
       const d = v['d'];
       if (typeof d !== 'string') throw syntax(`${at}: "d" must be an SVG path string, got ${describe(d)}`);
       if (d.length > MAX_INPUT_CHARS) throw new GeometryError('too-large', `${at}: "d" is longer than 50 MB`);
-      return { id, size, type, path: parseSvgPath(d, id) };
+      return { id, size, segments, type, path: parseSvgPath(d, id) };
     }
     default:
       throw syntax(`${at}: "type" must be one of line, polyline, spline, arc, svg; got ${describe(type)}`);

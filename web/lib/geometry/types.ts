@@ -47,6 +47,11 @@ export interface Curve {
   readonly endVertex: number;
   /** Optional target size from the input (`"size"` on the curve), else undefined. */
   readonly size: number | undefined;
+  /**
+   * Optional exact number of mesh edges along the whole curve (`"segments"`), kept by
+   * the interval assignment, else undefined. Dropped from the parts of a curve cut at a pinch.
+   */
+  readonly segments: number | undefined;
 }
 
 /**
@@ -139,7 +144,8 @@ export type GeometryErrorKind =
   | 'hole-outside'
   | 'holes-overlap'
   | 'overlapping-domains'
-  | 'too-large';
+  | 'too-large'
+  | 'odd-segments'; // the fixed segment counts round a domain add up to an odd number
 
 /** Bad input: the message names the curve, loop or domain at fault. */
 export class GeometryError extends Error {

@@ -291,9 +291,21 @@ await test(
     await page.waitForFunction(`${ready} && window.crossquadLearn.result.report.quad.quads < ${quadsBefore}`, null, {
       timeout: READY_TIMEOUT,
     });
+    const quadsAfter = await page.evaluate(() => window.crossquadLearn.result.report.quad.quads);
+    // 4: a curve's count fixed from the keyboard: kept, and the change spreads to other edges.
+    await page.selectOption('#count-curve', 'hole');
+    await page.focus('#count-segments');
+    await page.keyboard.type('12');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(`${ready} && !window.crossquadLearn.countBusy && window.crossquadLearn.fixedCount?.segments === 12`, null, {
+      timeout: READY_TIMEOUT,
+    });
+    const fixed = await page.evaluate(() => ({ ...window.crossquadLearn.fixedCount, changed: window.crossquadLearn.changedEdges }));
+    assert(fixed.meshed === 12, `the hole asked for 12 segments has ${fixed.meshed}`);
+    assert(fixed.changed > 1, `only ${fixed.changed} layout edges changed with the hole's count`);
     assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
     console.log(
-      `       walkthrough: ${sections.length} sections drawn; quads ${quadsBefore} -> ${await page.evaluate(() => window.crossquadLearn.result.report.quad.quads)} at 2 x the quad size`,
+      `       walkthrough: ${sections.length} sections drawn; quads ${quadsBefore} -> ${quadsAfter} at 2 x the quad size; the hole fixed at 12 segments changed ${fixed.changed} layout edges`,
     );
   },
   { width: 1200, height: 900 },

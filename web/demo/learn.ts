@@ -40,13 +40,25 @@ interface LearnState {
   /** The last triangle clicked in section 3.1 and its winding number. */
   clickedTriangle?: { triangle: number; winding: number };
   tracedLines: number;
+  /** Section 4: the curve given a fixed count, and the layout edges whose count changed with the last run. */
+  fixedCount?: { curve: string; segments: number; meshed: number };
+  changedEdges: number;
+  /** Section 4's own runs (with and without the count) are in progress. */
+  countBusy: boolean;
 }
 declare global {
   interface Window {
     crossquadLearn: LearnState;
   }
 }
-const learn: LearnState = (window.crossquadLearn = { state: 'loading', busy: false, drawn: {}, tracedLines: 0 });
+const learn: LearnState = (window.crossquadLearn = {
+  state: 'loading',
+  busy: false,
+  drawn: {},
+  tracedLines: 0,
+  changedEdges: 0,
+  countBusy: false,
+});
 const drawn = (section: string): void => void (learn.drawn[section] = (learn.drawn[section] ?? 0) + 1);
 
 // ---- equations and the table of contents ----
@@ -77,7 +89,7 @@ const views = {
   singularities: view('#view-singularities', ['triangleEdges', 'boundary', 'crosses', 'singularities', 'sketch']),
   separatrices: view('#view-separatrices', ['boundary', 'crosses', 'separatrices', 'singularities', 'sketch']),
   blocks: view('#view-blocks', ['blocks', 'blockEdges', 'boundary', 'singularities', 'sketch']),
-  quads: view('#view-quads', ['quads', 'quadEdges', 'blockEdges', 'boundary']),
+  quads: view('#view-quads', ['quads', 'quadEdges', 'blockEdges', 'boundary', 'sketch']),
   quality: view('#view-quality', ['quads', 'quadEdges', 'boundary', 'sketch']),
 };
 
@@ -111,6 +123,7 @@ async function run(): Promise<void> {
     if ($<HTMLInputElement>('#h-scale').value === '1') baseBackground = r.options.backgroundSize;
     if ($<HTMLInputElement>('#quad-scale').value === '1') baseQuad = r.options.size;
     drawAll(r);
+    void countRun();
     status.textContent = `${r.report.triangulation.triangles} triangles, ${r.report.quad?.quads ?? 0} quads`;
     learn.state = 'ready';
     learn.error = undefined;
@@ -334,7 +347,22 @@ function blocksSection(r: MeshResult): void {
   drawn('3.3');
 }
 
-// ---- 4: quads ----
+// ---- 4: quads, and a curve's count fixed ----
+type CurveJson = { id: string; segments?: number };
+const curvesOf = (g: unknown): CurveJson[] => ((g as { curves?: CurveJson[] }).curves ?? []).filter((c) => typeof c?.id === 'string');
+const countCurve = $<HTMLSelectElement>('#count-curve');
+const countSegments = $<HTMLInputElement>('#count-segments');
+/** The curves of the shape in the picker (after a shape change). */
+function listCurves(): void {
+  countCurve.replaceChildren(...curvesOf(geometry).map((c) => new Option(c.id, c.id)));
+  countSegments.value = '';
+}
+/** The count typed for the picked curve, if a valid one is. */
+function typedCount(): number | undefined {
+  const n = Number(countSegments.value);
+  return countSegments.value.trim() !== '' && Number.isInteger(n) && n >= 1 ? n : undefined;
+}
+
 function quadsSection(r: MeshResult): void {
   const seg = r.quads.edgeSegments;
   let lo = Infinity,
@@ -345,6 +373,74 @@ function quadsSection(r: MeshResult): void {
     `quad size ${r.options.size.toPrecision(3)}: ${r.report.quad?.quads ?? 0} quads; segments per layout edge ${lo} to ${hi}`;
   drawn('4');
 }
+
+/**
+ * A count typed for a curve: the shape meshed whole (a fixed count is not shared out
+ * between mirror halves) with and without it, on the same background, so the two
+ * layouts are the same and the counts compare edge by edge: the edges that changed
+ * are drawn thick. Only this section's view changes.
+ */
+let countGeneration = 0;
+const baselines = new Map<string, MeshResult>();
+async function countRun(): Promise<void> {
+  const my = ++countGeneration;
+  const n = typedCount();
+  if (!mesher || !result || n === undefined) {
+    learn.fixedCount = undefined;
+    learn.changedEdges = 0;
+    if (result) {
+      showResult(views.quads, result);
+      views.quads.setLayer('sketch', undefined);
+      quadsSection(result);
+    }
+    return;
+  }
+  const curve = countCurve.value;
+  learn.countBusy = true;
+  try {
+    const o: MeshOptions = { ...options(), symmetry: false, backgroundSize: result.options.backgroundSize, size: result.options.size };
+    const key = JSON.stringify([select.value, o]);
+    let baseline = baselines.get(key);
+    if (!baseline) {
+      baseline = await mesher.mesh(geometry, o);
+      baselines.set(key, baseline);
+    }
+    const counted = structuredClone(geometry) as { curves: CurveJson[] };
+    for (const c of counted.curves) if (c.id === curve) c.segments = n;
+    const r = await mesher.mesh(counted, o);
+    if (my !== countGeneration) return;
+    showResult(views.quads, r);
+    quadsSection(r);
+    const seg = r.quads.edgeSegments,
+      before = baseline.quads.edgeSegments;
+    const offsets = r.layout.edgePointOffsets,
+      points = r.layout.edgePoints;
+    const lines: number[] = [];
+    let changed = 0;
+    if (before.length === seg.length)
+      for (let e = 0; e < seg.length; ++e) {
+        if (seg[e] === before[e]) continue;
+        ++changed;
+        for (let k = offsets[e]!; k + 1 < offsets[e + 1]!; ++k)
+          lines.push(points[2 * k]!, points[2 * k + 1]!, points[2 * k + 2]!, points[2 * k + 3]!);
+      }
+    views.quads.setLayer('sketch', lines.length ? thickLines(Float64Array.from(lines), COLOURS.separatrix, 4) : undefined);
+    const index = r.geometry.curves.findIndex((c) => c.id === curve);
+    const meshed = r.quads.curveEdgeCurve.reduce((sum, c) => sum + (c === index ? 1 : 0), 0);
+    learn.fixedCount = { curve, segments: n, meshed };
+    learn.changedEdges = changed;
+    $('#out-quads').textContent +=
+      `; curve "${curve}" asked for ${n} segments has ${meshed}; ${changed} layout edges changed with it (thick), against the same mesh without the count`;
+  } catch (error) {
+    if (my !== countGeneration) return;
+    learn.fixedCount = undefined;
+    $('#out-quads').textContent = `curve "${curve}" with ${n} segments: ${error instanceof Error ? error.message : String(error)}`;
+  } finally {
+    if (my === countGeneration) learn.countBusy = false;
+  }
+}
+countCurve.addEventListener('change', () => void countRun());
+countSegments.addEventListener('change', () => void countRun());
 
 // ---- quality ----
 function qualitySection(r: MeshResult): void {
@@ -378,6 +474,7 @@ function qualitySection(r: MeshResult): void {
 // ---- shared controls ----
 select.addEventListener('change', () => {
   geometry = shapes.get(select.value);
+  listCurves();
   baseBackground = baseQuad = undefined;
   $<HTMLInputElement>('#h-scale').value = '1';
   $<HTMLInputElement>('#quad-scale').value = '1';
@@ -398,6 +495,7 @@ if (location.hash.startsWith(`#${SHARE_PREFIX}`)) {
     status.textContent = error instanceof Error ? error.message : String(error);
   }
 }
+listCurves();
 try {
   mesher = await createWorkerMesher({
     createWorker: () => new Worker(new URL('../lib/worker/mesher.worker.ts', import.meta.url), { type: 'module' }),

@@ -6,7 +6,7 @@ import { fileURLToPath } from 'node:url';
 
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { createMesher, findGeometricCorners, irregularMinimum, quadsAtCorner, type Mesher } from '../../web/lib/index.js';
+import { createMesher, findGeometricCorners, irregularMinimum, poincareHopfTerm, quadsAtCorner, type Mesher } from '../../web/lib/index.js';
 import { parseGeometry } from '../../web/lib/geometry/parse_geometry.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
@@ -17,6 +17,17 @@ const minimumOf = (name: string): number => {
 };
 
 describe('the Poincare-Hopf minimum of irregular vertices', () => {
+  it('keeps the sign per domain: #valence 3 - #valence 5 of the disk is +4, of the plate with a hole -4', () => {
+    for (const [name, s] of [
+      ['disk.json', 4],
+      ['plate_with_hole.json', -4],
+      ['triangle.json', 1],
+    ] as const) {
+      const g = parseGeometry(example(name));
+      expect(poincareHopfTerm(g, findGeometricCorners(g), 0), name).toBe(s);
+    }
+  });
+
   it('gives a corner round(angle / 90 degrees) quads, at least one', () => {
     expect(quadsAtCorner(90)).toBe(1);
     expect(quadsAtCorner(30)).toBe(1);

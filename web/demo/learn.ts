@@ -4,8 +4,8 @@
 import 'katex/dist/katex.min.css';
 import katex from 'katex';
 
-import { quadsAtCorner } from '../lib/analysis/irregular_minimum.js';
-import { TriangleLocator, traceStreamline } from '../lib/analysis/streamline.js';
+import { poincareHopfTerm } from '../lib/analysis/irregular_minimum.js';
+import { fieldAt, TriangleLocator, traceStreamline } from '../lib/analysis/streamline.js';
 import type { MeshOptions, MeshResult } from '../lib/mesher.js';
 import { createWorkerMesher, type FieldSnapshots, type WorkerMesher } from '../lib/worker/worker_mesher.js';
 import { decodeShareState, SHARE_PREFIX } from '../lib/share_state.js';
@@ -251,10 +251,7 @@ function singularitiesSection(r: MeshResult): void {
   const v3 = s.filter((x) => x.valence === 3).length,
     v5 = s.filter((x) => x.valence === 5).length;
   let rhs = 0;
-  r.geometry.domains.forEach((domain, d) => {
-    rhs += 4 * (2 - domain.loops.length);
-    for (const c of r.corners) if (c.domain === d) rhs -= 2 - quadsAtCorner(c.angleDeg);
-  });
+  r.geometry.domains.forEach((_, d) => (rhs += poincareHopfTerm(r.geometry, r.corners, d)));
   $('#out-singularities').textContent =
     `valence 3: ${v3}, valence 5: ${v5}: ${v3} − ${v5} = ${v3 - v5};  4χ − Σ(2 − n_c) = ${rhs}` +
     (learn.clickedTriangle
@@ -298,17 +295,10 @@ function separatricesSection(r: MeshResult): void {
 views.separatrices.setHooks({
   click(p) {
     if (!result || !locator) return;
-    const hit = locator.locate(p.x, p.y);
-    if (!hit) return;
-    const f = result.field.field,
-      tri = result.triangulation.triangles;
-    let ux = 0,
-      uy = 0;
-    for (let j = 0; j < 3; ++j) {
-      ux += hit.weights[j]! * f[2 * tri[3 * hit.triangle + j]!]!;
-      uy += hit.weights[j]! * f[2 * tri[3 * hit.triangle + j]! + 1]!;
-    }
-    const base = Math.atan2(uy, ux) / 4;
+    const f = result.field.field;
+    const u = fieldAt(result.triangulation, f, locator, p.x, p.y);
+    if (!u) return;
+    const base = Math.atan2(u[1], u[0]) / 4;
     const lines: Float64Array[] = [];
     for (let k = 0; k < 4; ++k) {
       const a = base + (k * Math.PI) / 2;

@@ -22,10 +22,17 @@ export function quadsAtCorner(angleDeg: number): number {
  */
 export function irregularMinimum(geometry: Geometry, corners: readonly GeometricCorner[]): number {
   let total = 0;
-  geometry.domains.forEach((domain, d) => {
-    let s = 4 * (2 - domain.loops.length);
-    for (const c of corners) if (c.domain === d) s -= 2 - quadsAtCorner(c.angleDeg);
-    total += Math.abs(s);
-  });
+  geometry.domains.forEach((_, d) => (total += Math.abs(poincareHopfTerm(geometry, corners, d))));
   return total;
+}
+
+/**
+ * The signed S = 4 chi - sum over its corners of (2 - q) of domain `d` (see
+ * irregularMinimum): #valence 3 - #valence 5 of its interior vertices, for the
+ * singularities of a field as for a mesh.
+ */
+export function poincareHopfTerm(geometry: Geometry, corners: readonly GeometricCorner[], d: number): number {
+  let s = 4 * (2 - geometry.domains[d]!.loops.length);
+  for (const c of corners) if (c.domain === d) s -= 2 - quadsAtCorner(c.angleDeg);
+  return s;
 }

@@ -88,6 +88,26 @@ export class TriangleLocator {
   }
 }
 
+/** u at (x, y): the P1 interpolation of `field` (n vectors interleaved) in the triangle holding it; undefined outside. */
+export function fieldAt(
+  t: Triangulation,
+  field: Float64Array,
+  locator: TriangleLocator,
+  x: number,
+  y: number,
+): [number, number] | undefined {
+  const hit = locator.locate(x, y);
+  if (!hit) return undefined;
+  let ux = 0,
+    uy = 0;
+  for (let j = 0; j < 3; ++j) {
+    const v = t.triangles[3 * hit.triangle + j]!;
+    ux += hit.weights[j]! * field[2 * v]!;
+    uy += hit.weights[j]! * field[2 * v + 1]!;
+  }
+  return [ux, uy];
+}
+
 export interface StreamlineOptions {
   /** Step length (world units). */
   step: number;
@@ -115,15 +135,9 @@ export function traceStreamline(
   const maxSteps = options.maxSteps ?? 5000;
   /** The arm of the cross at (x, y) nearest (dx, dy); undefined outside or at a zero. */
   const arm = (x: number, y: number, dx: number, dy: number): [number, number] | undefined => {
-    const hit = locator.locate(x, y);
-    if (!hit) return undefined;
-    let ux = 0,
-      uy = 0;
-    for (let j = 0; j < 3; ++j) {
-      const v = t.triangles[3 * hit.triangle + j]!;
-      ux += hit.weights[j]! * field[2 * v]!;
-      uy += hit.weights[j]! * field[2 * v + 1]!;
-    }
+    const u = fieldAt(t, field, locator, x, y);
+    if (!u) return undefined;
+    const [ux, uy] = u;
     if (Math.hypot(ux, uy) < minNorm) return undefined;
     const base = Math.atan2(uy, ux) / 4;
     let best: [number, number] = [1, 0],

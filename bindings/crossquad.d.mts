@@ -292,6 +292,12 @@ export interface QuadMeshCoreOptions {
   domainSizes?: Float64Array;
   /** By curve: the exact segment count of the whole curve ("segments" in the geometry JSON), 0 where free. */
   curveSegments?: Int32Array;
+  /** By curve: the grading ratio between neighbouring segments ("grading"), 0 or 1 where uniform; with curveStart. */
+  curveGrading?: Float64Array;
+  /** By curve: 1 where the grading is a bump (fine at both ends). */
+  curveGradingBump?: Int32Array;
+  /** By curve: x, y of its start, where its grading starts. */
+  curveStart?: Float64Array;
   /** x, y pairs: where the exact curves bend without a corner (knots of their smooth pieces); the mesh puts a point on each where it can. */
   kinkPoints?: Float64Array;
 }

@@ -508,7 +508,8 @@ class CoreSession {
     });
   }
 
-  /// options: {size, curveSizes?, domainSizes?, curveSegments?, kinkPoints?}; snapToCurves(curves: Int32Array,
+  /// options: {size, curveSizes?, domainSizes?, curveSegments?, curveGrading?, curveGradingBump?, curveStart?,
+  /// kinkPoints?}; snapToCurves(curves: Int32Array,
   /// points: Float64Array) => Float64Array is called once with every point placed on
   /// a boundary or interface curve and returns them moved onto the exact curves.
   val meshBlocks(val options, val snapToCurves) {
@@ -519,6 +520,18 @@ class CoreSession {
       if (!options["curveSizes"].isUndefined()) o.curveSizes = arrayField<double>(options, "curveSizes");
       if (!options["domainSizes"].isUndefined()) o.domainSizes = arrayField<double>(options, "domainSizes");
       if (!options["curveSegments"].isUndefined()) o.curveSegments = arrayField<int>(options, "curveSegments");
+      if (!options["curveGrading"].isUndefined()) {
+        const std::vector<double> ratio = arrayField<double>(options, "curveGrading");
+        const std::vector<int> bump = arrayField<int>(options, "curveGradingBump");
+        const std::vector<double> start = arrayField<double>(options, "curveStart");
+        if (start.size() != 2 * ratio.size() || (!bump.empty() && bump.size() != ratio.size()))
+          throw std::invalid_argument(
+              "quad mesh: curveGrading, curveGradingBump and curveStart (x, y) must be per curve");
+        for (std::size_t c = 0; c < ratio.size(); ++c) {
+          o.curveGrading.push_back({ratio[c] > 0 ? ratio[c] : 1.0, !bump.empty() && bump[c] != 0});
+          o.curveStart.emplace_back(start[2 * c], start[2 * c + 1]);
+        }
+      }
       if (!options["kinkPoints"].isUndefined()) {
         const std::vector<double> xy = arrayField<double>(options, "kinkPoints");
         if (xy.size() % 2 != 0) throw std::invalid_argument("quad mesh: kinkPoints must hold x, y pairs");

@@ -25,12 +25,14 @@ constexpr double kMinPinnedGap = 0.25;
 // an interface's 3.7 degree kink, 0.0034 of the domain's area moved to its neighbour;
 // short_edges-s1-i8494 and -i6667 likewise on the outer boundary).
 void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKinks, const KnownKinks* known,
-                    std::vector<Eigen::Vector2d>& out) {
+                    const std::vector<double>* given, std::vector<Eigen::Vector2d>& out) {
   double total = 0;
   for (std::size_t q = 1; q < poly.size(); ++q) total += (poly[q] - poly[q - 1]).norm();
   std::vector<double> s(n + 1);
   for (int k = 0; k <= n; ++k) s[k] = total * k / n;
-  if (pinKinks && n > 1) {
+  const bool graded = given && static_cast<int>(given->size()) == n + 1;
+  if (graded) s = *given;
+  if (pinKinks && n > 1 && !graded) {
     std::vector<char> pinned(n + 1, 0);
     pinned[0] = pinned[n] = 1;
     for (const PolylineKink& pk : polylineKinks(poly, known)) {
@@ -64,7 +66,8 @@ void interiorPoints(const std::vector<Eigen::Vector2d>& poly, int n, bool pinKin
 }  // namespace
 
 EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<int>& segments,
-                                   const SnapToCurves& snapToCurves, const KnownKinks* knownKinks) {
+                                   const SnapToCurves& snapToCurves, const KnownKinks* knownKinks,
+                                   const std::vector<std::vector<double>>* arcLengths) {
   const int nNodes = static_cast<int>(layout.nodes.size());
   const int nEdges = static_cast<int>(layout.edges.size());
   if (static_cast<int>(segments.size()) != nEdges)
@@ -105,7 +108,10 @@ EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<
     if (n <= 0) continue;
     const LayoutEdge& edge = layout.edges[e];
     inner.clear();
-    interiorPoints(edge.polyline, n, edge.curve >= 0, knownKinks, inner);
+    const std::vector<double>* given =
+        arcLengths && e < static_cast<int>(arcLengths->size()) && !(*arcLengths)[e].empty() ? &(*arcLengths)[e]
+                                                                                            : nullptr;
+    interiorPoints(edge.polyline, n, edge.curve >= 0, knownKinks, given, inner);
     std::vector<int>& ids = d.edgeVertices[e];
     ids.reserve(n + 1);
     ids.push_back(d.nodeVertex[edge.from]);

@@ -37,8 +37,12 @@ struct EdgeDiscretisation {
 /// each kink of the polyline is put on it (polyline_kinks.hpp: at `knownKinks` when
 /// given). Throws std::runtime_error when the hook resizes the vector or returns a
 /// non-finite point.
+/// `arcLengths` (optional, by layout edge): the n_e + 1 arc lengths from the edge's
+/// `from` end of its points (a graded curve, curve_grading.hpp) instead of uniform
+/// ones; an empty entry is uniform.
 EdgeDiscretisation discretiseEdges(const BlockLayout& layout, const std::vector<int>& segments,
-                                   const SnapToCurves& snapToCurves = {}, const KnownKinks* knownKinks = nullptr);
+                                   const SnapToCurves& snapToCurves = {}, const KnownKinks* knownKinks = nullptr,
+                                   const std::vector<std::vector<double>>* arcLengths = nullptr);
 
 /// The vertex indices along side `side` of `block`, from corner `side` to the next
 /// corner (the edges joined, reversed where the side runs them backwards). Throws

@@ -346,6 +346,11 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
       out.edgeTarget[e] = target[e] = layout.edges[e].length() / out.edgeSize[e];
     }
   }
+  for (int e = 0; e < nEdges && e < static_cast<int>(options.edgeTargets.size()); ++e)
+    if (edgeUsed[e] && options.edgeTargets[e] > 0) {
+      out.edgeTarget[e] = target[e] = options.edgeTargets[e];
+      out.edgeSize[e] = layout.edges[e].length() / target[e];
+    }
   for (int b = 0; b < nBlocks; ++b) {
     if (variableBase[b] < 0) continue;
     const Block& block = layout.blocks[b];

@@ -69,6 +69,9 @@ struct IntervalAssignmentOptions {
   /// infeasible (an odd total round a domain, opposite sides that conflict):
   /// IntervalInfeasible then names the curves as "curve #c".
   std::vector<int> curveSegments;
+  /// By layout edge: a target count that replaces length / size (0 or absent: by
+  /// size); a graded curve's edges get their share of its count (curve_grading.hpp).
+  std::vector<double> edgeTargets;
 };
 
 /// Whether layout edge `e` lies on a curve with a fixed segment count.

@@ -420,6 +420,28 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   io.fixedSegments = options.fixedSegments;
   io.minimumSegments = options.minimumSegments;
   io.curveSegments = options.curveSegments;
+  // A graded curve's edges: their share of its count (the curve's fixed count, else
+  // its length over its size) as their targets.
+  std::vector<int> everyEdge(layout.edges.size(), 1);
+  const std::vector<GradedEdge> graded = gradedEdges(layout, everyEdge, options.curveGrading, options.curveStart);
+  const bool anyGraded = std::any_of(graded.begin(), graded.end(), [](const GradedEdge& g) { return g.graded; });
+  if (anyGraded) {
+    io.edgeTargets.assign(layout.edges.size(), 0.0);
+    for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+      if (!graded[e].graded) continue;
+      const int c = layout.edges[e].curve;
+      double total = 0;
+      if (c < static_cast<int>(options.curveSegments.size()) && options.curveSegments[c] > 0)
+        total = options.curveSegments[c];
+      else {
+        const double h = c < static_cast<int>(options.curveSizes.size()) && options.curveSizes[c] > 0
+                             ? options.curveSizes[c]
+                             : options.size;
+        total = std::max(1.0, graded[e].curveLength / h);
+      }
+      io.edgeTargets[e] = std::max(1e-3, gradedShare(graded[e], total));
+    }
+  }
   std::vector<std::string> thinWarnings;
   // 1-2. Interval assignment, then the points on the edges, once, snapped onto the
   // curves. A block whose discretised boundary comes out clockwise or of zero area
@@ -484,7 +506,19 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       coarse = true;
     }
     if (coarse) continue;
-    disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves, knownKinks.get());
+    std::vector<std::vector<double>> arcLengths;
+    if (anyGraded) {
+      std::vector<int> curveTotal(options.curveGrading.size(), 0);
+      for (std::size_t e = 0; e < layout.edges.size(); ++e)
+        if (graded[e].graded) curveTotal[layout.edges[e].curve] += intervals.edgeSegments[e];
+      arcLengths.resize(layout.edges.size());
+      for (std::size_t e = 0; e < layout.edges.size(); ++e)
+        if (graded[e].graded && intervals.edgeSegments[e] > 0)
+          arcLengths[e] = gradedArcLengths(graded[e], intervals.edgeSegments[e], curveTotal[layout.edges[e].curve],
+                                           layout.edges[e].length());
+    }
+    disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves, knownKinks.get(),
+                           anyGraded ? &arcLengths : nullptr);
     std::vector<int> flat;
     for (int b = 0; b < static_cast<int>(layout.blocks.size()); ++b) {
       std::vector<std::vector<int>> sides;
@@ -588,6 +622,13 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   // boundary, not an interface of the joint mesh) belong to that block alone: its
   // Winslow smoothing may slide them along the curve.
   const std::vector<int> sideUses = blockSideUses(layout);
+  // Per curve edge, its vertices that never slide: those on kinks of the curve, and
+  // every vertex of a graded curve (sliding would undo its spacing). Used by every
+  // pass that slides (4, 4b, 4d).
+  std::vector<std::vector<char>> pinnedOnCurve(layout.edges.size());
+  for (std::size_t e = 0; e < layout.edges.size(); ++e)
+    pinnedOnCurve[e] = graded[e].graded ? std::vector<char>(disc.edgeVertices[e].size(), 1)
+                                        : onKinks(layout.edges[e], edgeKinks[e], disc.edgeVertices[e], mesh.vertices);
   std::vector<std::unique_ptr<ArclengthPolyline>> edgeArcs(layout.edges.size());
   std::vector<const ArclengthPolyline*> slideArcOf(mesh.vertices.size(), nullptr);
   std::vector<int> slideCurveOf(mesh.vertices.size(), -1);
@@ -596,7 +637,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       const std::vector<int>& ev = disc.edgeVertices[e];
       if (layout.edges[e].curve < 0 || sideUses[e] != 1 || ev.size() < 3) continue;
       edgeArcs[e] = std::make_unique<ArclengthPolyline>(layout.edges[e].polyline);
-      const std::vector<char> pinned = onKinks(layout.edges[e], edgeKinks[e], ev, mesh.vertices);
+      const std::vector<char>& pinned = pinnedOnCurve[e];
       for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
         if (pinned[k]) continue;
         slideArcOf[ev[k]] = edgeArcs[e].get();
@@ -726,7 +767,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       for (std::size_t e = 0; e < layout.edges.size(); ++e) {
         const std::vector<int>& ev = disc.edgeVertices[e];
         if (layout.edges[e].curve < 0 || ev.size() < 3) continue;
-        const std::vector<char> pinned = onKinks(layout.edges[e], edgeKinks[e], ev, mesh.vertices);
+        const std::vector<char>& pinned = pinnedOnCurve[e];
         for (std::size_t k = 1; k + 1 < ev.size(); ++k) {
           if (pinned[k]) continue;
           freeVertices.push_back(ev[k]);
@@ -771,9 +812,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     mesh.cornerEnergyIterations = smoothCornersOfWholeMesh(mesh.vertices, mesh.quads, onCurve, so);
     // 4d. What is still poor, cluster by cluster, the boundary vertices and the
     // separatrix ends on smooth boundaries sliding (sliding_chains.hpp).
-    std::vector<std::vector<char>> pinned(layout.edges.size());
-    for (std::size_t e = 0; e < layout.edges.size(); ++e)
-      pinned[e] = onKinks(layout.edges[e], edgeKinks[e], disc.edgeVertices[e], mesh.vertices);
+    const std::vector<std::vector<char>>& pinned = pinnedOnCurve;
     const SlidingChains chains = so.slideAlongCurves && so.worstQuadRepair.slideSeparatrixEnds
                                      ? slidingChains(layout, disc, sideUses, pinned, mesh.vertices.size())
                                      : SlidingChains{};

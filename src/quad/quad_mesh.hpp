@@ -23,6 +23,7 @@
 
 #include "layout/block_layout.hpp"
 #include "quad/block_pattern.hpp"
+#include "quad/curve_grading.hpp"
 #include "quad/edge_discretisation.hpp"
 #include "quad/quad_quality.hpp"
 #include "quad/smoothing.hpp"
@@ -44,6 +45,11 @@ struct QuadMeshOptions {
   /// see IntervalAssignmentOptions::curveSegments. Those edges are left out of the
   /// coarsening rounds below and of curvedEdgesToRefine: the user's count stands.
   std::vector<int> curveSegments;
+  /// By input curve: grading of its points (curve_grading.hpp; absent: uniform), and
+  /// where each curve starts (the grading runs from there). Graded curves' vertices
+  /// never slide in the smoothing, which would undo the spacing.
+  std::vector<CurveGrading> curveGrading;
+  std::vector<Eigen::Vector2d> curveStart;
   /// A curved layout edge (on a curve, turning by more than 20 degrees along it)
   /// that balancing makes more than this many times coarser than its target gets at
   /// least its target count, and the counts are solved again (the mesh boundary

@@ -1,4 +1,7 @@
-// Issue 20 item 1: "segments": N on a curve is kept exactly by the interval assignment
+// Issue 20 item 1: "segments": N on a curve is kept exactly by the interval assignment,
+// and "grading" spaces a curve's points geometrically (below).
+//
+// "segments": N on a curve is kept exactly by the interval assignment
 // (counted in the quad mesh and in the .msh the CLI writes, read back by our reader and
 // by Gmsh when it is installed), or the run says why it cannot: an odd total round a
 // domain is refused when read, naming the curves; counts the blocks cannot keep are an
@@ -17,7 +20,7 @@ import { MSH_TYPES, readMsh, type MshMesh } from '../../web/lib/io/msh.js';
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'crossquad-segments-'));
 
-type CurveJson = { id: string; segments?: number; [key: string]: unknown };
+type CurveJson = { id: string; segments?: number; grading?: unknown; [key: string]: unknown };
 type GeometryJson = { curves: CurveJson[]; domains: unknown[]; [key: string]: unknown };
 const example = (name: string): GeometryJson => JSON.parse(readFileSync(join(repo, 'examples', `${name}.json`), 'utf8'));
 
@@ -141,6 +144,63 @@ describe('"segments" on a curve', () => {
       const g = example('unit_square');
       (g.curves[0] as Record<string, unknown>).segments = bad;
       expect(() => mesher.mesh(g), String(bad)).toThrow(/curve "bottom": "segments" must be/);
+    }
+  });
+});
+
+/** The lengths of the mesh edges on curve `id`, in order along a horizontal curve (by x). */
+function lengthsAlong(result: MeshResult, id: string): number[] {
+  const c = result.geometry.curves.findIndex((curve) => curve.id === id);
+  const { curveEdges, curveEdgeCurve, positions } = result.quads;
+  const segments: [number, number][] = [];
+  for (let i = 0; i < curveEdgeCurve.length; ++i) {
+    if (curveEdgeCurve[i] !== c) continue;
+    const a = curveEdges[2 * i]!,
+      b = curveEdges[2 * i + 1]!;
+    segments.push([
+      Math.min(positions[2 * a]!, positions[2 * b]!),
+      Math.hypot(positions[2 * a]! - positions[2 * b]!, positions[2 * a + 1]! - positions[2 * b + 1]!),
+    ]);
+  }
+  return segments.sort((p, q) => p[0] - q[0]).map((p) => p[1]);
+}
+
+describe('"grading" on a curve', () => {
+  it("1.2 on a line: successive segment lengths in ratio 1.2 within 1%, from the curve's start", () => {
+    const g = example('unit_square');
+    g.curves[0]!.grading = 1.2; // "bottom" runs from (0, 0) to (1, 0)
+    const r = mesher.mesh(g);
+    expect(r.report.quad.inverted).toBe(0);
+    const lengths = lengthsAlong(r, 'bottom');
+    expect(lengths.length).toBeGreaterThan(10);
+    for (let i = 1; i < lengths.length; ++i) expect(Math.abs(lengths[i]! / lengths[i - 1]! / 1.2 - 1), `segment ${i}`).toBeLessThan(0.01);
+  });
+
+  it('runs from the start the curve has in the input: the same line reversed is fine at x = 1', () => {
+    const g = example('unit_square');
+    const bottom = g.curves[0]! as unknown as { points: number[][]; grading?: unknown };
+    bottom.points.reverse();
+    bottom.grading = 1.2;
+    const lengths = lengthsAlong(mesher.mesh(g), 'bottom');
+    for (let i = 1; i < lengths.length; ++i) expect(Math.abs(lengths[i - 1]! / lengths[i]! / 1.2 - 1)).toBeLessThan(0.01);
+  });
+
+  it('{"bump": 1.15} with 20 segments: fine at both ends, 1.15 towards the middle and back', () => {
+    const g = example('unit_square');
+    g.curves[0]!.grading = { bump: 1.15 };
+    g.curves[0]!.segments = 20;
+    const lengths = lengthsAlong(mesher.mesh(g), 'bottom');
+    expect(lengths.length).toBe(20);
+    for (let i = 1; i < 10; ++i) expect(Math.abs(lengths[i]! / lengths[i - 1]! / 1.15 - 1)).toBeLessThan(0.01);
+    expect(Math.abs(lengths[10]! / lengths[9]! - 1)).toBeLessThan(0.01);
+    for (let i = 11; i < 20; ++i) expect(Math.abs(lengths[i - 1]! / lengths[i]! / 1.15 - 1)).toBeLessThan(0.01);
+  });
+
+  it('refuses a grading that is not a ratio from 0.01 to 100 or {"bump": ratio}', () => {
+    for (const bad of [0, -1.2, 1000, '1.2', { bump: 'x' }, { ratio: 1.2 }]) {
+      const g = example('unit_square');
+      g.curves[0]!.grading = bad;
+      expect(() => mesher.mesh(g), JSON.stringify(bad)).toThrow(/curve "bottom": "grading"/);
     }
   });
 });

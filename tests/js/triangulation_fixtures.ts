@@ -145,6 +145,7 @@ export function buildGeometry(name: string, curveSpecs: CurveSpec[], domainSpecs
       endVertex: ev,
       size: c.size === undefined ? undefined : c.size * tr.scale,
       segments: undefined,
+      grading: undefined,
     };
   });
   const byId = new Map(curves.map((c) => [c.id, c]));

@@ -120,9 +120,9 @@ export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): Re
   if (size < geometry.diagonal / 5000) throw new InputError(`size ${size} is finer than diagonal / 5000 = ${geometry.diagonal / 5000}`);
   if (options.symmetry !== undefined && typeof options.symmetry !== 'boolean')
     throw new InputError(`option symmetry must be true or false, got ${String(options.symmetry)}`);
-  // A segment count on a curve that a mirror axis cuts would have to be shared out
-  // between its halves: such inputs are meshed whole.
-  const fixedCounts = geometry.curves.some((c) => c.segments !== undefined);
+  // A segment count (or a grading) on a curve that a mirror axis cuts would have to be
+  // shared out between its halves: such inputs are meshed whole.
+  const fixedCounts = geometry.curves.some((c) => c.segments !== undefined || c.grading !== undefined);
   return { size, backgroundSize, mode, symmetry: (options.symmetry ?? true) && !fixedCounts };
 }
 

@@ -221,6 +221,13 @@ export class PipelineRun {
             curveSizes: sizesOf(curves),
             domainSizes: sizesOf(this.geometry.domains),
             ...(fixed ? { curveSegments: Int32Array.from(curves, (c) => c.segments ?? 0) } : {}),
+            ...(curves.some((c) => c.grading)
+              ? {
+                  curveGrading: Float64Array.from(curves, (c) => c.grading?.ratio ?? 0),
+                  curveGradingBump: Int32Array.from(curves, (c) => (c.grading?.bump ? 1 : 0)),
+                  curveStart: Float64Array.from(curves.flatMap((c) => [...this.geometry.vertices[c.startVertex]!.point])),
+                }
+              : {}),
             kinkPoints: kinkPointsOf(curves),
           },
           (curveOfPoint, points) => projectPointsToCurves(curves, curveOfPoint, points),

@@ -377,6 +377,7 @@ export function fundamentalDomain(geometry: Geometry, axes: readonly MirrorAxis[
     // Inputs with fixed counts are meshed whole (resolveMeshOptions): a count on a
     // curve the axis cuts would have to be halved.
     segments: undefined,
+    grading: undefined,
   }));
   const users: number[][] = vertices.points.map(() => []);
   outCurves.forEach((c) => {

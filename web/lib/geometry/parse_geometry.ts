@@ -177,6 +177,7 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
       endVertex: table.endVertex[i]!,
       size: raw.curves[i]!.size,
       segments: raw.curves[i]!.segments,
+      grading: raw.curves[i]!.grading,
       sourceId: raw.curves[i]!.id,
     })),
     vertexPoints: table.points,
@@ -212,6 +213,7 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
     endVertex: c.endVertex,
     size: c.size,
     segments: c.segments,
+    grading: c.grading,
   }));
   const users: number[][] = vertexPoints.map(() => []);
   curves.forEach((c, i) => {

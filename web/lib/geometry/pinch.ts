@@ -11,7 +11,7 @@
 // on the smooth inside of another (the diamond corner on a straight edge) is no pinch:
 // the reader's crossing check still refuses it as touching.
 
-import { GeometryError, type CurveType, type LoopCurve, type PinchMode, type Vec2 } from './types.js';
+import { GeometryError, type CurveGrading, type CurveType, type LoopCurve, type PinchMode, type Vec2 } from './types.js';
 import { splitAtCorners, type PieceImpl } from './piece.js';
 import { denseCurvePoints, pointInPolygon } from './dense_sampling.js';
 import { fmtPoint } from './vec.js';
@@ -34,6 +34,8 @@ export interface ReaderCurve {
   readonly size: number | undefined;
   /** The exact segment count of the whole curve (`"segments"`), if asked for. */
   readonly segments: number | undefined;
+  /** Its grading (`"grading"`), if asked for. */
+  readonly grading: CurveGrading | undefined;
   /** The input curve this is (part of): its id names it in messages. */
   readonly sourceId: string;
 }
@@ -231,6 +233,7 @@ function cutCurves(input: PinchInput, leaves: readonly (PieceImpl[] | undefined)
         // A curve cut at a pinch into parts: which part gets how many is not the
         // user's to say any more; the parts are free (a closed curve cut once keeps it).
         segments: runs.length === 1 ? c.segments : undefined,
+        grading: runs.length === 1 ? c.grading : undefined,
         sourceId: c.sourceId,
       };
       // The first part keeps the curve's place (its index tags the mesh edges); the others go last.

@@ -2,7 +2,7 @@
 // numbers: wrong types are 'syntax', NaN/Infinity 'non-finite'. Every message names
 // the field (and the curve or domain) so nothing later meets a malformed value.
 
-import { GeometryError, type Vec2 } from './types.js';
+import { GeometryError, type CurveGrading, type Vec2 } from './types.js';
 import { parseSvgPath, type SvgPath } from './svg_path.js';
 
 /** Inputs past these sizes are refused before any work ('too-large'). */
@@ -16,6 +16,8 @@ interface RawCurveBase {
   readonly size: number | undefined;
   /** `"segments"`: the exact number of mesh edges along the whole curve. */
   readonly segments: number | undefined;
+  /** `"grading"`: r, or {bump: r}. */
+  readonly grading: CurveGrading | undefined;
 }
 export type RawCurve = RawCurveBase &
   (
@@ -81,6 +83,19 @@ function optionalSegments(v: unknown, where: string): number | undefined {
   return n;
 }
 
+/** The ratios a grading may ask for: beyond them one segment is 100 times the next. */
+export const GRADING_RANGE = [0.01, 100] as const;
+
+function optionalGrading(v: unknown, where: string): CurveGrading | undefined {
+  if (v === undefined) return undefined;
+  const bump = isRecord(v);
+  if (bump && Object.keys(v).some((k) => k !== 'bump')) throw syntax(`${where} must be a number or {"bump": number}, got ${describe(v)}`);
+  const r = finiteNumber(bump ? v['bump'] : v, bump ? `${where}.bump` : where);
+  if (!(r >= GRADING_RANGE[0] && r <= GRADING_RANGE[1]))
+    throw syntax(`${where} must be a ratio from ${GRADING_RANGE[0]} to ${GRADING_RANGE[1]}, got ${r}`);
+  return { ratio: r, bump };
+}
+
 function readCurve(v: unknown, i: number, pointBudget: { left: number }): RawCurve {
   if (!isRecord(v)) throw syntax(`curves[${i}] must be an object, got ${describe(v)}`);
   const id = v['id'];
@@ -90,6 +105,7 @@ function readCurve(v: unknown, i: number, pointBudget: { left: number }): RawCur
   const at = `curve "${id}"`;
   const size = optionalSize(v['size'], `${at}: "size"`);
   const segments = optionalSegments(v['segments'], `${at}: "segments"`);
+  const grading = optionalGrading(v['grading'], `${at}: "grading"`);
   const type = v['type'];
   switch (type) {
     case 'line':
@@ -99,20 +115,20 @@ function readCurve(v: unknown, i: number, pointBudget: { left: number }): RawCur
       if (!Array.isArray(pts)) throw syntax(`${at}: "points" must be an array of [x, y], got ${describe(pts)}`);
       pointBudget.left -= pts.length;
       if (pointBudget.left < 0) throw new GeometryError('too-large', `${at}: more than ${MAX_POINTS} points in total`);
-      return { id, size, segments, type, points: pts.map((p, k) => point(p, `${at}: points[${k}]`)) };
+      return { id, size, segments, grading, type, points: pts.map((p, k) => point(p, `${at}: points[${k}]`)) };
     }
     case 'arc': {
       const center = point(v['center'], `${at}: "center"`);
       const radius = finiteNumber(v['radius'], `${at}: "radius"`);
       const startDeg = finiteNumber(v['start_deg'] ?? 0, `${at}: "start_deg"`);
       const endDeg = finiteNumber(v['end_deg'] ?? 360, `${at}: "end_deg"`);
-      return { id, size, segments, type, center, radius, startDeg, endDeg };
+      return { id, size, segments, grading, type, center, radius, startDeg, endDeg };
     }
     case 'svg': {
       const d = v['d'];
       if (typeof d !== 'string') throw syntax(`${at}: "d" must be an SVG path string, got ${describe(d)}`);
       if (d.length > MAX_INPUT_CHARS) throw new GeometryError('too-large', `${at}: "d" is longer than 50 MB`);
-      return { id, size, segments, type, path: parseSvgPath(d, id) };
+      return { id, size, segments, grading, type, path: parseSvgPath(d, id) };
     }
     default:
       throw syntax(`${at}: "type" must be one of line, polyline, spline, arc, svg; got ${describe(type)}`);

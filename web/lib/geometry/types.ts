@@ -52,6 +52,17 @@ export interface Curve {
    * the interval assignment, else undefined. Dropped from the parts of a curve cut at a pinch.
    */
   readonly segments: number | undefined;
+  /**
+   * Optional grading of its points (`"grading": r`: neighbouring segments in ratio r
+   * from the curve's start; `{"bump": r}`: from both ends towards the middle), else undefined.
+   */
+  readonly grading: CurveGrading | undefined;
+}
+
+/** `"grading"` of a curve. */
+export interface CurveGrading {
+  readonly ratio: number;
+  readonly bump: boolean;
 }
 
 /**

@@ -1,5 +1,5 @@
 // `crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-//                [--no-symmetry] [--retries N] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`
+//                [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`
 // (../shared/CONTRACT.md section 2). Exit 0 success, 2 bad input, 1 internal failure;
 // messages on stderr; with `--report -` stdout holds the report and nothing else.
 import { readFileSync, writeFileSync, statSync } from 'node:fs';
@@ -8,12 +8,13 @@ import { extname } from 'node:path';
 import { InternalError, isInputError, type PartialResults } from '../lib/errors.js';
 import { resultJson } from '../lib/io/result_json.js';
 import { writeMsh } from '../lib/io/msh.js';
+import { secondOrderMesh } from '../lib/io/second_order.js';
 import { quadMeshSvg, triangulationSvg } from '../lib/io/svg.js';
 import { writeVtk } from '../lib/io/vtk.js';
 import { createMesher, type MeshMode, type MeshOptions, type MeshResult } from '../lib/mesher.js';
 
 const USAGE = `usage: crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-                      [--no-symmetry] [--retries N] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`;
+                      [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`;
 
 /** Geometry files larger than this are refused before reading (bytes). */
 const MAX_INPUT_BYTES = 50 * 1024 * 1024;
@@ -25,6 +26,8 @@ interface CliArguments {
   options: MeshOptions;
   outputs: string[];
   report: string | undefined;
+  /** 2: 9-node quads (and 3-node lines) in the .msh and .vtk outputs. */
+  order: 1 | 2;
 }
 
 function parseNumber(flag: string, text: string | undefined): number {
@@ -40,6 +43,7 @@ export function parseArguments(argv: readonly string[]): CliArguments {
   const options: MeshOptions = {};
   const outputs: string[] = [];
   let report: string | undefined;
+  let order: 1 | 2 = 1;
   let geometryPath: string | undefined;
   for (let i = 0; i < rest.length; ++i) {
     const arg = rest[i]!;
@@ -57,6 +61,12 @@ export function parseArguments(argv: readonly string[]): CliArguments {
         if (text === undefined || !Number.isInteger(n) || n < 0)
           throw new UsageError(`--retries must be a non-negative integer, got "${text ?? ''}"`);
         options.retries = n;
+        break;
+      }
+      case '--order': {
+        const text = value();
+        if (text !== '1' && text !== '2') throw new UsageError(`--order must be 1 or 2, got "${text ?? ''}"`);
+        order = Number(text) as 1 | 2;
         break;
       }
       case '--no-symmetry':
@@ -88,7 +98,7 @@ export function parseArguments(argv: readonly string[]): CliArguments {
     }
   }
   if (geometryPath === undefined) throw new UsageError('no geometry file given');
-  return { geometryPath, options, outputs, report };
+  return { geometryPath, options, outputs, report, order };
 }
 
 function readGeometry(path: string): string {
@@ -105,7 +115,7 @@ function readGeometry(path: string): string {
   return readFileSync(path, 'utf8');
 }
 
-function writeOutput(file: string, result: MeshResult): void {
+function writeOutput(file: string, result: MeshResult, order: 1 | 2): void {
   const ext = extname(file).toLowerCase();
   const lower = file.toLowerCase();
   const names = { domains: result.geometry.domains.map((d) => d.id), curves: result.geometry.curves.map((c) => c.id) };
@@ -113,8 +123,11 @@ function writeOutput(file: string, result: MeshResult): void {
   else if (lower.endsWith('.triangulation.svg')) writeFileSync(file, triangulationSvg(result.triangulation));
   else if (lower.endsWith('.layout.svg')) writeFileSync(file, result.layoutSvg);
   else if (ext === '.svg') writeFileSync(file, quadMeshSvg(result.quads));
-  else if (ext === '.msh') writeFileSync(file, writeMsh(result.quads, names));
-  else writeFileSync(file, writeVtk(result.quads, `crossquad ${result.geometry.name}`));
+  else {
+    const second = order === 2 ? secondOrderMesh(result.quads, result.geometry.curves) : undefined;
+    if (ext === '.msh') writeFileSync(file, writeMsh(result.quads, names, second));
+    else writeFileSync(file, writeVtk(result.quads, `crossquad ${result.geometry.name}`, second));
+  }
 }
 
 export async function main(argv: readonly string[]): Promise<number> {
@@ -127,7 +140,7 @@ export async function main(argv: readonly string[]): Promise<number> {
     const text = readGeometry(args.geometryPath);
     const mesher = await createMesher();
     const result = mesher.mesh(text, args.options);
-    for (const file of args.outputs) writeOutput(file, result);
+    for (const file of args.outputs) writeOutput(file, result, args.order);
     if (args.report !== undefined) {
       const json = JSON.stringify(result.report, null, 2) + '\n';
       if (args.report === '-') process.stdout.write(json);

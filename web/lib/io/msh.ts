@@ -1,23 +1,30 @@
-// Gmsh MSH 4.1 ASCII: writer (nodes, quadrangles, 2-node lines on curves, physical
+// Gmsh MSH 4.1 ASCII: writer (nodes, quadrangles of 4 or 9 nodes, lines on curves, physical
 // groups per domain and per input curve id) and a reader general enough for the
 // files Gmsh itself writes (several entity blocks, triangles, lines, points), so the
 // benchmark can measure Gmsh's meshes with our own code.
 import type { MeshNames, QuadMeshData } from '../quad_mesh.js';
+import type { SecondOrderMesh } from './second_order.js';
 
 /** Gmsh element types used here. */
 const LINE2 = 1,
   TRIANGLE3 = 2,
   QUAD4 = 3,
+  LINE3 = 8,
+  QUAD9 = 10,
   POINT1 = 15;
-const NODES_PER_TYPE: Record<number, number> = { [LINE2]: 2, [TRIANGLE3]: 3, [QUAD4]: 4, [POINT1]: 1 };
+const NODES_PER_TYPE: Record<number, number> = { [LINE2]: 2, [TRIANGLE3]: 3, [QUAD4]: 4, [LINE3]: 3, [QUAD9]: 9, [POINT1]: 1 };
 
 function quoted(name: string): string {
   return `"${name.replace(/"/g, "'")}"`;
 }
 
-/** The mesh as MSH 4.1 text. Curve entity i + 1 is curve i; surface d + 1 is domain d. */
-export function writeMsh(mesh: QuadMeshData, names: MeshNames): string {
-  const n = mesh.positions.length / 2;
+/**
+ * The mesh as MSH 4.1 text. Curve entity i + 1 is curve i; surface d + 1 is domain d.
+ * With `second` (second_order.ts), 9-node quads and 3-node lines on the curves.
+ */
+export function writeMsh(mesh: QuadMeshData, names: MeshNames, second?: SecondOrderMesh): string {
+  const positions = second ? second.positions : mesh.positions;
+  const n = positions.length / 2;
   const q = mesh.quads.length / 4;
   const out: string[] = ['$MeshFormat', '4.1 0 8', '$EndMeshFormat'];
 
@@ -35,8 +42,8 @@ export function writeMsh(mesh: QuadMeshData, names: MeshNames): string {
       maxX = -Infinity,
       maxY = -Infinity;
     for (const v of vertices) {
-      const x = mesh.positions[2 * v]!,
-        y = mesh.positions[2 * v + 1]!;
+      const x = positions[2 * v]!,
+        y = positions[2 * v + 1]!;
       minX = Math.min(minX, x);
       maxX = Math.max(maxX, x);
       minY = Math.min(minY, y);
@@ -65,7 +72,7 @@ export function writeMsh(mesh: QuadMeshData, names: MeshNames): string {
   // All nodes in one block on the first surface; node tags are vertex index + 1.
   out.push('$Nodes', `1 ${n} 1 ${n}`, `2 ${usedDomains[0]! + 1} 0 ${n}`);
   for (let v = 0; v < n; ++v) out.push(String(v + 1));
-  for (let v = 0; v < n; ++v) out.push(`${mesh.positions[2 * v]} ${mesh.positions[2 * v + 1]} 0`);
+  for (let v = 0; v < n; ++v) out.push(`${positions[2 * v]} ${positions[2 * v + 1]} 0`);
   out.push('$EndNodes');
 
   const lineCount = mesh.curveEdgeCurve.length;
@@ -73,16 +80,20 @@ export function writeMsh(mesh: QuadMeshData, names: MeshNames): string {
   let tag = 1;
   for (const c of usedCurves) {
     const edges = curveEdges.get(c)!;
-    out.push(`1 ${c + 1} ${LINE2} ${edges.length}`);
-    for (const e of edges) out.push(`${tag++} ${mesh.curveEdges[2 * e]! + 1} ${mesh.curveEdges[2 * e + 1]! + 1}`);
+    out.push(`1 ${c + 1} ${second ? LINE3 : LINE2} ${edges.length}`);
+    for (const e of edges)
+      out.push(
+        second
+          ? `${tag++} ${second.curveEdges[3 * e]! + 1} ${second.curveEdges[3 * e + 1]! + 1} ${second.curveEdges[3 * e + 2]! + 1}`
+          : `${tag++} ${mesh.curveEdges[2 * e]! + 1} ${mesh.curveEdges[2 * e + 1]! + 1}`,
+      );
   }
+  const per = second ? 9 : 4;
+  const cells = second ? second.quads : mesh.quads;
   for (const d of usedDomains) {
     const quads = domainQuads.get(d)!;
-    out.push(`2 ${d + 1} ${QUAD4} ${quads.length}`);
-    for (const k of quads) {
-      const v = mesh.quads;
-      out.push(`${tag++} ${v[4 * k]! + 1} ${v[4 * k + 1]! + 1} ${v[4 * k + 2]! + 1} ${v[4 * k + 3]! + 1}`);
-    }
+    out.push(`2 ${d + 1} ${second ? QUAD9 : QUAD4} ${quads.length}`);
+    for (const k of quads) out.push(`${tag++} ${Array.from(cells.subarray(per * k, per * k + per), (v) => v + 1).join(' ')}`);
   }
   out.push('$EndElements');
   return out.join('\n') + '\n';
@@ -202,4 +213,4 @@ export function mshElements(mesh: MshMesh, type: number): Uint32Array {
   return out;
 }
 
-export const MSH_TYPES = { LINE2, TRIANGLE3, QUAD4, POINT1 } as const;
+export const MSH_TYPES = { LINE2, TRIANGLE3, QUAD4, LINE3, QUAD9, POINT1 } as const;

@@ -94,8 +94,10 @@ std::vector<double> gradedArcLengths(const GradedEdge& edge, int n, int curveSeg
     double x0 = lo, x1 = hi;
     for (int it = 0; it < 80; ++it) {
       const double mid = 0.5 * (x0 + x1);
-      if (f.density(mid) < target) x0 = mid;
-      else x1 = mid;
+      if (f.density(mid) < target)
+        x0 = mid;
+      else
+        x1 = mid;
     }
     const double pos = 0.5 * (x0 + x1);
     s[k] = std::abs(pos - edge.a) / std::max(hi - lo, 1e-300) * length;

@@ -31,8 +31,8 @@ struct CurveGrading {
 struct GradedEdge {
   bool graded = false;
   CurveGrading grading;
-  double a = 0, b = 0;      ///< arc positions of the edge's ends from the curve's start (a at `from`)
-  double curveLength = 0;   ///< of the whole curve (its meshed layout edges)
+  double a = 0, b = 0;     ///< arc positions of the edge's ends from the curve's start (a at `from`)
+  double curveLength = 0;  ///< of the whole curve (its meshed layout edges)
 };
 
 /// Per layout edge (only edges with segments[e] > 0 on a graded curve are graded):

@@ -280,6 +280,16 @@ export interface CoreQuadMesh {
     minScaledJacobian: number;
     smoothed: boolean;
   }[];
+  /**
+   * The structured grids (a four-sided block's grid, a pattern block's sub-grids): grid g
+   * belongs to block gridBlock[g], has gridSize[2g] x gridSize[2g+1] segments and its
+   * (M + 1)(N + 1) nodes, node (i, j) at j (M + 1) + i, are gridNodes[gridNodeOffsets[g] ..].
+   * Empty for a mesh unfolded from a mirror-symmetric part.
+   */
+  gridBlock: Int32Array;
+  gridSize: Int32Array;
+  gridNodes: Uint32Array;
+  gridNodeOffsets: Uint32Array;
   /** Blocks given a more permissive pattern than their default so that the interval assignment balances. */
   patternConversions: number;
   warnings: string[];

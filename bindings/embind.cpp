@@ -361,6 +361,21 @@ val quadMeshObject(const crossquad::QuadMesh& q) {
     blocks.call<void>("push", e);
   }
   out.set("blockGrids", blocks);
+  // The structured grids as flat arrays: grid g is block gridBlock[g], gridSize[2g] x
+  // gridSize[2g+1] segments, its nodes gridNodes[gridNodeOffsets[g] ..].
+  std::vector<std::int32_t> gridBlock, gridSize;
+  std::vector<std::uint32_t> gridNodes, gridNodeOffsets{0};
+  for (const auto& g : q.structuredGrids) {
+    gridBlock.push_back(g.block);
+    gridSize.push_back(g.M);
+    gridSize.push_back(g.N);
+    gridNodes.insert(gridNodes.end(), g.grid.begin(), g.grid.end());
+    gridNodeOffsets.push_back(static_cast<std::uint32_t>(gridNodes.size()));
+  }
+  out.set("gridBlock", typedArray("Int32Array", gridBlock));
+  out.set("gridSize", typedArray("Int32Array", gridSize));
+  out.set("gridNodes", typedArray("Uint32Array", gridNodes));
+  out.set("gridNodeOffsets", typedArray("Uint32Array", gridNodeOffsets));
   out.set("patternConversions", q.patternConversions);
   val warnings = val::array();
   for (const auto& w : q.warnings) warnings.call<void>("push", w);

@@ -841,6 +841,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     reportFoldedBlock(mesh, layout, b, options, "after smoothing and the worst-quad repair");
   }
   mesh.timingsMs.smooth = msSince(t);
+  for (int b = 0; b < nBlocks; ++b)
+    for (const QuadPatch& patch : patches[b]) mesh.structuredGrids.push_back({b, patch.M, patch.N, patch.grid});
 
   // 5. Curve tags, boundary edges expected by the layout, quality.
   t = Clock::now();

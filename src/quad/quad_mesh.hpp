@@ -106,6 +106,15 @@ struct QuadMesh {
   std::vector<CurveSegment> curveSegments;
   std::vector<int> edgeSegments;      ///< per layout edge (interval assignment)
   std::vector<BlockGrid> blockGrids;  ///< per block
+  /// Every structured grid of the mesh: a four-sided block's one grid, a pattern
+  /// block's sub-grids (for multi-block output, .p3d). Empty for a mesh unfolded
+  /// from a mirror-symmetric part.
+  struct StructuredGrid {
+    int block = -1;
+    int M = 0, N = 0;       ///< segments along i and j
+    std::vector<int> grid;  ///< (M + 1)(N + 1) vertex indices, node (i, j) at j (M + 1) + i
+  };
+  std::vector<StructuredGrid> structuredGrids;
   QuadQuality quality;
   std::vector<std::string> warnings;
   int globalSmoothingSweeps = 0, globalSmoothingMoves = 0;  ///< the final global smoothing

@@ -151,6 +151,8 @@ QuadMesh unfoldQuadMesh(const QuadMesh& fundamental, const std::vector<LayoutUnf
     throw std::logic_error("mirror quad mesh: the layout steps do not match the axes");
   if (steps.empty()) return fundamental;  // nothing to reflect: its quality is measured already
   QuadMesh q = fundamental;
+  // The fundamental part's grids do not cover the reflected copies: none are given.
+  q.structuredGrids.clear();
   for (std::size_t k = 0; k < steps.size(); ++k) q = reflectOnce(q, steps[k], unfolding.steps[k].axis);
   // Quality on the full mesh; the expected boundary: edges of layout edges that bound one block side.
   const std::vector<int> sideUses = blockSideUses(steps.back().layout);

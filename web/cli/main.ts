@@ -1,5 +1,5 @@
 // `crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-//                [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`
+//                [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`
 // (../shared/CONTRACT.md section 2). Exit 0 success, 2 bad input, 1 internal failure;
 // messages on stderr; with `--report -` stdout holds the report and nothing else.
 import { readFileSync, writeFileSync, statSync } from 'node:fs';
@@ -8,13 +8,14 @@ import { extname } from 'node:path';
 import { InternalError, isInputError, type PartialResults } from '../lib/errors.js';
 import { resultJson } from '../lib/io/result_json.js';
 import { writeMsh } from '../lib/io/msh.js';
+import { plot3dNeighbours, structuredGrids, writePlot3d } from '../lib/io/plot3d.js';
 import { secondOrderMesh } from '../lib/io/second_order.js';
 import { quadMeshSvg, triangulationSvg } from '../lib/io/svg.js';
 import { writeVtk } from '../lib/io/vtk.js';
 import { createMesher, type MeshMode, type MeshOptions, type MeshResult } from '../lib/mesher.js';
 
 const USAGE = `usage: crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-                      [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json}]... [--report FILE|-]`;
+                      [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`;
 
 /** Geometry files larger than this are refused before reading (bytes). */
 const MAX_INPUT_BYTES = 50 * 1024 * 1024;
@@ -81,8 +82,8 @@ export function parseArguments(argv: readonly string[]): CliArguments {
       case '--out': {
         const file = value();
         if (file === undefined) throw new UsageError('--out needs a file name');
-        if (!['.msh', '.vtk', '.svg', '.json'].includes(extname(file).toLowerCase()))
-          throw new UsageError(`--out ${file}: the extension must be .msh, .vtk, .svg or .json`);
+        if (!['.msh', '.vtk', '.svg', '.json', '.p3d'].includes(extname(file).toLowerCase()))
+          throw new UsageError(`--out ${file}: the extension must be .msh, .vtk, .svg, .json or .p3d`);
         outputs.push(file);
         break;
       }
@@ -98,6 +99,8 @@ export function parseArguments(argv: readonly string[]): CliArguments {
     }
   }
   if (geometryPath === undefined) throw new UsageError('no geometry file given');
+  // A mesh unfolded from a mirror half has no block grids of its own: .p3d meshes whole.
+  if (outputs.some((f) => extname(f).toLowerCase() === '.p3d')) options.symmetry = false;
   return { geometryPath, options, outputs, report, order };
 }
 
@@ -123,7 +126,11 @@ function writeOutput(file: string, result: MeshResult, order: 1 | 2): void {
   else if (lower.endsWith('.triangulation.svg')) writeFileSync(file, triangulationSvg(result.triangulation));
   else if (lower.endsWith('.layout.svg')) writeFileSync(file, result.layoutSvg);
   else if (ext === '.svg') writeFileSync(file, quadMeshSvg(result.quads));
-  else {
+  else if (ext === '.p3d') {
+    const grids = structuredGrids(result.quads);
+    writeFileSync(file, writePlot3d(result.quads.positions, grids));
+    writeFileSync(`${file}.json`, JSON.stringify(plot3dNeighbours(grids)));
+  } else {
     const second = order === 2 ? secondOrderMesh(result.quads, result.geometry.curves) : undefined;
     if (ext === '.msh') writeFileSync(file, writeMsh(result.quads, names, second));
     else writeFileSync(file, writeVtk(result.quads, `crossquad ${result.geometry.name}`, second));

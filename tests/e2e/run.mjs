@@ -349,6 +349,26 @@ await test('a shared link restores the geometry and the options; a damaged one i
   console.log(`       link of ${url.length} characters; ${before.report.quad.quads} quads restored`);
 });
 
+// Issue 20 item 6: a curve's segment count and grading from the demo's curve control.
+await test("the curve control fixes a curve's segment count and grading", async (page, errors) => {
+  await page.goto(base);
+  await settled(page, "window.crossquadDemo.state === 'ready' && window.crossquadDemo.result !== undefined");
+  await page.selectOption('#curve-pick', 'hole');
+  await page.fill('#curve-segments', '12');
+  await page.dispatchEvent('#curve-segments', 'change');
+  const holeEdges = `(() => { const r = window.crossquadDemo.result; if (!r) return -1; const c = r.geometry.curves.findIndex((x) => x.id === 'hole'); return r.quads.curveEdgeCurve.filter((k) => k === c).length; })()`;
+  await settled(page, `${holeEdges} === 12`);
+  await page.selectOption('#curve-pick', 'bottom');
+  await page.fill('#curve-grading', '1.1');
+  await page.dispatchEvent('#curve-grading', 'change');
+  const graded = await settled(page, "window.crossquadDemo.geometry.curves.find((c) => c.id === 'bottom').grading === 1.1");
+  assert(graded.state === 'ready', `the graded run: ${graded.error}`);
+  const kept = await page.evaluate(holeEdges);
+  assert(kept === 12, `the hole lost its 12 segments (${kept}) when the bottom was graded`);
+  assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+  console.log(`       curve control: the hole at 12 segments, the bottom graded 1.1, ${graded.report.quad.quads} quads`);
+});
+
 await test('a sketch drawn by clicking meshes, and a loop drawn inside it becomes a hole', async (page) => {
   await page.goto(base);
   await settled(page, "window.crossquadDemo.state === 'ready'");

@@ -6,6 +6,7 @@
 //   step_through.ts   the normalisation replayed iteration by iteration
 //   loops_panel.ts    the loops of the geometry, to rename, fill or delete
 //   share_link.ts     the geometry and options in the address
+//   curve_control.ts  an exact segment count and a grading for a picked curve
 //   editor.ts, document.ts, export.ts, plots.ts
 import { isInputError } from '../lib/errors.js';
 import type { MeshOptions, MeshResult } from '../lib/mesher.js';
@@ -14,6 +15,7 @@ import { clearResult, createViewer, showResult } from '../viewer/index.js';
 import { createDemoState, DemoModel, type DemoState } from './demo_state.js';
 import { asGeometryJson, cloneGeometry, emptyGeometry, geometryFromText, type GeometryJson } from './document.js';
 import { $, elements, numberInput } from './dom.js';
+import { bindCurveControl, showCurves } from './curve_control.js';
 import { createEditor } from './editor.js';
 import { download, downloadDataUrl, quadExports, resultJsonText, resultSvg } from './export.js';
 import { renderLoops } from './loops_panel.js';
@@ -120,6 +122,7 @@ const editor = createEditor(viewer, {
 
 function showLoops(): void {
   renderLoops(model.geometry, edit);
+  showCurves(model.geometry);
 }
 
 /** A change from the loops panel: applied, then meshed again. */
@@ -178,6 +181,8 @@ function fitToGeometry(): void {
   if (Number.isFinite(minX)) viewer.fit({ minX, minY, maxX, maxY });
   else viewer.fit({ minX: -1, minY: -1, maxX: 1, maxY: 1 });
 }
+
+bindCurveControl(() => model.geometry, edit);
 
 // ---- running the mesher ----
 const scheduler = new RunScheduler({

@@ -308,6 +308,8 @@ export interface QuadMeshCoreOptions {
   curveGradingBump?: Int32Array;
   /** By curve: x, y of its start, where its grading starts. */
   curveStart?: Float64Array;
+  /** A distance size field ("sizeField"): size sizeMin within distMin of the curves (indices), rising linearly to sizeMax at distMax. */
+  sizeField?: { curves: Int32Array; sizeMin: number; sizeMax: number; distMin: number; distMax: number };
   /** x, y pairs: where the exact curves bend without a corner (knots of their smooth pieces); the mesh puts a point on each where it can. */
   kinkPoints?: Float64Array;
 }

@@ -524,7 +524,7 @@ class CoreSession {
   }
 
   /// options: {size, curveSizes?, domainSizes?, curveSegments?, curveGrading?, curveGradingBump?, curveStart?,
-  /// kinkPoints?}; snapToCurves(curves: Int32Array,
+  /// sizeField?, kinkPoints?}; snapToCurves(curves: Int32Array,
   /// points: Float64Array) => Float64Array is called once with every point placed on
   /// a boundary or interface curve and returns them moved onto the exact curves.
   val meshBlocks(val options, val snapToCurves) {
@@ -535,6 +535,19 @@ class CoreSession {
       if (!options["curveSizes"].isUndefined()) o.curveSizes = arrayField<double>(options, "curveSizes");
       if (!options["domainSizes"].isUndefined()) o.domainSizes = arrayField<double>(options, "domainSizes");
       if (!options["curveSegments"].isUndefined()) o.curveSegments = arrayField<int>(options, "curveSegments");
+      if (!options["sizeField"].isUndefined()) {
+        const val f = options["sizeField"];
+        o.sizeFieldCurves = arrayField<int>(f, "curves");
+        o.sizeField.sizeMin = optionOr<double>(f, "sizeMin", 0.0);
+        o.sizeField.sizeMax = optionOr<double>(f, "sizeMax", 0.0);
+        o.sizeField.distMin = optionOr<double>(f, "distMin", 0.0);
+        o.sizeField.distMax = optionOr<double>(f, "distMax", 0.0);
+        if (!(o.sizeField.sizeMin > 0 && o.sizeField.sizeMax >= o.sizeField.sizeMin &&
+              o.sizeField.distMax > o.sizeField.distMin && o.sizeField.distMin >= 0) ||
+            o.sizeFieldCurves.empty())
+          throw std::invalid_argument(
+              "quad mesh: sizeField needs curves, 0 < sizeMin <= sizeMax and 0 <= distMin < distMax");
+      }
       if (!options["curveGrading"].isUndefined()) {
         const std::vector<double> ratio = arrayField<double>(options, "curveGrading");
         const std::vector<int> bump = arrayField<int>(options, "curveGradingBump");

@@ -5,6 +5,7 @@
 #include "symmetry/unfold_quad_mesh.hpp"
 #include "symmetry/unfold_results.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -95,7 +96,18 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
   if (unrepaired > 0)
     throw std::runtime_error("quad mesh: the block layout has " + std::to_string(unrepaired) +
                              " unrepaired defect(s), meshing it would leave holes: " + refused.str());
-  QuadMesh mesh = fundamental_ ? meshFundamentalBlocks(options) : crossquad::meshBlocks(l, options);
+  QuadMeshOptions withField = options;
+  if (!options.sizeFieldCurves.empty()) {
+    // The size field's curves as the background triangulation has them.
+    withField.sizeField.segments.clear();
+    for (int e = 0; e < mesh_.edgeCount(); ++e) {
+      const int c = mesh_.edgeCurve(e);
+      if (c >= 0 &&
+          std::find(options.sizeFieldCurves.begin(), options.sizeFieldCurves.end(), c) != options.sizeFieldCurves.end())
+        withField.sizeField.segments.push_back({mesh_.points()[mesh_.edge(e)[0]], mesh_.points()[mesh_.edge(e)[1]]});
+    }
+  }
+  QuadMesh mesh = fundamental_ ? meshFundamentalBlocks(withField) : crossquad::meshBlocks(l, withField);
   QuadCoverOptions cover;
   cover.size = options.size;
   cover.curveSegments = options.curveSegments;
@@ -104,7 +116,7 @@ const QuadMesh& Pipeline::meshBlocks(const QuadMeshOptions& options) {
   // inner domains of multi-domain inputs, icons) is meshed again with twice the
   // segments on the curve edges whose chords leave their curve, twice at most.
   for (int round = 0; !problems.empty() && !fundamental_ && round < kCurveRefineRounds; ++round) {
-    QuadMeshOptions refined = options;
+    QuadMeshOptions refined = withField;
     refined.minimumSegments = curvedEdgesToRefine(l, mesh, options.curveSegments);
     if (refined.minimumSegments.empty()) break;
     QuadMesh again = crossquad::meshBlocks(l, refined);

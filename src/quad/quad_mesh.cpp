@@ -424,9 +424,21 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   // its length over its size) as their targets.
   std::vector<int> everyEdge(layout.edges.size(), 1);
   const std::vector<GradedEdge> graded = gradedEdges(layout, everyEdge, options.curveGrading, options.curveStart);
-  const bool anyGraded = std::any_of(graded.begin(), graded.end(), [](const GradedEdge& g) { return g.graded; });
-  if (anyGraded) {
+  const bool sized = options.sizeField.active();
+  const bool anyGraded =
+      sized || std::any_of(graded.begin(), graded.end(), [](const GradedEdge& g) { return g.graded; });
+  // With a size field, every other edge's target is the integral of 1 / size over it.
+  std::vector<SizeFieldProfile> profiles(sized ? layout.edges.size() : 0);
+  if (sized) {
     io.edgeTargets.assign(layout.edges.size(), 0.0);
+    for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+      if (graded[e].graded || onFixedCurve(layout, options.curveSegments, static_cast<int>(e))) continue;
+      profiles[e] = sizeFieldProfile(layout.edges[e].polyline, options.sizeField);
+      io.edgeTargets[e] = std::max(1e-3, profiles[e].total());
+    }
+  }
+  if (anyGraded) {
+    io.edgeTargets.resize(layout.edges.size(), 0.0);
     for (std::size_t e = 0; e < layout.edges.size(); ++e) {
       if (!graded[e].graded) continue;
       const int c = layout.edges[e].curve;
@@ -512,10 +524,17 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       for (std::size_t e = 0; e < layout.edges.size(); ++e)
         if (graded[e].graded) curveTotal[layout.edges[e].curve] += intervals.edgeSegments[e];
       arcLengths.resize(layout.edges.size());
-      for (std::size_t e = 0; e < layout.edges.size(); ++e)
-        if (graded[e].graded && intervals.edgeSegments[e] > 0)
+      for (std::size_t e = 0; e < layout.edges.size(); ++e) {
+        if (intervals.edgeSegments[e] <= 0) continue;
+        if (graded[e].graded)
           arcLengths[e] = gradedArcLengths(graded[e], intervals.edgeSegments[e], curveTotal[layout.edges[e].curve],
                                            layout.edges[e].length());
+        else if (sized && !profiles[e].arc.empty()) {
+          // Scaled to the polyline's own length (the profile sums the same pieces).
+          arcLengths[e] = equidistributedArcLengths(profiles[e], intervals.edgeSegments[e]);
+          arcLengths[e].back() = layout.edges[e].length();
+        }
+      }
     }
     disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves, knownKinks.get(),
                            anyGraded ? &arcLengths : nullptr);
@@ -627,8 +646,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   // pass that slides (4, 4b, 4d).
   std::vector<std::vector<char>> pinnedOnCurve(layout.edges.size());
   for (std::size_t e = 0; e < layout.edges.size(); ++e)
-    pinnedOnCurve[e] = graded[e].graded ? std::vector<char>(disc.edgeVertices[e].size(), 1)
-                                        : onKinks(layout.edges[e], edgeKinks[e], disc.edgeVertices[e], mesh.vertices);
+    pinnedOnCurve[e] = graded[e].graded || sized
+                           ? std::vector<char>(disc.edgeVertices[e].size(), 1)
+                           : onKinks(layout.edges[e], edgeKinks[e], disc.edgeVertices[e], mesh.vertices);
   std::vector<std::unique_ptr<ArclengthPolyline>> edgeArcs(layout.edges.size());
   std::vector<const ArclengthPolyline*> slideArcOf(mesh.vertices.size(), nullptr);
   std::vector<int> slideCurveOf(mesh.vertices.size(), -1);

@@ -26,6 +26,7 @@
 #include "quad/curve_grading.hpp"
 #include "quad/edge_discretisation.hpp"
 #include "quad/quad_quality.hpp"
+#include "quad/size_field.hpp"
 #include "quad/smoothing.hpp"
 
 namespace crossquad {
@@ -50,6 +51,11 @@ struct QuadMeshOptions {
   /// never slide in the smoothing, which would undo the spacing.
   std::vector<CurveGrading> curveGrading;
   std::vector<Eigen::Vector2d> curveStart;
+  /// A size field (size_field.hpp): every layout edge not fixed or graded cut by
+  /// equidistribution of 1 / size; the curve vertices then never slide. Its curves:
+  /// sizeFieldCurves (the pipeline fills sizeField.segments from them).
+  DistanceSizeField sizeField;
+  std::vector<int> sizeFieldCurves;
   /// A curved layout edge (on a curve, turning by more than 20 degrees along it)
   /// that balancing makes more than this many times coarser than its target gets at
   /// least its target count, and the counts are solved again (the mesh boundary

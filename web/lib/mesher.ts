@@ -122,7 +122,7 @@ export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): Re
     throw new InputError(`option symmetry must be true or false, got ${String(options.symmetry)}`);
   // A segment count (or a grading) on a curve that a mirror axis cuts would have to be
   // shared out between its halves: such inputs are meshed whole.
-  const fixedCounts = geometry.curves.some((c) => c.segments !== undefined || c.grading !== undefined);
+  const fixedCounts = geometry.sizeField !== undefined || geometry.curves.some((c) => c.segments !== undefined || c.grading !== undefined);
   return { size, backgroundSize, mode, symmetry: (options.symmetry ?? true) && !fixedCounts };
 }
 

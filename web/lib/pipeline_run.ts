@@ -228,6 +228,9 @@ export class PipelineRun {
                   curveStart: Float64Array.from(curves.flatMap((c) => [...this.geometry.vertices[c.startVertex]!.point])),
                 }
               : {}),
+            ...(this.geometry.sizeField
+              ? { sizeField: { ...this.geometry.sizeField, curves: Int32Array.from(this.geometry.sizeField.curves) } }
+              : {}),
             kinkPoints: kinkPointsOf(curves),
           },
           (curveOfPoint, points) => projectPointsToCurves(curves, curveOfPoint, points),

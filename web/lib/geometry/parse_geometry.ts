@@ -230,5 +230,15 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
   checkSegmentParity(curves, domains);
   const bbox = boundingBox(curvePoints);
   const diagonal = Math.hypot(bbox.max[0] - bbox.min[0], bbox.max[1] - bbox.min[1]);
-  return { name: raw.name, curves, vertices, domains, bbox, diagonal };
+  const sizeField = raw.sizeField && {
+    ...raw.sizeField,
+    curves: raw.sizeField.curves
+      .map((id) => {
+        const parts = readerCurves.flatMap((c, i) => (c.sourceId === id ? [i] : []));
+        if (parts.length === 0) throw new GeometryError('unknown-id', `"sizeField": curve "${id}" is not defined`);
+        return parts;
+      })
+      .flat(),
+  };
+  return { name: raw.name, curves, vertices, domains, bbox, diagonal, ...(sizeField ? { sizeField } : {}) };
 }

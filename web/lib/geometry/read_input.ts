@@ -42,6 +42,33 @@ export interface RawGeometry {
   readonly name: string;
   readonly curves: readonly RawCurve[];
   readonly domains: readonly RawDomain[];
+  /** `"sizeField"`, its curves still by id. */
+  readonly sizeField: RawSizeField | undefined;
+}
+
+export interface RawSizeField {
+  readonly curves: readonly string[];
+  readonly sizeMin: number;
+  readonly sizeMax: number;
+  readonly distMin: number;
+  readonly distMax: number;
+}
+
+/** `"sizeField": {"type": "distance", "curves": [ids], "sizeMin", "sizeMax", "distMin", "distMax"}` (Gmsh's Distance + Threshold). */
+function readSizeField(v: unknown): RawSizeField | undefined {
+  if (v === undefined) return undefined;
+  const at = '"sizeField"';
+  if (!isRecord(v)) throw syntax(`${at} must be an object, got ${describe(v)}`);
+  if (v['type'] !== 'distance') throw syntax(`${at}: "type" must be "distance", got ${describe(v['type'])}`);
+  const curves = v['curves'];
+  if (!Array.isArray(curves) || curves.length === 0 || curves.some((c) => typeof c !== 'string'))
+    throw syntax(`${at}: "curves" must be a non-empty array of curve ids, got ${describe(curves)}`);
+  const [sizeMin, sizeMax, distMin, distMax] = (['sizeMin', 'sizeMax', 'distMin', 'distMax'] as const).map((k) =>
+    finiteNumber(v[k], `${at}: "${k}"`),
+  ) as [number, number, number, number];
+  if (!(sizeMin > 0 && sizeMax >= sizeMin)) throw syntax(`${at}: needs 0 < "sizeMin" <= "sizeMax", got ${sizeMin} and ${sizeMax}`);
+  if (!(distMin >= 0 && distMax > distMin)) throw syntax(`${at}: needs 0 <= "distMin" < "distMax", got ${distMin} and ${distMax}`);
+  return { curves: curves as string[], sizeMin, sizeMax, distMin, distMax };
 }
 
 const syntax = (msg: string): GeometryError => new GeometryError('syntax', msg);
@@ -186,5 +213,6 @@ export function readInput(json: unknown): RawGeometry {
     name,
     curves: curves.map((c, i) => readCurve(c, i, budget)),
     domains: domains.map(readDomain),
+    sizeField: readSizeField(root['sizeField']),
   };
 }

@@ -106,8 +106,20 @@ export interface BoundingBox {
   readonly max: Vec2;
 }
 
+/** `"sizeField"`: size sizeMin within distMin of the curves, rising linearly to sizeMax at distMax. */
+export interface SizeField {
+  /** Curve indices (every part of a curve cut at a pinch). */
+  readonly curves: readonly number[];
+  readonly sizeMin: number;
+  readonly sizeMax: number;
+  readonly distMin: number;
+  readonly distMax: number;
+}
+
 export interface Geometry {
   readonly name: string;
+  /** The input's `"sizeField"`, if it has one. */
+  readonly sizeField?: SizeField;
   readonly curves: readonly Curve[];
   readonly vertices: readonly GeometryVertex[];
   readonly domains: readonly Domain[];

@@ -58,6 +58,23 @@ describe('crossquad mesh', () => {
     expect(first.stderr).toMatch(/internal error: quad mesh: /);
   });
 
+  it('--size-field takes the geometry\'s "sizeField" as JSON: finer at the hole, and a bad one exits 2 naming it', () => {
+    const plain = JSON.parse(run(['mesh', 'examples/plate_with_hole.json', '--report', '-']).stdout);
+    const field = '{"type": "distance", "curves": ["hole"], "sizeMin": 0.015, "sizeMax": 0.12, "distMin": 0.05, "distMax": 0.6}';
+    const r = run(['mesh', 'examples/plate_with_hole.json', '--size-field', field, '--report', '-']);
+    expect(r.status, r.stderr).toBe(0);
+    const sized = JSON.parse(r.stdout);
+    assertReportMatchesSchema(sized, 'the report of a run with a size field');
+    expect(sized.quad.quads).toBeGreaterThan(1.5 * plain.quad.quads);
+    expect(sized.options.symmetry).toBe(false);
+    const notJson = run(['mesh', 'examples/plate_with_hole.json', '--size-field', '{type: distance']);
+    expect(notJson.status).toBe(2);
+    expect(notJson.stderr).toMatch(/--size-field must be a JSON object/);
+    const unknown = run(['mesh', 'examples/plate_with_hole.json', '--size-field', field.replace('hole', 'rim')]);
+    expect(unknown.status).toBe(2);
+    expect(unknown.stderr).toMatch(/"sizeField": curve "rim" is not defined/);
+  });
+
   it('has the paper cases as examples', () => {
     for (const name of [
       'unit_square',

@@ -1,5 +1,5 @@
 // `crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-//                [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`
+//                [--no-symmetry] [--retries N] [--order 1|2] [--size-field JSON] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`
 // (../shared/CONTRACT.md section 2). Exit 0 success, 2 bad input, 1 internal failure;
 // messages on stderr; with `--report -` stdout holds the report and nothing else.
 import { readFileSync, writeFileSync, statSync } from 'node:fs';
@@ -15,7 +15,7 @@ import { writeVtk } from '../lib/io/vtk.js';
 import { createMesher, type MeshMode, type MeshOptions, type MeshResult } from '../lib/mesher.js';
 
 const USAGE = `usage: crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-                      [--no-symmetry] [--retries N] [--order 1|2] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`;
+                      [--no-symmetry] [--retries N] [--order 1|2] [--size-field JSON] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`;
 
 /** Geometry files larger than this are refused before reading (bytes). */
 const MAX_INPUT_BYTES = 50 * 1024 * 1024;
@@ -29,6 +29,8 @@ interface CliArguments {
   report: string | undefined;
   /** 2: 9-node quads (and 3-node lines) in the .msh and .vtk outputs. */
   order: 1 | 2;
+  /** --size-field: the geometry's "sizeField" object, as JSON (replaces the file's). */
+  sizeField: unknown;
 }
 
 function parseNumber(flag: string, text: string | undefined): number {
@@ -45,6 +47,7 @@ export function parseArguments(argv: readonly string[]): CliArguments {
   const outputs: string[] = [];
   let report: string | undefined;
   let order: 1 | 2 = 1;
+  let sizeField: unknown;
   let geometryPath: string | undefined;
   for (let i = 0; i < rest.length; ++i) {
     const arg = rest[i]!;
@@ -68,6 +71,16 @@ export function parseArguments(argv: readonly string[]): CliArguments {
         const text = value();
         if (text !== '1' && text !== '2') throw new UsageError(`--order must be 1 or 2, got "${text ?? ''}"`);
         order = Number(text) as 1 | 2;
+        break;
+      }
+      case '--size-field': {
+        const text = value();
+        if (text === undefined) throw new UsageError('--size-field needs a JSON object (the geometry\'s "sizeField")');
+        try {
+          sizeField = JSON.parse(text);
+        } catch {
+          throw new UsageError(`--size-field must be a JSON object like the geometry's "sizeField", got "${text}"`);
+        }
         break;
       }
       case '--no-symmetry':
@@ -101,7 +114,7 @@ export function parseArguments(argv: readonly string[]): CliArguments {
   if (geometryPath === undefined) throw new UsageError('no geometry file given');
   // A mesh unfolded from a mirror half has no block grids of its own: .p3d meshes whole.
   if (outputs.some((f) => extname(f).toLowerCase() === '.p3d')) options.symmetry = false;
-  return { geometryPath, options, outputs, report, order };
+  return { geometryPath, options, outputs, report, order, sizeField };
 }
 
 function readGeometry(path: string): string {
@@ -137,6 +150,17 @@ function writeOutput(file: string, result: MeshResult, order: 1 | 2): void {
   }
 }
 
+/** The geometry text with its "sizeField" replaced (the reader checks both the JSON and the field). */
+function withSizeField(text: string, sizeField: unknown): unknown {
+  let geometry: unknown;
+  try {
+    geometry = JSON.parse(text);
+  } catch {
+    return text; // the reader names the syntax error
+  }
+  return typeof geometry === 'object' && geometry !== null ? { ...geometry, sizeField } : text;
+}
+
 export async function main(argv: readonly string[]): Promise<number> {
   let reportTarget: string | undefined;
   let outputs: readonly string[] = [];
@@ -146,7 +170,7 @@ export async function main(argv: readonly string[]): Promise<number> {
     outputs = args.outputs;
     const text = readGeometry(args.geometryPath);
     const mesher = await createMesher();
-    const result = mesher.mesh(text, args.options);
+    const result = mesher.mesh(args.sizeField === undefined ? text : withSizeField(text, args.sizeField), args.options);
     for (const file of args.outputs) writeOutput(file, result, args.order);
     if (args.report !== undefined) {
       const json = JSON.stringify(result.report, null, 2) + '\n';

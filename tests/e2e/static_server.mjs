@@ -33,7 +33,17 @@ export function serveStatic(root, port = 0, headers = {}) {
   return new Promise((resolve) => {
     server.listen(port, '127.0.0.1', () => {
       const { port: p } = server.address();
-      resolve({ url: `http://127.0.0.1:${p}/`, close: () => new Promise((r) => server.close(r)) });
+      // close() alone waits for every open connection, and a page that is still open may
+      // hold one with a response in flight (seen once: a CI run waited 5 minutes here);
+      // the connections go with the server.
+      resolve({
+        url: `http://127.0.0.1:${p}/`,
+        close: () =>
+          new Promise((r) => {
+            server.close(r);
+            server.closeAllConnections();
+          }),
+      });
     });
   });
 }

@@ -17,7 +17,7 @@ struct SizeFunction {
   double h(double s) const { return 1 + k * sigma(s); }
   /// The integral of 1 / h from 0 to s.
   double density(double s) const {
-    auto f = [&](double x) { return k > 0 || k < 0 ? std::log(1 + k * x) / k : x; };
+    auto f = [&](double x) { return k != 0 ? std::log(1 + k * x) / k : x; };
     if (!bump || s <= length / 2) return f(std::min(s, length));
     return 2 * f(length / 2) - f(length - s);
   }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -654,11 +655,13 @@ IntervalAssignment assignIntervals(const BlockLayout& layout, const IntervalAssi
                      : " (four-sided blocks only: a chain of opposite sides closes on itself with unequal ends, "
                        "e.g. a ring of blocks closed through a T-junction, so some edge would need 0 segments: a "
                        "layout defect)";
-      std::ostringstream fixedCurves;
+      std::set<int> fixedCurveIds;  // the curves whose counts are rows of this program
       for (int b : p.rowBlock)
-        if (b < 0 && fixedCurves.str().find("#" + std::to_string(-1 - b) + " ") == std::string::npos)
-          fixedCurves << (fixedCurves.str().empty() ? "" : ", ") << "curve #" << -1 - b << " ("
-                      << options.curveSegments[-1 - b] << ")";
+        if (b < 0) fixedCurveIds.insert(-1 - b);
+      std::ostringstream fixedCurves;
+      for (int c : fixedCurveIds)
+        fixedCurves << (fixedCurves.str().empty() ? "" : ", ") << "curve #" << c << " (" << options.curveSegments[c]
+                    << ")";
       std::ostringstream near;
       near.precision(4);
       if (!conflict.empty() && !layout.blocks[conflict.front()].corners.empty()) {

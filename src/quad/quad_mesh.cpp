@@ -425,7 +425,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   std::vector<int> everyEdge(layout.edges.size(), 1);
   const std::vector<GradedEdge> graded = gradedEdges(layout, everyEdge, options.curveGrading, options.curveStart);
   const bool sized = options.sizeField.active();
-  const bool anyGraded =
+  // Points other than uniform on some edge: a graded curve or a size field.
+  const bool nonUniform =
       sized || std::any_of(graded.begin(), graded.end(), [](const GradedEdge& g) { return g.graded; });
   // With a size field, every other edge's target is the integral of 1 / size over it.
   std::vector<SizeFieldProfile> profiles(sized ? layout.edges.size() : 0);
@@ -437,7 +438,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       io.edgeTargets[e] = std::max(1e-3, profiles[e].total());
     }
   }
-  if (anyGraded) {
+  if (nonUniform) {
     io.edgeTargets.resize(layout.edges.size(), 0.0);
     for (std::size_t e = 0; e < layout.edges.size(); ++e) {
       if (!graded[e].graded) continue;
@@ -519,7 +520,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     }
     if (coarse) continue;
     std::vector<std::vector<double>> arcLengths;
-    if (anyGraded) {
+    if (nonUniform) {
       std::vector<int> curveTotal(options.curveGrading.size(), 0);
       for (std::size_t e = 0; e < layout.edges.size(); ++e)
         if (graded[e].graded) curveTotal[layout.edges[e].curve] += intervals.edgeSegments[e];
@@ -537,7 +538,7 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       }
     }
     disc = discretiseEdges(layout, intervals.edgeSegments, options.snapToCurves, knownKinks.get(),
-                           anyGraded ? &arcLengths : nullptr);
+                           nonUniform ? &arcLengths : nullptr);
     std::vector<int> flat;
     for (int b = 0; b < static_cast<int>(layout.blocks.size()); ++b) {
       std::vector<std::vector<int>> sides;

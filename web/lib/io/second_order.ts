@@ -34,24 +34,21 @@ export function secondOrderMesh(mesh: QuadMeshData, curves: readonly Curve[]): S
     }
   // The mid-side nodes of curve edges, onto their curves in one batch.
   const ce = mesh.curveEdges;
-  const onCurve: number[] = [];
+  const onCurve: number[] = []; // curve edges that bound a quad
+  const midIndex: number[] = []; // their mid-side node, an index into mids
   for (let i = 0; i < mesh.curveEdgeCurve.length; ++i) {
     const m = midOf.get(key(ce[2 * i]!, ce[2 * i + 1]!));
-    if (m !== undefined) onCurve.push(i);
+    if (m === undefined) continue;
+    onCurve.push(i);
+    midIndex.push(m - n);
   }
-  const points = new Float64Array(2 * onCurve.length);
-  onCurve.forEach((i, k) => {
-    const m = midOf.get(key(ce[2 * i]!, ce[2 * i + 1]!))! - n;
-    points[2 * k] = mids[2 * m]!;
-    points[2 * k + 1] = mids[2 * m + 1]!;
-  });
+  const points = Float64Array.from(midIndex.flatMap((m) => [mids[2 * m]!, mids[2 * m + 1]!]));
   const moved = projectPointsToCurves(
     curves,
     Int32Array.from(onCurve, (i) => mesh.curveEdgeCurve[i]!),
     points,
   );
-  onCurve.forEach((i, k) => {
-    const m = midOf.get(key(ce[2 * i]!, ce[2 * i + 1]!))! - n;
+  midIndex.forEach((m, k) => {
     mids[2 * m] = moved[2 * k]!;
     mids[2 * m + 1] = moved[2 * k + 1]!;
   });

@@ -329,9 +329,29 @@ export interface CoreSession {
   delete(): void;
 }
 
+export interface CoreQuadMeshInput {
+  positions: Float64Array;
+  /** 4 vertex indices per quad, counter-clockwise. */
+  quads: Uint32Array;
+  quadDomain: Int32Array;
+  /** Mesh edges (pairs of vertex indices) that must bound exactly one quad: the conformity check's boundary. */
+  boundaryEdges: Uint32Array;
+}
+
+export interface CoreQuadMeasurement {
+  quality: CoreQuadQuality;
+  /** Per quad. */
+  scaledJacobian: Float64Array;
+  minAngleDeg: Float64Array;
+  /** Per vertex. */
+  valence: Int32Array;
+}
+
 export interface CrossquadModule {
   CoreSession: new () => CoreSession;
   analyzeTriangulation(input: CoreMeshInput): CoreResult<{ summary: CoreMeshSummary }>;
+  /** The quality of any quad mesh, measured as the quad stage measures its own (the boundary layers' strips). */
+  measureQuadMesh(input: CoreQuadMeshInput): CoreResult<CoreQuadMeasurement>;
   HEAP8: Int8Array;
 }
 

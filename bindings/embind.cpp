@@ -17,6 +17,7 @@
 #include "mesh/mesh_summary.hpp"
 #include "mesh/triangle_mesh.hpp"
 #include "pipeline.hpp"
+#include "quad/quad_quality.hpp"
 
 using emscripten::val;
 
@@ -282,6 +283,69 @@ val statsObject(const crossquad::QualityStats& s) {
   return out;
 }
 
+/// The figures of measureQuadQuality as the CoreQuadQuality object of crossquad.d.mts.
+val qualityObject(const crossquad::QuadQuality& Q) {
+  val quality = val::object();
+  quality.set("quads", Q.quads);
+  quality.set("triangles", Q.triangles);
+  quality.set("vertices", Q.vertices);
+  quality.set("boundaryVertices", Q.boundaryVertices);
+  quality.set("irregularInterior", Q.irregularInterior);
+  quality.set("inverted", Q.inverted);
+  quality.set("conforming", Q.conforming);
+  quality.set("nonConformingEdges", Q.nonConformingEdges);
+  quality.set("minAngleDeg", statsObject(Q.minAngleDeg));
+  quality.set("scaledJacobian", statsObject(Q.scaledJacobian));
+  val domains = val::array();
+  for (const auto& d : Q.domains) {
+    val e = val::object();
+    e.set("domain", d.domain);
+    e.set("quads", d.quads);
+    e.set("vertices", d.vertices);
+    e.set("irregularInterior", d.irregularInterior);
+    e.set("inverted", d.inverted);
+    e.set("minAngleDeg", statsObject(d.minAngleDeg));
+    e.set("scaledJacobian", statsObject(d.scaledJacobian));
+    domains.call<void>("push", e);
+  }
+  quality.set("domains", domains);
+  return quality;
+}
+
+/// The quality of any quad mesh, measured as the quad stage measures its own: the
+/// boundary layers' strips (web/lib/boundary_layer/) join the method's mesh in
+/// TypeScript and are measured here, so there is one definition of every figure.
+/// input: {positions, quads, quadDomain, boundaryEdges (pairs that must bound one quad)}.
+val measureQuadMesh(val input) {
+  return guarded([&] {
+    const std::vector<double> xy = arrayField<double>(input, "positions");
+    const std::vector<std::uint32_t> q = arrayField<std::uint32_t>(input, "quads");
+    const std::vector<std::int32_t> d = arrayField<std::int32_t>(input, "quadDomain");
+    const std::vector<std::uint32_t> be = arrayField<std::uint32_t>(input, "boundaryEdges");
+    std::vector<Eigen::Vector2d> vertices(xy.size() / 2);
+    for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = {xy[2 * i], xy[2 * i + 1]};
+    std::vector<std::array<int, 4>> quads(q.size() / 4);
+    for (std::size_t i = 0; i < quads.size(); ++i)
+      for (int k = 0; k < 4; ++k) {
+        if (q[4 * i + k] >= vertices.size())
+          throw std::invalid_argument("measureQuadMesh: a quad's vertex index is out of range");
+        quads[i][k] = static_cast<int>(q[4 * i + k]);
+      }
+    std::vector<std::array<int, 2>> boundary(be.size() / 2);
+    for (std::size_t i = 0; i < boundary.size(); ++i)
+      boundary[i] = {static_cast<int>(be[2 * i]), static_cast<int>(be[2 * i + 1])};
+    const crossquad::QuadQuality Q =
+        crossquad::measureQuadQuality(vertices, quads, std::vector<int>(d.begin(), d.end()), boundary);
+    val out = val::object();
+    out.set("ok", true);
+    out.set("quality", qualityObject(Q));
+    out.set("scaledJacobian", typedArray("Float64Array", Q.quadScaledJacobian));
+    out.set("minAngleDeg", typedArray("Float64Array", Q.quadMinAngleDeg));
+    out.set("valence", typedArray("Int32Array", std::vector<std::int32_t>(Q.valence.begin(), Q.valence.end())));
+    return out;
+  });
+}
+
 val quadMeshObject(const crossquad::QuadMesh& q) {
   val out = val::object();
   out.set("ok", true);
@@ -316,31 +380,7 @@ val quadMeshObject(const crossquad::QuadMesh& q) {
           typedArray("Int32Array", std::vector<std::int32_t>(q.quality.valence.begin(), q.quality.valence.end())));
   out.set("edgeSegments",
           typedArray("Int32Array", std::vector<std::int32_t>(q.edgeSegments.begin(), q.edgeSegments.end())));
-  const auto& Q = q.quality;
-  val quality = val::object();
-  quality.set("quads", Q.quads);
-  quality.set("triangles", Q.triangles);
-  quality.set("vertices", Q.vertices);
-  quality.set("boundaryVertices", Q.boundaryVertices);
-  quality.set("irregularInterior", Q.irregularInterior);
-  quality.set("inverted", Q.inverted);
-  quality.set("conforming", Q.conforming);
-  quality.set("nonConformingEdges", Q.nonConformingEdges);
-  quality.set("minAngleDeg", statsObject(Q.minAngleDeg));
-  quality.set("scaledJacobian", statsObject(Q.scaledJacobian));
-  val domains = val::array();
-  for (const auto& d : Q.domains) {
-    val e = val::object();
-    e.set("domain", d.domain);
-    e.set("quads", d.quads);
-    e.set("vertices", d.vertices);
-    e.set("irregularInterior", d.irregularInterior);
-    e.set("inverted", d.inverted);
-    e.set("minAngleDeg", statsObject(d.minAngleDeg));
-    e.set("scaledJacobian", statsObject(d.scaledJacobian));
-    domains.call<void>("push", e);
-  }
-  quality.set("domains", domains);
+  const val quality = qualityObject(q.quality);
   out.set("quality", quality);
   val blocks = val::array();
   for (const auto& b : q.blockGrids) {
@@ -608,6 +648,7 @@ class CoreSession {
 
 EMSCRIPTEN_BINDINGS(crossquad) {
   emscripten::function("analyzeTriangulation", &analyzeTriangulation);
+  emscripten::function("measureQuadMesh", &measureQuadMesh);
   emscripten::class_<CoreSession>("CoreSession")
       .constructor<>()
       .function("load", &CoreSession::load)

@@ -18,6 +18,7 @@ import { InputError, InternalError } from './errors.js';
 import { parseGeometry } from './geometry/parse_geometry.js';
 import { GeometryError, type Geometry, type GeometryOptions } from './geometry/types.js';
 import { PipelineRun, type MeshMode, type ResolvedMeshOptions } from './pipeline_run.js';
+import { meshWithBoundaryLayers } from './boundary_layer/mesh_with_layers.js';
 import { buildReport } from './report_builder.js';
 import type { CompleteReport } from './report.js';
 import type { Triangulation } from './triangulation/types.js';
@@ -64,6 +65,11 @@ export interface MeshResult {
   quads: CoreQuadMesh;
   options: ResolvedMeshOptions;
   report: CompleteReport;
+  /**
+   * With boundary layers: the domain less the layers, which the stages above (triangulation,
+   * field, layout) were solved on; `quads` is its mesh with the layers' strips added.
+   */
+  layersGeometry?: Geometry;
 }
 
 /** The stages `mesh` runs, in order, as `onProgress` names them. */
@@ -122,7 +128,10 @@ export function resolveMeshOptions(geometry: Geometry, options: MeshOptions): Re
     throw new InputError(`option symmetry must be true or false, got ${String(options.symmetry)}`);
   // A segment count (or a grading) on a curve that a mirror axis cuts would have to be
   // shared out between its halves: such inputs are meshed whole.
-  const fixedCounts = geometry.sizeField !== undefined || geometry.curves.some((c) => c.segments !== undefined || c.grading !== undefined);
+  const fixedCounts =
+    geometry.sizeField !== undefined ||
+    (geometry.boundaryLayers?.length ?? 0) > 0 ||
+    geometry.curves.some((c) => c.segments !== undefined || c.grading !== undefined);
   return { size, backgroundSize, mode, symmetry: (options.symmetry ?? true) && !fixedCounts };
 }
 
@@ -140,6 +149,8 @@ export class Mesher {
   /** Parse and check the input and options; the stages then run one call at a time. */
   start(input: unknown, options: MeshOptions = {}): PipelineRun {
     const geometry = isGeometry(input) ? input : parseGeometry(input, options);
+    if (geometry.boundaryLayers && geometry.boundaryLayers.length > 0)
+      throw new InputError('a geometry with "boundaryLayers" is meshed by mesh(), not stage by stage');
     return new PipelineRun(this.module, geometry, resolveMeshOptions(geometry, options));
   }
 
@@ -155,6 +166,8 @@ export class Mesher {
     if (signal?.aborted) throw signal.reason ?? new DOMException('crossquad run aborted', 'AbortError');
     const geometry = isGeometry(input) ? input : parseGeometry(input, options);
     const resolved = resolveMeshOptions(geometry, options);
+    if (geometry.boundaryLayers && geometry.boundaryLayers.length > 0)
+      return meshWithBoundaryLayers(this, geometry, resolved.backgroundSize, options, control);
     const retries = resolveRetries(options.retries);
     const sizes = backgroundSizeLadder(resolved.backgroundSize, retries, geometry.diagonal / 4000);
     const attempts: RetryAttempt[] = [];

@@ -106,6 +106,29 @@ export interface QuadReport {
   patternConversions: number;
 }
 
+/** Added: one boundary layer (geometry "boundaryLayers"), what was asked and what the strip achieved. */
+export interface BoundaryLayerReport {
+  /** The wall curves' ids. */
+  curves: string[];
+  firstHeight: number;
+  growth: number;
+  layers: number;
+  /** firstHeight x (growth^layers - 1) / (growth - 1): how far the offset the method meshed against is from the wall. */
+  thickness: number;
+  /** The first layer's height at the wall, over every ray. */
+  firstHeightAchieved: { min: number; max: number };
+  /** Largest ratio of neighbouring layer heights along a ray. */
+  growthMax: number;
+  /** Largest angle between a ray and the wall's normal at its foot (the rays of fans at corners excluded). */
+  orthogonalityMaxDeg: number;
+  /** Largest ratio of the outer mesh's first edge inward from the offset to the last layer's height. */
+  outerRatioMax: number;
+  /** Rays (wall-to-offset lines of vertices), fans at corners, quads of the strip. */
+  rays: number;
+  fans: number;
+  quads: number;
+}
+
 export interface OptionsReport {
   size: number;
   backgroundSize: number;
@@ -142,6 +165,8 @@ export interface Report {
   layout?: LayoutReport;
   quad?: QuadReport;
   symmetry?: SymmetryReport;
+  /** Added: present when the geometry has boundary layers; the quad section then counts the strips' quads too. */
+  boundaryLayers?: BoundaryLayerReport[];
   options: OptionsReport;
   timingsMs: TimingsReport;
   /** Problems that did not stop the run but that a user should know about. */

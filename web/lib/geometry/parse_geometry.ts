@@ -240,5 +240,15 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
       })
       .flat(),
   };
-  return { name: raw.name, curves, vertices, domains, bbox, diagonal, ...(sizeField ? { sizeField } : {}) };
+  const partsOf = (id: string, where: string): number[] => {
+    const parts = readerCurves.flatMap((c, i) => (c.sourceId === id ? [i] : []));
+    if (parts.length === 0) throw new GeometryError('unknown-id', `${where}: curve "${id}" is not defined`);
+    return parts;
+  };
+  const boundaryLayers = raw.boundaryLayers.map((b, i) => ({
+    ...b,
+    curves: b.curves.flatMap((id) => partsOf(id, `"boundaryLayers"[${i}]`)),
+  }));
+  const layered = boundaryLayers.length > 0 ? { boundaryLayers, input: typeof json === 'string' ? JSON.parse(json) : json } : {};
+  return { name: raw.name, curves, vertices, domains, bbox, diagonal, ...(sizeField ? { sizeField } : {}), ...layered };
 }

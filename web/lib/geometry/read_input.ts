@@ -44,7 +44,21 @@ export interface RawGeometry {
   readonly domains: readonly RawDomain[];
   /** `"sizeField"`, its curves still by id. */
   readonly sizeField: RawSizeField | undefined;
+  /** `"boundaryLayers"`, their curves still by id (empty when absent). */
+  readonly boundaryLayers: readonly RawBoundaryLayer[];
 }
+
+export interface RawBoundaryLayer {
+  readonly curves: readonly string[];
+  readonly firstHeight: number;
+  readonly growth: number;
+  readonly layers: number;
+}
+
+/** At most this many layers in one boundary layer. */
+export const MAX_BOUNDARY_LAYERS = 100;
+/** Growth ratios between neighbouring layers from 1 to this. */
+export const MAX_BOUNDARY_LAYER_GROWTH = 3;
 
 export interface RawSizeField {
   readonly curves: readonly string[];
@@ -69,6 +83,28 @@ function readSizeField(v: unknown): RawSizeField | undefined {
   if (!(sizeMin > 0 && sizeMax >= sizeMin)) throw syntax(`${at}: needs 0 < "sizeMin" <= "sizeMax", got ${sizeMin} and ${sizeMax}`);
   if (!(distMin >= 0 && distMax > distMin)) throw syntax(`${at}: needs 0 <= "distMin" < "distMax", got ${distMin} and ${distMax}`);
   return { curves: curves as string[], sizeMin, sizeMax, distMin, distMax };
+}
+
+/** `"boundaryLayers": [{"curves": [ids], "firstHeight": h, "growth": g, "layers": n}]`. */
+function readBoundaryLayers(v: unknown): RawBoundaryLayer[] {
+  if (v === undefined) return [];
+  if (!Array.isArray(v)) throw syntax(`"boundaryLayers" must be an array, got ${describe(v)}`);
+  return v.map((b, i): RawBoundaryLayer => {
+    const at = `"boundaryLayers"[${i}]`;
+    if (!isRecord(b)) throw syntax(`${at} must be an object, got ${describe(b)}`);
+    const curves = b['curves'];
+    if (!Array.isArray(curves) || curves.length === 0 || curves.some((c) => typeof c !== 'string'))
+      throw syntax(`${at}: "curves" must be a non-empty array of curve ids, got ${describe(curves)}`);
+    const firstHeight = finiteNumber(b['firstHeight'], `${at}: "firstHeight"`);
+    if (!(firstHeight > 0)) throw syntax(`${at}: "firstHeight" must be positive, got ${firstHeight}`);
+    const growth = finiteNumber(b['growth'], `${at}: "growth"`);
+    if (!(growth >= 1 && growth <= MAX_BOUNDARY_LAYER_GROWTH))
+      throw syntax(`${at}: "growth" must be from 1 to ${MAX_BOUNDARY_LAYER_GROWTH}, got ${growth}`);
+    const layers = finiteNumber(b['layers'], `${at}: "layers"`);
+    if (!Number.isInteger(layers) || layers < 1 || layers > MAX_BOUNDARY_LAYERS)
+      throw syntax(`${at}: "layers" must be a whole number from 1 to ${MAX_BOUNDARY_LAYERS}, got ${layers}`);
+    return { curves: curves as string[], firstHeight, growth, layers };
+  });
 }
 
 const syntax = (msg: string): GeometryError => new GeometryError('syntax', msg);
@@ -214,5 +250,6 @@ export function readInput(json: unknown): RawGeometry {
     curves: curves.map((c, i) => readCurve(c, i, budget)),
     domains: domains.map(readDomain),
     sizeField: readSizeField(root['sizeField']),
+    boundaryLayers: readBoundaryLayers(root['boundaryLayers']),
   };
 }

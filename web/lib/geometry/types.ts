@@ -116,10 +116,26 @@ export interface SizeField {
   readonly distMax: number;
 }
 
+/** One of `"boundaryLayers"`: layers of quads along whole loops of curves (boundary_layer/). */
+export interface BoundaryLayer {
+  /** Curve indices (every part of a curve cut at a pinch). */
+  readonly curves: readonly number[];
+  readonly firstHeight: number;
+  readonly growth: number;
+  readonly layers: number;
+}
+
 export interface Geometry {
   readonly name: string;
   /** The input's `"sizeField"`, if it has one. */
   readonly sizeField?: SizeField;
+  /** The input's `"boundaryLayers"`, if it has any. */
+  readonly boundaryLayers?: readonly BoundaryLayer[];
+  /**
+   * The input as read (a JSON value), kept when it has boundary layers: the domain
+   * less the layers is built from it (boundary_layer/offset_loops.ts).
+   */
+  readonly input?: unknown;
   readonly curves: readonly Curve[];
   readonly vertices: readonly GeometryVertex[];
   readonly domains: readonly Domain[];

@@ -1,0 +1,293 @@
+// Boundary layers, step 3: the strip of quads between each wall and its offset, filled
+// in after the method has meshed the domain less the layers (offset_loops.ts). Every
+// mesh vertex on an offset curve is the outer end of a ray: its foot on the wall (the
+// wall point its offset polyline chord interpolates, evaluated on the exact curve) is
+// the ray's wall vertex, and the layers' vertices sit on the segment between at
+// heights firstHeight x (1 + g + ... + g^(k-1)), scaled so that the last is the outer
+// vertex. Neighbouring rays make the strip's quads, so the strip shares the outer mesh's
+// vertices on the offset and is conforming with it by construction.
+//
+// At a fanned corner every ray starts at the corner: the first layer there would be
+// triangles, so each two neighbouring gaps make one quad with the corner as a vertex
+// (the fan has an even number of chords); from the second layer on the quads are whole.
+
+import type { QuadMeshData } from '../quad_mesh.js';
+import type { BoundaryLayer, Geometry, Vec2 } from '../geometry/types.js';
+import { cross, dist, dot, lerp, norm, sub } from '../geometry/vec.js';
+import type { FanChord, OffsetCurve, OffsetPlan, OffsetRun } from './offset_loops.js';
+
+/** What one boundary layer achieved, over its rays. */
+export interface LayerStripFigures {
+  /** Layer heights at the wall: the first layer's, smallest and largest. */
+  firstHeight: { min: number; max: number };
+  /** Largest ratio of neighbouring layer heights along a ray. */
+  growthMax: number;
+  /** Largest angle between a ray and the wall's normal at its foot (fans' rays excluded: the corner has no normal). */
+  orthogonalityMaxDeg: number;
+  /** Largest ratio of the outer mesh's first edge inward from the offset to the last layer's height. */
+  outerRatioMax: number;
+  rays: number;
+  fans: number;
+  quads: number;
+}
+
+export interface LayerStrip {
+  mesh: QuadMeshData;
+  /** Per vertex: its curve in the input geometry, -1 off curves and at corners of several (as CoreQuadMesh.vertexCurve). */
+  vertexCurve: Int32Array;
+  /** Per boundary layer. */
+  figures: LayerStripFigures[];
+  /** Mesh edges that must bound exactly one quad (the conformity check's boundary). */
+  boundaryEdges: Uint32Array;
+}
+
+/** The layer heights' cumulative fractions of the thickness: 0, s_1 / T, ..., 1. */
+function layerFractions(b: BoundaryLayer): number[] {
+  const out = [0];
+  let s = 0;
+  let h = b.firstHeight;
+  for (let k = 0; k < b.layers; k++) {
+    s += h;
+    out.push(s);
+    h *= b.growth;
+  }
+  return out.map((x) => x / s);
+}
+
+/** The foot on the wall of a point on a run's polyline. */
+function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2 } {
+  let best = 0;
+  let bestT = 0;
+  let bestD = Infinity;
+  for (let j = 0; j + 1 < run.points.length; j++) {
+    const a = run.points[j]!;
+    const b = run.points[j + 1]!;
+    const ab = sub(b, a);
+    const l2 = dot(ab, ab);
+    const t = l2 > 0 ? Math.min(1, Math.max(0, dot(sub(x, a), ab) / l2)) : 0;
+    const d = dist(x, lerp(a, b, t));
+    if (d < bestD) {
+      bestD = d;
+      best = j;
+      bestT = t;
+    }
+  }
+  const fa = run.feet[best]!;
+  const fb = run.feet[best + 1]!;
+  const e = fa.piece.evaluate(fa.u + (fb.u - fa.u) * bestT);
+  return { point: e.point, tangent: e.tangent };
+}
+
+/**
+ * Adds the strips to `outer` (the mesh of the domain less the layers, whose curves are
+ * `reduced`'s). Curve tags of the result are indices into `original`.
+ */
+export function fillLayerStrips(
+  outer: QuadMeshData,
+  outerVertexCurve: Int32Array,
+  reduced: Geometry,
+  original: Geometry,
+  plan: OffsetPlan,
+): LayerStrip {
+  const layers = original.boundaryLayers ?? [];
+  const fractions = layers.map(layerFractions);
+  const originalIndex = new Map(original.curves.map((c) => [c.id, c.index] as const));
+  const offsetOf = (curve: number): OffsetCurve | undefined => plan.curves.get(reduced.curves[curve]!.id);
+  const px = (v: number): Vec2 => [outer.positions[2 * v]!, outer.positions[2 * v + 1]!];
+
+  // Directed edges of the outer quads: which way round each strip edge is seen from outside.
+  const directed = new Map<string, number>();
+  const nq = outer.quads.length / 4;
+  for (let q = 0; q < nq; q++)
+    for (let k = 0; k < 4; k++) directed.set(`${outer.quads[4 * q + k]},${outer.quads[4 * q + ((k + 1) % 4)]}`, q);
+
+  // Strip edges and kept curve edges.
+  const stripEdges: { a: number; b: number; curve: OffsetCurve }[] = [];
+  const curveEdges: number[] = [];
+  const curveEdgeCurve: number[] = [];
+  for (let e = 0; e < outer.curveEdgeCurve.length; e++) {
+    const c = outer.curveEdgeCurve[e]!;
+    const a = outer.curveEdges[2 * e]!;
+    const b = outer.curveEdges[2 * e + 1]!;
+    const off = offsetOf(c);
+    if (off) stripEdges.push({ a, b, curve: off });
+    else {
+      curveEdges.push(a, b);
+      curveEdgeCurve.push(originalIndex.get(reduced.curves[c]!.id) ?? -1);
+    }
+  }
+
+  // Each outer vertex's ray: its foot, the wall tangent there (none at a fan corner), its layer.
+  interface Ray {
+    foot: Vec2;
+    tangent: Vec2 | undefined;
+    layer: number;
+    fan: number;
+    wall: number; // index of its wall vertex in the result
+    inner: number[]; // result indices of its layer vertices 1 .. n-1
+  }
+  const rays = new Map<number, Ray>();
+  const fanCorner = new Map<number, FanChord>();
+  for (const s of stripEdges)
+    if (s.curve.kind === 'fan') {
+      fanCorner.set(s.a, s.curve);
+      fanCorner.set(s.b, s.curve);
+    }
+  const positions: number[] = Array.from(outer.positions);
+  const addVertex = (p: Vec2): number => {
+    positions.push(p[0], p[1]);
+    return positions.length / 2 - 1;
+  };
+  const fanWall = new Map<number, number>();
+  const rayOf = (v: number, curve: OffsetCurve): Ray => {
+    const known = rays.get(v);
+    if (known) return known;
+    const x = px(v);
+    const chord = fanCorner.get(v);
+    let foot: Vec2;
+    let tangent: Vec2 | undefined;
+    let fan = -1;
+    let wall: number;
+    if (chord) {
+      foot = chord.corner;
+      fan = chord.fan;
+      wall = fanWall.get(fan) ?? addVertex(foot);
+      fanWall.set(fan, wall);
+    } else {
+      const f = footOnRun(curve as OffsetRun, x);
+      foot = f.point;
+      tangent = f.tangent;
+      wall = addVertex(foot);
+    }
+    const layer = curve.layer;
+    const fr = fractions[layer]!;
+    const inner: number[] = [];
+    for (let k = 1; k + 1 < fr.length; k++) inner.push(addVertex(lerp(foot, x, fr[k]!)));
+    const ray: Ray = { foot, tangent, layer, fan, wall, inner };
+    rays.set(v, ray);
+    return ray;
+  };
+  // The result index of ray v's vertex at layer k (0 = wall, n = the outer vertex).
+  const at = (v: number, ray: Ray, k: number): number => (k === 0 ? ray.wall : k === ray.inner.length + 1 ? v : ray.inner[k - 1]!);
+
+  const quads: number[] = Array.from(outer.quads);
+  const quadDomain: number[] = Array.from(outer.quadDomain);
+  let nextBlock = 0;
+  for (const b of outer.quadBlock) nextBlock = Math.max(nextBlock, b + 1);
+  const quadBlock: number[] = Array.from(outer.quadBlock);
+  const stripQuads = new Array<number>(layers.length).fill(0);
+  const pushQuad = (v: readonly number[], domain: number, layer: number): void => {
+    quads.push(...v);
+    quadDomain.push(domain);
+    quadBlock.push(nextBlock + layer);
+    stripQuads[layer]!++;
+  };
+  // Fans: their rays in order, to pair the first layer's gaps.
+  const fanRays = new Map<number, { rays: number[]; domain: number; forward: boolean }>();
+  for (const s of stripEdges) {
+    // Seen from the outer quad as a -> b: the strip quad runs a -> b too on its outer side reversed.
+    let a = s.a;
+    let b = s.b;
+    let q = directed.get(`${a},${b}`);
+    if (q === undefined) {
+      q = directed.get(`${b},${a}`)!;
+      [a, b] = [b, a];
+    }
+    const domain = outer.quadDomain[q]!;
+    const ra = rayOf(a, s.curve);
+    const rb = rayOf(b, s.curve);
+    const n = ra.inner.length + 1;
+    const collapsed = s.curve.kind === 'fan';
+    for (let k = collapsed ? 1 : 0; k < n; k++)
+      pushQuad([at(a, ra, k), at(b, rb, k), at(b, rb, k + 1), at(a, ra, k + 1)], domain, s.curve.layer);
+    if (s.curve.kind === 'fan') {
+      const f = fanRays.get(s.curve.fan) ?? { rays: new Array<number>(plan.fanChords[s.curve.fan]! + 1).fill(-1), domain, forward: true };
+      // Which end of the chord is its first ray.
+      const first = dist(px(s.a), s.curve.points[0]) <= dist(px(s.b), s.curve.points[0]) ? s.a : s.b;
+      f.rays[s.curve.index] = first;
+      f.rays[s.curve.index + 1] = first === s.a ? s.b : s.a;
+      fanRays.set(s.curve.fan, f);
+    }
+    if (!collapsed) {
+      curveEdges.push(ra.wall, rb.wall);
+      curveEdgeCurve.push((s.curve as OffsetRun).wallCurve);
+    }
+  }
+  for (const [, f] of fanRays) {
+    const first = rays.get(f.rays[0]!)!;
+    const layer = first.layer;
+    const l1 = (v: number): number => at(v, rays.get(v)!, 1);
+    for (let i = 0; i + 2 < f.rays.length; i += 2) {
+      const v = [first.wall, l1(f.rays[i]!), l1(f.rays[i + 1]!), l1(f.rays[i + 2]!)];
+      const p = v.map((k) => [positions[2 * k]!, positions[2 * k + 1]!] as Vec2);
+      const area = cross(sub(p[2]!, p[0]!), sub(p[3]!, p[1]!));
+      pushQuad(area >= 0 ? v : [v[0]!, v[3]!, v[2]!, v[1]!], f.domain, layer);
+    }
+  }
+
+  // Figures per layer.
+  const figures: LayerStripFigures[] = layers.map(() => ({
+    firstHeight: { min: Infinity, max: 0 },
+    growthMax: 0,
+    orthogonalityMaxDeg: 0,
+    outerRatioMax: 0,
+    rays: 0,
+    fans: 0,
+    quads: 0,
+  }));
+  const pos = (k: number): Vec2 => [positions[2 * k]!, positions[2 * k + 1]!];
+  // The outer mesh's edge inward from each offset vertex (the longest edge of its quads that is not on the offset).
+  const inwardEdge = new Map<number, number>();
+  const onOffset = new Set(rays.keys());
+  for (let q = 0; q < nq; q++)
+    for (let k = 0; k < 4; k++) {
+      const v = outer.quads[4 * q + k]!;
+      const w = outer.quads[4 * q + ((k + 1) % 4)]!;
+      if (onOffset.has(v) !== onOffset.has(w)) {
+        const o = onOffset.has(v) ? v : w;
+        inwardEdge.set(o, Math.max(inwardEdge.get(o) ?? 0, dist(px(v), px(w))));
+      }
+    }
+  for (const [v, ray] of rays) {
+    const f = figures[ray.layer]!;
+    f.rays++;
+    const chain = [ray.wall, ...ray.inner, v].map(pos);
+    const heights = chain.slice(1).map((p, k) => dist(p, chain[k]!));
+    f.firstHeight.min = Math.min(f.firstHeight.min, heights[0]!);
+    f.firstHeight.max = Math.max(f.firstHeight.max, heights[0]!);
+    for (let k = 1; k < heights.length; k++) f.growthMax = Math.max(f.growthMax, heights[k]! / heights[k - 1]!);
+    const last = heights[heights.length - 1]!;
+    const inward = inwardEdge.get(v);
+    if (inward !== undefined) f.outerRatioMax = Math.max(f.outerRatioMax, inward / last);
+    if (ray.tangent) {
+      const r = sub(chain[1]!, chain[0]!);
+      const sin = Math.abs(cross(ray.tangent, r)) / (norm(ray.tangent) * norm(r));
+      f.orthogonalityMaxDeg = Math.max(f.orthogonalityMaxDeg, (Math.acos(Math.min(1, sin)) * 180) / Math.PI);
+    }
+  }
+  for (const [, fr] of fanRays) figures[rays.get(fr.rays[0]!)!.layer]!.fans++;
+  figures.forEach((f, i) => (f.quads = stripQuads[i]!));
+
+  const mesh: QuadMeshData = {
+    positions: Float64Array.from(positions),
+    quads: Uint32Array.from(quads),
+    quadDomain: Int32Array.from(quadDomain),
+    quadBlock: Int32Array.from(quadBlock),
+    scaledJacobian: new Float64Array(quads.length / 4), // filled by the caller's measurement
+    curveEdges: Uint32Array.from(curveEdges),
+    curveEdgeCurve: Int32Array.from(curveEdgeCurve),
+  };
+  // Curve tags of the vertices: the outer mesh's mapped to the input's curves (its
+  // vertices on the offsets are inside the domain now), the walls' from their edges.
+  const vertexCurve = new Int32Array(positions.length / 2).fill(-1);
+  outerVertexCurve.forEach((c, v) => {
+    if (c >= 0 && !offsetOf(c)) vertexCurve[v] = originalIndex.get(reduced.curves[c]!.id) ?? -1;
+  });
+  for (let e = 0; e < curveEdgeCurve.length; e++)
+    for (const v of [curveEdges[2 * e]!, curveEdges[2 * e + 1]!]) {
+      if (v < outerVertexCurve.length) continue;
+      const c = curveEdgeCurve[e]!;
+      vertexCurve[v] = vertexCurve[v] === -1 || vertexCurve[v] === c ? c : -1;
+    }
+  return { mesh, vertexCurve, figures, boundaryEdges: Uint32Array.from(curveEdges) };
+}

@@ -1,0 +1,121 @@
+// Boundary layers as a run: the domain less the layers (offset_loops.ts) is meshed by
+// the method, the strips are filled in against its mesh (layer_strip.ts), and the whole
+// mesh is measured again by the core (one definition of every quality figure). The
+// stages' own results (triangulation, field, layout) are those of the domain less the
+// layers: that is the domain the method partitioned.
+
+import { findGeometricCorners } from '../analysis/corners.js';
+import { irregularMinimum } from '../analysis/irregular_minimum.js';
+import type { CoreQuadMesh } from '../core/session.js';
+import { unwrapCoreResult } from '../core/unwrap.js';
+import { InternalError } from '../errors.js';
+import { parseGeometry } from '../geometry/parse_geometry.js';
+import { GeometryError, type Geometry } from '../geometry/types.js';
+import { fmt } from '../geometry/vec.js';
+import type { MeshOptions, MeshResult, MeshRunControl, Mesher } from '../mesher.js';
+import type { BoundaryLayerReport } from '../report.js';
+import { fillLayerStrips } from './layer_strip.js';
+import { planOffsetLoops } from './offset_loops.js';
+
+export function meshWithBoundaryLayers(
+  mesher: Mesher,
+  geometry: Geometry,
+  backgroundSize: number,
+  options: MeshOptions,
+  control: MeshRunControl,
+): MeshResult {
+  const started = performance.now();
+  const plan = planOffsetLoops(geometry, backgroundSize);
+  let reduced: Geometry;
+  try {
+    reduced = parseGeometry(plan.input, options);
+  } catch (error) {
+    if (!(error instanceof GeometryError)) throw error;
+    const t = plan.thickness.map((x) => fmt(x)).join(', ');
+    throw new GeometryError(error.kind, `the domain less its boundary layers (thickness ${t}) is not valid: ${error.message}`);
+  }
+  const planMs = performance.now() - started;
+  const result = mesher.mesh(reduced, { ...options, symmetry: false }, control);
+  const t0 = performance.now();
+  const strip = fillLayerStrips(result.quads, result.quads.vertexCurve, reduced, geometry, plan);
+  const measured = unwrapCoreResult(
+    mesher.module.measureQuadMesh({
+      positions: strip.mesh.positions,
+      quads: strip.mesh.quads,
+      quadDomain: strip.mesh.quadDomain,
+      boundaryEdges: strip.boundaryEdges,
+    }),
+    'boundary layers',
+  );
+  strip.mesh.scaledJacobian.set(measured.scaledJacobian);
+  const q = measured.quality;
+  if (q.inverted > 0 || !q.conforming)
+    throw new InternalError(
+      `boundary layers: the mesh with its layers has ${q.inverted} inverted quad(s) and ${q.nonConformingEdges} non-conforming edge(s) ` +
+        `(layers' thickness ${plan.thickness.map((x) => fmt(x)).join(', ')}; the outer mesh alone was valid)`,
+    );
+  const corners = findGeometricCorners(geometry);
+  const report = result.report;
+  const domainId = (d: number): string => geometry.domains[d]?.id ?? String(d);
+  report.input = {
+    domains: geometry.domains.length,
+    curves: geometry.curves.length,
+    corners: corners.length,
+    concaveCorners: corners.filter((c) => c.concave).length,
+  };
+  report.quad = {
+    ...report.quad,
+    quads: q.quads,
+    triangles: q.triangles,
+    vertices: q.vertices,
+    irregularInterior: q.irregularInterior,
+    irregularMinimum: irregularMinimum(geometry, corners),
+    inverted: q.inverted,
+    conforming: q.conforming,
+    minAngleDeg: q.minAngleDeg,
+    scaledJacobian: q.scaledJacobian,
+    perDomain: Object.fromEntries(
+      q.domains.map((d) => [
+        domainId(d.domain),
+        {
+          quads: d.quads,
+          irregularInterior: d.irregularInterior,
+          inverted: d.inverted,
+          minAngleDeg: d.minAngleDeg,
+          scaledJacobian: d.scaledJacobian,
+        },
+      ]),
+    ),
+  };
+  const layers = geometry.boundaryLayers ?? [];
+  report.boundaryLayers = layers.map((b, i): BoundaryLayerReport => {
+    const f = strip.figures[i]!;
+    return {
+      curves: b.curves.map((c) => geometry.curves[c]!.id),
+      firstHeight: b.firstHeight,
+      growth: b.growth,
+      layers: b.layers,
+      thickness: plan.thickness[i]!,
+      firstHeightAchieved: { min: f.firstHeight.min, max: f.firstHeight.max },
+      growthMax: f.growthMax,
+      orthogonalityMaxDeg: f.orthogonalityMaxDeg,
+      outerRatioMax: f.outerRatioMax,
+      rays: f.rays,
+      fans: f.fans,
+      quads: f.quads,
+    };
+  });
+  report.timingsMs['boundaryLayers'] = Math.round((planMs + performance.now() - t0) * 100) / 100;
+  report.timingsMs.total = Math.round((performance.now() - started) * 100) / 100;
+  // The outer mesh's blocks and grids stay as the core made them; the strips are blocks
+  // of their own (quadBlock past the last block), not in blockGrids or the grids.
+  const quads: CoreQuadMesh = {
+    ...result.quads,
+    ...strip.mesh,
+    vertexCurve: strip.vertexCurve,
+    minAngleDeg: measured.minAngleDeg,
+    valence: measured.valence,
+    quality: q,
+  };
+  return { ...result, geometry, corners, layersGeometry: reduced, quads, report };
+}

@@ -1,0 +1,286 @@
+// Boundary layers, step 1: the domain less the layers. Each wall loop is replaced by its
+// offset at the layers' thickness T, made of curves the method then meshes against:
+// a polyline per smooth piece of the wall (its points the wall's samples moved by T
+// along the normal into the domain), and at a corner of the wall either a mitre point
+// (the two offsets meet on the bisector) or, where the wall turns away from the domain
+// by more than 90 degrees (a trailing edge), a fan of straight chords of one segment
+// each, whose ends are the rays of the fan (layer_strip.ts then meshes the corner with
+// quads that have the corner as a vertex, two rays apart: an all-quad fan).
+//
+// Why offset, then mesh, then fill: the strip's outer nodes are then the outer mesh's
+// nodes on the offset curves, so the two are conforming by construction, and the
+// strip's wall nodes are their feet on the wall, so its quads stand on the normals.
+
+import { GeometryError } from '../errors.js';
+import type { BoundaryLayer, Curve, Geometry, Loop, SmoothPiece, Vec2 } from '../geometry/types.js';
+import { add, dist, fmt, fmtPoint, normalize, scale, turnAngle } from '../geometry/vec.js';
+
+/** A point of the wall: the piece it is on and its parameter there. */
+export interface WallFoot {
+  readonly piece: SmoothPiece;
+  readonly u: number;
+}
+
+/** An offset curve that follows one smooth piece of a wall curve. */
+export interface OffsetRun {
+  readonly kind: 'run';
+  readonly id: string;
+  /** Index in the input geometry of the wall curve it follows. */
+  readonly wallCurve: number;
+  /** Index into Geometry.boundaryLayers. */
+  readonly layer: number;
+  /** The offset polyline's points, and each one's foot on the wall. */
+  readonly points: readonly Vec2[];
+  readonly feet: readonly WallFoot[];
+}
+
+/** A chord of a fan round a wall corner: one mesh edge between two rays' ends. */
+export interface FanChord {
+  readonly kind: 'fan';
+  readonly id: string;
+  readonly layer: number;
+  /** The wall corner every ray of the fan starts from. */
+  readonly corner: Vec2;
+  /** Which fan (one per fanned corner), and this chord's place in it (0 = first). */
+  readonly fan: number;
+  readonly index: number;
+  readonly points: readonly [Vec2, Vec2];
+}
+
+export type OffsetCurve = OffsetRun | FanChord;
+
+export interface OffsetPlan {
+  /** The input JSON of the domain less the layers (no "boundaryLayers"). */
+  readonly input: Record<string, unknown>;
+  /** The offset curves by id. */
+  readonly curves: ReadonlyMap<string, OffsetCurve>;
+  /** Per boundary layer: its thickness T = firstHeight (growth^n - 1) / (growth - 1). */
+  readonly thickness: readonly number[];
+  /** Per fan: the number of chords (even). */
+  readonly fanChords: readonly number[];
+}
+
+/** A wall corner turning away from the domain by more than this gets a fan, else a mitre. */
+const FAN_TURN = Math.PI / 2;
+/** Widest angle between two rays of a fan. */
+const FAN_GAP = (2 * Math.PI) / 3;
+/** Narrowest domain angle at a wall corner that a mitre keeps valid quads at. */
+const MIN_CORNER_ANGLE = (100 * Math.PI) / 180;
+/** The wall's samples turn by at most this between neighbours (the offset's chords follow it). */
+const SAMPLE_TURN = (4 * Math.PI) / 180;
+/** The offset may come no closer than this fraction of the radius of curvature of a wall concave towards the domain. */
+const CONCAVE_FRACTION = 0.5;
+
+export function layerThickness(b: BoundaryLayer): number {
+  return b.growth === 1 ? b.layers * b.firstHeight : (b.firstHeight * (b.growth ** b.layers - 1)) / (b.growth - 1);
+}
+
+/** One step along a wall loop in its running order: a piece, perhaps run backwards. */
+interface PieceStep {
+  readonly curve: Curve;
+  readonly piece: SmoothPiece;
+  readonly reversed: boolean;
+}
+
+function pieceSteps(geometry: Geometry, loop: Loop): PieceStep[] {
+  const steps: PieceStep[] = [];
+  for (const lc of loop.curves) {
+    const curve = geometry.curves[lc.curve]!;
+    const pieces = lc.reversed ? [...curve.pieces].reverse() : curve.pieces;
+    for (const piece of pieces) steps.push({ curve, piece, reversed: lc.reversed });
+  }
+  return steps;
+}
+
+/** Point and running tangent of a step at running parameter s in [0, 1]. */
+function stepAt(step: PieceStep, s: number): { point: Vec2; tangent: Vec2; curvature: number; u: number } {
+  const u = step.reversed ? 1 - s : s;
+  const e = step.piece.evaluate(u);
+  return step.reversed
+    ? { point: e.point, tangent: [-e.tangent[0], -e.tangent[1]], curvature: -e.curvature, u }
+    : { point: e.point, tangent: e.tangent, curvature: e.curvature, u };
+}
+
+/** Running parameters of a step's samples: at most `ds` apart and turning at most SAMPLE_TURN. */
+function sampleParameters(step: PieceStep, ds: number): number[] {
+  const knots = (step.piece.knots ?? []).map((k) => (step.reversed ? 1 - k : k));
+  const marks = [0, ...knots.sort((a, b) => a - b), 1];
+  const out: number[] = [0];
+  const split = (a: number, b: number, depth: number): void => {
+    const pa = stepAt(step, a);
+    const pb = stepAt(step, b);
+    const far = dist(pa.point, pb.point) > ds;
+    const turned = Math.abs(turnAngle(pa.tangent, pb.tangent)) > SAMPLE_TURN;
+    if (depth < 24 && (far || turned)) {
+      const m = 0.5 * (a + b);
+      split(a, m, depth + 1);
+      split(m, b, depth + 1);
+    } else out.push(b);
+  };
+  for (let k = 0; k + 1 < marks.length; k++) if (marks[k + 1]! > marks[k]!) split(marks[k]!, marks[k + 1]!, 0);
+  return out;
+}
+
+const rotate = (v: Vec2, a: number): Vec2 => [Math.cos(a) * v[0] - Math.sin(a) * v[1], Math.sin(a) * v[0] + Math.cos(a) * v[1]];
+
+/**
+ * Plans the domain less the layers: validates that each boundary layer covers whole
+ * loops of one domain, offsets them, and writes the input JSON of what is left.
+ * `ds`: the longest chord of an offset polyline (about the background size).
+ */
+export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
+  const layers = geometry.boundaryLayers ?? [];
+  const root = geometry.input;
+  if (typeof root !== 'object' || root === null || Array.isArray(root))
+    throw new GeometryError('syntax', 'boundary layers need the input geometry as a JSON object');
+  const thickness = layers.map(layerThickness);
+  // The loops each layer covers, whole.
+  const layerOfCurve = new Map<number, number>();
+  layers.forEach((b, i) => {
+    for (const c of b.curves) {
+      if (layerOfCurve.has(c) && layerOfCurve.get(c) !== i)
+        throw new GeometryError('syntax', `"boundaryLayers": curve "${geometry.curves[c]!.id}" is in two boundary layers`);
+      layerOfCurve.set(c, i);
+    }
+  });
+  const wallLoops: { domain: number; loop: Loop; layer: number }[] = [];
+  const usesOf = new Map<number, number>();
+  for (const d of geometry.domains)
+    for (const loop of d.loops) {
+      const inLayer = loop.curves.filter((lc) => layerOfCurve.has(lc.curve));
+      for (const lc of loop.curves) usesOf.set(lc.curve, (usesOf.get(lc.curve) ?? 0) + 1);
+      if (inLayer.length === 0) continue;
+      const layer = layerOfCurve.get(inLayer[0]!.curve)!;
+      const missing = loop.curves.filter((lc) => layerOfCurve.get(lc.curve) !== layer);
+      if (missing.length > 0)
+        throw new GeometryError(
+          'syntax',
+          `"boundaryLayers"[${layer}]: a boundary layer covers whole loops; loop ${loop.indexInDomain + 1} of domain "${d.id}" also has ` +
+            missing.map((lc) => `"${geometry.curves[lc.curve]!.id}"`).join(', '),
+        );
+      wallLoops.push({ domain: d.index, loop, layer });
+    }
+  for (const c of layerOfCurve.keys()) {
+    const id = geometry.curves[c]!.id;
+    if ((usesOf.get(c) ?? 0) > 1)
+      throw new GeometryError('syntax', `"boundaryLayers": curve "${id}" is an interface between two domains; a wall bounds one`);
+    if (id.includes('#'))
+      throw new GeometryError('syntax', `"boundaryLayers": curve "${id}" is cut at a pinch of its loop; a wall must be a simple loop`);
+  }
+
+  const curves = new Map<string, OffsetCurve>();
+  const rawCurves: Record<string, unknown>[] = [];
+  const loopIds = new Map<string, string[]>(); // "domain/loop" -> offset curve ids in running order
+  const fanChords: number[] = [];
+  const inputCurves = (root as { curves?: unknown[] }).curves ?? [];
+  const rawById = new Map<string, Record<string, unknown>>();
+  for (const c of inputCurves)
+    if (typeof c === 'object' && c !== null) rawById.set(String((c as { id?: unknown }).id), c as Record<string, unknown>);
+  const takenIds = new Set(geometry.curves.map((c) => c.id.split('#')[0]!));
+  const newId = (base: string): string => {
+    let id = `${base}~layer`;
+    for (let k = 2; takenIds.has(id); k++) id = `${base}~layer${k}`;
+    takenIds.add(id);
+    return id;
+  };
+
+  for (const { domain, loop, layer } of wallLoops) {
+    const d = geometry.domains[domain]!;
+    const T = thickness[layer]!;
+    const outer = d.loops.reduce((a, b) => (Math.abs(b.signedArea) > Math.abs(a.signedArea) ? b : a));
+    const domainOnLeft = loop === outer ? loop.signedArea > 0 : loop.signedArea < 0;
+    const inward = (t: Vec2): Vec2 => (domainOnLeft ? [-t[1], t[0]] : [t[1], -t[0]]);
+    const steps = pieceSteps(geometry, loop);
+    const ids: string[] = [];
+    // Per step: its sampled offset points and feet; the joints are filled in below.
+    const runs = steps.map((step) => {
+      const params = sampleParameters(step, ds);
+      const points: Vec2[] = [];
+      const feet: WallFoot[] = [];
+      for (const s of params) {
+        const e = stepAt(step, s);
+        // Concave towards the domain: the offset shrinks and folds at the centre of curvature.
+        const towards = domainOnLeft ? e.curvature : -e.curvature;
+        if (towards > 0 && T * towards > CONCAVE_FRACTION)
+          throw new GeometryError(
+            'syntax',
+            `"boundaryLayers"[${layer}]: the layers' thickness ${fmt(T)} is more than half the radius of curvature ${fmt(1 / towards)} of curve "${step.curve.id}" near ${fmtPoint(e.point)}, where it is concave; fewer or thinner layers fit`,
+          );
+        points.push(add(e.point, scale(inward(e.tangent), T)));
+        feet.push({ piece: step.piece, u: e.u });
+      }
+      return { step, points, feet };
+    });
+    // Joints: step k ends where step k + 1 starts.
+    const fansAfter: (Vec2[] | undefined)[] = [];
+    for (let k = 0; k < runs.length; k++) {
+      const a = runs[k]!;
+      const b = runs[(k + 1) % runs.length]!;
+      const t1 = stepAt(a.step, 1).tangent;
+      const t2 = stepAt(b.step, 0).tangent;
+      const corner = stepAt(b.step, 0).point;
+      const n1 = inward(t1);
+      const turn = turnAngle(n1, inward(t2)); // the normals turn as the tangents do
+      const away = domainOnLeft ? -turn : turn; // > 0: the wall turns away from the domain
+      const angle = Math.PI + away; // the domain's angle at the corner
+      if (angle < MIN_CORNER_ANGLE)
+        throw new GeometryError(
+          'syntax',
+          `"boundaryLayers"[${layer}]: the domain's angle at ${fmtPoint(corner)} is ${fmt((angle * 180) / Math.PI)} degrees; a boundary layer needs at least ${fmt((MIN_CORNER_ANGLE * 180) / Math.PI)} there`,
+        );
+      if (away > FAN_TURN) {
+        const gaps = 2 * Math.ceil(away / FAN_GAP);
+        const rays: Vec2[] = [];
+        for (let i = 0; i <= gaps; i++) rays.push(add(corner, scale(rotate(n1, (turn * i) / gaps), T)));
+        a.points[a.points.length - 1] = rays[0]!;
+        b.points[0] = rays[gaps]!;
+        fansAfter[k] = rays;
+      } else {
+        const mitre = add(corner, scale(rotate(n1, turn / 2), T / Math.cos(turn / 2)));
+        a.points[a.points.length - 1] = mitre;
+        b.points[0] = mitre;
+      }
+    }
+    for (let k = 0; k < runs.length; k++) {
+      const { step, points, feet } = runs[k]!;
+      const id = newId(step.curve.id);
+      const wallRaw = rawById.get(step.curve.id);
+      curves.set(id, { kind: 'run', id, wallCurve: step.curve.index, layer, points, feet });
+      const extra: Record<string, unknown> = {};
+      if (wallRaw?.['size'] !== undefined) extra['size'] = wallRaw['size'];
+      if (wallRaw?.['segments'] !== undefined && step.curve.pieces.length === 1) extra['segments'] = wallRaw['segments'];
+      rawCurves.push({ id, type: 'polyline', points: points.map((p) => [p[0], p[1]]), ...extra });
+      ids.push(id);
+      const rays = fansAfter[k];
+      if (rays) {
+        const fan = fanChords.length;
+        fanChords.push(rays.length - 1);
+        const corner = stepAt(runs[(k + 1) % runs.length]!.step, 0).point;
+        for (let i = 0; i + 1 < rays.length; i++) {
+          const cid = newId(`${step.curve.id}~fan${fan}.${i}`);
+          curves.set(cid, { kind: 'fan', id: cid, layer, corner, fan, index: i, points: [rays[i]!, rays[i + 1]!] });
+          rawCurves.push({ id: cid, type: 'line', points: [rays[i], rays[i + 1]], segments: 1 });
+          ids.push(cid);
+        }
+      }
+    }
+    loopIds.set(`${domain}/${loop.indexInDomain}`, ids);
+  }
+
+  // The input less the walls, with the offset loops in their places.
+  const walls = new Set([...layerOfCurve.keys()].map((c) => geometry.curves[c]!.id));
+  const offsetsOf = (wallId: string): string[] =>
+    [...curves.values()].filter((c) => c.kind === 'run' && geometry.curves[c.wallCurve]!.id === wallId).map((c) => c.id);
+  const input: Record<string, unknown> = { ...(root as Record<string, unknown>) };
+  delete input['boundaryLayers'];
+  input['curves'] = [...inputCurves.filter((c) => !walls.has(String((c as { id?: unknown }).id))), ...rawCurves];
+  input['domains'] = geometry.domains.map((d) => {
+    const rawDomain = ((root as { domains?: unknown[] }).domains?.[d.index] ?? {}) as Record<string, unknown>;
+    const rawLoops = (rawDomain['loops'] as unknown[] | undefined) ?? [];
+    return { ...rawDomain, loops: rawLoops.map((l, li) => loopIds.get(`${d.index}/${li}`) ?? l) };
+  });
+  const sizeField = (root as { sizeField?: { curves?: unknown[] } }).sizeField;
+  if (sizeField && Array.isArray(sizeField.curves))
+    input['sizeField'] = { ...sizeField, curves: sizeField.curves.flatMap((id) => (walls.has(String(id)) ? offsetsOf(String(id)) : [id])) };
+  return { input, curves, thickness, fanChords };
+}

@@ -1,5 +1,5 @@
 // `crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-//                [--no-symmetry] [--retries N] [--order 1|2] [--size-field JSON] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`
+//                [--no-symmetry] [--retries N] [--order 1|2] [--size-field JSON] [--boundary-layers JSON] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`
 // (../shared/CONTRACT.md section 2). Exit 0 success, 2 bad input, 1 internal failure;
 // messages on stderr; with `--report -` stdout holds the report and nothing else.
 import { readFileSync, writeFileSync, statSync } from 'node:fs';
@@ -15,7 +15,7 @@ import { writeVtk } from '../lib/io/vtk.js';
 import { createMesher, type MeshMode, type MeshOptions, type MeshResult } from '../lib/mesher.js';
 
 const USAGE = `usage: crossquad mesh GEOMETRY.json [--size H] [--background-size HB] [--mode joint|separate]
-                      [--no-symmetry] [--retries N] [--order 1|2] [--size-field JSON] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`;
+                      [--no-symmetry] [--retries N] [--order 1|2] [--size-field JSON] [--boundary-layers JSON] [--out FILE.{msh,vtk,svg,json,p3d}]... [--report FILE|-]`;
 
 /** Geometry files larger than this are refused before reading (bytes). */
 const MAX_INPUT_BYTES = 50 * 1024 * 1024;
@@ -29,8 +29,8 @@ interface CliArguments {
   report: string | undefined;
   /** 2: 9-node quads (and 3-node lines) in the .msh and .vtk outputs. */
   order: 1 | 2;
-  /** --size-field: the geometry's "sizeField" object, as JSON (replaces the file's). */
-  sizeField: unknown;
+  /** --size-field and --boundary-layers: the geometry's "sizeField" and "boundaryLayers", as JSON (replacing the file's). */
+  overrides: Record<string, unknown>;
 }
 
 function parseNumber(flag: string, text: string | undefined): number {
@@ -47,7 +47,7 @@ export function parseArguments(argv: readonly string[]): CliArguments {
   const outputs: string[] = [];
   let report: string | undefined;
   let order: 1 | 2 = 1;
-  let sizeField: unknown;
+  const overrides: Record<string, unknown> = {};
   let geometryPath: string | undefined;
   for (let i = 0; i < rest.length; ++i) {
     const arg = rest[i]!;
@@ -73,13 +73,16 @@ export function parseArguments(argv: readonly string[]): CliArguments {
         order = Number(text) as 1 | 2;
         break;
       }
-      case '--size-field': {
+      case '--size-field':
+      case '--boundary-layers': {
+        const field = arg === '--size-field' ? 'sizeField' : 'boundaryLayers';
+        const like = arg === '--size-field' ? 'a JSON object' : 'a JSON array';
         const text = value();
-        if (text === undefined) throw new UsageError('--size-field needs a JSON object (the geometry\'s "sizeField")');
+        if (text === undefined) throw new UsageError(`${arg} needs ${like} (the geometry's "${field}")`);
         try {
-          sizeField = JSON.parse(text);
+          overrides[field] = JSON.parse(text);
         } catch {
-          throw new UsageError(`--size-field must be a JSON object like the geometry's "sizeField", got "${text}"`);
+          throw new UsageError(`${arg} must be ${like} like the geometry's "${field}", got "${text}"`);
         }
         break;
       }
@@ -114,7 +117,7 @@ export function parseArguments(argv: readonly string[]): CliArguments {
   if (geometryPath === undefined) throw new UsageError('no geometry file given');
   // A mesh unfolded from a mirror half has no block grids of its own: .p3d meshes whole.
   if (outputs.some((f) => extname(f).toLowerCase() === '.p3d')) options.symmetry = false;
-  return { geometryPath, options, outputs, report, order, sizeField };
+  return { geometryPath, options, outputs, report, order, overrides };
 }
 
 function readGeometry(path: string): string {
@@ -150,15 +153,16 @@ function writeOutput(file: string, result: MeshResult, order: 1 | 2): void {
   }
 }
 
-/** The geometry text with its "sizeField" replaced (the reader checks both the JSON and the field). */
-function withSizeField(text: string, sizeField: unknown): unknown {
+/** The geometry text with fields replaced (the reader checks both the JSON and the fields). */
+function withFields(text: string, overrides: Record<string, unknown>): unknown {
+  if (Object.keys(overrides).length === 0) return text;
   let geometry: unknown;
   try {
     geometry = JSON.parse(text);
   } catch {
     return text; // the reader names the syntax error
   }
-  return typeof geometry === 'object' && geometry !== null ? { ...geometry, sizeField } : text;
+  return typeof geometry === 'object' && geometry !== null ? { ...geometry, ...overrides } : text;
 }
 
 export async function main(argv: readonly string[]): Promise<number> {
@@ -170,7 +174,11 @@ export async function main(argv: readonly string[]): Promise<number> {
     outputs = args.outputs;
     const text = readGeometry(args.geometryPath);
     const mesher = await createMesher();
-    const result = mesher.mesh(args.sizeField === undefined ? text : withSizeField(text, args.sizeField), args.options);
+    const result = mesher.mesh(withFields(text, args.overrides), args.options);
+    if (result.layersGeometry && args.outputs.some((f) => extname(f).toLowerCase() === '.p3d'))
+      throw new UsageError(
+        '--out .p3d: a mesh with boundary layers is not written as Plot3D (its strips are not among the structured grids yet)',
+      );
     for (const file of args.outputs) writeOutput(file, result, args.order);
     if (args.report !== undefined) {
       const json = JSON.stringify(result.report, null, 2) + '\n';

@@ -1,0 +1,143 @@
+// Issue 20 item 3: boundary layers ("boundaryLayers": [{curves, firstHeight, growth,
+// layers}]). The NACA 0012 at 5 degrees of the corpus, in its box, with a layer of
+// first height 1e-3, growth 1.2 and 10 layers on the aerofoil: the heights are measured
+// on the mesh itself (walking the rays from the wall), not taken from the report.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { beforeAll, describe, expect, it } from 'vitest';
+
+import { createMesher, GeometryError, type Mesher, type MeshResult } from '../../web/lib/index.js';
+import { readMsh } from '../../web/lib/io/msh.js';
+
+const repo = fileURLToPath(new URL('../..', import.meta.url));
+const nacaPath = join(repo, 'bench/corpus/cfd/naca0012_a5.json');
+const layer = { curves: ['aerofoil_upper', 'aerofoil_lower'], firstHeight: 1e-3, growth: 1.2, layers: 10 };
+const naca = (layers: unknown = [layer]): Record<string, unknown> => ({
+  ...JSON.parse(readFileSync(nacaPath, 'utf8')),
+  boundaryLayers: layers,
+  sizeField: { type: 'distance', curves: ['aerofoil_upper', 'aerofoil_lower'], sizeMin: 0.015, sizeMax: 0.15, distMin: 0.03, distMax: 1 },
+});
+
+let mesher: Mesher;
+let result: MeshResult;
+beforeAll(async () => {
+  mesher = await createMesher();
+  result = mesher.mesh(naca());
+});
+
+/** Along each ray from a wall vertex: the layer heights, walking the straightest edges inward. */
+function rayHeights(r: MeshResult, walls: readonly string[], steps: number): { wall: number; heights: number[] }[] {
+  const { positions: P, quads, curveEdges, curveEdgeCurve } = r.quads;
+  const wallCurves = new Set(walls.map((id) => r.geometry.curves.findIndex((c) => c.id === id)));
+  const onWall = new Set<number>();
+  for (let e = 0; e < curveEdgeCurve.length; e++)
+    if (wallCurves.has(curveEdgeCurve[e]!)) onWall.add(curveEdges[2 * e]!).add(curveEdges[2 * e + 1]!);
+  const adjacent = new Map<number, Set<number>>();
+  for (let q = 0; q < quads.length; q += 4)
+    for (let k = 0; k < 4; k++) {
+      const a = quads[q + k]!;
+      const b = quads[q + ((k + 1) % 4)]!;
+      (adjacent.get(a) ?? adjacent.set(a, new Set()).get(a)!).add(b);
+      (adjacent.get(b) ?? adjacent.set(b, new Set()).get(b)!).add(a);
+    }
+  const at = (v: number): [number, number] => [P[2 * v]!, P[2 * v + 1]!];
+  const out: { wall: number; heights: number[] }[] = [];
+  for (const w of onWall) {
+    for (const first of adjacent.get(w)!) {
+      if (onWall.has(first)) continue;
+      const chain = [w, first];
+      while (chain.length <= steps) {
+        const [x0, y0] = at(chain[chain.length - 2]!);
+        const [x1, y1] = at(chain[chain.length - 1]!);
+        let best = -1;
+        let bestCos = -2;
+        for (const n of adjacent.get(chain[chain.length - 1]!)!) {
+          const [x2, y2] = at(n);
+          const c = ((x1 - x0) * (x2 - x1) + (y1 - y0) * (y2 - y1)) / (Math.hypot(x1 - x0, y1 - y0) * Math.hypot(x2 - x1, y2 - y1));
+          if (c > bestCos) [best, bestCos] = [n, c];
+        }
+        chain.push(best);
+      }
+      const heights = chain.slice(1).map((v, k) => Math.hypot(at(v)[0] - at(chain[k]!)[0], at(v)[1] - at(chain[k]!)[1]));
+      out.push({ wall: w, heights });
+    }
+  }
+  return out;
+}
+
+describe('boundary layers on a NACA 0012 at 5 degrees', () => {
+  it('is all-quad, conforming, without an inverted quad', () => {
+    const q = result.report.quad;
+    expect(q.triangles).toBe(0);
+    expect(q.inverted).toBe(0);
+    expect(q.conforming).toBe(true);
+    expect(result.quads.quads.length).toBe(4 * q.quads);
+    expect(Math.min(...result.quads.scaledJacobian)).toBeGreaterThan(0.3);
+  });
+
+  it('has the first height within 10 % at every wall vertex and growth at most 1.25 along every ray', () => {
+    const rays = rayHeights(result, layer.curves, layer.layers);
+    // A ray per wall vertex (the trailing edge's fan has several from its corner).
+    expect(rays.length).toBeGreaterThan(80);
+    for (const { heights } of rays) {
+      expect(Math.abs(heights[0]! / layer.firstHeight - 1)).toBeLessThan(0.1);
+      for (let k = 1; k < layer.layers; k++) expect(heights[k]! / heights[k - 1]!).toBeLessThan(1.25);
+    }
+    const bl = result.report.boundaryLayers![0]!;
+    expect(bl.firstHeightAchieved.min).toBeGreaterThan(0.9e-3);
+    expect(bl.firstHeightAchieved.max).toBeLessThan(1.1e-3);
+    expect(bl.growthMax).toBeLessThan(1.25);
+    expect(bl.orthogonalityMaxDeg).toBeLessThan(5);
+    expect(bl.fans).toBe(1); // the sharp trailing edge
+    // Round the closed loop, one strip edge per ray: 10 quads each, less the fan's four
+    // collapsed first-layer quads, plus the two that pair them.
+    expect(bl.quads).toBe(layer.layers * bl.rays - 2);
+  });
+
+  it('tags the wall edges with the aerofoil curves and leaves the offset inside the domain', () => {
+    const ids = new Set(result.geometry.curves.map((c) => c.id));
+    expect(ids.has('aerofoil_upper') && ids.has('aerofoil_lower')).toBe(true);
+    for (const c of result.quads.curveEdgeCurve) expect(c).toBeGreaterThanOrEqual(0);
+    expect(result.layersGeometry!.curves.some((c) => c.id.includes('~layer'))).toBe(true);
+    const used = new Set(result.quads.curveEdgeCurve);
+    expect(used.size).toBe(result.geometry.curves.length);
+  });
+});
+
+describe('boundary layers: bad input', () => {
+  it('refuses a layer on part of a loop, naming the curve left out', () => {
+    expect(() => mesher.mesh(naca([{ ...layer, curves: ['aerofoil_upper'] }]))).toThrow(/whole loops.*"aerofoil_lower"/);
+  });
+  it('refuses layers too thick for the domain, naming the thickness', () => {
+    expect(() => mesher.mesh(naca([{ ...layer, firstHeight: 0.2, layers: 12 }]))).toThrow(GeometryError);
+  });
+  it('refuses bad fields with their names', () => {
+    expect(() => mesher.mesh(naca([{ ...layer, growth: 0.5 }]))).toThrow(/"growth" must be from 1 to 3/);
+    expect(() => mesher.mesh(naca([{ ...layer, layers: 2.5 }]))).toThrow(/"layers" must be a whole number/);
+    expect(() => mesher.mesh(naca([{ ...layer, firstHeight: -1 }]))).toThrow(/"firstHeight" must be positive/);
+    expect(() => mesher.mesh(naca([{ ...layer, curves: ['nope'] }]))).toThrow(/curve "nope" is not defined/);
+  });
+});
+
+describe('boundary layers on the command line', () => {
+  const cli = join(repo, 'bin/crossquad.mjs');
+  it('--boundary-layers writes a .msh with the wall curves as physical groups; .p3d is refused', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'cq-bl-'));
+    const msh = join(dir, 'naca.msh');
+    execFileSync('node', [cli, 'mesh', nacaPath, '--boundary-layers', JSON.stringify([layer]), '--out', msh], { stdio: 'pipe' });
+    const mesh = readMsh(readFileSync(msh, 'utf8'));
+    const names = mesh.physicalNames.map((p) => p.name);
+    expect(names).toContain('aerofoil_upper');
+    expect(names).toContain('aerofoil_lower');
+    expect(names.some((n) => n.includes('~layer'))).toBe(false);
+    const p3d = spawnSync('node', [cli, 'mesh', nacaPath, '--boundary-layers', JSON.stringify([layer]), '--out', join(dir, 'x.p3d')], {
+      encoding: 'utf8',
+    });
+    expect(p3d.status).toBe(2);
+    expect(p3d.stderr).toMatch(/boundary layers is not written as Plot3D/);
+  });
+});

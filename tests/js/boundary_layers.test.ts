@@ -108,6 +108,33 @@ describe('boundary layers on a NACA 0012 at 5 degrees', () => {
   });
 });
 
+describe('boundary layers at corners and on circles', () => {
+  const corpus = (name: string): Record<string, unknown> => JSON.parse(readFileSync(join(repo, 'bench/corpus/cfd', name), 'utf8'));
+  // A square body (four corners turning away by 90 degrees: fans), a cavity whose walls
+  // are its whole boundary (four corners turning towards the domain: mitres, the sides'
+  // offsets cut back), a full circle (one closed curve).
+  const cases = [
+    { name: 'square_cylinder_channel.json', curves: ['square_1', 'square_2', 'square_3', 'square_4'], fans: 4 },
+    { name: 'lid_driven_cavity.json', curves: ['bottom', 'right', 'lid', 'left'], fans: 0 },
+    { name: 'cylinder_freestream.json', curves: ['cylinder'], fans: 0 },
+  ];
+  for (const c of cases)
+    it(`${c.name}: valid, first height exact off the corners, at most 1 / cos(45) at them`, () => {
+      const l = { curves: c.curves, firstHeight: 2e-3, growth: 1.15, layers: 8 };
+      const r = mesher.mesh({ ...corpus(c.name), boundaryLayers: [l] });
+      expect(r.report.quad.inverted).toBe(0);
+      expect(r.report.quad.conforming).toBe(true);
+      const bl = r.report.boundaryLayers![0]!;
+      expect(bl.fans).toBe(c.fans);
+      expect(Math.abs(bl.firstHeightAchieved.min / l.firstHeight - 1)).toBeLessThan(0.01);
+      expect(Math.abs(bl.firstHeightAchieved.max / l.firstHeight - 1)).toBeLessThan(0.01);
+      for (const { heights } of rayHeights(r, c.curves, 1)) {
+        expect(heights[0]! / l.firstHeight).toBeGreaterThan(0.99);
+        expect(heights[0]! / l.firstHeight).toBeLessThan(1.01 * Math.SQRT2);
+      }
+    });
+});
+
 describe('boundary layers: bad input', () => {
   it('refuses a layer on part of a loop, naming the curve left out', () => {
     expect(() => mesher.mesh(naca([{ ...layer, curves: ['aerofoil_upper'] }]))).toThrow(/whole loops.*"aerofoil_lower"/);

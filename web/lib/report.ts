@@ -115,16 +115,17 @@ export interface BoundaryLayerReport {
   layers: number;
   /** firstHeight x (growth^layers - 1) / (growth - 1): how far the offset the method meshed against is from the wall. */
   thickness: number;
-  /** The first layer's height at the wall, over every ray. */
+  /** The first layer's height over the wall, over every ray (on a mitre's bisector at a corner: over the two sides' lines). */
   firstHeightAchieved: { min: number; max: number };
   /** Largest ratio of neighbouring layer heights along a ray. */
   growthMax: number;
-  /** Largest angle between a ray and the wall's normal at its foot (the rays of fans at corners excluded). */
+  /** Largest angle between a ray and the wall's normal at its foot, over the rays from smooth points of the wall. */
   orthogonalityMaxDeg: number;
   /** Largest ratio of the outer mesh's first edge inward from the offset to the last layer's height. */
   outerRatioMax: number;
-  /** Rays (wall-to-offset lines of vertices), fans at corners, quads of the strip. */
+  /** Rays (wall-to-offset lines of vertices), those from corners of the wall (a mitre's bisector, a fan's rays), fans, quads of the strip. */
   rays: number;
+  cornerRays: number;
   fans: number;
   quads: number;
 }

@@ -18,15 +18,17 @@ import type { FanChord, OffsetCurve, OffsetPlan, OffsetRun } from './offset_loop
 
 /** What one boundary layer achieved, over its rays. */
 export interface LayerStripFigures {
-  /** Layer heights at the wall: the first layer's, smallest and largest. */
+  /** The first layer's height over the wall, smallest and largest (on a mitre's bisector: over the sides' lines). */
   firstHeight: { min: number; max: number };
   /** Largest ratio of neighbouring layer heights along a ray. */
   growthMax: number;
-  /** Largest angle between a ray and the wall's normal at its foot (fans' rays excluded: the corner has no normal). */
+  /** Largest angle between a ray and the wall's normal at its foot. */
   orthogonalityMaxDeg: number;
   /** Largest ratio of the outer mesh's first edge inward from the offset to the last layer's height. */
   outerRatioMax: number;
   rays: number;
+  /** Rays from a corner of the wall (a mitre's bisector, a fan's rays): no normal there, so left out of orthogonality. */
+  cornerRays: number;
   fans: number;
   quads: number;
 }
@@ -54,8 +56,8 @@ function layerFractions(b: BoundaryLayer): number[] {
   return out.map((x) => x / s);
 }
 
-/** The foot on the wall of a point on a run's polyline. */
-function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2 } {
+/** The foot on the wall of a point on a run's polyline; at a corner of the wall (the polyline's end there) the ray's height per unit length. */
+function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2; corner: number | undefined } {
   let best = 0;
   let bestT = 0;
   let bestD = Infinity;
@@ -75,7 +77,9 @@ function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2 } {
   const fa = run.feet[best]!;
   const fb = run.feet[best + 1]!;
   const e = fa.piece.evaluate(fa.u + (fb.u - fa.u) * bestT);
-  return { point: e.point, tangent: e.tangent };
+  const last = run.points.length - 2;
+  const corner = best === 0 && bestT < 1e-9 ? run.cornerAtStart : best === last && bestT > 1 - 1e-9 ? run.cornerAtEnd : undefined;
+  return { point: e.point, tangent: e.tangent, corner };
 }
 
 /**
@@ -120,7 +124,10 @@ export function fillLayerStrips(
   // Each outer vertex's ray: its foot, the wall tangent there (none at a fan corner), its layer.
   interface Ray {
     foot: Vec2;
+    /** The wall's tangent at the foot; undefined at a corner of the wall. */
     tangent: Vec2 | undefined;
+    /** Height over the wall per unit length of the ray (1 but on a mitre's bisector). */
+    heightScale: number;
     layer: number;
     fan: number;
     wall: number; // index of its wall vertex in the result
@@ -147,6 +154,7 @@ export function fillLayerStrips(
     let foot: Vec2;
     let tangent: Vec2 | undefined;
     let fan = -1;
+    let heightScale = 1;
     let wall: number;
     if (chord) {
       foot = chord.corner;
@@ -156,14 +164,15 @@ export function fillLayerStrips(
     } else {
       const f = footOnRun(curve as OffsetRun, x);
       foot = f.point;
-      tangent = f.tangent;
+      tangent = f.corner === undefined ? f.tangent : undefined;
+      heightScale = f.corner ?? 1;
       wall = addVertex(foot);
     }
     const layer = curve.layer;
     const fr = fractions[layer]!;
     const inner: number[] = [];
     for (let k = 1; k + 1 < fr.length; k++) inner.push(addVertex(lerp(foot, x, fr[k]!)));
-    const ray: Ray = { foot, tangent, layer, fan, wall, inner };
+    const ray: Ray = { foot, tangent, heightScale, layer, fan, wall, inner };
     rays.set(v, ray);
     return ray;
   };
@@ -232,6 +241,7 @@ export function fillLayerStrips(
     orthogonalityMaxDeg: 0,
     outerRatioMax: 0,
     rays: 0,
+    cornerRays: 0,
     fans: 0,
     quads: 0,
   }));
@@ -253,8 +263,12 @@ export function fillLayerStrips(
     f.rays++;
     const chain = [ray.wall, ...ray.inner, v].map(pos);
     const heights = chain.slice(1).map((p, k) => dist(p, chain[k]!));
-    f.firstHeight.min = Math.min(f.firstHeight.min, heights[0]!);
-    f.firstHeight.max = Math.max(f.firstHeight.max, heights[0]!);
+    // The first layer's height over the wall: on a mitre's bisector the first vertex is
+    // that far from both sides' lines, a cos(half the turn) of the ray's first edge.
+    const first = heights[0]! * ray.heightScale;
+    f.firstHeight.min = Math.min(f.firstHeight.min, first);
+    f.firstHeight.max = Math.max(f.firstHeight.max, first);
+    if (!ray.tangent) f.cornerRays++;
     for (let k = 1; k < heights.length; k++) f.growthMax = Math.max(f.growthMax, heights[k]! / heights[k - 1]!);
     const last = heights[heights.length - 1]!;
     const inward = inwardEdge.get(v);

@@ -17,6 +17,9 @@ import type { BoundaryLayerReport } from '../report.js';
 import { fillLayerStrips } from './layer_strip.js';
 import { planOffsetLoops } from './offset_loops.js';
 
+/** Above this ratio of the outer mesh's first quads to the last layer a warning says how to smooth the transition. */
+const OUTER_RATIO_WARNING = 5;
+
 export function meshWithBoundaryLayers(
   mesher: Mesher,
   geometry: Geometry,
@@ -32,7 +35,10 @@ export function meshWithBoundaryLayers(
   } catch (error) {
     if (!(error instanceof GeometryError)) throw error;
     const t = plan.thickness.map((x) => fmt(x)).join(', ');
-    throw new GeometryError(error.kind, `the domain less its boundary layers (thickness ${t}) is not valid: ${error.message}`);
+    throw new GeometryError(
+      error.kind,
+      `the domain less its boundary layers (thickness ${t}) is not valid: ${error.message} (a curve "<wall>~layer" is the offset of wall curve "<wall>"; fewer or thinner layers may fit)`,
+    );
   }
   const planMs = performance.now() - started;
   const result = mesher.mesh(reduced, { ...options, symmetry: false }, control);
@@ -101,9 +107,18 @@ export function meshWithBoundaryLayers(
       orthogonalityMaxDeg: f.orthogonalityMaxDeg,
       outerRatioMax: f.outerRatioMax,
       rays: f.rays,
+      cornerRays: f.cornerRays,
       fans: f.fans,
       quads: f.quads,
     };
+  });
+  report.boundaryLayers.forEach((b, i) => {
+    if (b.outerRatioMax > OUTER_RATIO_WARNING)
+      report.warnings.push(
+        `boundary layers: layer ${i} (curves ${b.curves.map((c) => `"${c}"`).join(', ')}): the quads next to the layers are up to ` +
+          `${fmt(b.outerRatioMax)} times as high as the last layer (${fmt(b.firstHeight * b.growth ** (b.layers - 1))}); ` +
+          `a "sizeField" near those curves with "sizeMin" about ${fmt(b.firstHeight * b.growth ** b.layers)}, or more layers, makes the transition smooth`,
+      );
   });
   report.timingsMs['boundaryLayers'] = Math.round((planMs + performance.now() - t0) * 100) / 100;
   report.timingsMs.total = Math.round((performance.now() - started) * 100) / 100;

@@ -13,7 +13,7 @@
 
 import { GeometryError } from '../errors.js';
 import type { BoundaryLayer, Curve, Geometry, Loop, SmoothPiece, Vec2 } from '../geometry/types.js';
-import { add, dist, fmt, fmtPoint, normalize, scale, turnAngle } from '../geometry/vec.js';
+import { add, dist, dot, fmt, fmtPoint, lerp, scale, sub, turnAngle } from '../geometry/vec.js';
 
 /** A point of the wall: the piece it is on and its parameter there. */
 export interface WallFoot {
@@ -32,6 +32,13 @@ export interface OffsetRun {
   /** The offset polyline's points, and each one's foot on the wall. */
   readonly points: readonly Vec2[];
   readonly feet: readonly WallFoot[];
+  /**
+   * When its first (last) point is the offset of a corner of the wall (a mitre or a fan's
+   * ray: no normal there), the ray's height over the wall per unit of its length there:
+   * cos(half the turn) on a mitre's bisector, 1 on a fan's ray; undefined at a smooth point.
+   */
+  readonly cornerAtStart: number | undefined;
+  readonly cornerAtEnd: number | undefined;
 }
 
 /** A chord of a fan round a wall corner: one mesh edge between two rays' ends. */
@@ -60,14 +67,25 @@ export interface OffsetPlan {
   readonly fanChords: readonly number[];
 }
 
-/** A wall corner turning away from the domain by more than this gets a fan, else a mitre. */
-const FAN_TURN = Math.PI / 2;
+/**
+ * A wall corner turning away from the domain by more than this gets a fan, else a mitre.
+ * At 90 degrees (a square body's corner) both give quads of scaled Jacobian 0.71 at the
+ * corner; the fan keeps the first height and the rays' orthogonality, the mitre's ray
+ * along the bisector is 1 / cos(45) longer. Below 75 the mitre's quads are the better.
+ */
+const FAN_TURN = (75 * Math.PI) / 180;
+/** A joint turning by less than this is a smooth point of the wall, not a corner. */
+const CORNER_TURN = (5 * Math.PI) / 180;
+/** Each piece is first cut into this many equal parameter intervals (a closed piece starts and ends at one point). */
+const MIN_PIECE_INTERVALS = 8;
 /** Widest angle between two rays of a fan. */
 const FAN_GAP = (2 * Math.PI) / 3;
-/** Narrowest domain angle at a wall corner that a mitre keeps valid quads at. */
-const MIN_CORNER_ANGLE = (100 * Math.PI) / 180;
+/** Narrowest domain angle at a wall corner: a mitre gives the strip's two quads there half of it each (scaled Jacobian sin(30) = 0.5 at 60 degrees). */
+const MIN_CORNER_ANGLE = (60 * Math.PI) / 180;
 /** The wall's samples turn by at most this between neighbours (the offset's chords follow it). */
 const SAMPLE_TURN = (4 * Math.PI) / 180;
+/** An offset chord's sag is at most this fraction of the thickness (so are the rays' errors in length). */
+const SAG_FRACTION = 0.01;
 /** The offset may come no closer than this fraction of the radius of curvature of a wall concave towards the domain. */
 const CONCAVE_FRACTION = 0.5;
 
@@ -101,8 +119,13 @@ function stepAt(step: PieceStep, s: number): { point: Vec2; tangent: Vec2; curva
     : { point: e.point, tangent: e.tangent, curvature: e.curvature, u };
 }
 
-/** Running parameters of a step's samples: at most `ds` apart and turning at most SAMPLE_TURN. */
-function sampleParameters(step: PieceStep, ds: number): number[] {
+/**
+ * Running parameters of a step's samples: at most `ds` apart, turning at most
+ * SAMPLE_TURN, and each chord of the offset (`offsetAt`) within `sag` of the offset's
+ * point halfway: the outer mesh's vertices lie on those chords, and a ray's length is
+ * the thickness less the sag there.
+ */
+function sampleParameters(step: PieceStep, ds: number, offsetAt: (s: number) => Vec2, sag: number): number[] {
   const knots = (step.piece.knots ?? []).map((k) => (step.reversed ? 1 - k : k));
   const marks = [0, ...knots.sort((a, b) => a - b), 1];
   const out: number[] = [0];
@@ -111,13 +134,21 @@ function sampleParameters(step: PieceStep, ds: number): number[] {
     const pb = stepAt(step, b);
     const far = dist(pa.point, pb.point) > ds;
     const turned = Math.abs(turnAngle(pa.tangent, pb.tangent)) > SAMPLE_TURN;
-    if (depth < 24 && (far || turned)) {
+    const oa = offsetAt(a);
+    const ob = offsetAt(b);
+    const sagged = dist(lerp(oa, ob, 0.5), offsetAt(0.5 * (a + b))) > sag;
+    if (depth < 24 && (far || turned || sagged)) {
       const m = 0.5 * (a + b);
       split(a, m, depth + 1);
       split(m, b, depth + 1);
     } else out.push(b);
   };
-  for (let k = 0; k + 1 < marks.length; k++) if (marks[k + 1]! > marks[k]!) split(marks[k]!, marks[k + 1]!, 0);
+  for (let k = 0; k + 1 < marks.length; k++) {
+    const [a, b] = [marks[k]!, marks[k + 1]!];
+    if (!(b > a)) continue;
+    const n = Math.max(1, Math.ceil(MIN_PIECE_INTERVALS * (b - a)));
+    for (let i = 0; i < n; i++) split(a + ((b - a) * i) / n, a + ((b - a) * (i + 1)) / n, 0);
+  }
   return out;
 }
 
@@ -194,7 +225,11 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
     const ids: string[] = [];
     // Per step: its sampled offset points and feet; the joints are filled in below.
     const runs = steps.map((step) => {
-      const params = sampleParameters(step, ds);
+      const offsetAt = (s: number): Vec2 => {
+        const e = stepAt(step, s);
+        return add(e.point, scale(inward(e.tangent), T));
+      };
+      const params = sampleParameters(step, ds, offsetAt, SAG_FRACTION * T);
       const points: Vec2[] = [];
       const feet: WallFoot[] = [];
       for (const s of params) {
@@ -213,6 +248,7 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
     });
     // Joints: step k ends where step k + 1 starts.
     const fansAfter: (Vec2[] | undefined)[] = [];
+    const cornerAfter: (number | undefined)[] = [];
     for (let k = 0; k < runs.length; k++) {
       const a = runs[k]!;
       const b = runs[(k + 1) % runs.length]!;
@@ -228,6 +264,7 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
           'syntax',
           `"boundaryLayers"[${layer}]: the domain's angle at ${fmtPoint(corner)} is ${fmt((angle * 180) / Math.PI)} degrees; a boundary layer needs at least ${fmt((MIN_CORNER_ANGLE * 180) / Math.PI)} there`,
         );
+      cornerAfter[k] = Math.abs(turn) <= CORNER_TURN ? undefined : away > FAN_TURN ? 1 : Math.cos(turn / 2);
       if (away > FAN_TURN) {
         const gaps = 2 * Math.ceil(away / FAN_GAP);
         const rays: Vec2[] = [];
@@ -239,13 +276,33 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
         const mitre = add(corner, scale(rotate(n1, turn / 2), T / Math.cos(turn / 2)));
         a.points[a.points.length - 1] = mitre;
         b.points[0] = mitre;
+        // Turning towards the domain, the two sides' offsets cross at the mitre before
+        // they reach the corner's normals: their samples past it go (the feet there are
+        // then interpolated between the last kept one and the corner).
+        if (away < 0) {
+          const past = (p: Vec2, t: Vec2, sign: number): boolean => sign * dot(sub(p, mitre), t) >= 0;
+          while (a.points.length > 2 && past(a.points[a.points.length - 2]!, t1, 1)) {
+            a.points.splice(a.points.length - 2, 1);
+            a.feet.splice(a.feet.length - 2, 1);
+          }
+          while (b.points.length > 2 && past(b.points[1]!, t2, -1)) {
+            b.points.splice(1, 1);
+            b.feet.splice(1, 1);
+          }
+          if (past(a.points[a.points.length - 2]!, t1, 1) || past(b.points[1]!, t2, -1))
+            throw new GeometryError(
+              'syntax',
+              `"boundaryLayers"[${layer}]: at the corner ${fmtPoint(corner)} the layers' thickness ${fmt(T)} is more than the curves beside it allow; fewer or thinner layers fit`,
+            );
+        }
       }
     }
     for (let k = 0; k < runs.length; k++) {
       const { step, points, feet } = runs[k]!;
       const id = newId(step.curve.id);
       const wallRaw = rawById.get(step.curve.id);
-      curves.set(id, { kind: 'run', id, wallCurve: step.curve.index, layer, points, feet });
+      const cornerAtStart = cornerAfter[(k + runs.length - 1) % runs.length];
+      curves.set(id, { kind: 'run', id, wallCurve: step.curve.index, layer, points, feet, cornerAtStart, cornerAtEnd: cornerAfter[k] });
       const extra: Record<string, unknown> = {};
       if (wallRaw?.['size'] !== undefined) extra['size'] = wallRaw['size'];
       if (wallRaw?.['segments'] !== undefined && step.curve.pieces.length === 1) extra['segments'] = wallRaw['segments'];

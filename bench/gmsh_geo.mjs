@@ -10,7 +10,9 @@
 /**
  * @param {any} geometry parsed Geometry (web/lib/geometry/types.ts)
  * @param {any} raw the input JSON (for polyline points)
- * @param {{ size: number, options: Record<string, number> }} config
+ * @param {{ size: number, options: Record<string, number>, extra?: (curveIds: number[][], point: (p: readonly number[]) => number) => string[] }} config
+ *   extra: more .geo lines (fields, physical curves), given the Gmsh curve ids of each of
+ *   our curves and a function that returns the id of the Gmsh point at p (made if new)
  */
 export function geometryToGeo(geometry, raw, config) {
   const h = config.size;
@@ -99,6 +101,7 @@ export function geometryToGeo(geometry, raw, config) {
     lines.push(`Physical Surface("${domain.id}", ${s}) = {${s}};`);
     surfaces.push(s);
   }
+  if (config.extra) lines.push(...config.extra(curveIds, point));
   // Surfaces sharing a curve share its mesh (Gmsh meshes each curve once).
   lines.push('Mesh.MeshSizeFromCurvature = 0;', 'Mesh.MeshSizeExtendFromBoundary = 1;');
   lines.push(`Mesh.MeshSizeMax = h;`, `Mesh.MeshSizeMin = 0;`);

@@ -369,6 +369,35 @@ await test("the curve control fixes a curve's segment count and grading", async 
   console.log(`       curve control: the hole at 12 segments, the bottom graded 1.1, ${graded.report.quad.quads} quads`);
 });
 
+// Issue 20 item 6: a size field and a boundary layer from the demo's wall control.
+await test('the wall control adds a size field near a curve and a boundary layer on its loop', async (page, errors) => {
+  await page.goto(base);
+  const plain = await settled(page, "window.crossquadDemo.state === 'ready' && window.crossquadDemo.result !== undefined");
+  await page.selectOption('#curve-pick', 'hole');
+  await page.check('#wall-fine');
+  await page.dispatchEvent('#wall-fine', 'change');
+  const fine = await settled(page, "window.crossquadDemo.state === 'ready' && window.crossquadDemo.geometry.sizeField !== undefined");
+  assert(
+    fine.report.quad.quads > plain.report.quad.quads,
+    `a size field at the hole: ${fine.report.quad.quads} quads, ${plain.report.quad.quads} without`,
+  );
+  await page.check('#wall-layers');
+  await page.dispatchEvent('#wall-layers', 'change');
+  const layered = await settled(
+    page,
+    "window.crossquadDemo.state === 'ready' && window.crossquadDemo.result?.report.boundaryLayers !== undefined",
+  );
+  const bl = layered.report.boundaryLayers[0];
+  assert(bl.curves.includes('hole') && bl.quads > 0, `boundary layer: ${JSON.stringify(bl)}`);
+  assert(layered.report.quad.inverted === 0 && layered.report.quad.conforming, 'the layered mesh is not valid');
+  const first = await page.evaluate(() => Number(document.querySelector('#wall-first-height').value));
+  assert(Math.abs(bl.firstHeightAchieved.min / first - 1) < 0.02, `first height ${bl.firstHeightAchieved.min} for ${first}`);
+  assert(errors.length === 0, `page errors: ${errors.join(' | ')}`);
+  console.log(
+    `       wall control: ${fine.report.quad.quads} quads with the size field, ${layered.report.quad.quads} with ${bl.layers} layers (${bl.quads} in the strip)`,
+  );
+});
+
 await test('a sketch drawn by clicking meshes, and a loop drawn inside it becomes a hole', async (page) => {
   await page.goto(base);
   await settled(page, "window.crossquadDemo.state === 'ready'");

@@ -16,6 +16,7 @@ import { createDemoState, DemoModel, type DemoState } from './demo_state.js';
 import { asGeometryJson, cloneGeometry, emptyGeometry, geometryFromText, type GeometryJson } from './document.js';
 import { $, elements, numberInput } from './dom.js';
 import { bindCurveControl, showCurves } from './curve_control.js';
+import { bindWallControl, showWalls } from './wall_control.js';
 import { createEditor } from './editor.js';
 import { download, downloadDataUrl, quadExports, resultJsonText, resultSvg } from './export.js';
 import { renderLoops } from './loops_panel.js';
@@ -123,6 +124,7 @@ const editor = createEditor(viewer, {
 function showLoops(): void {
   renderLoops(model.geometry, edit);
   showCurves(model.geometry);
+  showWalls(model.geometry);
 }
 
 /** A change from the loops panel: applied, then meshed again. */
@@ -183,6 +185,7 @@ function fitToGeometry(): void {
 }
 
 bindCurveControl(() => model.geometry, edit);
+bindWallControl(() => model.geometry, edit);
 
 // ---- running the mesher ----
 const scheduler = new RunScheduler({

@@ -75,8 +75,9 @@ ctx.onmessage = async (event: MessageEvent<ToWorker>) => {
         },
         { onProgress: (stage, done, total) => post({ type: 'progress', id, stage, done, total }) },
       );
-      // The Geometry holds curve functions, which cannot be cloned; the page parses the input again.
-      const { geometry: _geometry, ...posted } = result;
+      // The Geometry holds curve functions, which cannot be cloned (nor can the domain less
+      // the boundary layers); the page parses the input again.
+      const { geometry: _geometry, layersGeometry: _layersGeometry, ...posted } = result;
       const payload: PostedMeshResult = posted;
       post({ type: 'result', id, result: payload }, transferablesOf(payload));
     } else {

@@ -12,7 +12,7 @@ import type { Report } from '../report.js';
 export type WorkerMeshOptions = Omit<MeshOptions, 'onFieldIteration'>;
 
 /** A MeshResult as posted by the worker: the parsed Geometry holds curve functions, so the page rebuilds it. */
-export type PostedMeshResult = Omit<MeshResult, 'geometry'>;
+export type PostedMeshResult = Omit<MeshResult, 'geometry' | 'layersGeometry'>;
 
 /** The field after a given number of normalisation iterations (the step-through mode). */
 export interface FieldSnapshot {

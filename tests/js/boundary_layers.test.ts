@@ -135,9 +135,47 @@ describe('boundary layers at corners and on circles', () => {
     });
 });
 
+describe('boundary layers that end at other curves', () => {
+  const corpus = (name: string): Record<string, unknown> => JSON.parse(readFileSync(join(repo, 'bench/corpus/cfd', name), 'utf8'));
+  it('a channel with a bump: the walls end at the inlet and the outlet, whose edges run along the end rays', () => {
+    const l = { curves: ['lower_wall', 'top'], firstHeight: 2e-3, growth: 1.15, layers: 10 };
+    const r = mesher.mesh({ ...corpus('channel_bump_gaussian.json'), boundaryLayers: [l] });
+    expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
+    const bl = r.report.boundaryLayers![0]!;
+    expect(Math.abs(bl.firstHeightAchieved.min / l.firstHeight - 1)).toBeLessThan(0.01);
+    expect(Math.abs(bl.firstHeightAchieved.max / l.firstHeight - 1)).toBeLessThan(0.01);
+    // The inlet and outlet keep their mesh edges: the layers' along each of their ends, the rest between.
+    const P = r.quads.positions;
+    for (const id of ['inlet', 'outlet']) {
+      const c = r.geometry.curves.findIndex((x) => x.id === id);
+      const lengths: number[] = [];
+      for (let e = 0; e < r.quads.curveEdgeCurve.length; e++) {
+        if (r.quads.curveEdgeCurve[e] !== c) continue;
+        const a = r.quads.curveEdges[2 * e]!;
+        const b = r.quads.curveEdges[2 * e + 1]!;
+        lengths.push(Math.hypot(P[2 * a]! - P[2 * b]!, P[2 * a + 1]! - P[2 * b + 1]!));
+      }
+      const total = lengths.reduce((x, y) => x + y, 0);
+      expect(Math.abs(total - r.geometry.curves[c]!.length)).toBeLessThan(1e-9 * r.geometry.diagonal);
+      // Two ends of ten layers each, the first 2e-3 long.
+      expect(lengths.filter((x) => Math.abs(x / l.firstHeight - 1) < 0.01).length).toBe(2);
+    }
+  });
+  it('refuses a layer that would end at an arc or at a curve meeting the wall obliquely, naming it', () => {
+    const g = corpus('channel_bump_gaussian.json') as { curves: { id: string; points?: number[][] }[] };
+    // The inlet leaning over the lower wall (about 40 degrees): its top end, shared with the top, moved downstream.
+    const moved = (p: number[]): number[] => (p[0] === -1.5 && p[1] === 1 ? [-0.3, 1] : p);
+    const leaning = { ...g, curves: g.curves.map((c) => (c.points ? { ...c, points: c.points.map(moved) } : c)) };
+    expect(() =>
+      mesher.mesh({ ...leaning, boundaryLayers: [{ curves: ['lower_wall'], firstHeight: 1e-3, growth: 1.2, layers: 5 }] }),
+    ).toThrow(/ends at curve "inlet", which meets the wall at \(-1\.5, 0\) at 39\.8\d* degrees/);
+  });
+});
+
 describe('boundary layers: bad input', () => {
-  it('refuses a layer on part of a loop, naming the curve left out', () => {
-    expect(() => mesher.mesh(naca([{ ...layer, curves: ['aerofoil_upper'] }]))).toThrow(/whole loops.*"aerofoil_lower"/);
+  it('refuses a layer that would end at a curve of the same smooth wall (part of an aerofoil), naming it', () => {
+    expect(() => mesher.mesh(naca([{ ...layer, curves: ['aerofoil_upper'] }]))).toThrow(/ends at curve "aerofoil_lower"/);
   });
   it('refuses layers too thick for the domain, naming the thickness', () => {
     expect(() => mesher.mesh(naca([{ ...layer, firstHeight: 0.2, layers: 12 }]))).toThrow(GeometryError);

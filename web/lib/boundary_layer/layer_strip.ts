@@ -57,7 +57,7 @@ function layerFractions(b: BoundaryLayer): number[] {
 }
 
 /** The foot on the wall of a point on a run's polyline; at a corner of the wall (the polyline's end there) the ray's height per unit length. */
-function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2; corner: number | undefined } {
+function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2; corner: number | undefined; along: number | undefined } {
   let best = 0;
   let bestT = 0;
   let bestD = Infinity;
@@ -78,8 +78,11 @@ function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2; corne
   const fb = run.feet[best + 1]!;
   const e = fa.piece.evaluate(fa.u + (fb.u - fa.u) * bestT);
   const last = run.points.length - 2;
-  const corner = best === 0 && bestT < 1e-9 ? run.cornerAtStart : best === last && bestT > 1 - 1e-9 ? run.cornerAtEnd : undefined;
-  return { point: e.point, tangent: e.tangent, corner };
+  const atStart = best === 0 && bestT < 1e-9;
+  const atEnd = best === last && bestT > 1 - 1e-9;
+  const corner = atStart ? run.cornerAtStart : atEnd ? run.cornerAtEnd : undefined;
+  const along = atStart ? run.alongAtStart : atEnd ? run.alongAtEnd : undefined;
+  return { point: e.point, tangent: e.tangent, corner, along };
 }
 
 /**
@@ -126,8 +129,10 @@ export function fillLayerStrips(
     foot: Vec2;
     /** The wall's tangent at the foot; undefined at a corner of the wall. */
     tangent: Vec2 | undefined;
-    /** Height over the wall per unit length of the ray (1 but on a mitre's bisector). */
+    /** Height over the wall per unit length of the ray (1 but on a mitre's bisector and an end ray). */
     heightScale: number;
+    /** The curve (input index) an end ray runs along, where the layer ends at it. */
+    along: number | undefined;
     layer: number;
     fan: number;
     wall: number; // index of its wall vertex in the result
@@ -155,6 +160,7 @@ export function fillLayerStrips(
     let tangent: Vec2 | undefined;
     let fan = -1;
     let heightScale = 1;
+    let along: number | undefined;
     let wall: number;
     if (chord) {
       foot = chord.corner;
@@ -166,13 +172,14 @@ export function fillLayerStrips(
       foot = f.point;
       tangent = f.corner === undefined ? f.tangent : undefined;
       heightScale = f.corner ?? 1;
+      along = f.along;
       wall = addVertex(foot);
     }
     const layer = curve.layer;
     const fr = fractions[layer]!;
     const inner: number[] = [];
     for (let k = 1; k + 1 < fr.length; k++) inner.push(addVertex(lerp(foot, x, fr[k]!)));
-    const ray: Ray = { foot, tangent, heightScale, layer, fan, wall, inner };
+    const ray: Ray = { foot, tangent, heightScale, along, layer, fan, wall, inner };
     rays.set(v, ray);
     return ray;
   };
@@ -220,6 +227,15 @@ export function fillLayerStrips(
     if (!collapsed) {
       curveEdges.push(ra.wall, rb.wall);
       curveEdgeCurve.push((s.curve as OffsetRun).wallCurve);
+    }
+  }
+  // Where a layer ends at a curve, its end ray's edges are on that curve.
+  for (const [v, ray] of rays) {
+    if (ray.along === undefined) continue;
+    const chain = [ray.wall, ...ray.inner, v];
+    for (let k = 0; k + 1 < chain.length; k++) {
+      curveEdges.push(chain[k]!, chain[k + 1]!);
+      curveEdgeCurve.push(ray.along);
     }
   }
   for (const [, f] of fanRays) {

@@ -12,7 +12,7 @@
 // strip's wall nodes are their feet on the wall, so its quads stand on the normals.
 
 import { GeometryError } from '../errors.js';
-import type { BoundaryLayer, Curve, Geometry, Loop, SmoothPiece, Vec2 } from '../geometry/types.js';
+import type { BoundaryLayer, Curve, Geometry, Loop, LoopCurve, SmoothPiece, Vec2 } from '../geometry/types.js';
 import { add, dist, dot, fmt, fmtPoint, lerp, scale, sub, turnAngle } from '../geometry/vec.js';
 
 /** A point of the wall: the piece it is on and its parameter there. */
@@ -39,6 +39,12 @@ export interface OffsetRun {
    */
   readonly cornerAtStart: number | undefined;
   readonly cornerAtEnd: number | undefined;
+  /**
+   * Where the layer ends at another curve (a wall that ends at an inlet): the index in the
+   * input geometry of the curve its first (last) ray runs along, else undefined.
+   */
+  readonly alongAtStart: number | undefined;
+  readonly alongAtEnd: number | undefined;
 }
 
 /** A chord of a fan round a wall corner: one mesh edge between two rays' ends. */
@@ -84,6 +90,8 @@ const FAN_GAP = (2 * Math.PI) / 3;
 const MIN_CORNER_ANGLE = (60 * Math.PI) / 180;
 /** The wall's samples turn by at most this between neighbours (the offset's chords follow it). */
 const SAMPLE_TURN = (4 * Math.PI) / 180;
+/** Where a layer ends at a curve beside the wall, that curve meets the wall at this angle or more (and 180 less it or less). */
+const END_ANGLE_MIN = (45 * Math.PI) / 180;
 /** An offset chord's sag is at most this fraction of the thickness (so are the rays' errors in length). */
 const SAG_FRACTION = 0.01;
 /** The offset may come no closer than this fraction of the radius of curvature of a wall concave towards the domain. */
@@ -100,9 +108,9 @@ interface PieceStep {
   readonly reversed: boolean;
 }
 
-function pieceSteps(geometry: Geometry, loop: Loop): PieceStep[] {
+function pieceSteps(geometry: Geometry, loop: readonly LoopCurve[]): PieceStep[] {
   const steps: PieceStep[] = [];
-  for (const lc of loop.curves) {
+  for (const lc of loop) {
     const curve = geometry.curves[lc.curve]!;
     const pieces = lc.reversed ? [...curve.pieces].reverse() : curve.pieces;
     for (const piece of pieces) steps.push({ curve, piece, reversed: lc.reversed });
@@ -182,12 +190,11 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
       for (const lc of loop.curves) usesOf.set(lc.curve, (usesOf.get(lc.curve) ?? 0) + 1);
       if (inLayer.length === 0) continue;
       const layer = layerOfCurve.get(inLayer[0]!.curve)!;
-      const missing = loop.curves.filter((lc) => layerOfCurve.get(lc.curve) !== layer);
-      if (missing.length > 0)
+      const other = inLayer.find((lc) => layerOfCurve.get(lc.curve) !== layer);
+      if (other)
         throw new GeometryError(
           'syntax',
-          `"boundaryLayers"[${layer}]: a boundary layer covers whole loops; loop ${loop.indexInDomain + 1} of domain "${d.id}" also has ` +
-            missing.map((lc) => `"${geometry.curves[lc.curve]!.id}"`).join(', '),
+          `"boundaryLayers": loop ${loop.indexInDomain + 1} of domain "${d.id}" has curves of two boundary layers ("${geometry.curves[inLayer[0]!.curve]!.id}", "${geometry.curves[other.curve]!.id}"); one layer per loop`,
         );
       wallLoops.push({ domain: d.index, loop, layer });
     }
@@ -215,13 +222,50 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
     return id;
   };
 
+  /** Copies of the input's curves that a layer's end trims (by id). */
+  const trimmed = new Map<string, Record<string, unknown>>();
+
   for (const { domain, loop, layer } of wallLoops) {
     const d = geometry.domains[domain]!;
     const T = thickness[layer]!;
     const outer = d.loops.reduce((a, b) => (Math.abs(b.signedArea) > Math.abs(a.signedArea) ? b : a));
     const domainOnLeft = loop === outer ? loop.signedArea > 0 : loop.signedArea < 0;
     const inward = (t: Vec2): Vec2 => (domainOnLeft ? [-t[1], t[0]] : [t[1], -t[0]]);
-    const steps = pieceSteps(geometry, loop);
+    const isWall = (lc: LoopCurve): boolean => layerOfCurve.has(lc.curve);
+    // The loop in running order, started after a curve that is not a wall (if any): its
+    // walls then come in chains, each between two other curves (or the whole loop).
+    const n = loop.curves.length;
+    const first = loop.curves.findIndex((lc, i) => isWall(lc) && !isWall(loop.curves[(i + n - 1) % n]!));
+    const order = first < 0 ? loop.curves : [...loop.curves.slice(first), ...loop.curves.slice(0, first)];
+    const ids: string[] = [];
+    for (let i = 0; i < n;) {
+      if (!isWall(order[i]!)) {
+        ids.push(geometry.curves[order[i]!.curve]!.id);
+        i++;
+        continue;
+      }
+      let j = i;
+      while (j < n && isWall(order[j]!)) j++;
+      const closed = first < 0;
+      const chain = order.slice(i, j);
+      const ends = closed ? undefined : { before: order[(i + n - 1) % n]!, after: order[j % n]! };
+      ids.push(...offsetChain(chain, ends, { layer, T, domainOnLeft, inward }));
+      i = j;
+    }
+    loopIds.set(`${domain}/${loop.indexInDomain}`, ids);
+  }
+
+  /**
+   * The offset of one chain of wall curves (in running order): its curves' ids. `ends`:
+   * the curves before and after an open chain, along which its first and last rays run.
+   */
+  function offsetChain(
+    chain: readonly LoopCurve[],
+    ends: { before: LoopCurve; after: LoopCurve } | undefined,
+    c: { layer: number; T: number; domainOnLeft: boolean; inward: (t: Vec2) => Vec2 },
+  ): string[] {
+    const { layer, T, domainOnLeft, inward } = c;
+    const steps = chain.flatMap((lc) => pieceSteps(geometry, [lc]));
     const ids: string[] = [];
     // Per step: its sampled offset points and feet; the joints are filled in below.
     const runs = steps.map((step) => {
@@ -246,10 +290,11 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
       }
       return { step, points, feet };
     });
-    // Joints: step k ends where step k + 1 starts.
+    // Joints: step k ends where step k + 1 starts (round a closed chain, the last one too).
     const fansAfter: (Vec2[] | undefined)[] = [];
     const cornerAfter: (number | undefined)[] = [];
-    for (let k = 0; k < runs.length; k++) {
+    const joints = ends ? runs.length - 1 : runs.length;
+    for (let k = 0; k < joints; k++) {
       const a = runs[k]!;
       const b = runs[(k + 1) % runs.length]!;
       const t1 = stepAt(a.step, 1).tangent;
@@ -279,30 +324,42 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
         // Turning towards the domain, the two sides' offsets cross at the mitre before
         // they reach the corner's normals: their samples past it go (the feet there are
         // then interpolated between the last kept one and the corner).
-        if (away < 0) {
-          const past = (p: Vec2, t: Vec2, sign: number): boolean => sign * dot(sub(p, mitre), t) >= 0;
-          while (a.points.length > 2 && past(a.points[a.points.length - 2]!, t1, 1)) {
-            a.points.splice(a.points.length - 2, 1);
-            a.feet.splice(a.feet.length - 2, 1);
-          }
-          while (b.points.length > 2 && past(b.points[1]!, t2, -1)) {
-            b.points.splice(1, 1);
-            b.feet.splice(1, 1);
-          }
-          if (past(a.points[a.points.length - 2]!, t1, 1) || past(b.points[1]!, t2, -1))
-            throw new GeometryError(
-              'syntax',
-              `"boundaryLayers"[${layer}]: at the corner ${fmtPoint(corner)} the layers' thickness ${fmt(T)} is more than the curves beside it allow; fewer or thinner layers fit`,
-            );
-        }
+        if (away < 0) cutBack(a, b, mitre, t1, t2, corner, layer, T);
       }
+    }
+    // The ends of an open chain: its first and last rays run along the curves beside it.
+    let startEnd: { along: number; scale: number } | undefined;
+    let endEnd: { along: number; scale: number } | undefined;
+    if (ends) {
+      const head = runs[0]!;
+      const tail = runs[runs.length - 1]!;
+      const s0 = endRay(ends.before, 'end', stepAt(head.step, 0), domainOnLeft, layer, T);
+      head.points[0] = s0.point;
+      cutBack(undefined, head, s0.point, [0, 0], stepAt(head.step, 0).tangent, s0.corner, layer, T);
+      startEnd = { along: ends.before.curve, scale: s0.scale };
+      const s1 = endRay(ends.after, 'start', stepAt(tail.step, 1), domainOnLeft, layer, T);
+      tail.points[tail.points.length - 1] = s1.point;
+      cutBack(tail, undefined, s1.point, stepAt(tail.step, 1).tangent, [0, 0], s1.corner, layer, T);
+      endEnd = { along: ends.after.curve, scale: s1.scale };
     }
     for (let k = 0; k < runs.length; k++) {
       const { step, points, feet } = runs[k]!;
       const id = newId(step.curve.id);
       const wallRaw = rawById.get(step.curve.id);
-      const cornerAtStart = cornerAfter[(k + runs.length - 1) % runs.length];
-      curves.set(id, { kind: 'run', id, wallCurve: step.curve.index, layer, points, feet, cornerAtStart, cornerAtEnd: cornerAfter[k] });
+      const cornerAtStart = k === 0 && startEnd ? startEnd.scale : cornerAfter[(k + runs.length - 1) % runs.length];
+      const cornerAtEnd = k === runs.length - 1 && endEnd ? endEnd.scale : cornerAfter[k];
+      curves.set(id, {
+        kind: 'run',
+        id,
+        wallCurve: step.curve.index,
+        layer,
+        points,
+        feet,
+        cornerAtStart,
+        cornerAtEnd,
+        alongAtStart: k === 0 ? startEnd?.along : undefined,
+        alongAtEnd: k === runs.length - 1 ? endEnd?.along : undefined,
+      });
       const extra: Record<string, unknown> = {};
       if (wallRaw?.['size'] !== undefined) extra['size'] = wallRaw['size'];
       if (wallRaw?.['segments'] !== undefined && step.curve.pieces.length === 1) extra['segments'] = wallRaw['segments'];
@@ -321,7 +378,101 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
         }
       }
     }
-    loopIds.set(`${domain}/${loop.indexInDomain}`, ids);
+    return ids;
+  }
+
+  /**
+   * Drops the samples of run a's end (past `p` along t1) and of run b's start (before `p`
+   * along t2) that the layers' end point p makes fall outside the domain less the layers.
+   */
+  function cutBack(
+    a: { points: Vec2[]; feet: WallFoot[] } | undefined,
+    b: { points: Vec2[]; feet: WallFoot[] } | undefined,
+    p: Vec2,
+    t1: Vec2,
+    t2: Vec2,
+    corner: Vec2,
+    layer: number,
+    T: number,
+  ): void {
+    const past = (q: Vec2, t: Vec2, sign: number): boolean => sign * dot(sub(q, p), t) >= 0;
+    while (a && a.points.length > 2 && past(a.points[a.points.length - 2]!, t1, 1)) {
+      a.points.splice(a.points.length - 2, 1);
+      a.feet.splice(a.feet.length - 2, 1);
+    }
+    while (b && b.points.length > 2 && past(b.points[1]!, t2, -1)) {
+      b.points.splice(1, 1);
+      b.feet.splice(1, 1);
+    }
+    if ((a && past(a.points[a.points.length - 2]!, t1, 1)) || (b && past(b.points[1]!, t2, -1)))
+      throw new GeometryError(
+        'syntax',
+        `"boundaryLayers"[${layer}]: at the corner ${fmtPoint(corner)} the layers' thickness ${fmt(T)} is more than the curves beside it allow; fewer or thinner layers fit`,
+      );
+  }
+
+  /**
+   * A layer's end ray along the curve `side` (a line or polyline beside the wall, meeting
+   * it at the wall's end `wallEnd` with its `end` or `start` there in running order): the
+   * ray's outer point, where it is the layers' thickness from the wall's line, and its
+   * height per unit length. The curve is trimmed there (a copy with the same id).
+   */
+  function endRay(
+    side: LoopCurve,
+    at: 'start' | 'end',
+    wallEnd: { point: Vec2; tangent: Vec2 },
+    domainOnLeft: boolean,
+    layer: number,
+    T: number,
+  ): { point: Vec2; scale: number; corner: Vec2 } {
+    const curve = geometry.curves[side.curve]!;
+    const wallName = `"boundaryLayers"[${layer}]`;
+    if (curve.type !== 'line' && curve.type !== 'polyline')
+      throw new GeometryError(
+        'syntax',
+        `${wallName}: the layer ends at curve "${curve.id}" (${curve.type}); a layer can end only at a line or a polyline`,
+      );
+    const raw = trimmed.get(curve.id) ?? structuredClone(rawById.get(curve.id)!);
+    trimmed.set(curve.id, raw);
+    const pts = raw['points'] as [number, number][];
+    // The raw point at the wall's end: the curve's running end (`at`) there, flipped if it runs backwards.
+    const atRawStart = (at === 'start') !== side.reversed;
+    const corner = wallEnd.point;
+    const k0 = atRawStart ? 0 : pts.length - 1;
+    const k1 = atRawStart ? 1 : pts.length - 2;
+    const along = sub(pts[k1]!, pts[k0]!);
+    const segment = Math.hypot(along[0], along[1]);
+    const dir: Vec2 = [along[0] / segment, along[1] / segment];
+    // The domain's angle at the corner between the wall and the side.
+    const t = at === 'end' ? wallEnd.tangent : scale(wallEnd.tangent, -1);
+    const ccw = (u: Vec2, v: Vec2): number => {
+      const a = turnAngle(u, v);
+      return a < 0 ? a + 2 * Math.PI : a;
+    };
+    const angle = at === 'end' ? (domainOnLeft ? ccw(t, dir) : ccw(dir, t)) : domainOnLeft ? ccw(dir, t) : ccw(t, dir);
+    if (angle < END_ANGLE_MIN || angle > Math.PI - END_ANGLE_MIN)
+      throw new GeometryError(
+        'syntax',
+        `${wallName}: the layer ends at curve "${curve.id}", which meets the wall at ${fmtPoint(corner)} at ${fmt((angle * 180) / Math.PI)} degrees; a layer can end only where a curve meets the wall at ${fmt((END_ANGLE_MIN * 180) / Math.PI)} to ${fmt(180 - (END_ANGLE_MIN * 180) / Math.PI)} degrees`,
+      );
+    const length = T / Math.sin(angle);
+    if (length >= segment)
+      throw new GeometryError(
+        'syntax',
+        `${wallName}: the layers' thickness ${fmt(T)} runs ${fmt(length)} along curve "${curve.id}" from ${fmtPoint(corner)}, more than its straight segment there (${fmt(segment)}); fewer or thinner layers fit`,
+      );
+    const point = add(corner, scale(dir, length));
+    pts[k0] = [point[0], point[1]];
+    if (typeof raw['segments'] === 'number') {
+      const left = raw['segments'] - layers[layer]!.layers;
+      if (left < 1)
+        throw new GeometryError(
+          'syntax',
+          `${wallName}: curve "${curve.id}" has "segments" ${raw['segments']}, fewer than the layers that run along it`,
+        );
+      raw['segments'] = left;
+    }
+    return { point, scale: Math.sin(angle), corner };
   }
 
   // The input less the walls, with the offset loops in their places.
@@ -330,7 +481,12 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
     [...curves.values()].filter((c) => c.kind === 'run' && geometry.curves[c.wallCurve]!.id === wallId).map((c) => c.id);
   const input: Record<string, unknown> = { ...(root as Record<string, unknown>) };
   delete input['boundaryLayers'];
-  input['curves'] = [...inputCurves.filter((c) => !walls.has(String((c as { id?: unknown }).id))), ...rawCurves];
+  input['curves'] = [
+    ...inputCurves
+      .filter((c) => !walls.has(String((c as { id?: unknown }).id)))
+      .map((c) => trimmed.get(String((c as { id?: unknown }).id)) ?? c),
+    ...rawCurves,
+  ];
   input['domains'] = geometry.domains.map((d) => {
     const rawDomain = ((root as { domains?: unknown[] }).domains?.[d.index] ?? {}) as Record<string, unknown>;
     const rawLoops = (rawDomain['loops'] as unknown[] | undefined) ?? [];

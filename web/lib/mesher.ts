@@ -3,6 +3,7 @@
 // stage throws with the report of the stages that did run attached.
 import type { GeometricCorner } from './analysis/corners.js';
 import { narrowestLoopGap } from './analysis/loop_gap.js';
+import { checkQualityFloor, QUALITY_FLOOR, SHARP_CORNER_DEG, type QualityFloorCheck } from './analysis/quality_floor.js';
 import {
   backgroundSizeLadder,
   isRetriable,
@@ -190,7 +191,9 @@ export class Mesher {
       for (;;) {
         const run = new PipelineRun(this.module, geometry, { ...resolved, backgroundSize, symmetry });
         try {
-          const result = this.meshOnce(run, options, control, started);
+          let result = this.meshOnce(run, options, control, started);
+          if (attempts.length === 0 && retries > 0 && options.backgroundSize === undefined)
+            result = this.refineForQuality(result, geometry, { ...resolved, backgroundSize, symmetry }, options, control, started);
           if (attempts.length > 0) {
             result.report.retries = attempts;
             result.report.warnings.unshift(retryWarning(attempts, backgroundSize));
@@ -210,6 +213,57 @@ export class Mesher {
       }
     }
     throw withRetries(firstError, attempts.slice(1), skipped);
+  }
+
+  /**
+   * A mesh with quads below the quality floor (analysis/quality_floor.ts) is meshed
+   * again on a background half as fine, once, when the retries' triangle budget allows:
+   * what stays below the floor on real shapes is a feature smaller than the background
+   * edges (an icon's serif notch 0.003 deep at a background size of 0.014), where the
+   * field and so the layout are not resolved; a finer quad size alone does not help
+   * (the notch keeps its 0.21 at a fifth of the quad size), a finer background does
+   * (0.46). The better of the two meshes is kept (fewer quads below, then the higher
+   * minimum); report.qualityRefinement says what was tried.
+   */
+  private refineForQuality(
+    first: MeshResult,
+    geometry: Geometry,
+    resolved: ResolvedMeshOptions,
+    options: MeshOptions,
+    control: MeshRunControl,
+    started: number,
+  ): MeshResult {
+    const before = checkQualityFloor(first.quads, first.corners);
+    if (before.below === 0) return first;
+    const finer = resolved.backgroundSize / 2;
+    const triangles = first.report.triangulation.triangles;
+    if (finer < geometry.diagonal / 4000 || retryFits(resolved.backgroundSize, triangles, finer, 0) === undefined) {
+      first.report.warnings.push(qualityFloorWarning(before, undefined));
+      return first;
+    }
+    let second: MeshResult | undefined;
+    try {
+      second = this.meshOnce(new PipelineRun(this.module, geometry, { ...resolved, backgroundSize: finer }), options, control, started);
+    } catch (error) {
+      if (control.signal?.aborted) throw error;
+    }
+    const after = second ? checkQualityFloor(second.quads, second.corners) : undefined;
+    const better =
+      second !== undefined &&
+      after !== undefined &&
+      (after.below < before.below ||
+        (after.below === before.below && second.report.quad.scaledJacobian.min > first.report.quad.scaledJacobian.min));
+    const kept = better ? second! : first;
+    kept.report.qualityRefinement = {
+      backgroundSize: resolved.backgroundSize,
+      below: before.below,
+      worst: before.worst ? { scaledJacobian: before.worst.scaledJacobian, floor: before.worst.floor, at: before.worst.at } : undefined,
+      finerBackgroundSize: finer,
+      finerBelow: after?.below,
+      kept: better ? 'finer' : 'first',
+    };
+    kept.report.warnings.unshift(qualityFloorWarning(before, { finer, after, kept: better }));
+    return kept;
   }
 
   /** One attempt: every stage on `run`, which is disposed of on return. */
@@ -280,6 +334,22 @@ export class Mesher {
       run.dispose();
     }
   }
+}
+
+/** What the quality refinement did, as a warning. */
+function qualityFloorWarning(
+  before: QualityFloorCheck,
+  tried: { finer: number; after: QualityFloorCheck | undefined; kept: boolean } | undefined,
+): string {
+  const w = before.worst;
+  const first =
+    `${before.below} quad(s) below the quality floor (${QUALITY_FLOOR}, less at corners sharper than ${SHARP_CORNER_DEG} degrees)` +
+    (w ? `, the worst ${w.scaledJacobian.toFixed(3)} near (${w.at[0].toPrecision(4)}, ${w.at[1].toPrecision(4)})` : '');
+  if (!tried) return `${first}; a background twice as fine would exceed the retries' budget of ${RETRY_TRIANGLE_BUDGET} triangles`;
+  const result = tried.after ? `${tried.after.below} below there` : 'it failed there';
+  return tried.kept
+    ? `meshed again on a background of size ${tried.finer.toPrecision(3)} (half the first): the first mesh had ${first}; ${result}`
+    : `the mesh has ${first}; a background of size ${tried.finer.toPrecision(3)} did no better (${result})`;
 }
 
 /** `error` (the first attempt's) with the later failed attempts in its message and report. */

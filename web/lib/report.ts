@@ -180,6 +180,20 @@ export interface Report {
    * sections above are those of the last attempt (of the first one when all failed).
    */
   retries: { backgroundSize: number; stage: string; error: string }[];
+  /**
+   * Added: present when the first mesh had quads below the quality floor (0.3, less at
+   * corners sharper than 17 degrees) and was meshed again on a background half as
+   * fine: how many were below and the worst, how many below on the finer background
+   * (absent when that run failed), and which mesh this report is of.
+   */
+  qualityRefinement?: {
+    backgroundSize: number;
+    below: number;
+    worst?: { scaledJacobian: number; floor: number; at: [number, number] };
+    finerBackgroundSize: number;
+    finerBelow?: number;
+    kept: 'first' | 'finer';
+  };
 }
 
 /** The report of a run where every stage ran (what `Mesher.mesh` returns). */

@@ -129,6 +129,7 @@ function runShape(lib, mesher, file, options) {
     sjMin: undefined,
     belowFloor: undefined,
     floorWorst: undefined,
+    refined: undefined,
     ms: 0,
   };
   let result;
@@ -147,6 +148,8 @@ function runShape(lib, mesher, file, options) {
     const q = r.quad ?? {};
     rec.retries = r.retries?.length ?? 0;
     rec.firstAttempt = rec.retries === 0;
+    // Meshed again on a finer background for the quality floor ('finer' or 'first': which was kept).
+    rec.refined = r.qualityRefinement?.kept;
     rec.quads = q.quads;
     rec.irregular = q.irregularInterior;
     rec.sjMin = q.scaledJacobian?.min;
@@ -201,16 +204,17 @@ export function summarise(records) {
       sjMin: sj.length ? Math.min(...sj) : undefined,
       below03: sj.filter((x) => x < SJ_LOW).length,
       belowFloor: valid.filter((r) => r.belowFloor > 0).length,
+      refined: valid.filter((r) => r.refined !== undefined).length,
       seconds: rs.reduce((s, r) => s + r.ms, 0) / 1000,
     };
   });
 }
 
 export function tableMarkdown(rows) {
-  const head = '| family | shapes | valid | invalid | clear error | internal error | first attempt (of valid) | irregular beyond minimum, mean / max | SJ min | SJ < 0.3 | below the floor | time (s) |';
-  const sep = '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |';
+  const head = '| family | shapes | valid | invalid | clear error | internal error | first attempt (of valid) | irregular beyond minimum, mean / max | SJ min | SJ < 0.3 | below the floor | refined for the floor | time (s) |';
+  const sep = '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |';
   const lines = rows.map((r) =>
-    `| ${r.family} | ${r.count} | ${r.valid} | ${r.invalid} | ${r.clearError}${r.expectedErrors ? ` (${r.expectedErrors} expected)` : ''} | ${r.internalError} | ${r.firstAttempt} (${pct(r.firstAttempt, r.valid)}) | ${f2(r.meanExcess)} / ${r.maxExcess ?? '-'} | ${f3(r.sjMin)} | ${r.below03} | ${r.belowFloor ?? '-'} | ${r.seconds.toFixed(1)} |`,
+    `| ${r.family} | ${r.count} | ${r.valid} | ${r.invalid} | ${r.clearError}${r.expectedErrors ? ` (${r.expectedErrors} expected)` : ''} | ${r.internalError} | ${r.firstAttempt} (${pct(r.firstAttempt, r.valid)}) | ${f2(r.meanExcess)} / ${r.maxExcess ?? '-'} | ${f3(r.sjMin)} | ${r.below03} | ${r.belowFloor ?? '-'} | ${r.refined ?? '-'} | ${r.seconds.toFixed(1)} |`,
   );
   return [head, sep, ...lines].join('\n');
 }
@@ -233,7 +237,7 @@ function markdown(records, rows, meta) {
   const b = meta.build ?? {};
   out.push(`Build: commit ${b.commit ?? '?'}${b.uncommittedMesherFiles ? ` with ${b.uncommittedMesherFiles} uncommitted file(s) under src/, bindings/, web/lib/` : ''}; crossquad.wasm sha256 ${b.wasm?.sha256 ?? '?'}... (${b.wasm?.modified ?? '?'}).`);
   out.push('Statuses: valid (mesh, no inverted quad, conforming), invalid (a mesh with inverted quads or not conforming), clear error (GeometryError / InputError), internal error (anything else).');
-  out.push('"first attempt": valid at the first background size (report.retries empty). "irregular beyond minimum": irregular interior vertices minus the Poincare-Hopf minimum, over the valid shapes. "SJ < 0.3": valid meshes whose minimum scaled Jacobian is below 0.3; "below the floor": valid meshes with a quad below the quality floor (0.3, or 0.9 sin(angle) for a quad at an input corner sharper than 17 degrees: checkQualityFloor).');
+  out.push('"first attempt": valid at the first background size (report.retries empty). "irregular beyond minimum": irregular interior vertices minus the Poincare-Hopf minimum, over the valid shapes. "SJ < 0.3": valid meshes whose minimum scaled Jacobian is below 0.3; "below the floor": valid meshes with a quad below the quality floor (0.3, or 0.9 sin(angle) for a quad at an input corner sharper than 17 degrees: checkQualityFloor). "refined for the floor": valid meshes whose first mesh had a quad below the floor and were meshed again on a background half as fine (report.qualityRefinement; the better of the two kept); not counted as retries.');
   out.push('');
   out.push(tableMarkdown(rows));
   out.push('');

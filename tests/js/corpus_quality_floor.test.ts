@@ -49,3 +49,28 @@ describe('corpus shapes once below the quality floor', () => {
     expect(checkQualityFloor(r.quads, r.corners).below).toBeLessThanOrEqual(2);
   });
 });
+
+// The quality refinement (Mesher.mesh, refineForQuality): javascript's "S" has a serif
+// notch 0.003 deep (a 25-degree tip beside a 335-degree crack) at a background size of
+// 0.014, where its first mesh has two quads below the floor (0.164).
+describe('a mesh below the quality floor is meshed again on a finer background', () => {
+  it('icons/javascript.json: the finer mesh is kept, and no quad is below the floor', () => {
+    const r = mesher.mesh(corpus('icons/javascript.json'));
+    const q = r.report.qualityRefinement!;
+    expect(q.below).toBeGreaterThan(0);
+    expect(q.worst!.scaledJacobian).toBeLessThan(0.3);
+    expect(q.kept).toBe('finer');
+    expect(q.finerBackgroundSize).toBeCloseTo(q.backgroundSize / 2, 12);
+    expect(r.options.backgroundSize).toBeCloseTo(q.finerBackgroundSize, 12);
+    expect(checkQualityFloor(r.quads, r.corners).below).toBe(0);
+    expect(r.report.retries).toEqual([]);
+    expect(r.report.warnings[0]).toMatch(/^meshed again on a background of size 0\.00707 \(half the first\)/);
+  });
+  it('is not done with an explicit background size, nor with retries: 0', () => {
+    for (const options of [{ backgroundSize: Math.SQRT2 / 100 }, { retries: 0 }]) {
+      const r = mesher.mesh(corpus('icons/javascript.json'), options);
+      expect(r.report.qualityRefinement).toBeUndefined();
+      expect(checkQualityFloor(r.quads, r.corners).below).toBeGreaterThan(0);
+    }
+  });
+});

@@ -1,8 +1,11 @@
 // Builds the report (CONTRACT.md section 3) from whatever stages of a run exist, so
 // that a failed run still reports the stages before the failure.
 import { irregularMinimum } from './analysis/irregular_minimum.js';
+import type { GeometricCorner } from './analysis/corners.js';
+import type { CoreQuadQuality } from '../../build-wasm/crossquad.mjs';
+import type { Geometry } from './geometry/types.js';
 import type { PipelineRun } from './pipeline_run.js';
-import type { Report } from './report.js';
+import type { InputReport, QuadReport, Report } from './report.js';
 
 const round = (ms: number): number => Math.round(ms * 100) / 100;
 
@@ -57,12 +60,7 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
   const { geometry, corners, triangulation, coreSummary, field, singularities, layout, quads } = run;
   const domainId = (d: number): string => geometry.domains[d]?.id ?? String(d);
   const report: Report = {
-    input: {
-      domains: geometry.domains.length,
-      curves: geometry.curves.length,
-      corners: corners.length,
-      concaveCorners: corners.filter((c) => c.concave).length,
-    },
+    input: inputFigures(geometry, corners),
     options: run.options,
     timingsMs: { ...run.timingsMs, total: round(totalMs) },
     warnings: warningsOf(run),
@@ -122,35 +120,60 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
       defectsByKind: defectCounts(layout.defects),
     };
   if (quads) {
-    const q = quads.quality;
     report.quad = {
-      quads: q.quads,
-      triangles: q.triangles,
-      vertices: q.vertices,
-      irregularInterior: q.irregularInterior,
-      irregularMinimum: irregularMinimum(geometry, corners),
-      inverted: q.inverted,
-      conforming: q.conforming,
-      minAngleDeg: q.minAngleDeg,
-      scaledJacobian: q.scaledJacobian,
-      perDomain: Object.fromEntries(
-        q.domains.map((d) => [
-          domainId(d.domain),
-          {
-            quads: d.quads,
-            irregularInterior: d.irregularInterior,
-            inverted: d.inverted,
-            minAngleDeg: d.minAngleDeg,
-            scaledJacobian: d.scaledJacobian,
-          },
-        ]),
-      ),
+      ...measuredQuadFigures(quads.quality, geometry, corners),
       smoothedBlocks: quads.blockGrids.filter((b) => b.smoothed).length,
       patterns: patternUses(quads.blockGrids),
       patternConversions: quads.patternConversions,
     };
   }
   return report;
+}
+
+/** The report's input section: the geometry's counts and its corners. */
+export function inputFigures(geometry: Geometry, corners: readonly GeometricCorner[]): InputReport {
+  return {
+    domains: geometry.domains.length,
+    curves: geometry.curves.length,
+    corners: corners.length,
+    concaveCorners: corners.filter((c) => c.concave).length,
+  };
+}
+
+/**
+ * The quad section's figures that the core measures (measureQuadQuality), with the
+ * geometry's Poincare-Hopf minimum beside them; per domain by id. What the quad stage
+ * adds (smoothed blocks, patterns, conversions) is the caller's.
+ */
+export function measuredQuadFigures(
+  q: CoreQuadQuality,
+  geometry: Geometry,
+  corners: readonly GeometricCorner[],
+): Omit<QuadReport, 'smoothedBlocks' | 'patterns' | 'patternConversions'> {
+  const domainId = (d: number): string => geometry.domains[d]?.id ?? String(d);
+  return {
+    quads: q.quads,
+    triangles: q.triangles,
+    vertices: q.vertices,
+    irregularInterior: q.irregularInterior,
+    irregularMinimum: irregularMinimum(geometry, corners),
+    inverted: q.inverted,
+    conforming: q.conforming,
+    minAngleDeg: q.minAngleDeg,
+    scaledJacobian: q.scaledJacobian,
+    perDomain: Object.fromEntries(
+      q.domains.map((d) => [
+        domainId(d.domain),
+        {
+          quads: d.quads,
+          irregularInterior: d.irregularInterior,
+          inverted: d.inverted,
+          minAngleDeg: d.minAngleDeg,
+          scaledJacobian: d.scaledJacobian,
+        },
+      ]),
+    ),
+  };
 }
 
 /** Blocks and added irregular vertices per pattern, keyed by pattern name. */

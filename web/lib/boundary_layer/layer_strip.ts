@@ -12,26 +12,13 @@
 // (the fan has an even number of chords); from the second layer on the quads are whole.
 
 import type { QuadMeshData } from '../quad_mesh.js';
+import type { BoundaryLayerReport } from '../report.js';
 import type { BoundaryLayer, Geometry, Vec2 } from '../geometry/types.js';
 import { cross, dist, dot, lerp, norm, sub } from '../geometry/vec.js';
 import type { FanChord, OffsetCurve, OffsetPlan, OffsetRun } from './offset_loops.js';
 
-/** What one boundary layer achieved, over its rays. */
-export interface LayerStripFigures {
-  /** The first layer's height over the wall, smallest and largest (on a mitre's bisector: over the sides' lines). */
-  firstHeight: { min: number; max: number };
-  /** Largest ratio of neighbouring layer heights along a ray. */
-  growthMax: number;
-  /** Largest angle between a ray and the wall's normal at its foot. */
-  orthogonalityMaxDeg: number;
-  /** Largest ratio of the outer mesh's first edge inward from the offset to the last layer's height. */
-  outerRatioMax: number;
-  rays: number;
-  /** Rays from a corner of the wall (a mitre's bisector, a fan's rays): no normal there, so left out of orthogonality. */
-  cornerRays: number;
-  fans: number;
-  quads: number;
-}
+/** What one boundary layer achieved, over its rays: the report's figures (report.ts BoundaryLayerReport). */
+export type LayerStripFigures = Omit<BoundaryLayerReport, 'curves' | 'firstHeight' | 'growth' | 'layers' | 'thickness'>;
 
 export interface LayerStrip {
   mesh: QuadMeshData;
@@ -252,7 +239,7 @@ export function fillLayerStrips(
 
   // Figures per layer.
   const figures: LayerStripFigures[] = layers.map(() => ({
-    firstHeight: { min: Infinity, max: 0 },
+    firstHeightAchieved: { min: Infinity, max: 0 },
     growthMax: 0,
     orthogonalityMaxDeg: 0,
     outerRatioMax: 0,
@@ -282,8 +269,8 @@ export function fillLayerStrips(
     // The first layer's height over the wall: on a mitre's bisector the first vertex is
     // that far from both sides' lines, a cos(half the turn) of the ray's first edge.
     const first = heights[0]! * ray.heightScale;
-    f.firstHeight.min = Math.min(f.firstHeight.min, first);
-    f.firstHeight.max = Math.max(f.firstHeight.max, first);
+    f.firstHeightAchieved.min = Math.min(f.firstHeightAchieved.min, first);
+    f.firstHeightAchieved.max = Math.max(f.firstHeightAchieved.max, first);
     if (!ray.tangent) f.cornerRays++;
     for (let k = 1; k < heights.length; k++) f.growthMax = Math.max(f.growthMax, heights[k]! / heights[k - 1]!);
     const last = heights[heights.length - 1]!;

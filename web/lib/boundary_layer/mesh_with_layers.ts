@@ -5,7 +5,6 @@
 // layers: that is the domain the method partitioned.
 
 import { findGeometricCorners } from '../analysis/corners.js';
-import { irregularMinimum } from '../analysis/irregular_minimum.js';
 import type { CoreQuadMesh } from '../core/session.js';
 import { unwrapCoreResult } from '../core/unwrap.js';
 import { InternalError } from '../errors.js';
@@ -14,6 +13,7 @@ import { GeometryError, type Geometry } from '../geometry/types.js';
 import { fmt } from '../geometry/vec.js';
 import type { MeshOptions, MeshResult, MeshRunControl, Mesher } from '../mesher.js';
 import type { BoundaryLayerReport } from '../report.js';
+import { inputFigures, measuredQuadFigures } from '../report_builder.js';
 import { fillLayerStrips } from './layer_strip.js';
 import { planOffsetLoops } from './offset_loops.js';
 
@@ -62,56 +62,17 @@ export function meshWithBoundaryLayers(
     );
   const corners = findGeometricCorners(geometry);
   const report = result.report;
-  const domainId = (d: number): string => geometry.domains[d]?.id ?? String(d);
-  report.input = {
-    domains: geometry.domains.length,
-    curves: geometry.curves.length,
-    corners: corners.length,
-    concaveCorners: corners.filter((c) => c.concave).length,
-  };
-  report.quad = {
-    ...report.quad,
-    quads: q.quads,
-    triangles: q.triangles,
-    vertices: q.vertices,
-    irregularInterior: q.irregularInterior,
-    irregularMinimum: irregularMinimum(geometry, corners),
-    inverted: q.inverted,
-    conforming: q.conforming,
-    minAngleDeg: q.minAngleDeg,
-    scaledJacobian: q.scaledJacobian,
-    perDomain: Object.fromEntries(
-      q.domains.map((d) => [
-        domainId(d.domain),
-        {
-          quads: d.quads,
-          irregularInterior: d.irregularInterior,
-          inverted: d.inverted,
-          minAngleDeg: d.minAngleDeg,
-          scaledJacobian: d.scaledJacobian,
-        },
-      ]),
-    ),
-  };
+  report.input = inputFigures(geometry, corners);
+  report.quad = { ...report.quad, ...measuredQuadFigures(q, geometry, corners) };
   const layers = geometry.boundaryLayers ?? [];
-  report.boundaryLayers = layers.map((b, i): BoundaryLayerReport => {
-    const f = strip.figures[i]!;
-    return {
-      curves: b.curves.map((c) => geometry.curves[c]!.id),
-      firstHeight: b.firstHeight,
-      growth: b.growth,
-      layers: b.layers,
-      thickness: plan.thickness[i]!,
-      firstHeightAchieved: { min: f.firstHeight.min, max: f.firstHeight.max },
-      growthMax: f.growthMax,
-      orthogonalityMaxDeg: f.orthogonalityMaxDeg,
-      outerRatioMax: f.outerRatioMax,
-      rays: f.rays,
-      cornerRays: f.cornerRays,
-      fans: f.fans,
-      quads: f.quads,
-    };
-  });
+  report.boundaryLayers = layers.map((b, i): BoundaryLayerReport => ({
+    curves: b.curves.map((c) => geometry.curves[c]!.id),
+    firstHeight: b.firstHeight,
+    growth: b.growth,
+    layers: b.layers,
+    thickness: plan.thickness[i]!,
+    ...strip.figures[i]!,
+  }));
   report.boundaryLayers.forEach((b, i) => {
     if (b.outerRatioMax > OUTER_RATIO_WARNING)
       report.warnings.push(

@@ -249,6 +249,6 @@ export function parseGeometry(json: unknown, options?: GeometryOptions): Geometr
     ...b,
     curves: b.curves.flatMap((id) => partsOf(id, `"boundaryLayers"[${i}]`)),
   }));
-  const layered = boundaryLayers.length > 0 ? { boundaryLayers, input: typeof json === 'string' ? JSON.parse(json) : json } : {};
+  const layered = boundaryLayers.length > 0 ? { boundaryLayers, input: raw.root } : {};
   return { name: raw.name, curves, vertices, domains, bbox, diagonal, ...(sizeField ? { sizeField } : {}), ...layered };
 }

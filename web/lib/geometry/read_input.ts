@@ -46,6 +46,8 @@ export interface RawGeometry {
   readonly sizeField: RawSizeField | undefined;
   /** `"boundaryLayers"`, their curves still by id (empty when absent). */
   readonly boundaryLayers: readonly RawBoundaryLayer[];
+  /** The JSON object itself (boundary layers rebuild the domain less the layers from it). */
+  readonly root: Record<string, unknown>;
 }
 
 export interface RawBoundaryLayer {
@@ -251,5 +253,6 @@ export function readInput(json: unknown): RawGeometry {
     domains: domains.map(readDomain),
     sizeField: readSizeField(root['sizeField']),
     boundaryLayers: readBoundaryLayers(root['boundaryLayers']),
+    root,
   };
 }

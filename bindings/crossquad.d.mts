@@ -293,7 +293,23 @@ export interface CoreQuadMesh {
   /** Blocks given a more permissive pattern than their default so that the interval assignment balances. */
   patternConversions: number;
   warnings: string[];
-  timingsMs: { intervals: number; discretise: number; interpolate: number; smooth: number; quality: number; total: number };
+  /**
+   * Milliseconds; smoothBlocks, smoothAcross, smoothCorners and smoothRepair are the parts
+   * of smooth (each block on its own, the passes across block sides, the corner-energy
+   * smoothing of the whole mesh, the worst-quad repair).
+   */
+  timingsMs: {
+    intervals: number;
+    discretise: number;
+    interpolate: number;
+    smooth: number;
+    smoothBlocks: number;
+    smoothAcross: number;
+    smoothCorners: number;
+    smoothRepair: number;
+    quality: number;
+    total: number;
+  };
 }
 
 export interface QuadMeshCoreOptions {

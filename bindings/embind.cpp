@@ -425,6 +425,10 @@ val quadMeshObject(const crossquad::QuadMesh& q) {
   t.set("discretise", q.timingsMs.discretise);
   t.set("interpolate", q.timingsMs.interpolate);
   t.set("smooth", q.timingsMs.smooth);
+  t.set("smoothBlocks", q.timingsMs.smoothBlocks);
+  t.set("smoothAcross", q.timingsMs.smoothAcross);
+  t.set("smoothCorners", q.timingsMs.smoothCorners);
+  t.set("smoothRepair", q.timingsMs.smoothRepair);
   t.set("quality", q.timingsMs.quality);
   t.set("total", q.timingsMs.total);
   out.set("timingsMs", t);

@@ -173,6 +173,10 @@ int main(int argc, char** argv) {
               << "; repair: " << q.worstQuadRepair.quadsBelow << " quads below, " << q.worstQuadRepair.improved
               << " of " << q.worstQuadRepair.clusters << " clusters improved, " << q.worstQuadRepair.iterations
               << " iterations, min " << q.worstQuadRepair.minBefore << " -> " << q.worstQuadRepair.minAfter << ")\n";
+    const crossquad::QuadMeshTimings& tq = q.timingsMs;
+    std::cerr << "  ms: intervals " << tq.intervals << ", interpolate " << tq.interpolate << ", smooth " << tq.smooth
+              << " (blocks " << tq.smoothBlocks << ", across " << tq.smoothAcross << ", corners " << tq.smoothCorners
+              << ", repair " << tq.smoothRepair << "), quality " << tq.quality << "\n";
     for (const auto& w : q.warnings) std::cerr << "  quad warning: " << w << "\n";
     double thinnest = 1;  // shortest edge squared / area: about 1 / aspect ratio, 0 for a collapsed quad
     std::array<int, 4> thinnestAt{0, 0, 0, 0};

@@ -25,8 +25,6 @@ inline double chi(double eps, double det) {
   return det > 0 ? 0.5 * (det + r) : 0.5 * eps * eps / (r - det);
 }
 
-inline double chiDerivative(double eps, double det) { return 0.5 + 0.5 * det / std::sqrt(eps * eps + det * det); }
-
 /// The corner elements of a patch, their reference legs and weights, and the map
 /// between free vertices and unknowns.
 class CornerEnergy {
@@ -70,6 +68,8 @@ class CornerEnergy {
     // the energy is O(1) per corner whatever the patch's size.
     totalWeight_ = 0;
     for (const auto& l : legs_) totalWeight_ += l[0] * l[1];
+    weight_.resize(quads.size());
+    for (std::size_t q = 0; q < quads.size(); ++q) weight_[q] = 0.25 * legs_[q][0] * legs_[q][1] / totalWeight_;
   }
 
   Eigen::VectorXd unknowns() const {
@@ -94,30 +94,49 @@ class CornerEnergy {
   /// `power` p > 1 sums each corner's energy to the power p instead: as p grows
   /// this tends to the largest corner energy, so the worst corners weigh most (the
   /// worst-quad repair; 1 for the untangler and the smoother).
+  // Most of the quad stage's time is here (the whole-mesh smoothing evaluates every
+  // corner some 100 times): the weights are computed once (the constructor), chi and
+  // its derivative share their square root, and the L-BFGS allocates nothing per
+  // iteration: the paper case's corner-energy smoothing 105 -> 67 ms native. Each
+  // expression is written as it was when chi and its derivative were functions, so
+  // that results are the same to the last bit. Why not fewer divisions (the legs'
+  // reciprocals, 1 / chi once: 3 divisions per corner instead of 17, 57 ms instead of
+  // 100 in WebAssembly): the passes after this one branch on its last bits, and on the
+  // corpus the minima moved by up to 0.17 both ways, one more shape below the quality
+  // floor (icon android 0.458 -> 0.284). A faster form waits for a repair whose result
+  // does not hang on rounding.
   double evaluate(const Eigen::VectorXd& x, double eps, Eigen::VectorXd& gradient, double power = 1) {
     setPositions(x);
     gradient.setZero(x.size());
     double energy = 0;
-    forEachCorner([&](std::size_t quad, int i0, int i1, int i2, const Eigen::Vector2d& p, const Eigen::Vector2d& q,
-                      double a, double b) {
-      const double w = 0.25 * legs_[quad][0] * legs_[quad][1] / totalWeight_;
-      const double det = plane::cross2(p, q);
-      const double c1 = chi(eps, det), c2 = chiDerivative(eps, det);
-      const double shape = (p.squaredNorm() + q.squaredNorm()) / c1;
-      const double area = (1 + det * det) / c1;
-      const double e = (1 - theta_) * shape + theta_ * area;
-      const double scale = power == 1 ? 1.0 : power * std::pow(e, power - 1);
-      energy += w * (power == 1 ? e : std::pow(e, power));
-      // d det / dp = (q.y, -q.x), d det / dq = (-p.y, p.x).
-      const Eigen::Vector2d detP(q.y(), -q.x()), detQ(-p.y(), p.x());
-      const double dDet = ((1 - theta_) * (-shape * c2) + theta_ * (2 * det - area * c2)) / c1;
-      const Eigen::Vector2d gp = scale * w * ((1 - theta_) * 2 * p / c1 + dDet * detP) / a;
-      const Eigen::Vector2d gq = scale * w * ((1 - theta_) * 2 * q / c1 + dDet * detQ) / b;
-      // p = (x[i1] - x[i0]) / a, q = (x[i2] - x[i0]) / b.
-      if (unknown_[i1] >= 0) gradient.segment<2>(2 * unknown_[i1]) += gp;
-      if (unknown_[i2] >= 0) gradient.segment<2>(2 * unknown_[i2]) += gq;
-      if (unknown_[i0] >= 0) gradient.segment<2>(2 * unknown_[i0]) -= gp + gq;
-    });
+    for (std::size_t quad = 0; quad < quads_.size(); ++quad) {
+      const auto& v = quads_[quad];
+      const double w = weight_[quad];
+      for (int c = 0; c < 4; ++c) {
+        const int i0 = v[c], i1 = v[(c + 1) % 4], i2 = v[(c + 3) % 4];
+        // Even corners start along sides 01 / 23 (leg 0), odd ones along 12 / 30.
+        const double a = legs_[quad][c % 2], b = legs_[quad][1 - c % 2];
+        const Eigen::Vector2d p = (positions_[i1] - positions_[i0]) / a, q = (positions_[i2] - positions_[i0]) / b;
+        const double det = plane::cross2(p, q);
+        const double r = std::sqrt(eps * eps + det * det);
+        const double c1 = det > 0 ? 0.5 * (det + r) : 0.5 * eps * eps / (r - det);  // chi(eps, det)
+        const double c2 = 0.5 + 0.5 * det / r;                                      // its derivative
+        const double shape = (p.squaredNorm() + q.squaredNorm()) / c1;
+        const double area = (1 + det * det) / c1;
+        const double e = (1 - theta_) * shape + theta_ * area;
+        const double scale = power == 1 ? 1.0 : power * std::pow(e, power - 1);
+        energy += w * (power == 1 ? e : std::pow(e, power));
+        // d det / dp = (q.y, -q.x), d det / dq = (-p.y, p.x).
+        const Eigen::Vector2d detP(q.y(), -q.x()), detQ(-p.y(), p.x());
+        const double dDet = ((1 - theta_) * (-shape * c2) + theta_ * (2 * det - area * c2)) / c1;
+        const Eigen::Vector2d gp = scale * w * ((1 - theta_) * 2 * p / c1 + dDet * detP) / a;
+        const Eigen::Vector2d gq = scale * w * ((1 - theta_) * 2 * q / c1 + dDet * detQ) / b;
+        // p = (x[i1] - x[i0]) / a, q = (x[i2] - x[i0]) / b.
+        if (unknown_[i1] >= 0) gradient.segment<2>(2 * unknown_[i1]) += gp;
+        if (unknown_[i2] >= 0) gradient.segment<2>(2 * unknown_[i2]) += gq;
+        if (unknown_[i0] >= 0) gradient.segment<2>(2 * unknown_[i0]) -= gp + gq;
+      }
+    }
     return energy;
   }
 
@@ -143,6 +162,7 @@ class CornerEnergy {
   double theta_;
   std::vector<int> unknown_;
   std::vector<std::array<double, 2>> legs_;
+  std::vector<double> weight_;  ///< per quad: a quarter of its reference area over the total
   double totalWeight_ = 1;
 };
 

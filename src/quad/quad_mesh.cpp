@@ -725,6 +725,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     }
     grid.minScaledJacobian = q;
   }
+  mesh.timingsMs.smoothBlocks = msSince(t);
+  Clock::time_point tPart = Clock::now();
   // 4a. A block still folded after its own smoothing had only its interior to move;
   // its sides are often the trouble (a separatrix edge that bends into the block, a
   // corner node placed badly). Untangle again with the vertices off the curves within
@@ -830,7 +832,11 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     }
     mesh.globalSmoothingMoves = g.moves;
     mesh.globalSmoothingSweeps = g.sweeps;
+    mesh.timingsMs.smoothAcross = msSince(tPart);
+    tPart = Clock::now();
     mesh.cornerEnergyIterations = smoothCornersOfWholeMesh(mesh.vertices, mesh.quads, onCurve, so);
+    mesh.timingsMs.smoothCorners = msSince(tPart);
+    tPart = Clock::now();
     // 4d. What is still poor, cluster by cluster, the boundary vertices and the
     // separatrix ends on smooth boundaries sliding (sliding_chains.hpp).
     const std::vector<std::vector<char>>& pinned = pinnedOnCurve;
@@ -850,13 +856,36 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     mesh.slidVertices += mesh.worstQuadRepair.slidVertices;
     for (BlockGrid& grid : mesh.blockGrids)
       grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+    mesh.timingsMs.smoothRepair = msSince(tPart);
+  }
+  // 4e. A fold the repair left (it moves the worst quads' clusters; on a narrow
+  // passage a move may fold a neighbour: fuzz corners-s2-i537, one quad at -0.007):
+  // the untangling across block sides once more, from where the smoothing left the
+  // mesh, then the mean smoothing (it never lowers a quad's local minimum) over the
+  // vertices off the curves.
+  bool untangledAgain = false;
+  if (so.enabled && std::any_of(deferredFolds.begin(), deferredFolds.end(),
+                                [&](int b) { return mesh.blockGrids[b].minScaledJacobian <= 0; })) {
+    const CrossBlockUntangling u = untangleAcrossBlocks(mesh.vertices, mesh.quads, onCurve, so);
+    mesh.crossBlockUntangleMoves += u.moves;
+    mesh.crossBlockFoldoverFreeRuns += u.foldoverFreeRuns;
+    if (minQuadScaledJacobian(mesh.vertices, mesh.quads, 0, mesh.quads.size()) > 0) {
+      std::vector<int> offCurve;
+      for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+        if (!onCurve[v]) offCurve.push_back(static_cast<int>(v));
+      smoothMeanScaledJacobian(mesh.vertices, mesh.quads, offCurve, so);
+    }
+    for (BlockGrid& grid : mesh.blockGrids)
+      grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
+    untangledAgain = true;
   }
   for (int b : deferredFolds) {
     if (mesh.blockGrids[b].minScaledJacobian > 0) {
       mesh.warnings.push_back("quad mesh: block " + std::to_string(b) + " (" +
                               patternKindName(mesh.blockGrids[b].pattern) +
                               " pattern), folded after its own smoothing and the untangling across block sides, was "
-                              "untangled by the smoothing and the worst-quad repair across block sides");
+                              "untangled by the smoothing and the worst-quad repair across block sides" +
+                              (untangledAgain ? std::string(" and a second untangling after them") : std::string()));
       continue;
     }
     reportFoldedBlock(mesh, layout, b, options, "after smoothing and the worst-quad repair");

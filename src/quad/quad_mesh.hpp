@@ -102,6 +102,10 @@ struct CurveSegment {
 
 struct QuadMeshTimings {
   double intervals = 0, discretise = 0, interpolate = 0, smooth = 0, quality = 0, total = 0;  ///< milliseconds
+  /// The parts of `smooth`: each block on its own (Winslow, untangling, its minimum),
+  /// the passes across block sides (untangling, minimum, mean), the corner-energy
+  /// smoothing of the whole mesh, the worst-quad repair.
+  double smoothBlocks = 0, smoothAcross = 0, smoothCorners = 0, smoothRepair = 0;
 };
 
 struct QuadMesh {

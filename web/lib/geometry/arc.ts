@@ -38,6 +38,14 @@ export function circleArcPiece(center: Vec2, radius: number, a0: number, sweep: 
       };
     },
     densePoints,
+    // The nearest point of a circle lies on the ray from the centre through p: that
+    // angle, taken within half a turn of the range's middle, clamped to the range.
+    nearestParameter(p, ua, ub) {
+      const um = 0.5 * (ua + ub);
+      const d = Math.atan2(p[1] - cy, p[0] - cx) - angle(um);
+      const u = um + Math.atan2(Math.sin(d), Math.cos(d)) / sweep;
+      return Math.min(Math.max(u, Math.min(ua, ub)), Math.max(ua, ub));
+    },
   };
   return piece;
 }

@@ -90,6 +90,21 @@ function footOnStraightPiece(piece: SmoothPiece, p: Vec2, ua: number, ub: number
   return [u, (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2];
 }
 
+/**
+ * For a test against `enough` only: the piece's own nearest parameter (closed form or
+ * Newton, PieceImpl.nearestParameter) when the point there is within `enough`, else
+ * undefined and the golden-section search decides. A "within" answer is so always
+ * true, and a "not within" one always the search's own.
+ */
+function fastFoot(piece: SmoothPiece, p: Vec2, ua: number, ub: number, enough: number): [number, number] | undefined {
+  if (!(enough >= 0)) return undefined;
+  const u = (piece as Partial<PieceImpl>).nearestParameter?.(p, ua, ub);
+  if (u === undefined) return undefined;
+  const q = piece.evaluate(u).point;
+  const d2 = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+  return d2 <= squaredBelow(enough) ? [u, d2] : undefined;
+}
+
 /** A squared-distance bound whose square root stays <= d despite rounding (-Infinity: none). */
 const squaredBelow = (d: number): number => (d >= 0 ? (d * (1 - 1e-12)) ** 2 : -Infinity);
 
@@ -113,7 +128,12 @@ export interface CurveIndex {
  * a joint). A chord polyline would be off by its sag, far above the tolerance.
  * With `enough`, the first point found within that distance is returned instead: a
  * caller testing distance <= enough gets the same answer (see goldenMinimum) at a
- * fraction of the steps (a 1e-7 tolerance on a 1e-3 chord needs ~20 of 60).
+ * fraction of the steps (a 1e-7 tolerance on a 1e-3 chord needs ~20 of 60), or with
+ * none where the piece's own nearest parameter is within it (fastFoot: the mirror
+ * search tests every sample of every curve so, and the golden-section steps were most
+ * of its time). Without `enough` (the axis refinement's feet) the search is the
+ * golden-section one on every curved piece, so that a refined axis stays the same to
+ * the last bit.
  */
 export function footOnCurve(index: CurveIndex, p: Vec2, reach: number, iterations = 60, enough = -Infinity): Foot | undefined {
   const { sampling: s, curve } = index;
@@ -131,19 +151,22 @@ export function footOnCurve(index: CurveIndex, p: Vec2, reach: number, iteration
     const ua = i > 0 && s.piece[i - 1] === k ? s.u[i - 1]! : s.u[i]!;
     const ub = i + 1 < n && s.piece[i + 1] === k ? s.u[i + 1]! : s.u[i]!;
     const piece = curve.pieces[k]!;
+    const fast = pieceTurn(piece) !== 0 ? fastFoot(piece, p, ua, ub, enough) : undefined;
     const [u, d2] =
       pieceTurn(piece) === 0
         ? footOnStraightPiece(piece, p, ua, ub)
-        : goldenMinimum(
-            (x) => {
-              const q = piece.evaluate(x).point;
-              return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
-            },
-            ua,
-            ub,
-            iterations,
-            squaredBelow(enough),
-          );
+        : fast !== undefined
+          ? fast
+          : goldenMinimum(
+              (x) => {
+                const q = piece.evaluate(x).point;
+                return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+              },
+              ua,
+              ub,
+              iterations,
+              squaredBelow(enough),
+            );
     const d = Math.sqrt(d2);
     if (best === undefined || d < best.distance) best = { piece: k, u, distance: d };
     if (d <= enough) return best;

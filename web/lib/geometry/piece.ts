@@ -21,6 +21,13 @@ export interface PieceImpl extends SmoothPiece {
    * ends), where a pinch may cut the piece exactly. Absent on a leaf piece.
    */
   readonly parts?: readonly PieceImpl[];
+  /**
+   * The parameter of [ua, ub] nearest to p without a golden-section search, where the
+   * piece has a way: a circle arc in closed form, a parametric piece (Bezier, svg arc)
+   * by Newton steps, a compound piece through its part when the range lies within one;
+   * else undefined. The range is a chord's span, turning by less than 180 degrees.
+   */
+  nearestParameter?(p: Vec2, ua: number, ub: number): number | undefined;
 }
 
 /** A sample of the dense sampling, with where it lies on the exact curve (for refinement). */
@@ -123,6 +130,27 @@ export function makeParamPiece(c: ParamCurve, q: QuadratureOptions = { quad: 16,
     const curvature = cross(d, c.d2(u)) / (speed * speed * speed);
     return { point, tangent: [d[0] / speed, d[1] / speed], curvature };
   };
+  // Newton on the squared distance's derivative from the range's middle, kept in the
+  // range; a few steps on a chord's span (the caller checks the distance it gets).
+  const nearestParameter = (p: Vec2, ua: number, ub: number): number => {
+    const lo = Math.min(ua, ub);
+    const hi = Math.max(ua, ub);
+    let u = 0.5 * (lo + hi);
+    for (let k = 0; k < 8; k++) {
+      const q = c.pos(u);
+      const d1 = c.d1(u);
+      const d2 = c.d2(u);
+      const ex = q[0] - p[0];
+      const ey = q[1] - p[1];
+      const slope = ex * d1[0] + ey * d1[1];
+      const curvature = d1[0] * d1[0] + d1[1] * d1[1] + ex * d2[0] + ey * d2[1];
+      if (!(curvature > 0)) break;
+      const next = Math.min(hi, Math.max(lo, u - slope / curvature));
+      if (Math.abs(next - u) <= 1e-15 * Math.max(1, Math.abs(u))) break;
+      u = next;
+    }
+    return u;
+  };
   const piece: PieceImpl = {
     length,
     start,
@@ -130,6 +158,7 @@ export function makeParamPiece(c: ParamCurve, q: QuadratureOptions = { quad: 16,
     areaTerm,
     totalTurn,
     evaluate,
+    nearestParameter,
     // Uniform u is not uniform in arc length for a Bezier: sample twice as densely.
     densePoints: (maxLen, maxTurn) => uniformPoints(c.pos, piece, chordCount(length, totalTurn, maxLen, maxTurn, 2)),
   };
@@ -173,9 +202,8 @@ export function compoundPiece(parts: readonly PieceImpl[]): PieceImpl {
     area += parts[i]!.areaTerm;
     if (i > 0) turn += Math.abs(jointTurn(parts[i - 1]!, parts[i]!));
   }
-  const evaluate = (uIn: number): CurveSample => {
-    const s = clamp01(uIn) * length;
-    // Binary search for the sub-piece holding arc length s.
+  // Binary search for the sub-piece holding arc length s.
+  const partAt = (s: number): number => {
     let lo = 0;
     let hi = parts.length - 1;
     while (lo < hi) {
@@ -183,9 +211,38 @@ export function compoundPiece(parts: readonly PieceImpl[]): PieceImpl {
       if (cum[mid]! <= s) lo = mid;
       else hi = mid - 1;
     }
+    return lo;
+  };
+  const evaluate = (uIn: number): CurveSample => {
+    const s = clamp01(uIn) * length;
+    const lo = partAt(s);
     const part = parts[lo]!;
     const local = part.length > 0 ? (s - cum[lo]!) / part.length : 0;
     return part.evaluate(local);
+  };
+  const nearestParameter = (p: Vec2, ua: number, ub: number): number | undefined => {
+    const sa = clamp01(Math.min(ua, ub)) * length;
+    const sb = clamp01(Math.max(ua, ub)) * length;
+    const k = partAt(sa);
+    const part = parts[k]!;
+    if (partAt(sb) !== k || !(part.length > 0)) return undefined;
+    const la = (sa - cum[k]!) / part.length;
+    const lb = (sb - cum[k]!) / part.length;
+    let local: number | undefined;
+    if (part.totalTurn === 0) {
+      const a = part.evaluate(la).point;
+      const b = part.evaluate(lb).point;
+      const ex = b[0] - a[0];
+      const ey = b[1] - a[1];
+      const len2 = ex * ex + ey * ey;
+      const t = len2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2)) : 0;
+      local = la + t * (lb - la);
+    } else {
+      local = part.nearestParameter?.(p, la, lb);
+    }
+    if (local === undefined) return undefined;
+    // Back to this piece's parameter, kept in the range despite the rounding of the map.
+    return Math.min(Math.max((cum[k]! + local * part.length) / length, Math.min(ua, ub)), Math.max(ua, ub));
   };
   // The joints of the parts that bend (and the knots inside a part), in this piece's
   // parameter. Tangent-continuous joints (svg segments) need no sample of their own.
@@ -204,6 +261,7 @@ export function compoundPiece(parts: readonly PieceImpl[]): PieceImpl {
     knots,
     parts,
     evaluate,
+    nearestParameter,
     densePoints: (maxLen, maxTurn) => {
       const out: DensePoint[] = [{ p: parts[0]!.start, leaf: parts[0]!, u: 0 }];
       for (const p of parts) {

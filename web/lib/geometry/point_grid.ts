@@ -39,6 +39,7 @@ export class PointGrid {
    */
   private scan(p: Vec2, reach: number, out: number[]): void {
     const r = Math.min(64, Math.ceil(reach / this.cell));
+    const reach2 = reach * reach;
     const ix = this.index(p[0], 0);
     const iy = this.index(p[1], 1);
     for (let dx = -r; dx <= r; dx++) {
@@ -47,7 +48,7 @@ export class PointGrid {
         if (list === undefined) continue;
         for (const i of list) {
           const q = this.points[i]!;
-          if (Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach) out.push(i);
+          if ((q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2 <= reach2) out.push(i);
         }
       }
     }
@@ -64,10 +65,12 @@ export class PointGrid {
     const ix = this.index(p[0], 0);
     const iy = this.index(p[1], 1);
     let best = -1;
-    let bestD = reach;
+    // Squared distances: Math.hypot (which guards against overflow) was most of the
+    // search's time, and the coordinates here are far from overflowing.
+    let bestD2 = reach * reach;
     for (let ring = 0; ring <= r; ring++) {
       // A point of a cell in ring `ring` is at least `ring` - 1 cells from p.
-      if (best >= 0 && bestD < (ring - 1) * this.cell) break;
+      if (best >= 0 && ring >= 1 && bestD2 < ((ring - 1) * this.cell) ** 2) break;
       for (let dx = -ring; dx <= ring; dx++) {
         // Ring cells only: the whole row at the top and bottom, the two ends between.
         const step = dx === -ring || dx === ring ? 1 : 2 * ring;
@@ -76,9 +79,9 @@ export class PointGrid {
           if (list === undefined) continue;
           for (const i of list) {
             const q = this.points[i]!;
-            const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
-            if (d < bestD || (d === bestD && (best < 0 || i < best))) {
-              bestD = d;
+            const d2 = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+            if (d2 < bestD2 || (d2 === bestD2 && (best < 0 || i < best))) {
+              bestD2 = d2;
               best = i;
             }
           }

@@ -10,7 +10,9 @@
 //                 written), median of --runs;
 //   first call    in a fresh Node process: the import of the library, createMesher()
 //                 (the WebAssembly compile and instantiate) and the first mesh();
-//   warm          in that process, the median of --warm more mesh() calls;
+//   warm          in that process, the median of --warm (default 10) more mesh() calls,
+//                 and the best of them ("best": V8 has finished optimising; the median
+//                 of a few calls still waits for background compilation on 2 cores);
 //   gmsh          `gmsh -2 EXAMPLE.geo` as a process (blossom recombination and one
 //                 subdivision at twice the size, so about as many quads; median of
 //                 --runs), the Debian Gmsh on PATH, and the binary that the GMSH
@@ -77,7 +79,7 @@ function gmshVersion(binary) {
 
 async function main() {
   const runs = Number(argValue('--runs') ?? 5);
-  const warm = Number(argValue('--warm') ?? 5);
+  const warm = Number(argValue('--warm') ?? 10);
   const only = argValue('--only')?.split(',');
   const jsonOut = argValue('--json') ?? join(repo, 'bench', 'results', 'latency.json');
   // Imported here, not at the top: the child measures its own first import of dist/.
@@ -115,6 +117,7 @@ async function main() {
       loadMs: inProcess.loadMs,
       firstCallMs: inProcess.firstMs,
       warmMs: median(inProcess.warmMs),
+      warmBestMs: Math.min(...inProcess.warmMs),
       firstStages: inProcess.firstStages,
       gmsh: /** @type {Record<string, number>} */ ({}),
     };
@@ -147,7 +150,8 @@ async function main() {
     console.log(
       `${name.padEnd(40)} ${String(row.quads).padStart(6)} quads  cold process ${row.coldProcessMs.toFixed(0)} ms, ` +
         `first call ${row.firstCallMs.toFixed(0)} ms (import ${row.importMs.toFixed(0)}, load ${row.loadMs.toFixed(0)}), ` +
-        `warm ${row.warmMs.toFixed(0)} ms (first / warm x${(row.firstCallMs / row.warmMs).toFixed(2)}); gmsh ${g || 'not installed'}`,
+        `warm ${row.warmMs.toFixed(0)} ms, best ${row.warmBestMs.toFixed(0)} (first / warm x${(row.firstCallMs / row.warmMs).toFixed(2)}); ` +
+        `gmsh ${g || 'not installed'}`,
     );
   }
   writeFileSync(

@@ -4,6 +4,7 @@
 // goes through the page's edit path (validated and meshed again by the library).
 import type { GeometryJson } from './document.js';
 import { $ } from './dom.js';
+import { shapeDiagonal } from './shape_extent.js';
 
 const pick = (): HTMLSelectElement => $<HTMLSelectElement>('#curve-pick');
 const fine = (): HTMLInputElement => $<HTMLInputElement>('#wall-fine');
@@ -29,25 +30,6 @@ interface BoundaryLayerJson {
   layers: number;
 }
 
-/** The extent of the points the geometry lists (arcs by centre and radius), for default sizes. */
-function roughExtent(geometry: GeometryJson): number {
-  let lo = [Infinity, Infinity];
-  let hi = [-Infinity, -Infinity];
-  const add = (x: number, y: number): void => {
-    lo = [Math.min(lo[0]!, x), Math.min(lo[1]!, y)];
-    hi = [Math.max(hi[0]!, x), Math.max(hi[1]!, y)];
-  };
-  for (const c of geometry.curves) {
-    for (const p of c.points ?? []) add(p[0], p[1]);
-    if (c.center && c.radius) {
-      add(c.center[0] - c.radius, c.center[1] - c.radius);
-      add(c.center[0] + c.radius, c.center[1] + c.radius);
-    }
-  }
-  const d = Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!);
-  return Number.isFinite(d) && d > 0 ? d : 1;
-}
-
 const round = (x: number): number => Number(x.toPrecision(2));
 
 /** The loop (curve ids) the curve is on, or undefined. */
@@ -59,7 +41,7 @@ function loopOf(geometry: GeometryJson, id: string): string[] | undefined {
 /** Shows the picked curve's settings (and defaults scaled to the shape where it has none). */
 export function showWalls(geometry: GeometryJson): void {
   const id = pick().value;
-  const d = roughExtent(geometry);
+  const d = shapeDiagonal(geometry);
   const sf = geometry['sizeField'] as SizeFieldJson | undefined;
   const bl = (geometry['boundaryLayers'] as BoundaryLayerJson[] | undefined)?.[0];
   fine().checked = sf?.curves.includes(id) ?? false;
@@ -74,7 +56,7 @@ export function showWalls(geometry: GeometryJson): void {
 /** Writes the fields into the geometry's "sizeField" and "boundaryLayers" for the picked curve. */
 function apply(geometry: GeometryJson): void {
   const id = pick().value;
-  const d = roughExtent(geometry);
+  const d = shapeDiagonal(geometry);
   const sf = (geometry['sizeField'] as SizeFieldJson | undefined) ?? {
     type: 'distance',
     curves: [],

@@ -13,8 +13,13 @@ export interface DemoState {
   busy: boolean;
   runs: { started: number; finished: number; cancelled: number; failed: number };
   workersStarted: number;
-  /** Milliseconds from page start to the first mesh. */
+  /** Milliseconds from page start (main.ts running) to the first mesh. */
   firstMeshMs?: number;
+  /**
+   * Milliseconds from the navigation's start (performance.timeOrigin) to the first
+   * frame drawn with a mesh: what `npm run bench:page` measures.
+   */
+  firstDrawnMs?: number;
   stepThrough?: { snapshots: number; index: number; iteration: number };
   /** Page coordinates of a geometry point (for tests that click or drag in the view). */
   clientOf?: (x: number, y: number) => { clientX: number; clientY: number };

@@ -230,6 +230,9 @@ async function meshOnce(signal: AbortSignal): Promise<void> {
     demo.firstMeshMs ??= Math.round(performance.now() - pageStart);
     steps.exit(false);
     showResult(viewer, r);
+    // The frame after the one that draws it: the mesh is on screen.
+    if (demo.firstDrawnMs === undefined)
+      requestAnimationFrame(() => requestAnimationFrame(() => (demo.firstDrawnMs ??= Math.round(performance.now()))));
     if (fitAfterRun) {
       fitToGeometry();
       fitAfterRun = false;

@@ -73,16 +73,18 @@ function singularityLayer(s: CoreSingularities): THREE.Group {
 export function showField(viewer: Viewer, result: Pick<MeshResult, 'triangulation' | 'options'>, view: FieldView): void {
   const t = result.triangulation;
   const spacing = glyphSpacing(result);
-  const glyphs = glyphVertices(t.positions, spacing);
-  viewer.setLayer('crosses', thickLines(crossSegments(t.positions, view.field, glyphs, 0.38 * spacing), COLOURS.cross, 1.4));
-  viewer.setLayer('vectors', thickLines(vectorSegments(t.positions, view.field, glyphs, 0.7 * spacing), COLOURS.vector, 1.4));
+  let glyphs: ReturnType<typeof glyphVertices> | undefined;
+  const glyphsOnce = (): ReturnType<typeof glyphVertices> => (glyphs ??= glyphVertices(t.positions, spacing));
+  viewer.setLayer('crosses', () => thickLines(crossSegments(t.positions, view.field, glyphsOnce(), 0.38 * spacing), COLOURS.cross, 1.4));
+  viewer.setLayer('vectors', () => thickLines(vectorSegments(t.positions, view.field, glyphsOnce(), 0.7 * spacing), COLOURS.vector, 1.4));
   viewer.setLayer('singularities', singularityLayer(view.singularities));
 }
 
 export function showResult(viewer: Viewer, result: ViewableResult, view?: FieldView): LayoutDrawing | undefined {
   const t = result.triangulation;
-  viewer.setLayer('triangles', triangleFill(t));
-  viewer.setLayer('triangleEdges', thinLines(triangleEdgeSegments(t), COLOURS.triangleEdge, 0.9));
+  // Builders: a layer hidden when the result arrives is built when it is first shown.
+  viewer.setLayer('triangles', () => triangleFill(t));
+  viewer.setLayer('triangleEdges', () => thinLines(triangleEdgeSegments(t), COLOURS.triangleEdge, 0.9));
   viewer.setLayer('boundary', thickLines(boundarySegments(t), COLOURS.boundary, 2.2));
   if (result.field?.field?.length && (view || result.singularities))
     showField(viewer, result, view ?? { field: result.field.field, singularities: result.singularities! });
@@ -93,13 +95,14 @@ export function showResult(viewer: Viewer, result: ViewableResult, view?: FieldV
     'separatrices',
     layout?.separatrices.length ? thickLines(polylineSegments(layout.separatrices), COLOURS.separatrix, 2.4) : undefined,
   );
-  viewer.setLayer('blocks', layout?.blockPolygons.length ? blockFill(layout.blockPolygons) : undefined);
-  if (layout?.edges.length) {
-    const segments = polylineSegments(layout.edges);
-    viewer.setLayer(
-      'blockEdges',
-      thickLines(segments, segmentColours(new Array<string>(segments.length / 4).fill(COLOURS.blockEdge)), 1.8),
-    );
+  const polygons = layout?.blockPolygons;
+  viewer.setLayer('blocks', polygons?.length ? () => blockFill(polygons) : undefined);
+  const edges = layout?.edges;
+  if (edges?.length) {
+    viewer.setLayer('blockEdges', () => {
+      const segments = polylineSegments(edges);
+      return thickLines(segments, segmentColours(new Array<string>(segments.length / 4).fill(COLOURS.blockEdge)), 1.8);
+    });
   } else viewer.setLayer('blockEdges', undefined);
 
   // Mirror axes: the stages ran on the part on one side of each, then were reflected.

@@ -55,8 +55,12 @@ export interface Bounds {
 export interface Viewer {
   readonly renderer: THREE.WebGLRenderer;
   readonly canvas: HTMLCanvasElement;
-  /** Replace a layer's content (the old one is disposed); undefined removes it. */
-  setLayer(name: LayerName, object: THREE.Object3D | undefined): void;
+  /**
+   * Replace a layer's content (the old one is disposed); undefined removes it. A function
+   * builds the content when the layer is first visible: a hidden layer (the field's
+   * glyphs, the background's edges) costs nothing until it is shown.
+   */
+  setLayer(name: LayerName, object: THREE.Object3D | (() => THREE.Object3D) | undefined): void;
   setLayerVisible(name: LayerName, visible: boolean): void;
   hasLayer(name: LayerName): boolean;
   /** Frame these bounds with a margin. */
@@ -101,6 +105,8 @@ export function createViewer(container: HTMLElement): Viewer {
   const scene = new THREE.Scene();
   const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, -10, 10);
   const layers = new Map<LayerName, THREE.Object3D>();
+  /** Layers given as builders while hidden: built by setLayerVisible(name, true). */
+  const pending = new Map<LayerName, () => THREE.Object3D>();
   const hidden = new Set<LayerName>();
   const resolution = new THREE.Vector2(1, 1);
   let centre = new THREE.Vector2(0, 0);
@@ -146,13 +152,19 @@ export function createViewer(container: HTMLElement): Viewer {
     object.visible = !hidden.has(name);
   }
 
-  function setLayer(name: LayerName, object: THREE.Object3D | undefined): void {
+  function setLayer(name: LayerName, content: THREE.Object3D | (() => THREE.Object3D) | undefined): void {
     const old = layers.get(name);
     if (old) {
       scene.remove(old);
       disposeObject(old);
       layers.delete(name);
     }
+    pending.delete(name);
+    if (typeof content === 'function' && hidden.has(name)) {
+      pending.set(name, content);
+      return;
+    }
+    const object = typeof content === 'function' ? content() : content;
     if (object) {
       // Every layer in a group of its own with the layer's order: three.js sorts the
       // descendants of a Group by the group's renderOrder first, so a layer that is a
@@ -171,6 +183,8 @@ export function createViewer(container: HTMLElement): Viewer {
   function setLayerVisible(name: LayerName, visible: boolean): void {
     if (visible) hidden.delete(name);
     else hidden.add(name);
+    const build = visible ? pending.get(name) : undefined;
+    if (build) setLayer(name, build());
     const object = layers.get(name);
     if (object) object.visible = visible;
     requestRender();
@@ -272,7 +286,7 @@ export function createViewer(container: HTMLElement): Viewer {
     canvas,
     setLayer,
     setLayerVisible,
-    hasLayer: (name) => layers.has(name),
+    hasLayer: (name) => layers.has(name) || pending.has(name),
     fit,
     worldPerPixel,
     worldFromClient,
@@ -289,6 +303,7 @@ export function createViewer(container: HTMLElement): Viewer {
     dispose(): void {
       observer.disconnect();
       for (const name of [...layers.keys()]) setLayer(name, undefined);
+      pending.clear();
       renderer.dispose();
       canvas.remove();
     },

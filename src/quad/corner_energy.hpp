@@ -19,11 +19,16 @@
 namespace crossquad {
 
 /// chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2, written for D < 0 without the
-/// cancellation of the two terms (the paper's stable form).
-inline double chi(double eps, double det) {
+/// cancellation of the two terms (the paper's stable form), and its derivative in D,
+/// (1 + D / sqrt(eps^2 + D^2)) / 2, sharing the square root.
+struct Chi {
+  double value, derivative;
+};
+inline Chi chiWithDerivative(double eps, double det) {
   const double r = std::sqrt(eps * eps + det * det);
-  return det > 0 ? 0.5 * (det + r) : 0.5 * eps * eps / (r - det);
+  return {det > 0 ? 0.5 * (det + r) : 0.5 * eps * eps / (r - det), 0.5 + 0.5 * det / r};
 }
+inline double chi(double eps, double det) { return chiWithDerivative(eps, det).value; }
 
 /// The corner elements of a patch, their reference legs and weights, and the map
 /// between free vertices and unknowns.
@@ -98,7 +103,7 @@ class CornerEnergy {
   // corner some 100 times): the weights are computed once (the constructor), chi and
   // its derivative share their square root, and the L-BFGS allocates nothing per
   // iteration: the paper case's corner-energy smoothing 105 -> 67 ms native. Each
-  // expression is written as it was when chi and its derivative were functions, so
+  // expression is written as it was when chi and its derivative were separate, so
   // that results are the same to the last bit. Why not fewer divisions (the legs'
   // reciprocals, 1 / chi once: 3 divisions per corner instead of 17, 57 ms instead of
   // 100 in WebAssembly): the passes after this one branch on its last bits, and on the
@@ -109,34 +114,26 @@ class CornerEnergy {
     setPositions(x);
     gradient.setZero(x.size());
     double energy = 0;
-    for (std::size_t quad = 0; quad < quads_.size(); ++quad) {
-      const auto& v = quads_[quad];
+    forEachCorner([&](std::size_t quad, int i0, int i1, int i2, const Eigen::Vector2d& p, const Eigen::Vector2d& q,
+                      double a, double b) {
       const double w = weight_[quad];
-      for (int c = 0; c < 4; ++c) {
-        const int i0 = v[c], i1 = v[(c + 1) % 4], i2 = v[(c + 3) % 4];
-        // Even corners start along sides 01 / 23 (leg 0), odd ones along 12 / 30.
-        const double a = legs_[quad][c % 2], b = legs_[quad][1 - c % 2];
-        const Eigen::Vector2d p = (positions_[i1] - positions_[i0]) / a, q = (positions_[i2] - positions_[i0]) / b;
-        const double det = plane::cross2(p, q);
-        const double r = std::sqrt(eps * eps + det * det);
-        const double c1 = det > 0 ? 0.5 * (det + r) : 0.5 * eps * eps / (r - det);  // chi(eps, det)
-        const double c2 = 0.5 + 0.5 * det / r;                                      // its derivative
-        const double shape = (p.squaredNorm() + q.squaredNorm()) / c1;
-        const double area = (1 + det * det) / c1;
-        const double e = (1 - theta_) * shape + theta_ * area;
-        const double scale = power == 1 ? 1.0 : power * std::pow(e, power - 1);
-        energy += w * (power == 1 ? e : std::pow(e, power));
-        // d det / dp = (q.y, -q.x), d det / dq = (-p.y, p.x).
-        const Eigen::Vector2d detP(q.y(), -q.x()), detQ(-p.y(), p.x());
-        const double dDet = ((1 - theta_) * (-shape * c2) + theta_ * (2 * det - area * c2)) / c1;
-        const Eigen::Vector2d gp = scale * w * ((1 - theta_) * 2 * p / c1 + dDet * detP) / a;
-        const Eigen::Vector2d gq = scale * w * ((1 - theta_) * 2 * q / c1 + dDet * detQ) / b;
-        // p = (x[i1] - x[i0]) / a, q = (x[i2] - x[i0]) / b.
-        if (unknown_[i1] >= 0) gradient.segment<2>(2 * unknown_[i1]) += gp;
-        if (unknown_[i2] >= 0) gradient.segment<2>(2 * unknown_[i2]) += gq;
-        if (unknown_[i0] >= 0) gradient.segment<2>(2 * unknown_[i0]) -= gp + gq;
-      }
-    }
+      const double det = plane::cross2(p, q);
+      const auto [c1, c2] = chiWithDerivative(eps, det);
+      const double shape = (p.squaredNorm() + q.squaredNorm()) / c1;
+      const double area = (1 + det * det) / c1;
+      const double e = (1 - theta_) * shape + theta_ * area;
+      const double scale = power == 1 ? 1.0 : power * std::pow(e, power - 1);
+      energy += w * (power == 1 ? e : std::pow(e, power));
+      // d det / dp = (q.y, -q.x), d det / dq = (-p.y, p.x).
+      const Eigen::Vector2d detP(q.y(), -q.x()), detQ(-p.y(), p.x());
+      const double dDet = ((1 - theta_) * (-shape * c2) + theta_ * (2 * det - area * c2)) / c1;
+      const Eigen::Vector2d gp = scale * w * ((1 - theta_) * 2 * p / c1 + dDet * detP) / a;
+      const Eigen::Vector2d gq = scale * w * ((1 - theta_) * 2 * q / c1 + dDet * detQ) / b;
+      // p = (x[i1] - x[i0]) / a, q = (x[i2] - x[i0]) / b.
+      if (unknown_[i1] >= 0) gradient.segment<2>(2 * unknown_[i1]) += gp;
+      if (unknown_[i2] >= 0) gradient.segment<2>(2 * unknown_[i2]) += gq;
+      if (unknown_[i0] >= 0) gradient.segment<2>(2 * unknown_[i0]) -= gp + gq;
+    });
     return energy;
   }
 

@@ -9,8 +9,9 @@ namespace crossquad {
 namespace {
 
 /// The last `history` correction pairs (step s, change of gradient y, 1 / (y . s);
-/// with none, steepest descent) in storage allocated once: the whole-mesh smoothing runs on 20,000 unknowns and more,
-/// where a vector allocated per iteration is a fresh mapping of pages each time.
+/// with none, steepest descent) in storage allocated once: the whole-mesh smoothing
+/// runs on 20,000 unknowns and more, where a vector allocated per iteration is a fresh
+/// mapping of pages each time.
 class CorrectionPairs {
  public:
   CorrectionPairs(int history, Eigen::Index n)

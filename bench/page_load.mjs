@@ -15,15 +15,16 @@
 // main.ts starting to the result, firstMeshMs) and the mesher's own total.
 //
 //   node bench/page_load.mjs [--runs N] [--json FILE]
-import { existsSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { chromium } from 'playwright-core';
 import { build } from 'vite';
 
+import { launchChromium } from '../tests/e2e/chromium.mjs';
 import { serveStatic } from '../tests/e2e/static_server.mjs';
+import { median } from './compare.mjs';
 
 const repo = fileURLToPath(new URL('..', import.meta.url));
 const args = process.argv.slice(2);
@@ -33,26 +34,11 @@ const argValue = (/** @type {string} */ name) => {
 };
 const runs = Number(argValue('--runs') ?? 5);
 const jsonOut = argValue('--json') ?? join(repo, 'bench/results/page_load.json');
-const median = (/** @type {number[]} */ xs) => [...xs].sort((a, b) => a - b)[Math.floor((xs.length - 1) / 2)] ?? NaN;
-
-const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => existsSync(p));
-if (!executablePath) throw new Error('Chromium not found: run scripts/setup.sh (apt-get install chromium)');
 
 const dist = mkdtempSync(join(tmpdir(), 'crossquad-page-'));
 await build({ configFile: join(repo, 'web/demo/vite.config.ts'), logLevel: 'error', build: { outDir: dist, emptyOutDir: true } });
 const server = await serveStatic(dist);
-const browser = await chromium.launch({
-  executablePath,
-  headless: true,
-  args: [
-    '--no-sandbox',
-    '--disable-gpu',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-  ],
-});
+const browser = await launchChromium();
 
 /** One load of the page: its figures once the first mesh is on screen. */
 async function load(/** @type {import('playwright-core').Page} */ page) {

@@ -7,9 +7,9 @@
 import { existsSync, mkdirSync, readFileSync, copyFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
-import { chromium } from 'playwright-core';
 import { build, createServer } from 'vite';
 
+import { launchChromium } from './chromium.mjs';
 import { serveStatic } from './static_server.mjs';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
@@ -17,10 +17,6 @@ const outDir = `${repo}build-e2e`;
 mkdirSync(outDir, { recursive: true });
 const updateDocs = process.argv.includes('--screenshots');
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice(7);
-
-// Debian's binary directly avoids the wrapper's extra flags (TOOLCHAIN.md P10).
-const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => existsSync(p));
-if (!executablePath) throw new Error('Chromium not found: run scripts/setup.sh (apt-get install chromium)');
 
 const server = await createServer({
   configFile: `${repo}web/demo/vite.config.ts`,
@@ -30,21 +26,7 @@ const server = await createServer({
 await server.listen();
 const base = server.resolvedUrls.local[0];
 
-const browser = await chromium.launch({
-  executablePath,
-  headless: true,
-  args: [
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-  ],
-});
+const browser = await launchChromium();
 
 const results = [];
 async function test(name, body, viewport = { width: 1280, height: 800 }) {

@@ -3,7 +3,7 @@
 // exact image curve: a chord polyline would be off by its sag, far above the tolerance.
 
 import type { Curve, SmoothPiece, Vec2 } from './types.js';
-import type { PieceImpl } from './piece.js';
+import { chordParameter, type PieceImpl } from './piece.js';
 import type { PointGrid } from './point_grid.js';
 
 /** Samples of one curve, piece by piece (both ends of every piece included). */
@@ -79,15 +79,14 @@ export function goldenMinimum(f: (x: number) => number, a: number, b: number, it
  * parameter, so it is exact for it whatever the parametrisation.
  */
 function footOnStraightPiece(piece: SmoothPiece, p: Vec2, ua: number, ub: number): [number, number] {
-  const a = piece.evaluate(ua).point;
-  const b = piece.evaluate(ub).point;
-  const ex = b[0] - a[0];
-  const ey = b[1] - a[1];
-  const len2 = ex * ex + ey * ey;
-  const t = len2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2)) : 0;
-  const u = ua + t * (ub - ua);
+  const u = chordParameter(piece, p, ua, ub);
+  return [u, distance2At(piece, p, u)];
+}
+
+/** The squared distance from p to the piece's point at u. */
+function distance2At(piece: SmoothPiece, p: Vec2, u: number): number {
   const q = piece.evaluate(u).point;
-  return [u, (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2];
+  return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
 }
 
 /**
@@ -100,8 +99,7 @@ function fastFoot(piece: SmoothPiece, p: Vec2, ua: number, ub: number, enough: n
   if (!(enough >= 0)) return undefined;
   const u = (piece as Partial<PieceImpl>).nearestParameter?.(p, ua, ub);
   if (u === undefined) return undefined;
-  const q = piece.evaluate(u).point;
-  const d2 = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+  const d2 = distance2At(piece, p, u);
   return d2 <= squaredBelow(enough) ? [u, d2] : undefined;
 }
 
@@ -151,22 +149,10 @@ export function footOnCurve(index: CurveIndex, p: Vec2, reach: number, iteration
     const ua = i > 0 && s.piece[i - 1] === k ? s.u[i - 1]! : s.u[i]!;
     const ub = i + 1 < n && s.piece[i + 1] === k ? s.u[i + 1]! : s.u[i]!;
     const piece = curve.pieces[k]!;
-    const fast = pieceTurn(piece) !== 0 ? fastFoot(piece, p, ua, ub, enough) : undefined;
     const [u, d2] =
       pieceTurn(piece) === 0
         ? footOnStraightPiece(piece, p, ua, ub)
-        : fast !== undefined
-          ? fast
-          : goldenMinimum(
-              (x) => {
-                const q = piece.evaluate(x).point;
-                return (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
-              },
-              ua,
-              ub,
-              iterations,
-              squaredBelow(enough),
-            );
+        : (fastFoot(piece, p, ua, ub, enough) ?? goldenMinimum((x) => distance2At(piece, p, x), ua, ub, iterations, squaredBelow(enough)));
     const d = Math.sqrt(d2);
     if (best === undefined || d < best.distance) best = { piece: k, u, distance: d };
     if (d <= enough) return best;

@@ -30,6 +30,20 @@ export interface PieceImpl extends SmoothPiece {
   nearestParameter?(p: Vec2, ua: number, ub: number): number | undefined;
 }
 
+/**
+ * On a straight stretch [ua, ub] of a piece, the parameter of the point nearest to p:
+ * the projection onto the chord between the stretch's ends, clamped to it.
+ */
+export function chordParameter(piece: SmoothPiece, p: Vec2, ua: number, ub: number): number {
+  const a = piece.evaluate(ua).point;
+  const b = piece.evaluate(ub).point;
+  const ex = b[0] - a[0];
+  const ey = b[1] - a[1];
+  const len2 = ex * ex + ey * ey;
+  const t = len2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2)) : 0;
+  return ua + t * (ub - ua);
+}
+
 /** A sample of the dense sampling, with where it lies on the exact curve (for refinement). */
 export interface DensePoint {
   readonly p: Vec2;
@@ -228,18 +242,7 @@ export function compoundPiece(parts: readonly PieceImpl[]): PieceImpl {
     if (partAt(sb) !== k || !(part.length > 0)) return undefined;
     const la = (sa - cum[k]!) / part.length;
     const lb = (sb - cum[k]!) / part.length;
-    let local: number | undefined;
-    if (part.totalTurn === 0) {
-      const a = part.evaluate(la).point;
-      const b = part.evaluate(lb).point;
-      const ex = b[0] - a[0];
-      const ey = b[1] - a[1];
-      const len2 = ex * ex + ey * ey;
-      const t = len2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2)) : 0;
-      local = la + t * (lb - la);
-    } else {
-      local = part.nearestParameter?.(p, la, lb);
-    }
+    const local = part.totalTurn === 0 ? chordParameter(part, p, la, lb) : part.nearestParameter?.(p, la, lb);
     if (local === undefined) return undefined;
     // Back to this piece's parameter, kept in the range despite the rounding of the map.
     return Math.min(Math.max((cum[k]! + local * part.length) / length, Math.min(ua, ub)), Math.max(ua, ub));

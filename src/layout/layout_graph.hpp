@@ -172,9 +172,15 @@ class LayoutGraph {
   /// outside its domain: removed when outside all, else given the domain it is in.
   void relabelLinesBetweenCurves(const std::set<int>& made, std::vector<LayoutDefect>& defects);
   void removeSlivers(std::vector<LayoutDefect>& defects);
-  /// The separatrix edge to remove from the first sliver among `fs` (-1: none), and
-  /// where that sliver is; `insideOut`: it is a clockwise face (a line outside the domain).
-  int sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where, bool& insideOut) const;
+  /// What makes a face a sliver (sliverEdge).
+  enum class SliverKind {
+    Thin,             ///< thinner than the sliver width: nearly coincident lines
+    InsideOut,        ///< clockwise: a line outside the domain
+    OverlappingLoop,  ///< a separatrix loop from a node back to it with the face on both its sides
+  };
+  /// The separatrix edge to remove from the first sliver among `fs` (-1: none), where
+  /// that sliver is and what kind it is.
+  int sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where, SliverKind& kind) const;
 
   // The face walk (layout_graph_faces.cpp).
   std::vector<Face> faces() const;

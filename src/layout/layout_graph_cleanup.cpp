@@ -192,25 +192,48 @@ void LayoutGraph::removeSlivers(std::vector<LayoutDefect>& defects) {
   // longest separatrix edge of the sliver, so the two lines become one there.
   for (int round = 0; round < opt_.maxRepairRounds; ++round) {
     Eigen::Vector2d where(0, 0);
-    bool insideOut = false;
-    const int victim = sliverEdge(faces(), where, insideOut);
+    SliverKind kind = SliverKind::Thin;
+    const int victim = sliverEdge(faces(), where, kind);
     if (victim < 0) break;
     edges_[victim].alive = false;
-    defects.push_back({LayoutDefectKind::Sliver,
-                       insideOut ? "face at " + pointText(where) +
-                                       " runs clockwise, outside the domain (a line cuts across a notch of the "
-                                       "boundary): separatrix edge removed"
-                                 : "sliver face at " + pointText(where) +
-                                       ": separatrix edge removed (nearly coincident lines merged)",
-                       where, true});
+    std::string what;
+    switch (kind) {
+      case SliverKind::Thin:
+        what = "sliver face at " + pointText(where) + ": separatrix edge removed (nearly coincident lines merged)";
+        break;
+      case SliverKind::InsideOut:
+        what = "face at " + pointText(where) +
+               " runs clockwise, outside the domain (a line cuts across a notch of the boundary): separatrix edge "
+               "removed";
+        break;
+      case SliverKind::OverlappingLoop:
+        what = "separatrix " + std::to_string(edges_[victim].separatrix) + " returns to its node at " +
+               pointText(nodes_[edges_[victim].from].point) +
+               " along lines it overlaps (the face runs on both its sides): the loop removed";
+        break;
+    }
+    defects.push_back({LayoutDefectKind::Sliver, what, where, true});
     contract(opt_.nodeMerge);
     pruneDangling(defects);
   }
 }
 
-int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where, bool& insideOutFace) const {
+int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where, SliverKind& kind) const {
   for (const Face& f : fs) {
     if (f.exterior || f.area == 0) continue;
+    // A closed loop of a separatrix (from a node back to it) separates the plane, so a
+    // face on both of its sides means the loop overlaps other lines with no node where
+    // they meet (icon rust: a concave corner's line curling back to the corner along
+    // the corner's other line, 0.02 h apart). It bounds nothing: it goes first.
+    if (f.usesBothSides)
+      for (int hh : f.half) {
+        const Edge& e = edges_[hh / 2];
+        if (e.separatrix < 0 || e.from != e.to) continue;
+        if (std::count(f.half.begin(), f.half.end(), hh ^ 1) == 0) continue;
+        where = nodes_[e.from].point;
+        kind = SliverKind::OverlappingLoop;
+        return hh / 2;
+      }
     // A clockwise face with a separatrix edge is no hole but a line whose polyline
     // cuts across a notch of the boundary, outside the domain (a coarse line close
     // along a coast): it goes like a sliver, else the face around it is refused.
@@ -241,7 +264,7 @@ int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where,
     }
     if (victim >= 0) {
       where = f.polygon.front();
-      insideOutFace = insideOut;
+      kind = insideOut ? SliverKind::InsideOut : SliverKind::Thin;
       return victim;
     }
   }

@@ -109,6 +109,19 @@ TEST(LayoutRegressions, ALinePassingACornerOutsideIsMadeToRunThroughIt) {
   EXPECT_TRUE(hasDefect(defects, LayoutDefectKind::Crossing));
 }
 
+// icon rust (corpus, simple-icons): a gear notch 0.44 h wide between two concave
+// corners. One corner's line curled back to the corner along its other line, 0.02 h
+// from it, with no node where they meet: a loop from the corner to itself with the
+// face on both sides. The face was cut open along it into six corners and its quads
+// folded (three at -0.0007) at every pattern of the ladder; the loop, which bounds
+// nothing, is now removed like a sliver's edge.
+TEST(LayoutRegressions, ALineLoopingBackAlongAnotherToItsCornerIsRemoved) {
+  const std::vector<LayoutDefect> defects = expectSimplyConnectedFacesMesh("icon_rust.cqmesh", 0.028279555002909712);
+  EXPECT_TRUE(std::any_of(defects.begin(), defects.end(), [](const LayoutDefect& d) {
+    return d.kind == LayoutDefectKind::Sliver && d.what.find("returns to its node") != std::string::npos;
+  }));
+}
+
 // multi_domain-s1-i9499: three strips; strip 0 is bounded by four straight curves and
 // the interface "cut1", a polyline bent 3.7 degrees at (-0.7988, 7.0330). The interval
 // balance gave the interface's upper part 0.65-long segments, and uniform in arc

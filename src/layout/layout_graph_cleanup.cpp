@@ -224,7 +224,7 @@ int LayoutGraph::sliverEdge(const std::vector<Face>& fs, Eigen::Vector2d& where,
     // A closed loop of a separatrix (from a node back to it) separates the plane, so a
     // face on both of its sides means the loop overlaps other lines with no node where
     // they meet (icon rust: a concave corner's line curling back to the corner along
-    // the corner's other line, 0.02 h apart). It bounds nothing: it goes first.
+    // the corner's other line). It bounds nothing: it goes first.
     if (f.usesBothSides)
       for (int hh : f.half) {
         const Edge& e = edges_[hh / 2];

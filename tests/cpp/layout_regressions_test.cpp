@@ -109,9 +109,9 @@ TEST(LayoutRegressions, ALinePassingACornerOutsideIsMadeToRunThroughIt) {
   EXPECT_TRUE(hasDefect(defects, LayoutDefectKind::Crossing));
 }
 
-// icon rust (corpus, simple-icons): a gear notch 0.44 h wide between two concave
-// corners. One corner's line curled back to the corner along its other line, 0.02 h
-// from it, with no node where they meet: a loop from the corner to itself with the
+// icon rust (corpus, simple-icons): a gear notch 0.012 wide (0.9 background edges)
+// between two concave corners. One corner's line curled back to the corner along its
+// other line, with no node where they meet: a loop from the corner to itself with the
 // face on both sides. The face was cut open along it into six corners and its quads
 // folded (three at -0.0007) at every pattern of the ladder; the loop, which bounds
 // nothing, is now removed like a sliver's edge.

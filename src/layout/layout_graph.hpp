@@ -168,9 +168,9 @@ class LayoutGraph {
   int planarise(std::vector<LayoutDefect>& defects);
   /// The domain containing p (winding numbers of the curve edges), -1 outside all.
   int domainAt(const Eigen::Vector2d& p) const;
-  /// A line piece at a node in `made`, between two nodes on curves, whose middle is
-  /// outside its domain: removed when outside all, else given the domain it is in.
-  void relabelLinesBetweenCurves(const std::set<int>& made, std::vector<LayoutDefect>& defects);
+  /// A line piece at a node in `made` (null: any), between two nodes on curves, whose
+  /// middle is outside its domain: removed when outside all, else given the domain it is in.
+  void relabelLinesBetweenCurves(const std::set<int>* made, std::vector<LayoutDefect>& defects);
   void removeSlivers(std::vector<LayoutDefect>& defects);
   /// What makes a face a sliver (sliverEdge).
   enum class SliverKind {

@@ -41,6 +41,7 @@ void LayoutGraph::cleanUp(std::vector<LayoutDefect>& defects) {
   // there, merged again where they are close to one (which moves ends again: a few
   // rounds).
   for (int round = 0; round < layout_tol::kPlanariseRounds && planarise(defects) > 0; ++round) contract(opt_.nodeMerge);
+  relabelLinesBetweenCurves(nullptr, defects);
   pruneDangling(defects);
   removeSlivers(defects);
 }

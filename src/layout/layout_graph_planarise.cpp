@@ -111,7 +111,7 @@ int LayoutGraph::planarise(std::vector<LayoutDefect>& defects) {
     if (endB < 0) splitEdgeInSegment(found.edgeB, found.segB, found.tB, found.point, node);
     if (added++ == 0) first = found.point;
   }
-  if (added > 0) relabelLinesBetweenCurves(made, defects);
+  if (added > 0) relabelLinesBetweenCurves(&made, defects);
   if (added > 0)
     defects.push_back(
         {LayoutDefectKind::Crossing,
@@ -149,16 +149,19 @@ int LayoutGraph::domainAt(const Eigen::Vector2d& p) const {
   return -1;
 }
 
-void LayoutGraph::relabelLinesBetweenCurves(const std::set<int>& made, std::vector<LayoutDefect>& defects) {
+void LayoutGraph::relabelLinesBetweenCurves(const std::set<int>* made, std::vector<LayoutDefect>& defects) {
   // A line that crossed a curve and came back (past a boundary corner, a hair
   // outside) has a piece between two of the nodes `made`, on curves, outside its
   // domain: outside every domain it goes (the line ends at the curve on both sides);
-  // in another domain (across an interface) it is that domain's.
+  // in another domain (across an interface) it is that domain's. Without `made`,
+  // every line piece between two nodes on curves: a merge that moved both ends of a
+  // short piece onto the coast on either side of a narrow bay leaves it across the
+  // water (coastline land_americas, a 0.03 chord at a background size of 0.035).
   int dropped = 0;
   Eigen::Vector2d where{0, 0};
   for (Edge& e : edges_) {
     if (!e.alive || e.curve >= 0 || e.pts.size() < 2) continue;
-    if (!made.count(e.from) && !made.count(e.to)) continue;
+    if (made && !made->count(e.from) && !made->count(e.to)) continue;
     if (!isOnCurve(nodes_[find(e.from)].kind) || !isOnCurve(nodes_[find(e.to)].kind)) continue;
     const double half = 0.5 * plane::polylineLength(e.pts);
     Eigen::Vector2d mid = e.pts.front();
@@ -180,11 +183,18 @@ void LayoutGraph::relabelLinesBetweenCurves(const std::set<int>& made, std::vect
       e.left = e.right = d;
     }
   }
-  if (dropped > 0)
+  if (dropped > 0 && made)
     defects.push_back({LayoutDefectKind::Crossing,
                        std::to_string(dropped) +
                            " crossing(s) of two edges with no node there bounded a line's piece outside the "
                            "domains (it passed a boundary corner outside): removed, the first at " +
+                           pointText(where),
+                       where, true});
+  if (dropped > 0 && !made)
+    defects.push_back({LayoutDefectKind::Crossing,
+                       std::to_string(dropped) +
+                           " line piece(s) between two nodes on curves ran outside the domains (a node merge "
+                           "moved their ends across a gap of the boundary): removed, the first at " +
                            pointText(where),
                        where, true});
 }

@@ -188,3 +188,43 @@ TEST(LayoutHalfEdgeOrder, ALineOutAndBackAlongOneChordIsDropped) {
   ASSERT_EQ(layout.blocks.size(), 1u);
   EXPECT_NEAR(blockArea(layout, layout.blocks[0]), 16.0, 1e-9);
 }
+
+TEST(LayoutHalfEdgeOrder, ALinePieceAcrossABayOutsideTheDomainIsDropped) {
+  // A square with a bay 0.5 wide cut from its top, and a line piece straight across
+  // the bay's mouth between two boundary nodes on its sides: all of it outside the
+  // domain, and no crossing with a curve to flag it (coastline land_americas: a merge
+  // moved both ends of a short piece onto the coast either side of a narrow bay, and
+  // the block there folded). The piece goes at the clean-up, by that rule (here the
+  // clockwise face it closes would lose it later as a sliver too; on the coast that
+  // did not happen). The domain is left as blocks inside it.
+  LayoutGraph g(1.0);
+  const std::vector<Eigen::Vector2d> corner = {{0, 0},    {4, 0},    {4, 4},    {2.25, 4},
+                                               {2.25, 2}, {1.75, 2}, {1.75, 4}, {0, 4}};
+  std::vector<int> n;
+  for (const Eigen::Vector2d& p : corner) n.push_back(g.addNode(p, LayoutNodeKind::BoundaryCorner, 4, -1));
+  const int right = g.addNode({2.25, 3}, LayoutNodeKind::BoundaryEnd, 4, -1);  // on the bay's right side
+  const int left = g.addNode({1.75, 3}, LayoutNodeKind::BoundaryEnd, 4, -1);   // on its left side
+  // Counter-clockwise: the domain (0) on the left, the outside (-1) on the right.
+  const std::vector<int> loop = {n[0], n[1], n[2], n[3], right, n[4], n[5], left, n[6], n[7], n[0]};
+  const std::vector<Eigen::Vector2d> at = {corner[0], corner[1], corner[2], corner[3], {2.25, 3}, corner[4],
+                                           corner[5], {1.75, 3}, corner[6], corner[7], corner[0]};
+  for (std::size_t k = 0; k + 1 < loop.size(); ++k) g.addEdge(loop[k], loop[k + 1], {at[k], at[k + 1]}, 0, -1, 0, -1);
+  LayoutGraph::Line across;
+  across.points = {{1.75, 3}, {2, 3}, {2.25, 3}};
+  across.segmentDomain.assign(2, 0);
+  across.startNode = left;
+  across.endNode = right;
+  across.separatrix = 0;
+  g.addLine(across);
+  std::vector<LayoutDefect> defects;
+  const BlockLayout layout = g.finish(options(), defects);
+  EXPECT_TRUE(std::any_of(defects.begin(), defects.end(), [](const LayoutDefect& d) {
+    return d.kind == LayoutDefectKind::Crossing && d.what.find("ran outside the domains") != std::string::npos;
+  }));
+  for (const LayoutEdge& e : layout.edges)
+    for (const Eigen::Vector2d& p : e.polyline)
+      EXPECT_FALSE(p.x() > 1.76 && p.x() < 2.24 && p.y() > 2.01) << "an edge point in the bay at " << p.transpose();
+  double total = 0;
+  for (const Block& blk : layout.blocks) total += blockArea(layout, blk);
+  EXPECT_NEAR(total, 16.0 - 0.5 * 2, 1e-9);
+}

@@ -172,9 +172,11 @@ TEST(LayoutRegressions, AFaceWithoutCornersIsCutByAFieldLine) {
 // coastlines/country_united_states_of_america: a line running close along the coast
 // cuts across a notch of it; its polyline and the coast make a clockwise face outside
 // the domain, taken for a hole no line reaches, and the face around it was refused.
-// The line's edge there goes, as a sliver's does.
+// The line's edge there went, as a sliver's does ("runs clockwise, outside the
+// domain"); since session 17 the clean-up drops that piece before the face walk (it
+// runs between two nodes on the coast with its middle outside the domain).
 TEST(LayoutRegressions, AFaceOutsideTheDomainLosesItsLine) {
-  expectRepairedLayoutMeshes("coastline_usa.cqmesh", "runs clockwise, outside the domain", 0.11346641914731247);
+  expectRepairedLayoutMeshes("coastline_usa.cqmesh", "ran outside the domains", 0.11346641914731247);
 }
 
 }  // namespace

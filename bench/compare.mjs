@@ -28,13 +28,9 @@ import { createMesher, parseGeometry, readMsh } from '../dist/lib/index.js';
 import { mshElements, MSH_TYPES } from '../dist/lib/io/msh.js';
 import { geometryToGeo } from './gmsh_geo.mjs';
 import { measureMesh } from './quality.mjs';
+import { argValue } from './cli_args.mjs';
 
 const repo = fileURLToPath(new URL('..', import.meta.url));
-const args = process.argv.slice(2);
-const argValue = (/** @type {string} */ name) => {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : undefined;
-};
 const runs = Number(argValue('--runs') ?? 5);
 const only = argValue('--only')?.split(',');
 

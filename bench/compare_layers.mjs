@@ -27,10 +27,10 @@ import { mshElements, MSH_TYPES } from '../dist/lib/io/msh.js';
 import { ensureGmsh } from './compare.mjs';
 import { geometryToGeo } from './gmsh_geo.mjs';
 import { measureMesh } from './quality.mjs';
+import { argValue } from './cli_args.mjs';
 
 const repo = fileURLToPath(new URL('..', import.meta.url));
-const args = process.argv.slice(2);
-const runs = Number(args[args.indexOf('--runs') + 1] || 3);
+const runs = Number(argValue('--runs') ?? 3);
 
 const WALLS = ['slat_upper', 'slat_lower', 'main_upper', 'main_lower', 'flap_upper', 'flap_lower'];
 const SIZE_MINS = [0.01, 0.006];

@@ -25,13 +25,9 @@ import { build } from 'vite';
 import { launchChromium } from '../tests/e2e/chromium.mjs';
 import { serveStatic } from '../tests/e2e/static_server.mjs';
 import { median } from './compare.mjs';
+import { argValue } from './cli_args.mjs';
 
 const repo = fileURLToPath(new URL('..', import.meta.url));
-const args = process.argv.slice(2);
-const argValue = (/** @type {string} */ name) => {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : undefined;
-};
 const runs = Number(argValue('--runs') ?? 5);
 const jsonOut = argValue('--json') ?? join(repo, 'bench/results/page_load.json');
 

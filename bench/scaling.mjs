@@ -15,13 +15,10 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { createMesher, parseGeometry } from '../dist/lib/index.js';
+import { argValue } from './cli_args.mjs';
 
 const repo = fileURLToPath(new URL('..', import.meta.url));
 const args = process.argv.slice(2);
-const argValue = (/** @type {string} */ name) => {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : undefined;
-};
 const example = argValue('--example') ?? 'rect_two_quarter_circles_sym';
 const maxQuads = Number(argValue('--max') ?? 1e6);
 const full = args.includes('--full');

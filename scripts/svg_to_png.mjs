@@ -1,20 +1,15 @@
 // Renders SVG files to PNG with Debian's Chromium (playwright-core), for the
 // pictures in docs/ and for looking at a layout: node scripts/svg_to_png.mjs a.svg [b.svg ...]
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 
-import { chromium } from 'playwright-core';
+import { launchChromium } from '../tests/e2e/chromium.mjs';
 
 const files = process.argv.slice(2);
 if (files.length === 0) {
   console.error('usage: node scripts/svg_to_png.mjs FILE.svg [...]  (writes FILE.png next to each)');
   process.exit(2);
 }
-const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => existsSync(p));
-const browser = await chromium.launch({
-  executablePath,
-  headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking'],
-});
+const browser = await launchChromium();
 const page = await browser.newPage();
 for (const file of files) {
   const svg = readFileSync(file, 'utf8');

@@ -737,6 +737,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   for (std::size_t e = 0; e < layout.edges.size(); ++e)
     if (layout.edges[e].curve >= 0)
       for (int v : disc.edgeVertices[e]) onCurve[v] = 1;
+  std::vector<int> offCurve;  // what the passes across block sides (4b, 4e) move freely
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (!onCurve[v]) offCurve.push_back(static_cast<int>(v));
   if (so.enabled) {
     std::vector<int> folded;
     for (int b = 0; b < nBlocks; ++b)
@@ -780,11 +783,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     // polyline (the background boundary, on the curve at its vertices): a grid line
     // may then meet a curve at a better angle than the interpolation gave it
     // (two_domains_shared_curve: the S-shaped interface).
-    std::vector<int> freeVertices;
+    std::vector<int> freeVertices = offCurve;
     std::vector<const std::vector<Eigen::Vector2d>*> slideAlong;
     std::vector<int> slideCurve(mesh.vertices.size(), -1);
-    for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-      if (!onCurve[v]) freeVertices.push_back(static_cast<int>(v));
     slideAlong.assign(freeVertices.size(), nullptr);
     if (so.slideAlongCurves)
       for (std::size_t e = 0; e < layout.edges.size(); ++e) {
@@ -869,12 +870,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     const CrossBlockUntangling u = untangleAcrossBlocks(mesh.vertices, mesh.quads, onCurve, so);
     mesh.crossBlockUntangleMoves += u.moves;
     mesh.crossBlockFoldoverFreeRuns += u.foldoverFreeRuns;
-    if (minQuadScaledJacobian(mesh.vertices, mesh.quads, 0, mesh.quads.size()) > 0) {
-      std::vector<int> offCurve;
-      for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-        if (!onCurve[v]) offCurve.push_back(static_cast<int>(v));
+    if (minQuadScaledJacobian(mesh.vertices, mesh.quads, 0, mesh.quads.size()) > 0)
       smoothMeanScaledJacobian(mesh.vertices, mesh.quads, offCurve, so);
-    }
     for (BlockGrid& grid : mesh.blockGrids)
       grid.minScaledJacobian = minQuadScaledJacobian(mesh.vertices, mesh.quads, grid.firstQuad, grid.quads);
     untangledAgain = true;

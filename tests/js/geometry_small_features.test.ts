@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 
 import { parseGeometry, SMALL_FEATURE_RELATIVE } from '../../web/lib/geometry/parse_geometry.js';
-import { mergeShortSvgSegments, parseSvgPath } from '../../web/lib/geometry/svg_path.js';
+import { dropHairSpikes, mergeShortSvgSegments, parseSvgPath } from '../../web/lib/geometry/svg_path.js';
 import { mergeShortSegments } from '../../web/lib/geometry/polyline.js';
 import type { Geometry } from '../../web/lib/geometry/types.js';
 
@@ -25,6 +25,28 @@ describe('small features of the drawing', () => {
     const end = c.pieces[c.pieces.length - 1]!.evaluate(1).point;
     expect(Math.hypot(end[0], end[1])).toBeLessThan(1e-12);
     expect(step.domains[0]!.loops[0]!.signedArea).toBeCloseTo(1, 4);
+  });
+
+  it('a hair where the path closes (tumblr) is dropped: the segment before it ends where the hair does', () => {
+    // The unit square drawn from (0.3, 0) on its bottom; the path comes back along the
+    // bottom 0.00008 above it, 0.00046 past its start, and returns to the start (a
+    // 10-degree spike narrower than the small-feature size, 1.4e-4 here), as tumblr's
+    // path closes. The spike's corners go: the pieces are the plain square's
+    // (its four sides, the bottom one split where the path starts), and so is the area.
+    const square = svgLoop('M 0.3 0 L 0 0 L 0 1 L 1 1 L 1 0 Z');
+    const hair = svgLoop('M 0.3 0 L 0 0 L 0 1 L 1 1 L 1 0.00008 L 0.29954 0.00008 L 0.3 0 Z');
+    expect(cornerCount(hair)).toBe(cornerCount(square));
+    expect(hair.domains[0]!.loops[0]!.signedArea).toBeCloseTo(-1, 4);
+  });
+
+  it('keeps a spike wider than the small-feature size, and a hair whose path does not go on along it', () => {
+    // The same spike 0.002 wide: a feature, its two corners stay.
+    const square = svgLoop('M 0.3 0 L 0 0 L 0 1 L 1 1 L 1 0 Z');
+    const spike = svgLoop('M 0.3 0 L 0 0 L 0 1 L 1 1 L 1 0.002 L 0.2954 0.002 L 0.3 0 Z');
+    expect(cornerCount(spike)).toBe(cornerCount(square) + 1);
+    // A hair at a corner where the path turns away after it: dropping it would cut the corner.
+    const segs = parseSvgPath('M 1 1 L 1 0.00008 L 0.29954 0.00008 L 0.3 0 L 0.3 -1', 'p').segments;
+    expect(dropHairSpikes(segs, 1.4e-4, false)).toHaveLength(4);
   });
 
   it('keeps a segment twenty times the small-feature size (a deliberate chamfer)', () => {

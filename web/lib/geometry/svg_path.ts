@@ -317,6 +317,53 @@ export function mergeShortSvgSegments(segments: readonly SvgSegment[], featureTo
   return out.length >= 2 ? out : segments;
 }
 
+/** A spike is a hair when its two sides meet at less than this (radians): 17 degrees, the quality floor's sharp corner. */
+const HAIR_ANGLE = (17 * Math.PI) / 180;
+
+/**
+ * The segments without hairs: a line segment b from P to Q that turns back along the
+ * segment a before it (a spike sharper than HAIR_ANGLE), ending at most `featureTol`
+ * from a's line, after which the path goes on in a's direction. The spike is narrower
+ * than the small-feature size all along, noise of the drawing as a grid step is (icon
+ * tumblr: where its path closes it runs 4.6e-4 back along itself at 8.3e-5 from it;
+ * the field cannot resolve a passage that narrow and the quads beside it fell below
+ * the quality floor). a then ends at Q and b goes: the boundary moves by at most the
+ * spike's width. Arcs before a hair are left alone (moving an arc's end moves its
+ * centre). `closed`: the path's last segment is followed by its first.
+ */
+export function dropHairSpikes(segments: readonly SvgSegment[], featureTol: number, closed: boolean): readonly SvgSegment[] {
+  if (!(featureTol > 0) || segments.length < 3) return segments;
+  const out = [...segments];
+  for (let i = 0; i + 1 < out.length && out.length >= 3;) {
+    const a = out[i]!;
+    const b = out[i + 1]!;
+    const next = i + 2 < out.length ? out[i + 2] : closed ? out[0] : undefined;
+    if (a.kind === 'A' || b.kind !== 'L' || !next || next === a) {
+      i++;
+      continue;
+    }
+    const ta = segmentPiece(a).evaluate(1).tangent;
+    const tc = segmentPiece(next).evaluate(0).tangent;
+    const pb = segmentPiece(b);
+    const tb = pb.evaluate(0).tangent;
+    const back = Math.PI - Math.acos(Math.max(-1, Math.min(1, ta[0] * tb[0] + ta[1] * tb[1]))); // angle between b and -a
+    const onward = Math.acos(Math.max(-1, Math.min(1, ta[0] * tc[0] + ta[1] * tc[1])));
+    const width = pb.length * Math.sin(back);
+    if (
+      back < HAIR_ANGLE &&
+      onward < HAIR_ANGLE &&
+      width <= featureTol &&
+      pb.length < segmentPiece(a).length &&
+      pb.length < segmentPiece(next).length
+    ) {
+      out.splice(i, 2, withEnd(a, b.to));
+      continue;
+    }
+    i++;
+  }
+  return out;
+}
+
 /**
  * Whether `moved` (the segment with an end moved by `step`) stays within 4 x step of
  * `seg` at its quarter points. Lines and Beziers do (their points move by at most the
@@ -338,7 +385,9 @@ function followsClosely(seg: SvgSegment, moved: SvgSegment, step: number): boole
  * point.
  */
 export function buildSvg(id: string, path: SvgPath, ctx: BuildContext): CurveShape {
-  const segments = mergeShortSvgSegments(path.segments, ctx.featureTol ?? 0);
+  const merged = mergeShortSvgSegments(path.segments, ctx.featureTol ?? 0);
+  const ends = merged.length > 0 && dist(merged[0]!.from, merged[merged.length - 1]!.to) <= ctx.tol;
+  const segments = dropHairSpikes(merged, ctx.featureTol ?? 0, path.closedByZ || ends);
   const parts = segments.map(segmentPiece).filter((p) => p.length > ctx.tol);
   if (parts.length === 0) {
     throw new GeometryError('zero-length', `svg curve "${id}" has zero length: its path draws nothing`);

@@ -4,6 +4,8 @@
 // measured below it on main at e88d3fe: reddit 0.19, volkswagen 0.19, bitcoin 0.20,
 // india 0.23, kubernetes 0.24, evernote 0.25, nodedotjs 0.29, soundcloud 0.21; medium
 // 0.13 with 13 quads below, its two 23-degree tips each reached by a separatrix.
+// Since session 17: tumblr (0.177 beside the hair where its path closes, dropped by
+// the reader, geometry/svg_path.ts dropHairSpikes).
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -30,6 +32,7 @@ describe('corpus shapes once below the quality floor', () => {
     'icons/evernote.json',
     'icons/nodedotjs.json',
     'icons/soundcloud.json',
+    'icons/tumblr.json',
   ];
   for (const file of lifted)
     it(`${file}: no quad below the floor`, () => {

@@ -59,6 +59,14 @@ describe('the three-element aerofoil, transformed, meshes at the first attempt',
     });
 });
 
+// Icon rust, the last corpus shape not meshed at the first attempt until session 17: a
+// concave corner's line looped back to the corner along its other line, and the face
+// cut open along that loop folded at every pattern (layout_graph_cleanup.cpp, sliverEdge).
+it('icons/rust.json meshes at the first attempt', () => {
+  const r = mesher.mesh(JSON.parse(readFileSync(join(repo, 'bench/corpus/icons/rust.json'), 'utf8')), { retries: 0 });
+  expectValid(r);
+});
+
 describe('real-world corpus: glyphs and CFD shapes stay valid', () => {
   const record = JSON.parse(readFileSync(join(repo, 'bench/results/corpus.json'), 'utf8')) as {
     shapes: { file: string; family: string; status: string; firstAttempt: boolean }[];

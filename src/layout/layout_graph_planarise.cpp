@@ -183,20 +183,14 @@ void LayoutGraph::relabelLinesBetweenCurves(const std::set<int>* made, std::vect
       e.left = e.right = d;
     }
   }
-  if (dropped > 0 && made)
-    defects.push_back({LayoutDefectKind::Crossing,
-                       std::to_string(dropped) +
-                           " crossing(s) of two edges with no node there bounded a line's piece outside the "
-                           "domains (it passed a boundary corner outside): removed, the first at " +
-                           pointText(where),
-                       where, true});
-  if (dropped > 0 && !made)
-    defects.push_back({LayoutDefectKind::Crossing,
-                       std::to_string(dropped) +
-                           " line piece(s) between two nodes on curves ran outside the domains (a node merge "
-                           "moved their ends across a gap of the boundary): removed, the first at " +
-                           pointText(where),
-                       where, true});
+  if (dropped == 0) return;
+  // At the planarisation's new nodes the piece came from a crossing; else from a merge.
+  const std::string how = made ? " crossing(s) of two edges with no node there bounded a line's piece outside the "
+                                 "domains (it passed a boundary corner outside)"
+                               : " line piece(s) between two nodes on curves ran outside the domains (a node merge "
+                                 "moved their ends across a gap of the boundary)";
+  defects.push_back({LayoutDefectKind::Crossing,
+                     std::to_string(dropped) + how + ": removed, the first at " + pointText(where), where, true});
 }
 
 }  // namespace crossquad

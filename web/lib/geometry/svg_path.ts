@@ -7,7 +7,7 @@
 import { GeometryError, type Vec2 } from './types.js';
 import type { CurveShape, BuildContext } from './curve_shape.js';
 import { cubicPiece, quadraticPiece } from './bezier.js';
-import { linePiece, makeParamPiece, splitAtCorners, type PieceImpl } from './piece.js';
+import { jointTurn, linePiece, makeParamPiece, splitAtCorners, type PieceImpl } from './piece.js';
 import { dist } from './vec.js';
 
 export type SvgSegment =
@@ -342,20 +342,11 @@ export function dropHairSpikes(segments: readonly SvgSegment[], featureTol: numb
       i++;
       continue;
     }
-    const ta = segmentPiece(a).evaluate(1).tangent;
-    const tc = segmentPiece(next).evaluate(0).tangent;
-    const pb = segmentPiece(b);
-    const tb = pb.evaluate(0).tangent;
-    const back = Math.PI - Math.acos(Math.max(-1, Math.min(1, ta[0] * tb[0] + ta[1] * tb[1]))); // angle between b and -a
-    const onward = Math.acos(Math.max(-1, Math.min(1, ta[0] * tc[0] + ta[1] * tc[1])));
+    const [pa, pb, pn] = [segmentPiece(a), segmentPiece(b), segmentPiece(next)];
+    const back = Math.PI - Math.abs(jointTurn(pa, pb)); // the angle between b and a run backwards
+    const onward = Math.abs(jointTurn(pa, pn));
     const width = pb.length * Math.sin(back);
-    if (
-      back < HAIR_ANGLE &&
-      onward < HAIR_ANGLE &&
-      width <= featureTol &&
-      pb.length < segmentPiece(a).length &&
-      pb.length < segmentPiece(next).length
-    ) {
+    if (back < HAIR_ANGLE && onward < HAIR_ANGLE && width <= featureTol && pb.length < pa.length && pb.length < pn.length) {
       out.splice(i, 2, withEnd(a, b.to));
       continue;
     }

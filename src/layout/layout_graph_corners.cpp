@@ -26,6 +26,11 @@ void collectCorners(std::vector<bool>& corner, std::vector<std::size_t>& at) {
 
 long roundedDegrees(double radians) { return std::lround(plane::degrees(radians)); }
 
+/// A convex corner sharper than kSharpTipDegrees takes one quad: as a kink of a side
+/// or a T-junction it would be a side's inner vertex, with two quads of at most the
+/// sine of half its angle (the Americas' Cape Cod, 36 degrees: 0.26).
+bool isSharpTip(double angle) { return angle < plane::radians(layout_tol::kSharpTipDegrees); }
+
 }  // namespace
 
 LayoutGraph::Corners LayoutGraph::faceCorners(const Face& f, bool lastResort) const {
@@ -91,7 +96,8 @@ void LayoutGraph::takeBackCurveSteps(const Face& f, bool lastResort, Corners& c)
       }
       // Two fewer corners must leave four at least (with five, the weak-corner
       // repair below takes one back instead: aerofoil, a 238 degree corner).
-      if (lastResort && len < stepLength && remaining >= 6 && std::abs(merged - kPi) < opt_.cornerAngle) {
+      if (lastResort && len < stepLength && remaining >= 6 && std::abs(merged - kPi) < opt_.cornerAngle &&
+          !isSharpTip(c.angle[kj])) {
         drop[i] = drop[j] = true;
         remaining -= 2;
         break;
@@ -198,7 +204,7 @@ void LayoutGraph::takeBackCornerClusters(const Face& f, Corners& c) const {
       const bool reflex0 = c.angle[k0] > kPi + opt_.cornerAngle, reflex1 = c.angle[k1] > kPi + opt_.cornerAngle;
       std::size_t weaker = std::abs(c.angle[k0] - kPi) < std::abs(c.angle[k1] - kPi) ? k0 : k1;
       if ((weaker == k0 && reflex0) || (weaker == k1 && reflex1)) weaker = weaker == k0 ? k1 : k0;
-      if ((weaker == k0 && reflex0) || (weaker == k1 && reflex1)) continue;
+      if ((weaker == k0 && reflex0) || (weaker == k1 && reflex1) || isSharpTip(c.angle[weaker])) continue;
       shortest = len;
       drop = weaker;
     }

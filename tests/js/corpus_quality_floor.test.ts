@@ -5,7 +5,9 @@
 // india 0.23, kubernetes 0.24, evernote 0.25, nodedotjs 0.29, soundcloud 0.21; medium
 // 0.13 with 13 quads below, its two 23-degree tips each reached by a separatrix.
 // Since session 17: tumblr (0.177 beside the hair where its path closes, dropped by
-// the reader, geometry/svg_path.ts dropHairSpikes).
+// the reader, geometry/svg_path.ts dropHairSpikes). Since session 18: the Americas
+// (0.262 at Cape Cod, whose 36-degree tip the layout had taken back as a kink of a
+// side, layout/layout_graph_corners.cpp isSharpTip).
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -43,6 +45,23 @@ describe('corpus shapes once below the quality floor', () => {
       expect(floor.below, JSON.stringify(floor.worst)).toBe(0);
       expect(r.report.quad!.scaledJacobian.min).toBeGreaterThan(0.3);
     });
+
+  it("coastlines/land_americas.json: Cape Cod's 36-degree tip stays a block corner, one quad", () => {
+    const r = mesher.mesh(corpus('coastlines/land_americas.json'));
+    expect(r.report.quad!.inverted).toBe(0);
+    const floor = checkQualityFloor(r.quads, r.corners);
+    expect(floor.below, JSON.stringify(floor.worst)).toBe(0);
+    // No convex corner sharper than 60 degrees among those taken back as kinks.
+    for (const d of r.layout.defects.filter((d) => d.kind === 'weak-corners'))
+      for (const m of d.what.matchAll(/had a corner \((\d+) deg\)/g)) expect(Number(m[1]), d.what).toBeGreaterThanOrEqual(60);
+    // The tip of the spit, a vertex of the input: one quad there.
+    const tip = [3.510617, 3.816342];
+    const p = r.quads.positions;
+    let v = -1;
+    for (let i = 0; i < p.length / 2; ++i) if (Math.hypot(p[2 * i]! - tip[0]!, p[2 * i + 1]! - tip[1]!) < 1e-9) v = i;
+    expect(v).toBeGreaterThanOrEqual(0);
+    expect(r.quads.quads.filter((q) => q === v).length).toBe(1);
+  });
 
   it('icons/medium.json: the lines into its two sharp tips are dropped, and its worst quad is better', () => {
     const r = mesher.mesh(corpus('icons/medium.json'));

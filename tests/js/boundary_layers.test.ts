@@ -12,6 +12,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 
 import { createMesher, GeometryError, type Mesher, type MeshResult } from '../../web/lib/index.js';
 import { readMsh } from '../../web/lib/io/msh.js';
+import { readPlot3d, type Plot3dBlocks } from '../../web/lib/io/plot3d.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const nacaPath = join(repo, 'bench/corpus/cfd/naca0012_a5.json');
@@ -190,7 +191,7 @@ describe('boundary layers: bad input', () => {
 
 describe('boundary layers on the command line', () => {
   const cli = join(repo, 'bin/crossquad.mjs');
-  it('--boundary-layers writes a .msh with the wall curves as physical groups; .p3d is refused', () => {
+  it('--boundary-layers writes a .msh with the wall curves as physical groups, and a .p3d with the strips among its grids', () => {
     const dir = mkdtempSync(join(tmpdir(), 'cq-bl-'));
     const msh = join(dir, 'naca.msh');
     execFileSync('node', [cli, 'mesh', nacaPath, '--boundary-layers', JSON.stringify([layer]), '--out', msh], { stdio: 'pipe' });
@@ -199,10 +200,22 @@ describe('boundary layers on the command line', () => {
     expect(names).toContain('aerofoil_upper');
     expect(names).toContain('aerofoil_lower');
     expect(names.some((n) => n.includes('~layer'))).toBe(false);
-    const p3d = spawnSync('node', [cli, 'mesh', nacaPath, '--boundary-layers', JSON.stringify([layer]), '--out', join(dir, 'x.p3d')], {
-      encoding: 'utf8',
-    });
-    expect(p3d.status).toBe(2);
-    expect(p3d.stderr).toMatch(/boundary layers is not written as Plot3D/);
+    const p3dPath = join(dir, 'x.p3d');
+    const p3d = spawnSync(
+      'node',
+      [cli, 'mesh', nacaPath, '--boundary-layers', JSON.stringify([layer]), '--out', p3dPath, '--report', '-'],
+      {
+        encoding: 'utf8',
+      },
+    );
+    expect(p3d.status, p3d.stderr).toBe(0);
+    const report = JSON.parse(p3d.stdout);
+    const grids = readPlot3d(readFileSync(p3dPath, 'utf8'));
+    const blocks = JSON.parse(readFileSync(`${p3dPath}.json`, 'utf8')) as Plot3dBlocks;
+    expect(blocks.blocks.length).toBe(grids.length);
+    // The outer mesh's blocks and, past them, the strips' grids (their block: the layer's).
+    expect(grids.length).toBeGreaterThan(report.layout.blocks);
+    const cells = grids.reduce((n, g) => n + (g.ni - 1) * (g.nj - 1), 0);
+    expect(cells).toBe(report.quad.quads);
   });
 });

@@ -9,9 +9,10 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 
-import { readPlot3d, type Plot3dBlocks } from '../../web/lib/io/plot3d.js';
+import { createMesher, type Mesher } from '../../web/lib/index.js';
+import { meshGrids, plot3dNeighbours, readPlot3d, type Plot3dBlocks } from '../../web/lib/io/plot3d.js';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'crossquad-p3d-'));
@@ -46,7 +47,11 @@ function expectSymmetric(blocks: Plot3dBlocks): number {
     b.neighbours.forEach((list, s) => {
       for (const n of list) {
         ++links;
-        const back = blocks.blocks[n.grid]!.neighbours[n.side]!.find((m) => m.grid === g && m.side === s);
+        // The link back: the same pair of sides over the same stretch (a side may meet
+        // another in two stretches: a closed strip's seam inside a block's side).
+        const lo = Math.min(n.otherFrom, n.otherTo),
+          hi = Math.max(n.otherFrom, n.otherTo);
+        const back = blocks.blocks[n.grid]!.neighbours[n.side]!.find((m) => m.grid === g && m.side === s && m.from === lo && m.to === hi);
         expect(back, `grid ${g} side ${s} -> grid ${n.grid} side ${n.side}`).toBeDefined();
         expect([back!.from, back!.to]).toEqual([Math.min(n.otherFrom, n.otherTo), Math.max(n.otherFrom, n.otherTo)]);
         expect([Math.min(back!.otherFrom, back!.otherTo), Math.max(back!.otherFrom, back!.otherTo)]).toEqual([n.from, n.to]);
@@ -82,5 +87,74 @@ describe('--out FILE.p3d', () => {
     expect(grids.length).toBeGreaterThan(report.layout.blocks);
     for (const g of grids) for (let i = 0; i < g.x.length; ++i) expect(vertices.has(`${g.x[i]},${g.y[i]}`)).toBe(true);
     expectSymmetric(blocks);
+  });
+});
+
+// The boundary layers' strips are grids too: each offset run (i along the wall, j out
+// from it), each fan's whole layers, each quad of a fan's first layer.
+describe('Plot3D of a mesh with boundary layers', () => {
+  let mesher: Mesher;
+  beforeAll(async () => {
+    mesher = await createMesher();
+  });
+  const corpus = (file: string, layers: unknown): unknown => ({
+    ...JSON.parse(readFileSync(join(repo, 'bench/corpus/cfd', file), 'utf8')),
+    boundaryLayers: layers,
+  });
+
+  // Every quad of the mesh is the cell of exactly one grid, and every cell is counter-clockwise.
+  function expectGridsTileTheMesh(r: ReturnType<Mesher['mesh']>): void {
+    const grids = meshGrids(r);
+    const P = r.quads.positions;
+    const key = (v: readonly number[]): string => [...v].sort((a, b) => a - b).join(',');
+    const cells = new Map<string, number>();
+    for (const g of grids)
+      for (let j = 0; j < g.N; ++j)
+        for (let i = 0; i < g.M; ++i) {
+          const at = (a: number, b: number): number => g.nodes[b * (g.M + 1) + a]!;
+          const c = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+          let area = 0;
+          for (let k = 0; k < 4; ++k) {
+            const a = c[k]!,
+              b = c[(k + 1) % 4]!;
+            area += P[2 * a]! * P[2 * b + 1]! - P[2 * b]! * P[2 * a + 1]!;
+          }
+          expect(area, `grid of block ${g.block} cell (${i}, ${j})`).toBeGreaterThan(0);
+          cells.set(key(c), (cells.get(key(c)) ?? 0) + 1);
+        }
+    const Q = r.quads.quads;
+    let strip = 0;
+    for (let q = 0; q < Q.length / 4; ++q) {
+      const k = key(Array.from(Q.subarray(4 * q, 4 * q + 4)));
+      expect(cells.get(k), `quad ${q} (block ${r.quads.quadBlock[q]})`).toBe(1);
+      cells.delete(k);
+      if (r.quads.quadBlock[q]! >= r.quads.blockGrids.length) ++strip;
+    }
+    expect(cells.size, 'grid cells that are no quad of the mesh').toBe(0);
+    expect(strip).toBeGreaterThan(0);
+    const links = expectSymmetric(plot3dNeighbours(grids));
+    expect(links % 2).toBe(0);
+  }
+
+  it('the NACA 0012 (a fan at its trailing edge): the strips tile their quads, neighbours symmetric', () => {
+    const layer = { curves: ['aerofoil_upper', 'aerofoil_lower'], firstHeight: 2e-3, growth: 1.2, layers: 6 };
+    const r = mesher.mesh(corpus('naca0012_a5.json', [layer]));
+    expect(r.report.boundaryLayers![0]!.fans).toBeGreaterThan(0);
+    expect(r.layerGrids!.length).toBeGreaterThan(2);
+    // A fan's first layer: 1 x 1 grids; its whole layers one grid of layers - 1 rows.
+    expect(r.layerGrids!.some((g) => g.M === 1 && g.N === 1)).toBe(true);
+    expect(r.layerGrids!.some((g) => g.N === layer.layers - 1)).toBe(true);
+    expectGridsTileTheMesh(r);
+  });
+
+  it('a cylinder in a channel (a closed wall): one grid round it, its seam a neighbour of itself', () => {
+    const r = mesher.mesh(corpus('cylinder_channel_centred.json', [{ curves: ['cylinder'], firstHeight: 5e-3, growth: 1.15, layers: 5 }]));
+    expect(r.layerGrids!.length).toBe(1);
+    const g = r.layerGrids![0]!;
+    expect(g.N).toBe(5);
+    expect(g.nodes[0]).toBe(g.nodes[g.M]); // the run closes on its first ray
+    expectGridsTileTheMesh(r);
+    const self = plot3dNeighbours(meshGrids(r)).blocks.at(-1)!;
+    expect(self.neighbours[3]!.some((n) => n.side === 1 && n.grid === self.grid)).toBe(true);
   });
 });

@@ -8,7 +8,7 @@ import { extname } from 'node:path';
 import { InternalError, isInputError, type PartialResults } from '../lib/errors.js';
 import { resultJson } from '../lib/io/result_json.js';
 import { writeMsh } from '../lib/io/msh.js';
-import { plot3dNeighbours, structuredGrids, writePlot3d } from '../lib/io/plot3d.js';
+import { meshGrids, plot3dNeighbours, writePlot3d } from '../lib/io/plot3d.js';
 import { secondOrderMesh } from '../lib/io/second_order.js';
 import { quadMeshSvg, triangulationSvg } from '../lib/io/svg.js';
 import { writeVtk } from '../lib/io/vtk.js';
@@ -143,7 +143,7 @@ function writeOutput(file: string, result: MeshResult, order: 1 | 2): void {
   else if (lower.endsWith('.layout.svg')) writeFileSync(file, result.layoutSvg);
   else if (ext === '.svg') writeFileSync(file, quadMeshSvg(result.quads));
   else if (ext === '.p3d') {
-    const grids = structuredGrids(result.quads);
+    const grids = meshGrids(result);
     writeFileSync(file, writePlot3d(result.quads.positions, grids));
     writeFileSync(`${file}.json`, JSON.stringify(plot3dNeighbours(grids)));
   } else {
@@ -175,10 +175,6 @@ export async function main(argv: readonly string[]): Promise<number> {
     const text = readGeometry(args.geometryPath);
     const mesher = await createMesher();
     const result = mesher.mesh(withFields(text, args.overrides), args.options);
-    if (result.layersGeometry && args.outputs.some((f) => extname(f).toLowerCase() === '.p3d'))
-      throw new UsageError(
-        '--out .p3d: a mesh with boundary layers is not written as Plot3D (its strips are not among the structured grids yet)',
-      );
     for (const file of args.outputs) writeOutput(file, result, args.order);
     if (args.report !== undefined) {
       const json = JSON.stringify(result.report, null, 2) + '\n';

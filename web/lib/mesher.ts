@@ -18,6 +18,7 @@ import type { CoreField, CoreLayout, CoreQuadMesh, CoreSingularities, FieldItera
 import { InputError, InternalError } from './errors.js';
 import { parseGeometry } from './geometry/parse_geometry.js';
 import { GeometryError, type Geometry, type GeometryOptions } from './geometry/types.js';
+import type { StructuredGrid } from './io/plot3d.js';
 import { PipelineRun, type MeshMode, type ResolvedMeshOptions } from './pipeline_run.js';
 import { meshWithBoundaryLayers } from './boundary_layer/mesh_with_layers.js';
 import { buildReport } from './report_builder.js';
@@ -71,6 +72,12 @@ export interface MeshResult {
    * field, layout) were solved on; `quads` is its mesh with the layers' strips added.
    */
   layersGeometry?: Geometry;
+  /**
+   * With boundary layers: the strips as structured grids (each offset run, each fan's
+   * whole layers, each quad of a fan's first layer), beside the outer mesh's grids in
+   * `quads` (io/plot3d.ts meshGrids gives both).
+   */
+  layerGrids?: StructuredGrid[];
 }
 
 /** The stages `mesh` runs, in order, as `onProgress` names them. */

@@ -10,11 +10,17 @@
 // At a fanned corner every ray starts at the corner: the first layer there would be
 // triangles, so each two neighbouring gaps make one quad with the corner as a vertex
 // (the fan has an even number of chords); from the second layer on the quads are whole.
+//
+// The strips are structured grids too (`LayerStrip.grids`, for Plot3D output): each
+// offset run one grid, i along the wall and j from the wall outwards; each fan one grid
+// of its whole layers (j from its first layer's ring) and one 1 x 1 grid per quad of
+// its first layer (two gaps wide, the corner a vertex: no i x j grid holds those).
 
 import type { QuadMeshData } from '../quad_mesh.js';
 import type { BoundaryLayerReport } from '../report.js';
 import type { BoundaryLayer, Geometry, Vec2 } from '../geometry/types.js';
 import { cross, dist, dot, lerp, norm, sub } from '../geometry/vec.js';
+import type { StructuredGrid } from '../io/plot3d.js';
 import type { FanChord, OffsetCurve, OffsetPlan, OffsetRun } from './offset_loops.js';
 
 /** What one boundary layer achieved, over its rays: the report's figures (report.ts BoundaryLayerReport). */
@@ -28,6 +34,27 @@ export interface LayerStrip {
   figures: LayerStripFigures[];
   /** Mesh edges that must bound exactly one quad (the conformity check's boundary). */
   boundaryEdges: Uint32Array;
+  /** The strips as structured grids, counter-clockwise (their block: quadBlock of their quads). */
+  grids: StructuredGrid[];
+}
+
+/** The chain of vertices of edges a -> b that follow each other (from the one no edge ends at; a cycle from its first edge, its first vertex again at the end). */
+function chainEdges(edges: readonly (readonly [number, number])[]): number[] {
+  const next = new Map<number, number>();
+  const ends = new Set<number>();
+  for (const [a, b] of edges) {
+    next.set(a, b);
+    ends.add(b);
+  }
+  let start = edges[0]![0];
+  for (const [a] of edges)
+    if (!ends.has(a)) {
+      start = a;
+      break;
+    }
+  const chain = [start];
+  for (let v = next.get(start); v !== undefined && chain.length <= edges.length; v = next.get(v)) chain.push(v);
+  return chain;
 }
 
 /** The layer heights' cumulative fractions of the thickness: 0, s_1 / T, ..., 1. */
@@ -187,6 +214,8 @@ export function fillLayerStrips(
   };
   // Fans: their rays in order, to pair the first layer's gaps.
   const fanRays = new Map<number, { rays: number[]; domain: number; forward: boolean }>();
+  // Runs: their edges as the strip quads run them (wall side a -> b), for the grids.
+  const runEdges = new Map<string, { edges: [number, number][]; domain: number; layer: number }>();
   for (const s of stripEdges) {
     // Seen from the outer quad as a -> b: the strip quad runs a -> b too on its outer side reversed.
     let a = s.a;
@@ -212,6 +241,9 @@ export function fillLayerStrips(
       fanRays.set(s.curve.fan, f);
     }
     if (!collapsed) {
+      const r = runEdges.get(s.curve.id) ?? { edges: [], domain, layer: s.curve.layer };
+      r.edges.push([a, b]);
+      runEdges.set(s.curve.id, r);
       curveEdges.push(ra.wall, rb.wall);
       curveEdgeCurve.push((s.curve as OffsetRun).wallCurve);
     }
@@ -225,6 +257,17 @@ export function fillLayerStrips(
       curveEdgeCurve.push(ray.along);
     }
   }
+  const grids: StructuredGrid[] = [];
+  const gridOf = (block: number, domain: number, M: number, N: number, node: (i: number, j: number) => number): StructuredGrid => {
+    const nodes = new Uint32Array((M + 1) * (N + 1));
+    for (let j = 0; j <= N; j++) for (let i = 0; i <= M; i++) nodes[j * (M + 1) + i] = node(i, j);
+    return { block, domain, M, N, nodes };
+  };
+  for (const [, r] of runEdges) {
+    const chain = chainEdges(r.edges);
+    const n = fractions[r.layer]!.length - 1;
+    grids.push(gridOf(nextBlock + r.layer, r.domain, chain.length - 1, n, (i, j) => at(chain[i]!, rays.get(chain[i]!)!, j)));
+  }
   for (const [, f] of fanRays) {
     const first = rays.get(f.rays[0]!)!;
     const layer = first.layer;
@@ -233,8 +276,22 @@ export function fillLayerStrips(
       const v = [first.wall, l1(f.rays[i]!), l1(f.rays[i + 1]!), l1(f.rays[i + 2]!)];
       const p = v.map((k) => [positions[2 * k]!, positions[2 * k + 1]!] as Vec2);
       const area = cross(sub(p[2]!, p[0]!), sub(p[3]!, p[1]!));
-      pushQuad(area >= 0 ? v : [v[0]!, v[3]!, v[2]!, v[1]!], f.domain, layer);
+      const quad = area >= 0 ? v : [v[0]!, v[3]!, v[2]!, v[1]!];
+      pushQuad(quad, f.domain, layer);
+      grids.push(gridOf(nextBlock + layer, f.domain, 1, 1, (a, b) => quad[b === 0 ? a : 3 - a]!));
     }
+    // Its whole layers, rays in the order that makes them counter-clockwise.
+    const n = first.inner.length + 1;
+    if (n < 2) continue;
+    const p = (v: number, k: number): Vec2 => {
+      const w = at(v, rays.get(v)!, k);
+      return [positions[2 * w]!, positions[2 * w + 1]!];
+    };
+    const r0 = f.rays[0]!,
+      r1 = f.rays[1]!;
+    const ccw = cross(sub(p(r1, 1), p(r0, 1)), sub(p(r0, 2), p(r0, 1))) > 0;
+    const order = ccw ? f.rays : [...f.rays].reverse();
+    grids.push(gridOf(nextBlock + layer, f.domain, order.length - 1, n - 1, (i, j) => at(order[i]!, rays.get(order[i]!)!, j + 1)));
   }
 
   // Figures per layer.
@@ -306,5 +363,5 @@ export function fillLayerStrips(
       const c = curveEdgeCurve[e]!;
       vertexCurve[v] = vertexCurve[v] === -1 || vertexCurve[v] === c ? c : -1;
     }
-  return { mesh, vertexCurve, figures, boundaryEdges: Uint32Array.from(curveEdges) };
+  return { mesh, vertexCurve, figures, boundaryEdges: Uint32Array.from(curveEdges), grids };
 }

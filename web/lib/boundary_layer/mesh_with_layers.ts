@@ -84,7 +84,8 @@ export function meshWithBoundaryLayers(
   report.timingsMs['boundaryLayers'] = Math.round((planMs + performance.now() - t0) * 100) / 100;
   report.timingsMs.total = Math.round((performance.now() - started) * 100) / 100;
   // The outer mesh's blocks and grids stay as the core made them; the strips are blocks
-  // of their own (quadBlock past the last block), not in blockGrids or the grids.
+  // of their own (quadBlock past the last block), not in blockGrids; their grids are
+  // result.layerGrids.
   const quads: CoreQuadMesh = {
     ...result.quads,
     ...strip.mesh,
@@ -93,5 +94,5 @@ export function meshWithBoundaryLayers(
     valence: measured.valence,
     quality: q,
   };
-  return { ...result, geometry, corners, layersGeometry: reduced, quads, report };
+  return { ...result, geometry, corners, layersGeometry: reduced, layerGrids: strip.grids, quads, report };
 }

@@ -1,5 +1,6 @@
 // Multi-block structured output (`--out FILE.p3d`): every structured grid of the
-// mesh (a four-sided block's grid, a pattern block's sub-grids) as one block of a
+// mesh (a four-sided block's grid, a pattern block's sub-grids, a boundary layer's
+// strips: boundary_layer/layer_strip.ts) as one block of a
 // Plot3D grid file (ASCII, multi-block, 3D form with k = 1 and z = 0, which the usual
 // readers take: first the block count, then "i j 1" per block, then per block all x,
 // all y, all z with i running fastest), and beside it (FILE.p3d.json) each block's
@@ -8,6 +9,7 @@
 // Sides: 0 is j = 0 (i rising), 1 is i = imax (j rising), 2 is j = jmax (i falling),
 // 3 is i = 0 (j falling): counter-clockwise, as the quads are.
 import type { CoreQuadMesh } from '../core/session.js';
+import type { MeshResult } from '../mesher.js';
 
 export interface StructuredGrid {
   /** The layout block it meshes (part of). */
@@ -52,6 +54,11 @@ export function structuredGrids(
     });
   }
   return out;
+}
+
+/** Every structured grid of a result: the blocks' (structuredGrids), then the boundary layers' strips. */
+export function meshGrids(result: Pick<MeshResult, 'quads' | 'layerGrids'>): StructuredGrid[] {
+  return [...structuredGrids(result.quads), ...(result.layerGrids ?? [])];
 }
 
 /** The nodes along side `side` of grid `g`, counter-clockwise. */

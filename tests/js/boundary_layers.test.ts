@@ -112,12 +112,12 @@ describe('boundary layers on a NACA 0012 at 5 degrees', () => {
 describe('boundary layers at corners and on circles', () => {
   const corpus = (name: string): Record<string, unknown> => JSON.parse(readFileSync(join(repo, 'bench/corpus/cfd', name), 'utf8'));
   // A square body (four corners turning away by 90 degrees: fans), a cavity whose walls
-  // are its whole boundary (four corners turning towards the domain: mitres, the sides'
-  // offsets cut back), a full circle (one closed curve).
+  // are its whole boundary (four corners turning towards the domain: corner blocks), a
+  // full circle (one closed curve).
   const cases = [
-    { name: 'square_cylinder_channel.json', curves: ['square_1', 'square_2', 'square_3', 'square_4'], fans: 4 },
-    { name: 'lid_driven_cavity.json', curves: ['bottom', 'right', 'lid', 'left'], fans: 0 },
-    { name: 'cylinder_freestream.json', curves: ['cylinder'], fans: 0 },
+    { name: 'square_cylinder_channel.json', curves: ['square_1', 'square_2', 'square_3', 'square_4'], fans: 4, blocks: 0 },
+    { name: 'lid_driven_cavity.json', curves: ['bottom', 'right', 'lid', 'left'], fans: 0, blocks: 4 },
+    { name: 'cylinder_freestream.json', curves: ['cylinder'], fans: 0, blocks: 0 },
   ];
   for (const c of cases)
     it(`${c.name}: valid, first height exact off the corners, at most 1 / cos(45) at them`, () => {
@@ -127,6 +127,7 @@ describe('boundary layers at corners and on circles', () => {
       expect(r.report.quad.conforming).toBe(true);
       const bl = r.report.boundaryLayers![0]!;
       expect(bl.fans).toBe(c.fans);
+      expect(bl.cornerBlocks).toBe(c.blocks);
       expect(Math.abs(bl.firstHeightAchieved.min / l.firstHeight - 1)).toBeLessThan(0.01);
       expect(Math.abs(bl.firstHeightAchieved.max / l.firstHeight - 1)).toBeLessThan(0.01);
       for (const { heights } of rayHeights(r, c.curves, 1)) {
@@ -134,6 +135,53 @@ describe('boundary layers at corners and on circles', () => {
         expect(heights[0]! / l.firstHeight).toBeLessThan(1.01 * Math.SQRT2);
       }
     });
+});
+
+// Where two straight walls meet at a domain angle below 120 degrees the strips end at
+// the sides of an n x n corner block: the cavity's four right angles give a mesh of
+// perfect squares and no irregular vertex (with mitres: 0.71 at each corner's bisector
+// and a valence-3 vertex at each offset corner); a 60-degree corner (a parallelogram
+// block) keeps the first height on both walls.
+describe('corner blocks', () => {
+  const corpus = (name: string): Record<string, unknown> => JSON.parse(readFileSync(join(repo, 'bench/corpus/cfd', name), 'utf8'));
+  it('the lid-driven cavity, layers on its three walls: two corner blocks, every quad a rectangle, no irregular vertex', () => {
+    const l = { curves: ['bottom', 'right', 'left'], firstHeight: 5e-3, growth: 1.2, layers: 6 };
+    const r = mesher.mesh({ ...corpus('lid_driven_cavity.json'), boundaryLayers: [l] });
+    const bl = r.report.boundaryLayers![0]!;
+    expect(bl.cornerBlocks).toBe(2);
+    expect(r.report.quad.scaledJacobian.min).toBeGreaterThan(0.9999);
+    expect(r.report.quad.irregularInterior).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
+    expect(bl.firstHeightAchieved.min).toBeCloseTo(l.firstHeight, 9);
+    expect(bl.firstHeightAchieved.max).toBeCloseTo(l.firstHeight, 9);
+    // Each block is a 6 x 6 grid of the layer's (Plot3D) grids, its wall nodes on the walls.
+    expect(r.layerGrids!.filter((g) => g.M === l.layers && g.N === l.layers).length).toBe(2);
+  });
+  it('a parallelogram (65 and 115 degree corners): four parallelogram blocks, the first height kept on both walls', () => {
+    const a = (65 * Math.PI) / 180;
+    const pts = [
+      [0, 0],
+      [2, 0],
+      [2 + Math.cos(a), Math.sin(a)],
+      [Math.cos(a), Math.sin(a)],
+    ];
+    const ids = ['bottom', 'right', 'top', 'left'];
+    const geometry = {
+      name: 'parallelogram',
+      curves: ids.map((id, i) => ({ id, type: 'line', points: [pts[i], pts[(i + 1) % 4]] })),
+      domains: [{ id: 'd', loops: [ids] }],
+      boundaryLayers: [{ curves: ids, firstHeight: 4e-3, growth: 1.2, layers: 5 }],
+    };
+    const r = mesher.mesh(geometry);
+    const bl = r.report.boundaryLayers![0]!;
+    expect(bl.cornerBlocks).toBe(4);
+    expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
+    expect(bl.firstHeightAchieved.min / 4e-3).toBeGreaterThan(0.999);
+    expect(bl.firstHeightAchieved.max / 4e-3).toBeLessThan(1.001);
+    // The blocks' quads have the corners' angles (with mitres: half of them, sin 32.5 = 0.54).
+    expect(r.report.quad.scaledJacobian.min).toBeGreaterThan(0.9 * Math.sin(a));
+  });
 });
 
 describe('boundary layers that end at other curves', () => {

@@ -123,10 +123,11 @@ export interface BoundaryLayerReport {
   orthogonalityMaxDeg: number;
   /** Largest ratio of the outer mesh's first edge inward from the offset to the last layer's height. */
   outerRatioMax: number;
-  /** Rays (wall-to-offset lines of vertices), those from corners of the wall (a mitre's bisector, a fan's rays), fans, quads of the strip. */
+  /** Rays (wall-to-offset lines of vertices), those from corners of the wall (a mitre's bisector, a fan's rays, a corner block's sides), fans, corner blocks (n x n grids where straight walls meet at a domain angle below 120 degrees), quads of the strip. */
   rays: number;
   cornerRays: number;
   fans: number;
+  cornerBlocks: number;
   quads: number;
 }
 

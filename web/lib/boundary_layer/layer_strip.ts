@@ -19,7 +19,8 @@
 import type { QuadMeshData } from '../quad_mesh.js';
 import type { BoundaryLayerReport } from '../report.js';
 import type { BoundaryLayer, Geometry, Vec2 } from '../geometry/types.js';
-import { cross, dist, dot, lerp, norm, sub } from '../geometry/vec.js';
+import { InternalError } from '../errors.js';
+import { add, cross, dist, dot, fmtPoint, lerp, norm, scale, sub } from '../geometry/vec.js';
 import type { StructuredGrid } from '../io/plot3d.js';
 import type { FanChord, OffsetCurve, OffsetPlan, OffsetRun } from './offset_loops.js';
 
@@ -71,7 +72,10 @@ function layerFractions(b: BoundaryLayer): number[] {
 }
 
 /** The foot on the wall of a point on a run's polyline; at a corner of the wall (the polyline's end there) the ray's height per unit length. */
-function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2; corner: number | undefined; along: number | undefined } {
+function footOnRun(
+  run: OffsetRun,
+  x: Vec2,
+): { point: Vec2; tangent: Vec2; corner: number | undefined; along: number | undefined; block: number | undefined } {
   let best = 0;
   let bestT = 0;
   let bestD = Infinity;
@@ -96,7 +100,8 @@ function footOnRun(run: OffsetRun, x: Vec2): { point: Vec2; tangent: Vec2; corne
   const atEnd = best === last && bestT > 1 - 1e-9;
   const corner = atStart ? run.cornerAtStart : atEnd ? run.cornerAtEnd : undefined;
   const along = atStart ? run.alongAtStart : atEnd ? run.alongAtEnd : undefined;
-  return { point: e.point, tangent: e.tangent, corner, along };
+  const block = atStart ? run.blockAtStart : atEnd ? run.blockAtEnd : undefined;
+  return { point: e.point, tangent: e.tangent, corner, along, block };
 }
 
 /**
@@ -151,8 +156,12 @@ export function fillLayerStrips(
     fan: number;
     wall: number; // index of its wall vertex in the result
     inner: number[]; // result indices of its layer vertices 1 .. n-1
+    outer: number; // its outer vertex (an outer mesh vertex on the offset)
   }
   const rays = new Map<number, Ray>();
+  // At a corner block's far corner each of the two strips has its own ray (from its
+  // foot of the block), by block and side (0: the run before the corner, 1: after).
+  const blockRays = new Map<string, Ray>();
   const fanCorner = new Map<number, FanChord>();
   for (const s of stripEdges)
     if (s.curve.kind === 'fan') {
@@ -165,35 +174,33 @@ export function fillLayerStrips(
     return positions.length / 2 - 1;
   };
   const fanWall = new Map<number, number>();
+  const newRay = (v: number, layer: number, foot: Vec2, wall: number, more: Partial<Ray> = {}): Ray => {
+    const fr = fractions[layer]!;
+    const inner: number[] = [];
+    for (let k = 1; k + 1 < fr.length; k++) inner.push(addVertex(lerp(foot, px(v), fr[k]!)));
+    return { foot, tangent: undefined, heightScale: 1, along: undefined, layer, fan: -1, wall, inner, outer: v, ...more };
+  };
   const rayOf = (v: number, curve: OffsetCurve): Ray => {
     const known = rays.get(v);
     if (known) return known;
-    const x = px(v);
-    const chord = fanCorner.get(v);
-    let foot: Vec2;
-    let tangent: Vec2 | undefined;
-    let fan = -1;
-    let heightScale = 1;
-    let along: number | undefined;
-    let wall: number;
-    if (chord) {
-      foot = chord.corner;
-      fan = chord.fan;
-      wall = fanWall.get(fan) ?? addVertex(foot);
-      fanWall.set(fan, wall);
-    } else {
-      const f = footOnRun(curve as OffsetRun, x);
-      foot = f.point;
-      tangent = f.corner === undefined ? f.tangent : undefined;
-      heightScale = f.corner ?? 1;
-      along = f.along;
-      wall = addVertex(foot);
+    if (curve.kind === 'fan') {
+      const wall = fanWall.get(curve.fan) ?? addVertex(curve.corner);
+      fanWall.set(curve.fan, wall);
+      const ray = newRay(v, curve.layer, curve.corner, wall, { fan: curve.fan });
+      rays.set(v, ray);
+      return ray;
     }
-    const layer = curve.layer;
-    const fr = fractions[layer]!;
-    const inner: number[] = [];
-    for (let k = 1; k + 1 < fr.length; k++) inner.push(addVertex(lerp(foot, x, fr[k]!)));
-    const ray: Ray = { foot, tangent, heightScale, along, layer, fan, wall, inner };
+    const chord = fanCorner.get(v);
+    if (chord) return rayOf(v, chord); // a fan's end ray: the fan's, from its corner
+    const f = footOnRun(curve, px(v));
+    const more: Partial<Ray> = { tangent: f.corner === undefined ? f.tangent : undefined, heightScale: f.corner ?? 1, along: f.along };
+    if (f.block !== undefined) {
+      const key = `${f.block}:${plan.cornerBlocks[f.block]!.runA === curve.id ? 0 : 1}`;
+      const ray = blockRays.get(key) ?? newRay(v, curve.layer, f.point, addVertex(f.point), more);
+      blockRays.set(key, ray);
+      return ray;
+    }
+    const ray = newRay(v, curve.layer, f.point, addVertex(f.point), more);
     rays.set(v, ray);
     return ray;
   };
@@ -215,7 +222,7 @@ export function fillLayerStrips(
   // Fans: their rays in order, to pair the first layer's gaps.
   const fanRays = new Map<number, { rays: number[]; domain: number; forward: boolean }>();
   // Runs: their edges as the strip quads run them (wall side a -> b), for the grids.
-  const runEdges = new Map<string, { edges: [number, number][]; domain: number; layer: number }>();
+  const runEdges = new Map<string, { edges: [number, number][]; domain: number; run: OffsetRun }>();
   for (const s of stripEdges) {
     // Seen from the outer quad as a -> b: the strip quad runs a -> b too on its outer side reversed.
     let a = s.a;
@@ -241,7 +248,7 @@ export function fillLayerStrips(
       fanRays.set(s.curve.fan, f);
     }
     if (!collapsed) {
-      const r = runEdges.get(s.curve.id) ?? { edges: [], domain, layer: s.curve.layer };
+      const r = runEdges.get(s.curve.id) ?? { edges: [], domain, run: s.curve as OffsetRun };
       r.edges.push([a, b]);
       runEdges.set(s.curve.id, r);
       curveEdges.push(ra.wall, rb.wall);
@@ -265,8 +272,8 @@ export function fillLayerStrips(
   };
   for (const [, r] of runEdges) {
     const chain = chainEdges(r.edges);
-    const n = fractions[r.layer]!.length - 1;
-    grids.push(gridOf(nextBlock + r.layer, r.domain, chain.length - 1, n, (i, j) => at(chain[i]!, rays.get(chain[i]!)!, j)));
+    const n = fractions[r.run.layer]!.length - 1;
+    grids.push(gridOf(nextBlock + r.run.layer, r.domain, chain.length - 1, n, (i, j) => at(chain[i]!, rayOf(chain[i]!, r.run), j)));
   }
   for (const [, f] of fanRays) {
     const first = rays.get(f.rays[0]!)!;
@@ -294,6 +301,43 @@ export function fillLayerStrips(
     grids.push(gridOf(nextBlock + layer, f.domain, order.length - 1, n - 1, (i, j) => at(order[i]!, rays.get(order[i]!)!, j + 1)));
   }
 
+  // Corner blocks: node (i, j) = corner + f_i (footA - corner) + f_j (footB - corner)
+  // with the layers' fractions f; the column i = n is the first strip's end ray, the
+  // row j = n the second's, so the block shares their vertices.
+  plan.cornerBlocks.forEach((b, index) => {
+    const ra = blockRays.get(`${index}:0`);
+    const rb = blockRays.get(`${index}:1`);
+    if (!ra || !rb) throw new InternalError(`boundary layers: corner block ${index} at ${fmtPoint(b.corner)} has no strip on one side`);
+    const fr = fractions[b.layer]!;
+    const n = fr.length - 1;
+    const da = sub(b.footA, b.corner);
+    const db = sub(b.footB, b.corner);
+    const node: number[][] = [];
+    for (let i = 0; i <= n; i++) {
+      node.push([]);
+      for (let j = 0; j <= n; j++)
+        node[i]!.push(
+          i === n
+            ? at(ra.outer, ra, j)
+            : j === n
+              ? at(rb.outer, rb, i)
+              : addVertex(add(b.corner, add(scale(da, fr[i]!), scale(db, fr[j]!)))),
+        );
+    }
+    for (let i = 0; i < n; i++) {
+      curveEdges.push(node[i]![0]!, node[i + 1]![0]!);
+      curveEdgeCurve.push(b.wallA);
+      curveEdges.push(node[0]![i]!, node[0]![i + 1]!);
+      curveEdgeCurve.push(b.wallB);
+    }
+    // Counter-clockwise with i along footA's side when da x db > 0, else transposed.
+    const ccw = cross(da, db) > 0;
+    const g = (i: number, j: number): number => (ccw ? node[i]![j]! : node[j]![i]!);
+    const domain = runEdges.get(b.runA)?.domain ?? 0;
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) pushQuad([g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)], domain, b.layer);
+    grids.push(gridOf(nextBlock + b.layer, domain, n, n, g));
+  });
+
   // Figures per layer.
   const figures: LayerStripFigures[] = layers.map(() => ({
     firstHeightAchieved: { min: Infinity, max: 0 },
@@ -303,12 +347,14 @@ export function fillLayerStrips(
     rays: 0,
     cornerRays: 0,
     fans: 0,
+    cornerBlocks: 0,
     quads: 0,
   }));
+  for (const b of plan.cornerBlocks) figures[b.layer]!.cornerBlocks++;
   const pos = (k: number): Vec2 => [positions[2 * k]!, positions[2 * k + 1]!];
   // The outer mesh's edge inward from each offset vertex (the longest edge of its quads that is not on the offset).
   const inwardEdge = new Map<number, number>();
-  const onOffset = new Set(rays.keys());
+  const onOffset = new Set([...rays.keys(), ...[...blockRays.values()].map((r) => r.outer)]);
   for (let q = 0; q < nq; q++)
     for (let k = 0; k < 4; k++) {
       const v = outer.quads[4 * q + k]!;
@@ -318,7 +364,8 @@ export function fillLayerStrips(
         inwardEdge.set(o, Math.max(inwardEdge.get(o) ?? 0, dist(px(v), px(w))));
       }
     }
-  for (const [v, ray] of rays) {
+  for (const ray of [...rays.values(), ...blockRays.values()]) {
+    const v = ray.outer;
     const f = figures[ray.layer]!;
     f.rays++;
     const chain = [ray.wall, ...ray.inner, v].map(pos);

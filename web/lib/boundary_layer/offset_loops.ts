@@ -5,7 +5,10 @@
 // (the two offsets meet on the bisector) or, where the wall turns away from the domain
 // by more than 90 degrees (a trailing edge), a fan of straight chords of one segment
 // each, whose ends are the rays of the fan (layer_strip.ts then meshes the corner with
-// quads that have the corner as a vertex, two rays apart: an all-quad fan).
+// quads that have the corner as a vertex, two rays apart: an all-quad fan). Where two
+// straight walls meet at a domain angle below 120 degrees, the mitre point is the far
+// corner of a corner block instead: an n x n grid on the parallelogram between the two
+// walls, the two strips ending at its sides (layer_strip.ts fills it).
 //
 // Why offset, then mesh, then fill: the strip's outer nodes are then the outer mesh's
 // nodes on the offset curves, so the two are conforming by construction, and the
@@ -45,6 +48,30 @@ export interface OffsetRun {
    */
   readonly alongAtStart: number | undefined;
   readonly alongAtEnd: number | undefined;
+  /** When its first (last) point is the far corner of a corner block: the block (index into OffsetPlan.cornerBlocks). */
+  readonly blockAtStart: number | undefined;
+  readonly blockAtEnd: number | undefined;
+}
+
+/**
+ * A corner block: where two straight walls meet at a domain angle below
+ * CORNER_BLOCK_ANGLE, the parallelogram corner, footA, mitre, footB (footA on the wall
+ * before the corner, footB on the one after, both T / sin(angle) from the corner) is
+ * an n x n grid, and the strips end at its sides footA-mitre and footB-mitre. The
+ * mitre's vertex is then regular (the block, two strips and the outer mesh's one
+ * quad), and the block's quads have the corner's angle, not half of it.
+ */
+export interface CornerBlock {
+  readonly corner: Vec2;
+  readonly footA: Vec2;
+  readonly footB: Vec2;
+  readonly mitre: Vec2;
+  readonly layer: number;
+  /** The wall curves (input indices) before and after the corner, and their runs' ids. */
+  readonly wallA: number;
+  readonly wallB: number;
+  readonly runA: string;
+  readonly runB: string;
 }
 
 /** A chord of a fan round a wall corner: one mesh edge between two rays' ends. */
@@ -71,6 +98,7 @@ export interface OffsetPlan {
   readonly thickness: readonly number[];
   /** Per fan: the number of chords (even). */
   readonly fanChords: readonly number[];
+  readonly cornerBlocks: readonly CornerBlock[];
 }
 
 /**
@@ -80,6 +108,14 @@ export interface OffsetPlan {
  * along the bisector is 1 / cos(45) longer. Below 75 the mitre's quads are the better.
  */
 const FAN_TURN = (75 * Math.PI) / 180;
+/**
+ * Below this domain angle two straight walls get a corner block instead of a mitre: its
+ * quads have the corner's angle (at 90 degrees 1.0 against the mitre's halves, 0.71);
+ * at 120 the two are equal (sin 120 = sin 60), above it the mitre's halves are better.
+ */
+const CORNER_BLOCK_ANGLE = (120 * Math.PI) / 180;
+/** A wall is straight near a corner when its points there are this fraction of T from the line. */
+const STRAIGHT_FRACTION = 1e-6;
 /** A joint turning by less than this is a smooth point of the wall, not a corner. */
 const CORNER_TURN = (5 * Math.PI) / 180;
 /** Each piece is first cut into this many equal parameter intervals (a closed piece starts and ends at one point). */
@@ -210,6 +246,7 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
   const rawCurves: Record<string, unknown>[] = [];
   const loopIds = new Map<string, string[]>(); // "domain/loop" -> offset curve ids in running order
   const fanChords: number[] = [];
+  const cornerBlocks: CornerBlock[] = [];
   const inputCurves = (root as { curves?: unknown[] }).curves ?? [];
   const rawById = new Map<string, Record<string, unknown>>();
   for (const c of inputCurves)
@@ -293,6 +330,7 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
     // Joints: step k ends where step k + 1 starts (round a closed chain, the last one too).
     const fansAfter: (Vec2[] | undefined)[] = [];
     const cornerAfter: (number | undefined)[] = [];
+    const blockAfter: ({ corner: Vec2; footA: Vec2; footB: Vec2; mitre: Vec2 } | undefined)[] = [];
     const joints = ends ? runs.length - 1 : runs.length;
     for (let k = 0; k < joints; k++) {
       const a = runs[k]!;
@@ -310,7 +348,22 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
           `"boundaryLayers"[${layer}]: the domain's angle at ${fmtPoint(corner)} is ${fmt((angle * 180) / Math.PI)} degrees; a boundary layer needs at least ${fmt((MIN_CORNER_ANGLE * 180) / Math.PI)} there`,
         );
       cornerAfter[k] = Math.abs(turn) <= CORNER_TURN ? undefined : away > FAN_TURN ? 1 : Math.cos(turn / 2);
-      if (away > FAN_TURN) {
+      const block =
+        Math.abs(turn) > CORNER_TURN && angle < CORNER_BLOCK_ANGLE ? cornerBlockFeet(a.step, b.step, corner, angle, T) : undefined;
+      if (block) {
+        const mitre = add(block.footA, sub(block.footB, corner));
+        a.points[a.points.length - 1] = mitre;
+        b.points[0] = mitre;
+        a.feet[a.feet.length - 1] = { piece: a.step.piece, u: block.uA };
+        b.feet[0] = { piece: b.step.piece, u: block.uB };
+        // The strips end at the block's sides: no sample of either whose foot is
+        // between the block's foot and the corner.
+        cutBack(a, b, mitre, t1, t2, corner, layer, T);
+        cutBack(a, undefined, add(block.footA, scale(inward(t1), T)), t1, t2, corner, layer, T);
+        cutBack(undefined, b, add(block.footB, scale(inward(t2), T)), t1, t2, corner, layer, T);
+        cornerAfter[k] = Math.sin(angle);
+        blockAfter[k] = { corner, footA: block.footA, footB: block.footB, mitre };
+      } else if (away > FAN_TURN) {
         const gaps = 2 * Math.ceil(away / FAN_GAP);
         const rays: Vec2[] = [];
         for (let i = 0; i <= gaps; i++) rays.push(add(corner, scale(rotate(n1, (turn * i) / gaps), T)));
@@ -342,9 +395,23 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
       cutBack(tail, undefined, s1.point, stepAt(tail.step, 1).tangent, [0, 0], s1.corner, layer, T);
       endEnd = { along: ends.after.curve, scale: s1.scale };
     }
+    const runIds = runs.map((r) => newId(r.step.curve.id));
+    const blockIndex = blockAfter.map((b, k) => {
+      if (!b) return undefined;
+      const next = (k + 1) % runs.length;
+      cornerBlocks.push({
+        ...b,
+        layer,
+        wallA: runs[k]!.step.curve.index,
+        wallB: runs[next]!.step.curve.index,
+        runA: runIds[k]!,
+        runB: runIds[next]!,
+      });
+      return cornerBlocks.length - 1;
+    });
     for (let k = 0; k < runs.length; k++) {
       const { step, points, feet } = runs[k]!;
-      const id = newId(step.curve.id);
+      const id = runIds[k]!;
       const wallRaw = rawById.get(step.curve.id);
       const cornerAtStart = k === 0 && startEnd ? startEnd.scale : cornerAfter[(k + runs.length - 1) % runs.length];
       const cornerAtEnd = k === runs.length - 1 && endEnd ? endEnd.scale : cornerAfter[k];
@@ -359,6 +426,8 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
         cornerAtEnd,
         alongAtStart: k === 0 ? startEnd?.along : undefined,
         alongAtEnd: k === runs.length - 1 ? endEnd?.along : undefined,
+        blockAtStart: k === 0 && startEnd ? undefined : blockIndex[(k + runs.length - 1) % runs.length],
+        blockAtEnd: k === runs.length - 1 && endEnd ? undefined : blockIndex[k],
       });
       const extra: Record<string, unknown> = {};
       if (wallRaw?.['size'] !== undefined) extra['size'] = wallRaw['size'];
@@ -379,6 +448,46 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
       }
     }
     return ids;
+  }
+
+  /**
+   * The feet of a corner block at `corner`, where step a ends and step b starts: the
+   * points T / sin(angle) from the corner along each, with their pieces' parameters; or
+   * undefined when a wall is not straight there or the foot is past the middle of its step.
+   */
+  function cornerBlockFeet(
+    a: PieceStep,
+    b: PieceStep,
+    corner: Vec2,
+    angle: number,
+    T: number,
+  ): { footA: Vec2; footB: Vec2; uA: number; uB: number } | undefined {
+    const side = T / Math.sin(angle);
+    const footOn = (step: PieceStep, fromEnd: boolean): { point: Vec2; u: number } | undefined => {
+      // The running parameter at distance `side` from the corner (bisection: the
+      // distance grows away from the corner along a straight stretch).
+      const at = (t: number): Vec2 => stepAt(step, fromEnd ? 1 - t : t).point;
+      if (dist(at(0.5), corner) < side) return undefined;
+      let lo = 0,
+        hi = 0.5;
+      for (let i = 0; i < 60; i++) {
+        const m = 0.5 * (lo + hi);
+        if (dist(at(m), corner) < side) lo = m;
+        else hi = m;
+      }
+      const t = 0.5 * (lo + hi);
+      const foot = at(t);
+      for (const f of [0.25, 0.5, 0.75]) {
+        const q = at(t * f);
+        const d = sub(foot, corner);
+        const off = Math.abs(d[0] * (q[1] - corner[1]) - d[1] * (q[0] - corner[0])) / Math.hypot(d[0], d[1]);
+        if (off > STRAIGHT_FRACTION * T) return undefined;
+      }
+      return { point: foot, u: stepAt(step, fromEnd ? 1 - t : t).u };
+    };
+    const fa = footOn(a, true);
+    const fb = footOn(b, false);
+    return fa && fb ? { footA: fa.point, footB: fb.point, uA: fa.u, uB: fb.u } : undefined;
   }
 
   /**
@@ -495,5 +604,5 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
   const sizeField = (root as { sizeField?: { curves?: unknown[] } }).sizeField;
   if (sizeField && Array.isArray(sizeField.curves))
     input['sizeField'] = { ...sizeField, curves: sizeField.curves.flatMap((id) => (walls.has(String(id)) ? offsetsOf(String(id)) : [id])) };
-  return { input, curves, thickness, fanChords };
+  return { input, curves, thickness, fanChords, cornerBlocks };
 }

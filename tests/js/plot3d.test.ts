@@ -147,6 +147,14 @@ describe('Plot3D of a mesh with boundary layers', () => {
     expectGridsTileTheMesh(r);
   });
 
+  it('the lid-driven cavity (corner blocks where its walls meet): blocks, strips and the outer grids tile the mesh', () => {
+    const r = mesher.mesh(
+      corpus('lid_driven_cavity.json', [{ curves: ['bottom', 'right', 'left'], firstHeight: 5e-3, growth: 1.2, layers: 6 }]),
+    );
+    expect(r.report.boundaryLayers![0]!.cornerBlocks).toBe(2);
+    expectGridsTileTheMesh(r);
+  });
+
   it('a cylinder in a channel (a closed wall): one grid round it, its seam a neighbour of itself', () => {
     const r = mesher.mesh(corpus('cylinder_channel_centred.json', [{ curves: ['cylinder'], firstHeight: 5e-3, growth: 1.15, layers: 5 }]));
     expect(r.layerGrids!.length).toBe(1);

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // The command line of ../shared/CONTRACT.md section 2; the code is web/cli/main.ts,
-// compiled to dist/ by `npm run build`.
+// compiled by `npm run build` to dist/ and bundled into one module, dist/bin/crossquad.mjs
+// (web/cli_bundle.vite.config.ts says why).
 import v8 from 'node:v8';
 
 // A command meshes once and exits. V8 starts WebAssembly functions in its baseline
@@ -13,5 +14,5 @@ import v8 from 'node:v8';
 // compiled (the first mesh loads it).
 v8.setFlagsFromString('--wasm-tiering-budget=2000000000');
 
-const { main } = await import('../dist/cli/main.js');
+const { main } = await import('../dist/bin/crossquad.mjs');
 process.exitCode = await main(process.argv.slice(2));

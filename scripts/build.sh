@@ -30,4 +30,6 @@ test -f build-wasm/crossquad.wasm
 
 say "compiling TypeScript library and CLI (dist/)"
 npx tsc -p tsconfig.build.json
+say "bundling the command line (dist/bin/crossquad.mjs)"
+npx vite build --config web/cli_bundle.vite.config.ts
 say "done"

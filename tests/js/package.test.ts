@@ -22,6 +22,7 @@ describe('the npm package', () => {
       'dist/viewer/index.js',
       'dist/viewer/index.d.ts',
       'dist/cli/main.js',
+      'dist/bin/crossquad.mjs',
       'bin/crossquad.mjs',
       'build-wasm/crossquad.mjs',
       'build-wasm/crossquad.wasm',
@@ -57,5 +58,14 @@ console.log(JSON.stringify({ triangles: r.report.triangulation.triangles, blocks
     };
     expect(out.triangles).toBeGreaterThan(1000);
     expect(out.blocks).toBe(1);
+    // The installed command line: one bundled module that loads the .wasm beside its glue.
+    writeFileSync(join(dir, 'square.json'), readFileSync(join(repo, 'examples/unit_square.json'), 'utf8'));
+    const report = JSON.parse(
+      execFileSync(process.execPath, [join(dir, 'node_modules/crossquad/bin/crossquad.mjs'), 'mesh', 'square.json', '--report', '-'], {
+        cwd: dir,
+        encoding: 'utf8',
+      }),
+    ) as { layout: { blocks: number } };
+    expect(report.layout.blocks).toBe(1);
   }, 600_000);
 });

@@ -184,6 +184,25 @@ describe('corner blocks', () => {
   });
 });
 
+// A fan's chords keep one segment each; round the U's two inner corners (270 degrees)
+// the interval assignment cannot balance those against the blocks of the slot's floor,
+// so those corners are meshed with mitres instead (a warning says so).
+describe('fans that the interval assignment cannot balance', () => {
+  it("the U-shape with layers on all its walls: its inner corners' fans give way to mitres", () => {
+    const u = JSON.parse(readFileSync(join(repo, 'examples/u_shape.json'), 'utf8')) as { curves: { id: string }[] };
+    const l = { curves: u.curves.map((c) => c.id), firstHeight: 5e-3, growth: 1.2, layers: 5 };
+    const r = mesher.mesh({ ...u, boundaryLayers: [l] });
+    expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
+    const bl = r.report.boundaryLayers![0]!;
+    expect(bl.fans).toBe(0);
+    expect(bl.cornerBlocks).toBe(6); // its six right angles (two at the bottom, four on the prongs)
+    expect(r.report.warnings.some((w) => /2 fanned corner\(s\) meshed with mitres instead/.test(w))).toBe(true);
+    expect(bl.firstHeightAchieved.min / l.firstHeight).toBeGreaterThan(0.99);
+    expect(r.report.quad.scaledJacobian.min).toBeGreaterThan(0.7);
+  });
+});
+
 describe('boundary layers that end at other curves', () => {
   const corpus = (name: string): Record<string, unknown> => JSON.parse(readFileSync(join(repo, 'bench/corpus/cfd', name), 'utf8'));
   it('a channel with a bump: the walls end at the inlet and the outlet, whose edges run along the end rays', () => {

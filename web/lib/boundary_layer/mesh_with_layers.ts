@@ -7,7 +7,7 @@
 import { findGeometricCorners } from '../analysis/corners.js';
 import type { CoreQuadMesh } from '../core/session.js';
 import { unwrapCoreResult } from '../core/unwrap.js';
-import { InternalError } from '../errors.js';
+import { InputError, InternalError } from '../errors.js';
 import { parseGeometry } from '../geometry/parse_geometry.js';
 import { GeometryError, type Geometry } from '../geometry/types.js';
 import { fmt } from '../geometry/vec.js';
@@ -15,7 +15,7 @@ import type { MeshOptions, MeshResult, MeshRunControl, Mesher } from '../mesher.
 import type { BoundaryLayerReport } from '../report.js';
 import { inputFigures, measuredQuadFigures } from '../report_builder.js';
 import { fillLayerStrips } from './layer_strip.js';
-import { planOffsetLoops } from './offset_loops.js';
+import { planOffsetLoops, type OffsetPlan } from './offset_loops.js';
 
 /** Above this ratio of the outer mesh's first quads to the last layer a warning says how to smooth the transition. */
 const OUTER_RATIO_WARNING = 5;
@@ -28,20 +28,48 @@ export function meshWithBoundaryLayers(
   control: MeshRunControl,
 ): MeshResult {
   const started = performance.now();
-  const plan = planOffsetLoops(geometry, backgroundSize);
-  let reduced: Geometry;
+  const reducedOf = (plan: OffsetPlan): Geometry => {
+    try {
+      return parseGeometry(plan.input, options);
+    } catch (error) {
+      if (!(error instanceof GeometryError)) throw error;
+      const t = plan.thickness.map((x) => fmt(x)).join(', ');
+      throw new GeometryError(
+        error.kind,
+        `the domain less its boundary layers (thickness ${t}) is not valid: ${error.message} (a curve "<wall>~layer" is the offset of wall curve "<wall>"; fewer or thinner layers may fit)`,
+      );
+    }
+  };
+  let plan = planOffsetLoops(geometry, backgroundSize);
+  let reduced = reducedOf(plan);
+  let planMs = performance.now() - started;
+  let result: MeshResult;
+  const fallbackWarnings: string[] = [];
   try {
-    reduced = parseGeometry(plan.input, options);
+    result = mesher.mesh(reduced, { ...options, symmetry: false }, control);
   } catch (error) {
-    if (!(error instanceof GeometryError)) throw error;
-    const t = plan.thickness.map((x) => fmt(x)).join(', ');
-    throw new GeometryError(
-      error.kind,
-      `the domain less its boundary layers (thickness ${t}) is not valid: ${error.message} (a curve "<wall>~layer" is the offset of wall curve "<wall>"; fewer or thinner layers may fit)`,
+    // The domain less the layers is valid input, so bad input past its reading is
+    // counts that cannot balance; the fans fix theirs (one segment a chord): mitres
+    // where the turn allows fix none. Else, or if that fails too, the first error.
+    if (!(error instanceof InputError) || plan.fanChords.length === 0) throw error;
+    const t1 = performance.now();
+    const mitred = planOffsetLoops(geometry, backgroundSize, { mitresForFans: true });
+    if (mitred.fanChords.length === plan.fanChords.length) throw error;
+    const again = reducedOf(mitred);
+    const replanMs = performance.now() - t1;
+    try {
+      result = mesher.mesh(again, { ...options, symmetry: false }, control);
+    } catch {
+      throw error;
+    }
+    fallbackWarnings.push(
+      `boundary layers: ${plan.fanChords.length - mitred.fanChords.length} fanned corner(s) meshed with mitres instead: ` +
+        `the fans' chords (one segment each) could not be balanced with the blocks beside them (${error.message})`,
     );
+    plan = mitred;
+    reduced = again;
+    planMs += replanMs;
   }
-  const planMs = performance.now() - started;
-  const result = mesher.mesh(reduced, { ...options, symmetry: false }, control);
   const t0 = performance.now();
   const strip = fillLayerStrips(result.quads, result.quads.vertexCurve, reduced, geometry, plan);
   const measured = unwrapCoreResult(
@@ -81,6 +109,7 @@ export function meshWithBoundaryLayers(
           `a "sizeField" near those curves with "sizeMin" about ${fmt(b.firstHeight * b.growth ** b.layers)}, or more layers, makes the transition smooth`,
       );
   });
+  report.warnings.push(...fallbackWarnings);
   report.timingsMs['boundaryLayers'] = Math.round((planMs + performance.now() - t0) * 100) / 100;
   report.timingsMs.total = Math.round((performance.now() - started) * 100) / 100;
   // The outer mesh's blocks and grids stay as the core made them; the strips are blocks

@@ -109,6 +109,20 @@ export interface OffsetPlan {
  */
 const FAN_TURN = (75 * Math.PI) / 180;
 /**
+ * Up to this turn a fan may give way to a mitre (OffsetOptions.mitresForFans): its ray
+ * along the bisector is then at most 1 / cos(60) = 2 times the thickness.
+ */
+const MITRE_FALLBACK_TURN = (120 * Math.PI) / 180;
+
+export interface OffsetOptions {
+  /**
+   * Mitres instead of fans at the corners turning away by at most MITRE_FALLBACK_TURN:
+   * a fan's chords keep one segment each, which the interval assignment cannot always
+   * balance against the blocks beside it (a U's two inner corners); a mitre fixes no count.
+   */
+  mitresForFans?: boolean;
+}
+/**
  * Below this domain angle two straight walls get a corner block instead of a mitre: its
  * quads have the corner's angle (at 90 degrees 1.0 against the mitre's halves, 0.71);
  * at 120 the two are equal (sin 120 = sin 60), above it the mitre's halves are better.
@@ -203,7 +217,7 @@ const rotate = (v: Vec2, a: number): Vec2 => [Math.cos(a) * v[0] - Math.sin(a) *
  * loops of one domain, offsets them, and writes the input JSON of what is left.
  * `ds`: the longest chord of an offset polyline (about the background size).
  */
-export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
+export function planOffsetLoops(geometry: Geometry, ds: number, options: OffsetOptions = {}): OffsetPlan {
   const layers = geometry.boundaryLayers ?? [];
   const root = geometry.input;
   if (typeof root !== 'object' || root === null || Array.isArray(root))
@@ -347,7 +361,8 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
           'syntax',
           `"boundaryLayers"[${layer}]: the domain's angle at ${fmtPoint(corner)} is ${fmt((angle * 180) / Math.PI)} degrees; a boundary layer needs at least ${fmt((MIN_CORNER_ANGLE * 180) / Math.PI)} there`,
         );
-      cornerAfter[k] = Math.abs(turn) <= CORNER_TURN ? undefined : away > FAN_TURN ? 1 : Math.cos(turn / 2);
+      const fanned = away > (options.mitresForFans ? MITRE_FALLBACK_TURN : FAN_TURN);
+      cornerAfter[k] = Math.abs(turn) <= CORNER_TURN ? undefined : fanned ? 1 : Math.cos(turn / 2);
       const block =
         Math.abs(turn) > CORNER_TURN && angle < CORNER_BLOCK_ANGLE ? cornerBlockFeet(a.step, b.step, corner, angle, T) : undefined;
       if (block) {
@@ -363,7 +378,7 @@ export function planOffsetLoops(geometry: Geometry, ds: number): OffsetPlan {
         cutBack(undefined, b, add(block.footB, scale(inward(t2), T)), t1, t2, corner, layer, T);
         cornerAfter[k] = Math.sin(angle);
         blockAfter[k] = { corner, footA: block.footA, footB: block.footB, mitre };
-      } else if (away > FAN_TURN) {
+      } else if (fanned) {
         const gaps = 2 * Math.ceil(away / FAN_GAP);
         const rays: Vec2[] = [];
         for (let i = 0; i <= gaps; i++) rays.push(add(corner, scale(rotate(n1, (turn * i) / gaps), T)));

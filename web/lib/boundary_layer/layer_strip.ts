@@ -11,10 +11,15 @@
 // triangles, so each two neighbouring gaps make one quad with the corner as a vertex
 // (the fan has an even number of chords); from the second layer on the quads are whole.
 //
+// At a corner block (offset_loops.ts CornerBlock) the two strips' end rays start at the
+// block's feet on the walls, not at the corner, and the block between them is an n x n
+// grid at the layers' heights along both walls.
+//
 // The strips are structured grids too (`LayerStrip.grids`, for Plot3D output): each
 // offset run one grid, i along the wall and j from the wall outwards; each fan one grid
 // of its whole layers (j from its first layer's ring) and one 1 x 1 grid per quad of
-// its first layer (two gaps wide, the corner a vertex: no i x j grid holds those).
+// its first layer (two gaps wide, the corner a vertex: no i x j grid holds those); each
+// corner block one n x n grid.
 
 import type { QuadMeshData } from '../quad_mesh.js';
 import type { BoundaryLayerReport } from '../report.js';

@@ -6,6 +6,9 @@
 // colours, and the quality histograms of crossquad and Gmsh in one plot (Fig. 9 of
 // the paper), drawn here as SVG. Every SVG is rendered to PNG (scripts/svg_to_png.mjs).
 //
+// And close-ups of boundary layers (docs/cavity_corner_block.*: the corner block where
+// two walls of the lid-driven cavity meet).
+//
 //   node bench/pictures.mjs          writes docs/*.svg and docs/*.png
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -156,6 +159,55 @@ writeFileSync(
   ),
 );
 written.push('comparison_crossquad.svg', 'comparison_gmsh.svg', 'comparison_histogram.svg');
+
+/**
+ * The quads of `q` with a vertex in the window [xlo, ylo, xhi, yhi], and the curve
+ * edges among them, as a mesh of its own (for a close-up).
+ * @param {{positions: Float64Array, quads: Uint32Array, scaledJacobian: Float64Array, curveEdges: Uint32Array}} q
+ * @param {number[]} w
+ */
+function closeUp(q, w) {
+  const inside = (/** @type {number} */ v) =>
+    q.positions[2 * v] >= w[0] && q.positions[2 * v] <= w[2] && q.positions[2 * v + 1] >= w[1] && q.positions[2 * v + 1] <= w[3];
+  /** @type {Map<number, number>} */
+  const index = new Map();
+  const positions = [];
+  const quads = [];
+  const sj = [];
+  const at = (/** @type {number} */ v) => {
+    if (!index.has(v)) {
+      index.set(v, positions.length / 2);
+      positions.push(q.positions[2 * v], q.positions[2 * v + 1]);
+    }
+    return /** @type {number} */ (index.get(v));
+  };
+  for (let k = 0; k < q.quads.length / 4; ++k) {
+    const v = Array.from(q.quads.subarray(4 * k, 4 * k + 4));
+    if (!v.some(inside)) continue;
+    quads.push(...v.map(at));
+    sj.push(q.scaledJacobian[k]);
+  }
+  const edges = [];
+  for (let e = 0; e < q.curveEdges.length / 2; ++e) {
+    const a = q.curveEdges[2 * e],
+      b = q.curveEdges[2 * e + 1];
+    if (index.has(a) && index.has(b)) edges.push(at(a), at(b));
+  }
+  return {
+    positions: Float64Array.from(positions),
+    quads: Uint32Array.from(quads),
+    scaledJacobian: Float64Array.from(sj),
+    curveEdges: Uint32Array.from(edges),
+  };
+}
+
+const cavity = JSON.parse(readFileSync(join(repo, 'bench/corpus/cfd/lid_driven_cavity.json'), 'utf8'));
+const layered = mesher.mesh({
+  ...cavity,
+  boundaryLayers: [{ curves: ['bottom', 'right', 'left'], firstHeight: 5e-3, growth: 1.2, layers: 6 }],
+});
+writeFileSync(join(docs, 'cavity_corner_block.svg'), quadMeshSvg(closeUp(layered.quads, [0, 0, 0.15, 0.15]), 600));
+written.push('cavity_corner_block.svg');
 const png = spawnSync(process.execPath, [join(repo, 'scripts/svg_to_png.mjs'), ...written.map((w) => join(docs, w))], { stdio: 'inherit' });
 if (png.status !== 0) console.log('pictures: PNG rendering failed (Chromium missing?); the SVG files are written');
 console.log(`wrote ${written.length} SVG files (and PNGs) in docs/`);

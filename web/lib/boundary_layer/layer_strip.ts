@@ -225,7 +225,7 @@ export function fillLayerStrips(
     stripQuads[layer]!++;
   };
   // Fans: their rays in order, to pair the first layer's gaps.
-  const fanRays = new Map<number, { rays: number[]; domain: number; forward: boolean }>();
+  const fanRays = new Map<number, { rays: number[]; domain: number }>();
   // Runs: their edges as the strip quads run them (wall side a -> b), for the grids.
   const runEdges = new Map<string, { edges: [number, number][]; domain: number; run: OffsetRun }>();
   for (const s of stripEdges) {
@@ -245,7 +245,7 @@ export function fillLayerStrips(
     for (let k = collapsed ? 1 : 0; k < n; k++)
       pushQuad([at(a, ra, k), at(b, rb, k), at(b, rb, k + 1), at(a, ra, k + 1)], domain, s.curve.layer);
     if (s.curve.kind === 'fan') {
-      const f = fanRays.get(s.curve.fan) ?? { rays: new Array<number>(plan.fanChords[s.curve.fan]! + 1).fill(-1), domain, forward: true };
+      const f = fanRays.get(s.curve.fan) ?? { rays: new Array<number>(plan.fanChords[s.curve.fan]! + 1).fill(-1), domain };
       // Which end of the chord is its first ray.
       const first = dist(px(s.a), s.curve.points[0]) <= dist(px(s.b), s.curve.points[0]) ? s.a : s.b;
       f.rays[s.curve.index] = first;

@@ -3,8 +3,9 @@
 // a polyline per smooth piece of the wall (its points the wall's samples moved by T
 // along the normal into the domain), and at a corner of the wall either a mitre point
 // (the two offsets meet on the bisector) or, where the wall turns away from the domain
-// by more than 90 degrees (a trailing edge), a fan of straight chords of one segment
-// each, whose ends are the rays of the fan (layer_strip.ts then meshes the corner with
+// by more than 75 degrees (FAN_TURN: a trailing edge, a square body's corner), a fan
+// of straight chords of one segment each, whose ends are the rays of the fan
+// (layer_strip.ts then meshes the corner with
 // quads that have the corner as a vertex, two rays apart: an all-quad fan). Where two
 // straight walls meet at a domain angle below 120 degrees, the mitre point is the far
 // corner of a corner block instead: an n x n grid on the parallelogram between the two
@@ -65,7 +66,6 @@ export interface CornerBlock {
   readonly corner: Vec2;
   readonly footA: Vec2;
   readonly footB: Vec2;
-  readonly mitre: Vec2;
   readonly layer: number;
   /** The wall curves (input indices) before and after the corner, and their runs' ids. */
   readonly wallA: number;
@@ -344,7 +344,7 @@ export function planOffsetLoops(geometry: Geometry, ds: number, options: OffsetO
     // Joints: step k ends where step k + 1 starts (round a closed chain, the last one too).
     const fansAfter: (Vec2[] | undefined)[] = [];
     const cornerAfter: (number | undefined)[] = [];
-    const blockAfter: ({ corner: Vec2; footA: Vec2; footB: Vec2; mitre: Vec2 } | undefined)[] = [];
+    const blockAfter: ({ corner: Vec2; footA: Vec2; footB: Vec2 } | undefined)[] = [];
     const joints = ends ? runs.length - 1 : runs.length;
     for (let k = 0; k < joints; k++) {
       const a = runs[k]!;
@@ -377,7 +377,7 @@ export function planOffsetLoops(geometry: Geometry, ds: number, options: OffsetO
         cutBack(a, undefined, add(block.footA, scale(inward(t1), T)), t1, t2, corner, layer, T);
         cutBack(undefined, b, add(block.footB, scale(inward(t2), T)), t1, t2, corner, layer, T);
         cornerAfter[k] = Math.sin(angle);
-        blockAfter[k] = { corner, footA: block.footA, footB: block.footB, mitre };
+        blockAfter[k] = { corner, footA: block.footA, footB: block.footB };
       } else if (fanned) {
         const gaps = 2 * Math.ceil(away / FAN_GAP);
         const rays: Vec2[] = [];

@@ -111,6 +111,16 @@ class CornerEnergy {
   // floor (icon android 0.458 -> 0.284). A faster form waits for a repair whose result
   // does not hang on rounding.
   double evaluate(const Eigen::VectorXd& x, double eps, Eigen::VectorXd& gradient, double power = 1) {
+    // Two instantiations, not one test of `power` per corner: written as a ternary,
+    // the compiler turned it into a select and called std::pow for every corner even
+    // at power 1, and musl's pow in WebAssembly is slow (the paper case's
+    // whole-mesh smoothing: 48 of its 100 ms). The values are the same either way.
+    return power == 1 ? evaluateWith<false>(x, eps, gradient, 1) : evaluateWith<true>(x, eps, gradient, power);
+  }
+
+ private:
+  template <bool Powered>
+  double evaluateWith(const Eigen::VectorXd& x, double eps, Eigen::VectorXd& gradient, double power) {
     setPositions(x);
     gradient.setZero(x.size());
     double energy = 0;
@@ -122,8 +132,8 @@ class CornerEnergy {
       const double shape = (p.squaredNorm() + q.squaredNorm()) / c1;
       const double area = (1 + det * det) / c1;
       const double e = (1 - theta_) * shape + theta_ * area;
-      const double scale = power == 1 ? 1.0 : power * std::pow(e, power - 1);
-      energy += w * (power == 1 ? e : std::pow(e, power));
+      const double scale = Powered ? power * std::pow(e, power - 1) : 1.0;
+      energy += w * (Powered ? std::pow(e, power) : e);
       // d det / dp = (q.y, -q.x), d det / dq = (-p.y, p.x).
       const Eigen::Vector2d detP(q.y(), -q.x()), detQ(-p.y(), p.x());
       const double dDet = ((1 - theta_) * (-shape * c2) + theta_ * (2 * det - area * c2)) / c1;
@@ -137,7 +147,6 @@ class CornerEnergy {
     return energy;
   }
 
- private:
   /// Calls f(quad, corner vertex, next, previous, p, q, a, b) for every corner, where
   /// p and q are its two edges divided by their reference legs a and b.
   template <class F>

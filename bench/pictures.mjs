@@ -7,7 +7,8 @@
 // the paper), drawn here as SVG. Every SVG is rendered to PNG (scripts/svg_to_png.mjs).
 //
 // And close-ups of boundary layers (docs/cavity_corner_block.*: the corner block where
-// two walls of the lid-driven cavity meet).
+// two walls of the lid-driven cavity meet; docs/naca0012_boundary_layer_{le,te}.*: the
+// leading edge and the trailing edge's fan of examples/engineering/naca0012_boundary_layer.json).
 //
 //   node bench/pictures.mjs          writes docs/*.svg and docs/*.png
 import { spawnSync } from 'node:child_process';
@@ -161,12 +162,14 @@ writeFileSync(
 written.push('comparison_crossquad.svg', 'comparison_gmsh.svg', 'comparison_histogram.svg');
 
 /**
- * The quads of `q` with a vertex in the window [xlo, ylo, xhi, yhi], and the curve
- * edges among them, as a mesh of its own (for a close-up).
+ * The quads of `q` with a vertex in the window [xlo, ylo, xhi, yhi] (`whole`: with all
+ * four in it, so that no large outer quad reaches far out of the close-up), and the
+ * curve edges among them, as a mesh of its own (for a close-up).
  * @param {{positions: Float64Array, quads: Uint32Array, scaledJacobian: Float64Array, curveEdges: Uint32Array}} q
  * @param {number[]} w
+ * @param {boolean} [whole]
  */
-function closeUp(q, w) {
+function closeUp(q, w, whole = false) {
   const inside = (/** @type {number} */ v) =>
     q.positions[2 * v] >= w[0] && q.positions[2 * v] <= w[2] && q.positions[2 * v + 1] >= w[1] && q.positions[2 * v + 1] <= w[3];
   /** @type {Map<number, number>} */
@@ -183,7 +186,7 @@ function closeUp(q, w) {
   };
   for (let k = 0; k < q.quads.length / 4; ++k) {
     const v = Array.from(q.quads.subarray(4 * k, 4 * k + 4));
-    if (!v.some(inside)) continue;
+    if (whole ? !v.every(inside) : !v.some(inside)) continue;
     quads.push(...v.map(at));
     sj.push(q.scaledJacobian[k]);
   }
@@ -208,6 +211,16 @@ const layered = mesher.mesh({
 });
 writeFileSync(join(docs, 'cavity_corner_block.svg'), quadMeshSvg(closeUp(layered.quads, [0, 0, 0.15, 0.15]), 600));
 written.push('cavity_corner_block.svg');
+// The NACA 0012 example with its boundary layer: the leading edge and the fan at the
+// trailing edge (the chord from (0, 0) to about (0.997, -0.065), at 5 degrees).
+const naca = mesher.mesh(JSON.parse(readFileSync(join(repo, 'examples/engineering/naca0012_boundary_layer.json'), 'utf8')));
+for (const [name, window, whole] of /** @type {[string, [number, number, number, number], boolean][]} */ ([
+  ['naca0012_boundary_layer_le', [-0.03, -0.045, 0.06, 0.045], true],
+  ['naca0012_boundary_layer_te', [0.967, -0.095, 1.027, -0.035], false],
+])) {
+  writeFileSync(join(docs, `${name}.svg`), quadMeshSvg(closeUp(naca.quads, window, whole), 600));
+  written.push(`${name}.svg`);
+}
 const png = spawnSync(process.execPath, [join(repo, 'scripts/svg_to_png.mjs'), ...written.map((w) => join(docs, w))], { stdio: 'inherit' });
 if (png.status !== 0) console.log('pictures: PNG rendering failed (Chromium missing?); the SVG files are written');
 console.log(`wrote ${written.length} SVG files (and PNGs) in docs/`);

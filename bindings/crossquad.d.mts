@@ -267,7 +267,7 @@ export interface CoreQuadMesh {
     block: number;
     domain: number;
     threeSided: boolean;
-    /** How the block was meshed: "grid", "midpoint", "lens", "corner-cut" or "ring-lens". */
+    /** How the block was meshed: "grid", "midpoint", "lens", "corner-cut", "ring-lens" or "transition". */
     pattern: string;
     corners: number;
     /** Interior vertices of valence other than 4 that its pattern added. */
@@ -324,8 +324,11 @@ export interface QuadMeshCoreOptions {
   curveGradingBump?: Int32Array;
   /** By curve: x, y of its start, where its grading starts. */
   curveStart?: Float64Array;
-  /** A distance size field ("sizeField"): size sizeMin within distMin of the curves (indices), rising linearly to sizeMax at distMax. */
-  sizeField?: { curves: Int32Array; sizeMin: number; sizeMax: number; distMin: number; distMax: number };
+  /**
+   * A distance size field ("sizeField"): size sizeMin within distMin of the curves (indices), rising linearly to
+   * sizeMax at distMax; transitions (default true): blocks may become 3-to-1 transitions.
+   */
+  sizeField?: { curves: Int32Array; sizeMin: number; sizeMax: number; distMin: number; distMax: number; transitions?: boolean };
   /** x, y pairs: where the exact curves bend without a corner (knots of their smooth pieces); the mesh puts a point on each where it can. */
   kinkPoints?: Float64Array;
 }

@@ -56,6 +56,7 @@ const char* patternKindName(PatternKind kind) {
     case PatternKind::Lens: return "lens";
     case PatternKind::CornerCut: return "corner-cut";
     case PatternKind::RingLens: return "ring-lens";
+    case PatternKind::Transition: return "transition";
   }
   return "unknown";
 }
@@ -161,7 +162,26 @@ BlockPattern ringLensPattern(int corners, int a, int b) {
   return p;
 }
 
+BlockPattern transitionPattern(int fineSide) {
+  if (fineSide < 0 || fineSide >= 4) throw std::invalid_argument("block pattern: a transition's fine side is 0 to 3");
+  BlockPattern p;
+  p.kind = PatternKind::Transition;
+  p.corners = 4;
+  p.fineSide = fineSide;
+  // side s = 3 side (s + 2); side (s + 1) = side (s + 3). No variables: the rows are
+  // over whole sides.
+  p.rows.push_back({{{wholeSide(fineSide), 1}, {wholeSide((fineSide + 2) % 4), -3}}});
+  p.rows.push_back({{{wholeSide((fineSide + 1) % 4), 1}, {wholeSide((fineSide + 3) % 4), -1}}});
+  return p;
+}
+
 std::string checkPattern(const BlockPattern& p) {
+  if (p.kind == PatternKind::Transition) {
+    if (p.corners != 4 || p.fineSide < 0 || p.fineSide >= 4) return "transition: 4 corners and a fine side 0 to 3";
+    if (!p.variables.empty() || !p.polygons.empty() || p.rows.size() != 2)
+      return "transition: two rows over whole sides, no variables or polygons";
+    return {};
+  }
   if (p.kind == PatternKind::RingLens) {
     const std::string lens = checkPattern(defaultPattern(2));
     if (!lens.empty()) return lens;

@@ -32,6 +32,15 @@
 //              That is why the interval assignment cannot stay infeasible: a
 //              conflict always contains a block that is not yet a RingLens, because
 //              blocks that all are balance with every edge at one large even count.
+//   Transition 4 corners, fine side s and the side opposite it: side s = 3 x side
+//              s+2, sides s+1 and s+3 equal. One row of 3-to-1 templates along side s
+//              (each coarse segment of the row takes three of side s in four quads
+//              round two valence-3 vertices; the row's inner vertices between two
+//              templates get valence 6), a grid over the rest. Not on the ladder
+//              below: chosen where a size field asks for three times as many
+//              segments on one side of a block as on the opposite one (quad_mesh.cpp),
+//              so that a sheet fine at a curve ends there instead of carrying its
+//              spacing across the domain.
 //
 // Every count of a pattern is an integer variable of the interval assignment: the
 // parts a block side is split into, the cuts, the spokes; each sub-polygon side is a
@@ -43,9 +52,10 @@
 
 namespace crossquad {
 
-enum class PatternKind { Grid, Midpoint, Lens, CornerCut, RingLens };
+enum class PatternKind { Grid, Midpoint, Lens, CornerCut, RingLens, Transition };
 
-/// The report's name of a pattern kind ("grid", "midpoint", "lens", "corner-cut").
+/// The report's name of a pattern kind ("grid", "midpoint", "lens", "corner-cut",
+/// "ring-lens", "transition").
 const char* patternKindName(PatternKind kind);
 
 /// One term of a sub-polygon side: a whole block side, or a pattern variable.
@@ -88,6 +98,7 @@ struct BlockPattern {
   PatternKind kind = PatternKind::Grid;
   int corners = 4;
   int cutCorner = -1;  ///< CornerCut: the corner cut off
+  int fineSide = -1;   ///< Transition: the side with three times the segments of its opposite
   std::vector<PatternVariable> variables;
   std::vector<PatternPolygon> polygons;
   std::vector<PatternRow> rows;
@@ -100,7 +111,8 @@ struct BlockPattern {
   int lensCorners[2] = {-1, -1};
   int lensFirstVariable = -1;
   /// The interior vertices of valence other than 4 it adds (its centres: every
-  /// midpoint polygon's centre of valence != 4).
+  /// midpoint polygon's centre of valence != 4). A transition's depend on its counts
+  /// and rows (meshPatternBlock returns them): 0 here.
   int irregularVertices() const;
 };
 
@@ -115,6 +127,11 @@ BlockPattern cornerCutPattern(int corners, int corner);
 /// The block ringed and meshed inside as a lens between corners `a` and `b` (a != b).
 /// Throws std::invalid_argument for corners < 2 or bad corners.
 BlockPattern ringLensPattern(int corners, int a, int b);
+
+/// The transition of a four-sided block whose side `fineSide` has three times the
+/// segments of the side opposite it. Throws std::invalid_argument for a side out of
+/// range.
+BlockPattern transitionPattern(int fineSide);
 
 /// Checks the pattern's structure (every variable used, sides and spokes consistent);
 /// an empty string when it is sound, else what is wrong. For tests and guards.

@@ -90,14 +90,139 @@ void meshRingLensBlock(const BlockPattern& pattern, const std::vector<std::vecto
 
 }  // namespace
 
-void meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
-                      const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
-                      std::vector<std::array<int, 4>>& quads, std::vector<QuadPatch>* grids) {
+namespace {
+
+/// The transition (block_pattern.hpp), with the fine side s at the bottom: a Coons
+/// patch of the whole block at the fine resolution (3w x m; side s+2 resampled at
+/// thirds of its segments) gives every row; the template row is the first row j* at
+/// least twice as high as its cells are wide (a template's corners cannot all be
+/// 45 degrees or more in a lower row: a size field grades sides s+1 and s+3, so the
+/// rows next to the fine side are as thin as its spacing), under it the fine grid
+/// 3w x j*, over it a w x (m - j* - 1) grid up to side s+2 (the coarse line g_0 ..
+/// g_w is line j* + 1 at every third point). Under each coarse segment g_k g_k+1,
+/// over f_0 .. f_3 of line j*, the 3-to-1 template:
+///
+///     g_k ----------- g_k+1
+///      |  \   D   /   |
+///      | A  p1---p2  C |        A = f0 f1 p1 g_k, B = f1 f2 p2 p1,
+///      |    |  B  |    |        C = f2 f3 g_k+1 p2, D = p1 p2 g_k+1 g_k
+///     f0 -- f1 -- f2 -- f3
+///
+/// p1 and p2 on the lines from f1 and f2 to the points a third and two thirds along
+/// the coarse segment, one fine cell below it (both corners at g_k then 45 degrees
+/// in a row twice as high as a fine cell), at least halfway. Each template quad is a
+/// 1 x 1 grid of `grids` (for .p3d). Returns the irregular vertices inside the block:
+/// p1 and p2 of every template (valence 3), and the w - 1 inner vertices of the
+/// coarse line (valence 6) when it is not side s+2 itself.
+int meshTransitionBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
+                        std::vector<Eigen::Vector2d>& positions, std::vector<std::array<int, 4>>& quads,
+                        std::vector<QuadPatch>* grids) {
+  const int s = pattern.fineSide;
+  const std::vector<int>& fine = sides[s];
+  const std::vector<int>& right = sides[(s + 1) % 4];
+  const std::vector<int>& coarse = sides[(s + 2) % 4];
+  const std::vector<int>& left = sides[(s + 3) % 4];
+  const int w = static_cast<int>(coarse.size()) - 1, m = static_cast<int>(right.size()) - 1;
+  if (w < 1 || m < 1 || static_cast<int>(fine.size()) - 1 != 3 * w || static_cast<int>(left.size()) - 1 != m) {
+    std::ostringstream msg;
+    msg << "meshPatternBlock: a transition needs 3 x " << w << " segments on its fine side (it has " << fine.size() - 1
+        << ") and equal sides between (" << m << ", " << left.size() - 1 << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  const int n = 3 * w;
+  // The whole block at the fine resolution: node (i, j) at j (n + 1) + i.
+  std::vector<Eigen::Vector2d> bottom, rightP, top, leftP, pts;
+  for (int i = 0; i <= n; ++i) bottom.push_back(positions[fine[i]]);
+  for (int j = 0; j <= m; ++j) {
+    rightP.push_back(positions[right[j]]);
+    leftP.push_back(positions[left[m - j]]);
+  }
+  for (int i = 0; i <= n; ++i) {  // side s+2 runs from corner s+2 back to corner s+3
+    const int k = i / 3, r = i % 3;
+    const Eigen::Vector2d a = positions[coarse[w - k]];
+    top.push_back(r == 0 ? a : Eigen::Vector2d(a + (positions[coarse[w - k - 1]] - a) * (r / 3.0)));
+  }
+  coonsPatch(bottom, rightP, top, leftP, pts);
+  const auto at = [&](int i, int j) -> const Eigen::Vector2d& {
+    return pts[static_cast<std::size_t>(j) * (n + 1) + i];
+  };
+  int row = m - 1;
+  for (int j = 0; j < m; ++j) {
+    double high = 0, wide = 0;
+    for (int i = 0; i <= n; ++i) high += (at(i, j + 1) - at(i, j)).norm();
+    for (int i = 0; i < n; ++i) wide += (at(i + 1, j) - at(i, j)).norm();
+    if (high / (n + 1) >= 2 * wide / n) {
+      row = j;
+      break;
+    }
+  }
+  // The vertices of line j of the fine patch, its ends those of sides s+3 and s+1.
+  auto line = [&](int j, int step) {
+    std::vector<int> v{left[m - j]};
+    for (int i = step; i < n; i += step) {
+      v.push_back(static_cast<int>(positions.size()));
+      positions.push_back(at(i, j));
+    }
+    v.push_back(right[j]);
+    return v;
+  };
+  std::vector<int> f = fine;
+  if (row > 0) {
+    f = line(row, 1);
+    QuadPatch below = meshQuadPatch({fine, sliceChain(right, 0, row), reversedChain(f), sliceChain(left, m - row, m)},
+                                    positions, quads);
+    if (grids) grids->push_back(std::move(below));
+  }
+  std::vector<int> g;
+  if (row + 1 == m) {
+    g = reversedChain(coarse);
+  } else {
+    g = line(row + 1, 3);
+    QuadPatch above =
+        meshQuadPatch({g, sliceChain(right, row + 1, m), coarse, sliceChain(left, 0, m - row - 1)}, positions, quads);
+    if (grids) grids->push_back(std::move(above));
+  }
+  auto add = [&](int a, int b, int c, int d) {
+    quads.push_back({a, b, c, d});
+    if (grids) grids->push_back(QuadPatch{1, 1, {a, b, d, c}});
+  };
+  for (int k = 0; k < w; ++k) {
+    const int f0 = f[3 * k], f1 = f[3 * k + 1], f2 = f[3 * k + 2], f3 = f[3 * k + 3];
+    const Eigen::Vector2d a = positions[g[k]], b = positions[g[k + 1]];
+    const double cell = ((positions[f3] - positions[f0]).norm()) / 3;
+    auto inner = [&](int from, const Eigen::Vector2d& to) {
+      const Eigen::Vector2d d = to - positions[from];
+      const double len = d.norm();
+      const double t = len > 0 ? std::max(0.5, 1 - cell / len) : 0.5;
+      return Eigen::Vector2d(positions[from] + t * d);
+    };
+    const int p1 = static_cast<int>(positions.size());
+    positions.push_back(inner(f1, (2 * a + b) / 3));
+    const int p2 = static_cast<int>(positions.size());
+    positions.push_back(inner(f2, (a + 2 * b) / 3));
+    add(f0, f1, p1, g[k]);
+    add(f1, f2, p2, p1);
+    add(f2, f3, g[k + 1], p2);
+    add(p1, p2, g[k + 1], g[k]);
+  }
+  return 2 * w + (row + 1 < m ? w - 1 : 0);
+}
+
+}  // namespace
+
+int meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
+                     const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
+                     std::vector<std::array<int, 4>>& quads, std::vector<QuadPatch>* grids) {
+  if (pattern.kind == PatternKind::Transition) {
+    if (sides.size() != 4 || !counts.empty())
+      throw std::invalid_argument("meshPatternBlock: the sides or counts do not match the pattern");
+    return meshTransitionBlock(pattern, sides, positions, quads, grids);
+  }
   if (pattern.kind == PatternKind::RingLens) {
     if (static_cast<int>(sides.size()) != pattern.corners || counts.size() != pattern.variables.size())
       throw std::invalid_argument("meshPatternBlock: the sides or counts do not match the pattern");
     meshRingLensBlock(pattern, sides, counts, positions, quads, grids);
-    return;
+    return pattern.irregularVertices();
   }
   if (static_cast<int>(sides.size()) != pattern.corners || counts.size() != pattern.variables.size())
     throw std::invalid_argument("meshPatternBlock: the sides or counts do not match the pattern");
@@ -157,6 +282,7 @@ void meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector
       if (grids) grids->insert(grids->end(), m.grids.begin(), m.grids.end());
     }
   }
+  return pattern.irregularVertices();
 }
 
 }  // namespace crossquad

@@ -21,9 +21,11 @@ namespace crossquad {
 /// std::invalid_argument when the counts do not fit the sides or the pattern.
 /// `grids` (optional) receives every structured sub-grid made (the grid polygons,
 /// the midpoint patches' corner patches, the ring's corner grids and strips), for
-/// the block smoother's Winslow pass over each.
-void meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
-                      const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
-                      std::vector<std::array<int, 4>>& quads, std::vector<QuadPatch>* grids = nullptr);
+/// the block smoother's Winslow pass over each. Returns the vertices of valence
+/// other than 4 it made inside the block (a transition's depend on where its
+/// template row lies; the others' are BlockPattern::irregularVertices()).
+int meshPatternBlock(const BlockPattern& pattern, const std::vector<std::vector<int>>& sides,
+                     const std::vector<int>& counts, std::vector<Eigen::Vector2d>& positions,
+                     std::vector<std::array<int, 4>>& quads, std::vector<QuadPatch>* grids = nullptr);
 
 }  // namespace crossquad

@@ -144,6 +144,86 @@ IntervalAssignment assignWithPatterns(const BlockLayout& layout, const IntervalA
   }
 }
 
+/// Where a size field makes a sheet carry its fine spacing too far: a four-sided
+/// block whose side gets, meshed as a grid, at least kTransitionCarried times its
+/// target count (the integral of 1 / size) while the opposite side asks for at least
+/// kTransitionAsked times as many becomes a 3-to-1 transition. The plate with a
+/// hole, 0.015 at the hole and 0.12 away: as grids its sheets carry 28 to 33
+/// segments to the middle of the outer edges where 5.7 to 6.4 are asked; with its
+/// four outer blocks transitions 1,920 quads, SJ 0.692 / 0.960 / 0.703 and 179
+/// irregular vertices, against 1,910, 0.947 / 0.989 / 0.950 and 4 as grids: the
+/// templates (at best 0.707) cost quality, what they buy is quads of the size asked.
+constexpr double kTransitionCarried = 3.0;
+constexpr double kTransitionAsked = 2.0;
+/// Rounds of choosing: a fine count that changes size over a chain of blocks, each
+/// asking less than three to one, is cut down block after block.
+constexpr int kTransitionRounds = 4;
+
+/// Step 1 with a size field: solved with the patterns as they are (grids), the grid
+/// blocks whose coarse side (targets T_c) gets at least kTransitionCarried T_c
+/// segments while the opposite side's targets are at least kTransitionAsked T_c
+/// become transitions with that side fine; solved again with them, and so on for
+/// kTransitionRounds. A round's transitions are kept only when the counts still
+/// balance without another conversion (else that round's are dropped, with a
+/// warning). Returns how many were made.
+int chooseTransitions(const BlockLayout& layout, const IntervalAssignmentOptions& io,
+                      std::vector<BlockPattern>& patterns, std::vector<std::string>& warnings) {
+  int chosen = 0;
+  for (int round = 0; round < kTransitionRounds; ++round) {
+    std::vector<BlockPattern> solved = patterns;
+    int conversions = 0;
+    std::vector<std::string> ignored;
+    IntervalAssignment counts;
+    try {
+      counts = assignWithPatterns(layout, io, solved, conversions, ignored);
+    } catch (const std::runtime_error&) {
+      break;  // the solve of step 1 says why
+    }
+    std::vector<BlockPattern> trial = patterns;
+    int made = 0;
+    for (std::size_t b = 0; b < layout.blocks.size(); ++b) {
+      if (trial[b].kind != PatternKind::Grid || solved[b].kind != PatternKind::Grid) continue;
+      const Block& block = layout.blocks[b];
+      std::array<double, 4> target{0, 0, 0, 0};
+      std::array<int, 4> count{0, 0, 0, 0};
+      bool sized = true;  // a fixed or graded edge has no size-field target: left a grid
+      for (int s = 0; s < 4; ++s)
+        for (int e : block.sides[s].edges) {
+          const double t = e < static_cast<int>(io.edgeTargets.size()) ? io.edgeTargets[e] : 0.0;
+          sized = sized && t > 0;
+          target[s] += t;
+          count[s] += counts.edgeSegments[e];
+        }
+      if (!sized) continue;
+      int fine = -1;
+      double best = 0;
+      for (int s = 0; s < 4; ++s) {
+        const int c = (s + 2) % 4;
+        const double carried = count[c] / target[c], asked = target[s] / target[c];
+        if (count[s] >= 3 && carried >= kTransitionCarried && asked >= kTransitionAsked && carried > best) {
+          best = carried;
+          fine = s;
+        }
+      }
+      if (fine < 0) continue;
+      trial[b] = transitionPattern(fine);
+      ++made;
+    }
+    if (made == 0) break;
+    try {
+      assignIntervals(layout, io, trial);
+    } catch (const std::runtime_error& e) {
+      warnings.push_back("size field: " + std::to_string(made) +
+                         " block(s) asked for 3-to-1 transitions, but the counts do not balance with them (" +
+                         e.what() + "); meshed with grids");
+      break;
+    }
+    patterns = std::move(trial);
+    chosen += made;
+  }
+  return chosen;
+}
+
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Twice the signed area of the closed polygon through the block's side vertices.
@@ -473,6 +553,13 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
   std::vector<std::vector<PolylineKink>> edgeKinks(layout.edges.size());
   for (std::size_t e = 0; e < layout.edges.size(); ++e)
     if (layout.edges[e].curve >= 0) edgeKinks[e] = polylineKinks(layout.edges[e].polyline, knownKinks.get());
+  // Transitions once: a remesh after a fold (meshBlocks) keeps the patterns chosen.
+  if (sized && options.sizeFieldTransitions &&
+      std::none_of(patterns.begin(), patterns.end(),
+                   [](const BlockPattern& p) { return p.kind == PatternKind::Transition; })) {
+    io.minimumSegments = leastSegments;
+    chooseTransitions(layout, io, patterns, thinWarnings);
+  }
   for (int round = 0;; ++round) {
     io.minimumSegments = leastSegments;
     std::vector<std::string> conversionWarnings;
@@ -626,7 +713,8 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       grid.size = {patches[b][0].M, patches[b][0].N};
     } else {
       grid.spokes = intervals.spokeSegments[b];
-      meshPatternBlock(patterns[b], sides, intervals.patternCounts[b], mesh.vertices, mesh.quads, &patches[b]);
+      grid.patternIrregular =
+          meshPatternBlock(patterns[b], sides, intervals.patternCounts[b], mesh.vertices, mesh.quads, &patches[b]);
     }
     grid.quads = static_cast<int>(mesh.quads.size()) - grid.firstQuad;
     mesh.quadBlock.insert(mesh.quadBlock.end(), grid.quads, b);

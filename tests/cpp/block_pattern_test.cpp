@@ -7,9 +7,15 @@
 #include <cstdio>
 #include <random>
 
+#include <map>
+#include <set>
+#include <utility>
+
 #include "quad/block_pattern.hpp"
 #include "quad/interval_assignment.hpp"
+#include "quad/pattern_block.hpp"
 #include "quad/quad_mesh.hpp"
+#include "quad/quad_quality.hpp"
 #include "quad_test_layouts.hpp"
 
 namespace crossquad {
@@ -126,6 +132,164 @@ TEST(BlockPattern, RingLensTakesCountsNoOtherPatternTakes) {
   EXPECT_THROW(assignIntervals(layout, io), IntervalInfeasible);
   const IntervalAssignment a = assignIntervals(layout, io, {ringLensPattern(4, 0, 2)});
   EXPECT_EQ(a.edgeSegments, (std::vector<int>{13, 5, 5, 5}));
+}
+
+TEST(BlockPattern, TransitionTakesThreeToOne) {
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(checkPattern(transitionPattern(k)), "") << k;
+  EXPECT_THROW(transitionPattern(4), std::invalid_argument);
+  EXPECT_STREQ(patternKindName(PatternKind::Transition), "transition");
+  // 12 segments on side 0 against 4 on side 2: no grid, the transition with side 0
+  // fine; with side 1 fine its rows ask for 4 = 3 x 4 and refuse.
+  std::mt19937 rng(1);
+  const BlockLayout layout = polygonBlock(4, 0.0, rng);
+  IntervalAssignmentOptions io;
+  io.size = 0.2;
+  io.fixedSegments = {12, 4, 4, 4};
+  EXPECT_THROW(assignIntervals(layout, io), IntervalInfeasible);
+  EXPECT_EQ(assignIntervals(layout, io, {transitionPattern(0)}).edgeSegments, (std::vector<int>{12, 4, 4, 4}));
+  EXPECT_THROW(assignIntervals(layout, io, {transitionPattern(1)}), IntervalInfeasible);
+}
+
+/// The rectangle [0, 3] x [0, height] as the four vertex chains of a block: 3w
+/// uniform segments at the bottom (the fine side 0), w at the top, m on each upright,
+/// their k-th point at height height * (k / m)^power (power > 1: fine at the bottom,
+/// as a size field grades them).
+struct ChainBlock {
+  std::vector<Eigen::Vector2d> positions;
+  std::vector<std::vector<int>> sides;
+};
+ChainBlock rectangleChains(int w, int m, double height, double power) {
+  ChainBlock c;
+  auto add = [&](double x, double y) {
+    c.positions.emplace_back(x, y);
+    return static_cast<int>(c.positions.size()) - 1;
+  };
+  const auto y = [&](int k) { return height * std::pow(static_cast<double>(k) / m, power); };
+  c.sides.resize(4);
+  for (int i = 0; i <= 3 * w; ++i) c.sides[0].push_back(add(3.0 * i / (3 * w), 0));
+  c.sides[1].push_back(c.sides[0].back());
+  for (int k = 1; k <= m; ++k) c.sides[1].push_back(add(3, y(k)));
+  c.sides[2].push_back(c.sides[1].back());
+  for (int i = w - 1; i >= 1; --i) c.sides[2].push_back(add(3.0 * i / w, height));
+  c.sides[2].push_back(add(0, height));
+  c.sides[3].push_back(c.sides[2].back());
+  for (int k = m - 1; k >= 1; --k) c.sides[3].push_back(add(0, y(k)));
+  c.sides[3].push_back(c.sides[0].front());
+  return c;
+}
+
+TEST(BlockPattern, TransitionMeshesAConformingRow) {
+  // Uniform uprights (rows as high as three fine cells: the templates on side 0) and
+  // uprights graded like a size field's (the first rows thinner than a fine cell:
+  // the template row further up, a fine grid under it).
+  for (const double power : {1.0, 2.5}) {
+    const int w = 4, m = 6;
+    ChainBlock c = rectangleChains(w, m, 4.0, power);
+    const int boundaryVertices = static_cast<int>(c.positions.size());
+    std::vector<std::array<int, 4>> quads;
+    std::vector<QuadPatch> grids;
+    const int irregular = meshPatternBlock(transitionPattern(0), c.sides, {}, c.positions, quads, &grids);
+    // 4 quads per template, 3w per fine row under it, w per coarse row over it.
+    const int q = static_cast<int>(quads.size());
+    const int below = (q - 4 * w - w * (m - 1)) / (2 * w);  // q = 4w + 3w r + w (m - 1 - r)
+    EXPECT_EQ(q, 4 * w + 3 * w * below + w * (m - 1 - below)) << power;
+    EXPECT_GE(below, 0);
+    EXPECT_LT(below, m);
+    if (power == 1.0) EXPECT_EQ(below, 0);
+    if (power > 1.0) EXPECT_GT(below, 0);
+    // Counter-clockwise and shaped like a template at least (every corner 35 degrees or more, before any smoothing).
+    for (const auto& quad : quads) EXPECT_GT(quadScaledJacobian(c.positions, quad), 0.57) << power;
+    // Conforming: every edge in two quads, or in one and then a segment of a side.
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& quad : quads)
+      for (int k = 0; k < 4; ++k) ++uses[std::minmax(quad[k], quad[(k + 1) % 4])];
+    std::set<std::pair<int, int>> sideSegments;
+    for (const auto& side : c.sides)
+      for (std::size_t k = 0; k + 1 < side.size(); ++k) sideSegments.insert(std::minmax(side[k], side[k + 1]));
+    for (const auto& [edge, n] : uses) {
+      EXPECT_TRUE(n == 2 || (n == 1 && sideSegments.count(edge))) << edge.first << "-" << edge.second;
+      sideSegments.erase(edge);
+    }
+    EXPECT_TRUE(sideSegments.empty());  // every side segment bounds a quad
+    // The returned count is the inner vertices of valence other than 4.
+    std::vector<int> valence(c.positions.size(), 0);
+    for (const auto& quad : quads)
+      for (int v : quad) ++valence[v];
+    int counted = 0;
+    for (std::size_t v = boundaryVertices; v < valence.size(); ++v) counted += valence[v] != 4;
+    EXPECT_EQ(irregular, counted) << power;
+    EXPECT_EQ(irregular, 2 * w + (below + 1 < m ? w - 1 : 0));
+    // Every quad the cell of exactly one grid (.p3d).
+    std::map<std::array<int, 4>, int> cells;
+    for (const QuadPatch& g : grids)
+      for (int j = 0; j < g.N; ++j)
+        for (int i = 0; i < g.M; ++i) {
+          const int m1 = g.M + 1;
+          std::array<int, 4> cell{g.grid[j * m1 + i], g.grid[j * m1 + i + 1], g.grid[(j + 1) * m1 + i + 1],
+                                  g.grid[(j + 1) * m1 + i]};
+          std::sort(cell.begin(), cell.end());
+          ++cells[cell];
+        }
+    EXPECT_EQ(cells.size(), quads.size());
+    for (auto quad : quads) {
+      std::sort(quad.begin(), quad.end());
+      EXPECT_EQ(cells[quad], 1);
+    }
+  }
+  ChainBlock bad = rectangleChains(4, 6, 4.0, 1.0);
+  bad.sides[0].pop_back();  // 11 segments against 4
+  std::vector<std::array<int, 4>> quads;
+  EXPECT_THROW(meshPatternBlock(transitionPattern(0), bad.sides, {}, bad.positions, quads), std::invalid_argument);
+}
+
+TEST(BlockPattern, SizeFieldEndsAFineSheetInATransition) {
+  // [0, 1] x [0, 1] in two blocks cut at y = 0.2, the size field 0.01 within 0.02 of
+  // the bottom and 0.2 from 0.5: as grids the strip's fine count runs up through the
+  // upper block to the top (where 5 are asked); a transition ends it.
+  testing::LayoutBuilder lb;
+  const int a = lb.node(0, 0), b = lb.node(1, 0), c = lb.node(1, 1), d = lb.node(0, 1);
+  const int e = lb.node(1, 0.2, LayoutNodeKind::BoundaryCorner), f = lb.node(0, 0.2, LayoutNodeKind::BoundaryCorner);
+  const int bottom = lb.line(a, b, 0), lowRight = lb.line(b, e, 1), middle = lb.line(e, f, -1),
+            lowLeft = lb.line(f, a, 3);
+  const int highRight = lb.line(e, c, 1), top = lb.line(c, d, 2), highLeft = lb.line(d, f, 3);
+  lb.block(0, {a, b, e, f}, {{bottom}, {lowRight}, {middle}, {lowLeft}});
+  lb.block(0, {f, e, c, d}, {{middle}, {highRight}, {top}, {highLeft}});
+  QuadMeshOptions o;
+  o.size = 0.1;
+  o.sizeField.segments = {{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)}};
+  o.sizeField.sizeMin = 0.01;
+  o.sizeField.sizeMax = 0.2;
+  o.sizeField.distMin = 0.02;
+  o.sizeField.distMax = 0.5;
+  QuadMesh grid;
+  o.sizeFieldTransitions = false;
+  ASSERT_NO_THROW(grid = meshBlocks(lb.layout, o));
+  o.sizeFieldTransitions = true;
+  QuadMesh mesh;
+  ASSERT_NO_THROW(mesh = meshBlocks(lb.layout, o));
+  int transitions = 0, added = 0;
+  for (const BlockGrid& g : mesh.blockGrids) {
+    transitions += g.pattern == PatternKind::Transition;
+    added += g.patternIrregular;
+  }
+  std::printf(
+      "[figures] size field strip: grids %d quads, top %d segments, SJ min %.3f; with transitions %d quads, "
+      "top %d, bottom %d, SJ min %.3f mean %.3f, %d irregular\n",
+      grid.quality.quads, grid.edgeSegments[top], grid.quality.scaledJacobian.min, mesh.quality.quads,
+      mesh.edgeSegments[top], mesh.edgeSegments[bottom], mesh.quality.scaledJacobian.min,
+      mesh.quality.scaledJacobian.mean, mesh.quality.irregularInterior);
+  EXPECT_GE(transitions, 1);
+  EXPECT_EQ(mesh.quality.inverted, 0);
+  EXPECT_TRUE(mesh.quality.conforming);
+  EXPECT_GT(mesh.quality.scaledJacobian.min, 0.5);
+  EXPECT_GE(mesh.quality.irregularInterior, added);  // and the report counts the templates' vertices
+  EXPECT_GT(added, 0);
+  // The grids' common count misses both ends (bottom 39 where 100 are asked, top 39
+  // for 5); with the transitions (the lower block, then the upper) the bottom gets
+  // its size and the top at most three times fewer than the grids carried there.
+  EXPECT_NEAR(mesh.edgeSegments[bottom], 100, 15);
+  EXPECT_LT(grid.edgeSegments[bottom], 60);
+  EXPECT_LE(3 * mesh.edgeSegments[top], grid.edgeSegments[top]);
 }
 
 }  // namespace

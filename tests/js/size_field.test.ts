@@ -70,13 +70,46 @@ describe('"sizeField" (distance)', () => {
     expect(r.report.quad.quads).toBeGreaterThan(uniform.report.quad.quads);
   });
 
-  it('refuses a field without its type, on an unknown curve, or with sizes or distances out of order', () => {
+  it("ends the sheets that carry the hole's spacing to the outer edges in 3-to-1 transitions, or keeps grids when asked", () => {
+    // As grids the sheets from the hole carry about 30 segments to the middle of each
+    // outer edge, where the field asks for 6: the four outer blocks become transitions.
+    const g = plate();
+    g.sizeField = field;
+    const r = mesher.mesh(g);
+    const grids = plate();
+    grids.sizeField = { ...field, transitions: false };
+    const g0 = mesher.mesh(grids);
+    const t = r.report.quad.patterns['transition'];
+    expect(t?.faces).toBe(4);
+    expect(g0.report.quad.patterns['transition']).toBeUndefined();
+    expect(r.report.quad.inverted).toBe(0);
+    expect(r.report.quad.conforming).toBe(true);
+    // The templates are reported (two valence-3 vertices each, and valence 6 between them).
+    expect(t!.irregular).toBeGreaterThan(0);
+    expect(r.report.quad.irregularInterior).toBeGreaterThanOrEqual(t!.irregular);
+    expect(r.report.quad.irregularInterior - t!.irregular).toBeLessThanOrEqual(g0.report.quad.irregularInterior + 16);
+    // A template's corners are 45 degrees or more before the smoothing.
+    expect(r.report.quad.scaledJacobian.min).toBeGreaterThan(0.65);
+    // Along the outer boundary the edges are closer to the size asked there (0.12): the
+    // bottom in 33 segments where the grids gave it 51 (its two corner pieces keep 9
+    // segments each where 5.2 and 5.5 are asked: their blocks tie them to 9 where 12.6
+    // and 12.9 are asked, less than 3 to 1).
+    const outer = along(r, 'bottom'),
+      outerGrids = along(g0, 'bottom');
+    expect(outer.edge).toBeGreaterThan(1.4 * outerGrids.edge);
+    expect(outer.edge).toBeGreaterThan(0.45 * field.sizeMax);
+    // At the hole both keep the size asked.
+    expect(along(r, 'hole').edge).toBeLessThan(2 * field.sizeMin);
+  });
+
+  it('refuses a field without its type, on an unknown curve, with sizes or distances out of order, or a transitions flag that is not a boolean', () => {
     const cases: [unknown, RegExp][] = [
       [{ ...field, type: 'box' }, /"sizeField": "type" must be "distance"/],
       [{ ...field, curves: ['nowhere'] }, /"sizeField": curve "nowhere" is not defined/],
       [{ ...field, sizeMin: 0.2 }, /needs 0 < "sizeMin" <= "sizeMax"/],
       [{ ...field, distMax: 0.01 }, /needs 0 <= "distMin" < "distMax"/],
       [{ ...field, curves: [] }, /"curves" must be a non-empty array/],
+      [{ ...field, transitions: 'yes' }, /"transitions" must be true or false/],
     ];
     for (const [bad, message] of cases) {
       const g = plate();

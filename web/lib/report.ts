@@ -97,9 +97,11 @@ export interface QuadReport {
   >;
   smoothedBlocks: number;
   /**
-   * Added: per pattern (grid, midpoint, lens, corner-cut, ring-lens), the blocks meshed
+   * Added: per pattern (grid, midpoint, lens, corner-cut, ring-lens, transition), the blocks meshed
    * with it and the irregular interior vertices it added (its centres): those beyond the
-   * field's singularities are the corner cuts' and ring lenses'.
+   * field's singularities are the corner cuts' and ring lenses', and a size field's
+   * transitions' (two valence-3 vertices per 3-to-1 template and the valence-6 ones
+   * between templates inside the block; irregularInterior counts all).
    */
   patterns: Record<string, { faces: number; irregular: number }>;
   /** Added: blocks that took a more permissive pattern so that the interval assignment balances. */

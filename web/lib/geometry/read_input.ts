@@ -68,9 +68,13 @@ export interface RawSizeField {
   readonly sizeMax: number;
   readonly distMin: number;
   readonly distMax: number;
+  readonly transitions?: boolean;
 }
 
-/** `"sizeField": {"type": "distance", "curves": [ids], "sizeMin", "sizeMax", "distMin", "distMax"}` (Gmsh's Distance + Threshold). */
+/**
+ * `"sizeField": {"type": "distance", "curves": [ids], "sizeMin", "sizeMax", "distMin", "distMax"}` (Gmsh's
+ * Distance + Threshold), and `"transitions": false` to keep every four-sided block a grid.
+ */
 function readSizeField(v: unknown): RawSizeField | undefined {
   if (v === undefined) return undefined;
   const at = '"sizeField"';
@@ -84,7 +88,10 @@ function readSizeField(v: unknown): RawSizeField | undefined {
   ) as [number, number, number, number];
   if (!(sizeMin > 0 && sizeMax >= sizeMin)) throw syntax(`${at}: needs 0 < "sizeMin" <= "sizeMax", got ${sizeMin} and ${sizeMax}`);
   if (!(distMin >= 0 && distMax > distMin)) throw syntax(`${at}: needs 0 <= "distMin" < "distMax", got ${distMin} and ${distMax}`);
-  return { curves: curves as string[], sizeMin, sizeMax, distMin, distMax };
+  const transitions = v['transitions'];
+  if (transitions !== undefined && typeof transitions !== 'boolean')
+    throw syntax(`${at}: "transitions" must be true or false, got ${describe(transitions)}`);
+  return { curves: curves as string[], sizeMin, sizeMax, distMin, distMax, ...(transitions === undefined ? {} : { transitions }) };
 }
 
 /** `"boundaryLayers": [{"curves": [ids], "firstHeight": h, "growth": g, "layers": n}]`. */

@@ -114,6 +114,11 @@ export interface SizeField {
   readonly sizeMax: number;
   readonly distMin: number;
   readonly distMax: number;
+  /**
+   * Whether a block where the field makes a sheet carry its fine spacing three times
+   * too far may end it in a row of 3-to-1 transitions (default true; src/quad/block_pattern.hpp).
+   */
+  readonly transitions?: boolean;
 }
 
 /** One of `"boundaryLayers"`: layers of quads along whole loops of curves (boundary_layer/). */

@@ -274,10 +274,10 @@ TEST(BlockPattern, SizeFieldEndsAFineSheetInATransition) {
   }
   std::printf(
       "[figures] size field strip: grids %d quads, top %d segments, SJ min %.3f; with transitions %d quads, "
-      "top %d, bottom %d, SJ min %.3f mean %.3f, %d irregular\n",
+      "top %d, bottom %d, SJ min %.3f mean %.3f, %d irregular, %d transition(s)\n",
       grid.quality.quads, grid.edgeSegments[top], grid.quality.scaledJacobian.min, mesh.quality.quads,
       mesh.edgeSegments[top], mesh.edgeSegments[bottom], mesh.quality.scaledJacobian.min,
-      mesh.quality.scaledJacobian.mean, mesh.quality.irregularInterior);
+      mesh.quality.scaledJacobian.mean, mesh.quality.irregularInterior, transitions);
   EXPECT_GE(transitions, 1);
   EXPECT_EQ(mesh.quality.inverted, 0);
   EXPECT_TRUE(mesh.quality.conforming);

@@ -17,12 +17,16 @@ import { meshGrids, plot3dNeighbours, readPlot3d, type Plot3dBlocks } from '../.
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'crossquad-p3d-'));
 
-function meshTo(example: string): { report: any; grids: ReturnType<typeof readPlot3d>; blocks: Plot3dBlocks; vertices: Set<string> } {
-  const p3d = join(dir, `${example}.p3d`),
-    json = join(dir, `${example}.json`);
+function meshTo(
+  example: string,
+  extra: string[] = [],
+): { report: any; grids: ReturnType<typeof readPlot3d>; blocks: Plot3dBlocks; vertices: Set<string> } {
+  const name = `${example}${extra.length ? '-extra' : ''}`;
+  const p3d = join(dir, `${name}.p3d`),
+    json = join(dir, `${name}.json`);
   const r = spawnSync(
     process.execPath,
-    [join(repo, 'bin/crossquad.mjs'), 'mesh', `examples/${example}.json`, '--out', p3d, '--out', json, '--report', '-'],
+    [join(repo, 'bin/crossquad.mjs'), 'mesh', `examples/${example}.json`, ...extra, '--out', p3d, '--out', json, '--report', '-'],
     {
       cwd: repo,
       encoding: 'utf8',
@@ -86,6 +90,22 @@ describe('--out FILE.p3d', () => {
     expect(patterned.length).toBeGreaterThan(0);
     expect(grids.length).toBeGreaterThan(report.layout.blocks);
     for (const g of grids) for (let i = 0; i < g.x.length; ++i) expect(vertices.has(`${g.x[i]},${g.y[i]}`)).toBe(true);
+    expectSymmetric(blocks);
+  });
+
+  it("a size field's transitions: a grid on each side of the template row, each template quad a 1 x 1 grid", () => {
+    const field = { type: 'distance', curves: ['hole'], sizeMin: 0.015, sizeMax: 0.12, distMin: 0.05, distMax: 0.6 };
+    const { report, grids, blocks, vertices } = meshTo('plate_with_hole', ['--size-field', JSON.stringify(field)]);
+    expect(report.quad.patterns.transition.faces).toBe(4);
+    let cells = 0,
+      single = 0;
+    for (const g of grids) {
+      for (let i = 0; i < g.x.length; ++i) expect(vertices.has(`${g.x[i]},${g.y[i]}`)).toBe(true);
+      cells += (g.ni - 1) * (g.nj - 1);
+      single += g.ni === 2 && g.nj === 2 ? 1 : 0;
+    }
+    expect(cells).toBe(report.quad.quads);
+    expect(single).toBeGreaterThan(4 * 4);
     expectSymmetric(blocks);
   });
 });

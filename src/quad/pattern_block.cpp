@@ -146,14 +146,22 @@ int meshTransitionBlock(const BlockPattern& pattern, const std::vector<std::vect
   const auto at = [&](int i, int j) -> const Eigen::Vector2d& {
     return pts[static_cast<std::size_t>(j) * (n + 1) + i];
   };
+  // The first row twice as high as its cells are wide, else the most nearly so (the
+  // policy, quad_mesh.cpp, takes only blocks at least that high).
   int row = m - 1;
+  double bestAspect = -1;
   for (int j = 0; j < m; ++j) {
     double high = 0, wide = 0;
     for (int i = 0; i <= n; ++i) high += (at(i, j + 1) - at(i, j)).norm();
     for (int i = 0; i < n; ++i) wide += (at(i + 1, j) - at(i, j)).norm();
-    if (high / (n + 1) >= 2 * wide / n) {
+    const double aspect = wide > 0 ? (high / (n + 1)) / (wide / n) : 0;
+    if (aspect >= 2) {
       row = j;
       break;
+    }
+    if (aspect > bestAspect) {
+      bestAspect = aspect;
+      row = j;
     }
   }
   // The vertices of line j of the fine patch, its ends those of sides s+3 and s+1.

@@ -159,67 +159,96 @@ constexpr double kTransitionAsked = 2.0;
 /// asking less than three to one, is cut down block after block.
 constexpr int kTransitionRounds = 4;
 
-/// Step 1 with a size field: solved with the patterns as they are (grids), the grid
-/// blocks whose coarse side (targets T_c) gets at least kTransitionCarried T_c
-/// segments while the opposite side's targets are at least kTransitionAsked T_c
-/// become transitions with that side fine; solved again with them, and so on for
-/// kTransitionRounds. A round's transitions are kept only when the counts still
-/// balance without another conversion (else that round's are dropped, with a
-/// warning). Returns how many were made.
+/// Step 1 with a size field: solved with the patterns as they are (grids, and the
+/// conversions that solve makes), the grid blocks whose coarse side (targets T_c)
+/// gets at least kTransitionCarried T_c segments while the opposite side's targets
+/// are at least kTransitionAsked T_c become transitions with that side fine; solved
+/// again with them, and so on for kTransitionRounds. Only blocks whose sides' targets
+/// all come from the field (`fieldEdge`: not graded, not fixed) and that are at least
+/// two fine cells high (a template row needs it). A round's transitions are kept
+/// when the counts balance with them; when they do not, the blocks the conflict names
+/// go back to grids and the rest are tried once more, else the round is dropped with a
+/// warning. The grid solve's conversions are kept with them (counted in
+/// `conversions`, their warnings in `warnings`). Returns how many were made.
 int chooseTransitions(const BlockLayout& layout, const IntervalAssignmentOptions& io,
-                      std::vector<BlockPattern>& patterns, std::vector<std::string>& warnings) {
+                      const std::vector<char>& fieldEdge, std::vector<BlockPattern>& patterns, int& conversions,
+                      std::vector<std::string>& warnings) {
   int chosen = 0;
   for (int round = 0; round < kTransitionRounds; ++round) {
     std::vector<BlockPattern> solved = patterns;
-    int conversions = 0;
-    std::vector<std::string> ignored;
+    int converted = 0;
+    std::vector<std::string> conversionWarnings;
     IntervalAssignment counts;
     try {
-      counts = assignWithPatterns(layout, io, solved, conversions, ignored);
+      counts = assignWithPatterns(layout, io, solved, converted, conversionWarnings);
     } catch (const std::runtime_error&) {
       break;  // the solve of step 1 says why
     }
-    std::vector<BlockPattern> trial = patterns;
-    int made = 0;
+    std::vector<BlockPattern> trial = solved;
+    std::vector<int> made;
     for (std::size_t b = 0; b < layout.blocks.size(); ++b) {
-      if (trial[b].kind != PatternKind::Grid || solved[b].kind != PatternKind::Grid) continue;
+      if (solved[b].kind != PatternKind::Grid) continue;
       const Block& block = layout.blocks[b];
-      std::array<double, 4> target{0, 0, 0, 0};
+      std::array<double, 4> target{0, 0, 0, 0}, length{0, 0, 0, 0};
       std::array<int, 4> count{0, 0, 0, 0};
-      bool sized = true;  // a fixed or graded edge has no size-field target: left a grid
+      bool sized = true;
       for (int s = 0; s < 4; ++s)
         for (int e : block.sides[s].edges) {
-          const double t = e < static_cast<int>(io.edgeTargets.size()) ? io.edgeTargets[e] : 0.0;
-          sized = sized && t > 0;
-          target[s] += t;
+          sized = sized && e < static_cast<int>(fieldEdge.size()) && fieldEdge[e];
+          target[s] += e < static_cast<int>(io.edgeTargets.size()) ? io.edgeTargets[e] : 0.0;
+          length[s] += layout.edges[e].length();
           count[s] += counts.edgeSegments[e];
         }
       if (!sized) continue;
+      const std::vector<Eigen::Vector2d> poly = blockPolygon(layout, block);
+      double area = 0;
+      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+        area += 0.5 * (poly[j].x() * poly[i].y() - poly[i].x() * poly[j].y());
       int fine = -1;
       double best = 0;
       for (int s = 0; s < 4; ++s) {
         const int c = (s + 2) % 4;
         const double carried = count[c] / target[c], asked = target[s] / target[c];
-        if (count[s] >= 3 && carried >= kTransitionCarried && asked >= kTransitionAsked && carried > best) {
+        const double height = 2 * area / (length[s] + length[c]), cell = length[s] / std::max(1.0, target[s]);
+        if (count[s] >= 3 && carried >= kTransitionCarried && asked >= kTransitionAsked && height >= 2 * cell &&
+            carried > best) {
           best = carried;
           fine = s;
         }
       }
       if (fine < 0) continue;
       trial[b] = transitionPattern(fine);
-      ++made;
+      made.push_back(static_cast<int>(b));
     }
-    if (made == 0) break;
-    try {
-      assignIntervals(layout, io, trial);
-    } catch (const std::runtime_error& e) {
-      warnings.push_back("size field: " + std::to_string(made) +
-                         " block(s) asked for 3-to-1 transitions, but the counts do not balance with them (" +
-                         e.what() + "); meshed with grids");
+    if (made.empty()) break;
+    bool balanced = false;
+    for (int attempt = 0; attempt < 2 && !made.empty() && !balanced; ++attempt) {
+      try {
+        assignIntervals(layout, io, trial);
+        balanced = true;
+      } catch (const IntervalInfeasible& e) {
+        if (attempt == 1) break;
+        std::vector<int> kept;
+        for (int b : made)
+          if (std::find(e.blocks.begin(), e.blocks.end(), b) == e.blocks.end())
+            kept.push_back(b);
+          else
+            trial[b] = solved[b];
+        if (kept.size() == made.size()) break;  // the conflict holds none of them
+        made = kept;
+      } catch (const std::runtime_error&) {
+        break;
+      }
+    }
+    if (!balanced || made.empty()) {
+      warnings.push_back("size field: the counts do not balance with the 3-to-1 transitions asked for in " +
+                         std::to_string(made.size()) + " block(s); those are meshed as grids");
       break;
     }
     patterns = std::move(trial);
-    chosen += made;
+    chosen += static_cast<int>(made.size());
+    conversions += converted;
+    warnings.insert(warnings.end(), conversionWarnings.begin(), conversionWarnings.end());
   }
   return chosen;
 }
@@ -558,7 +587,11 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       std::none_of(patterns.begin(), patterns.end(),
                    [](const BlockPattern& p) { return p.kind == PatternKind::Transition; })) {
     io.minimumSegments = leastSegments;
-    chooseTransitions(layout, io, patterns, thinWarnings);
+    std::vector<char> fieldEdge(layout.edges.size(), 0);
+    for (std::size_t e = 0; e < layout.edges.size(); ++e)
+      fieldEdge[e] = !profiles[e].arc.empty() && !graded[e].graded &&
+                     !(e < options.fixedSegments.size() && options.fixedSegments[e] > 0);
+    chooseTransitions(layout, io, fieldEdge, patterns, mesh.patternConversions, thinWarnings);
   }
   for (int round = 0;; ++round) {
     io.minimumSegments = leastSegments;

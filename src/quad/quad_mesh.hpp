@@ -56,9 +56,10 @@ struct QuadMeshOptions {
   /// sizeFieldCurves (the pipeline fills sizeField.segments from them).
   DistanceSizeField sizeField;
   std::vector<int> sizeFieldCurves;
-  /// With a size field: a four-sided block whose targets on one side are at least
-  /// 2.5 times those of the opposite side is meshed as a 3-to-1 transition
-  /// (block_pattern.hpp), so that its fine sheet ends there. False: grids only.
+  /// With a size field: a four-sided block whose side gets, meshed as a grid, at
+  /// least 3 times its target count while the opposite side asks for at least twice
+  /// as many is meshed as a 3-to-1 transition (block_pattern.hpp, quad_mesh.cpp
+  /// chooseTransitions), so that the fine sheet ends there. False: grids only.
   bool sizeFieldTransitions = true;
   /// A curved layout edge (on a curve, turning by more than 20 degrees along it)
   /// that balancing makes more than this many times coarser than its target gets at

@@ -242,18 +242,28 @@ TEST(BlockPattern, TransitionMeshesAConformingRow) {
   EXPECT_THROW(meshPatternBlock(transitionPattern(0), bad.sides, {}, bad.positions, quads), std::invalid_argument);
 }
 
-TEST(BlockPattern, SizeFieldEndsAFineSheetInATransition) {
-  // [0, 1] x [0, 1] in two blocks cut at y = 0.2, the size field 0.01 within 0.02 of
-  // the bottom and 0.2 from 0.5: as grids the strip's fine count runs up through the
-  // upper block to the top (where 5 are asked); a transition ends it.
+/// [0, 1] x [0, 1] in two blocks cut at y = 0.2 (block 0 below), its bottom curve 0.
+struct StripLayout {
   testing::LayoutBuilder lb;
+  int bottom = -1, top = -1;
+};
+StripLayout stripLayout() {
+  StripLayout strip;
+  testing::LayoutBuilder& lb = strip.lb;
   const int a = lb.node(0, 0), b = lb.node(1, 0), c = lb.node(1, 1), d = lb.node(0, 1);
   const int e = lb.node(1, 0.2, LayoutNodeKind::BoundaryCorner), f = lb.node(0, 0.2, LayoutNodeKind::BoundaryCorner);
-  const int bottom = lb.line(a, b, 0), lowRight = lb.line(b, e, 1), middle = lb.line(e, f, -1),
-            lowLeft = lb.line(f, a, 3);
-  const int highRight = lb.line(e, c, 1), top = lb.line(c, d, 2), highLeft = lb.line(d, f, 3);
-  lb.block(0, {a, b, e, f}, {{bottom}, {lowRight}, {middle}, {lowLeft}});
-  lb.block(0, {f, e, c, d}, {{middle}, {highRight}, {top}, {highLeft}});
+  strip.bottom = lb.line(a, b, 0);
+  const int lowRight = lb.line(b, e, 1), middle = lb.line(e, f, -1), lowLeft = lb.line(f, a, 3);
+  const int highRight = lb.line(e, c, 1);
+  strip.top = lb.line(c, d, 2);
+  const int highLeft = lb.line(d, f, 3);
+  lb.block(0, {a, b, e, f}, {{strip.bottom}, {lowRight}, {middle}, {lowLeft}});
+  lb.block(0, {f, e, c, d}, {{middle}, {highRight}, {strip.top}, {highLeft}});
+  return strip;
+}
+
+/// The strip's size field: 0.01 within 0.02 of the bottom, 0.2 from 0.5.
+QuadMeshOptions stripOptions() {
   QuadMeshOptions o;
   o.size = 0.1;
   o.sizeField.segments = {{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)}};
@@ -261,6 +271,17 @@ TEST(BlockPattern, SizeFieldEndsAFineSheetInATransition) {
   o.sizeField.sizeMax = 0.2;
   o.sizeField.distMin = 0.02;
   o.sizeField.distMax = 0.5;
+  return o;
+}
+
+TEST(BlockPattern, SizeFieldEndsAFineSheetInATransition) {
+  // [0, 1] x [0, 1] in two blocks cut at y = 0.2, the size field 0.01 within 0.02 of
+  // the bottom and 0.2 from 0.5: as grids the strip's fine count runs up through the
+  // upper block to the top (where 5 are asked); a transition ends it.
+  StripLayout strip = stripLayout();
+  testing::LayoutBuilder& lb = strip.lb;
+  const int bottom = strip.bottom, top = strip.top;
+  QuadMeshOptions o = stripOptions();
   QuadMesh grid;
   o.sizeFieldTransitions = false;
   ASSERT_NO_THROW(grid = meshBlocks(lb.layout, o));
@@ -290,6 +311,19 @@ TEST(BlockPattern, SizeFieldEndsAFineSheetInATransition) {
   EXPECT_NEAR(mesh.edgeSegments[bottom], 100, 15);
   EXPECT_LT(grid.edgeSegments[bottom], 60);
   EXPECT_LE(3 * mesh.edgeSegments[top], grid.edgeSegments[top]);
+}
+
+TEST(BlockPattern, NoTransitionOnAFixedCount) {
+  // The bottom fixed at 100 segments: its count is the user's, not the field's, so its
+  // block stays a grid (and keeps the 100); the solve does not fail.
+  StripLayout strip = stripLayout();
+  QuadMeshOptions o = stripOptions();
+  o.curveSegments = {100, 0, 0, 0};
+  QuadMesh mesh;
+  ASSERT_NO_THROW(mesh = meshBlocks(strip.lb.layout, o));
+  EXPECT_EQ(mesh.blockGrids[0].pattern, PatternKind::Grid);
+  EXPECT_EQ(mesh.edgeSegments[strip.bottom], 100);
+  EXPECT_EQ(mesh.quality.inverted, 0);
 }
 
 }  // namespace

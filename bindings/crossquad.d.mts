@@ -326,7 +326,7 @@ export interface QuadMeshCoreOptions {
   curveStart?: Float64Array;
   /**
    * A distance size field ("sizeField"): size sizeMin within distMin of the curves (indices), rising linearly to
-   * sizeMax at distMax; transitions (default true): blocks may become 3-to-1 transitions.
+   * sizeMax at distMax; transitions (default false): blocks may become 3-to-1 transitions.
    */
   sizeField?: { curves: Int32Array; sizeMin: number; sizeMax: number; distMin: number; distMax: number; transitions?: boolean };
   /** x, y pairs: where the exact curves bend without a corner (knots of their smooth pieces); the mesh puts a point on each where it can. */

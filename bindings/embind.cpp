@@ -586,7 +586,7 @@ class CoreSession {
         o.sizeField.sizeMax = optionOr<double>(f, "sizeMax", 0.0);
         o.sizeField.distMin = optionOr<double>(f, "distMin", 0.0);
         o.sizeField.distMax = optionOr<double>(f, "distMax", 0.0);
-        o.sizeFieldTransitions = optionOr<bool>(f, "transitions", true);
+        o.sizeFieldTransitions = optionOr<bool>(f, "transitions", false);
         if (!(o.sizeField.sizeMin > 0 && o.sizeField.sizeMax >= o.sizeField.sizeMin &&
               o.sizeField.distMax > o.sizeField.distMin && o.sizeField.distMin >= 0) ||
             o.sizeFieldCurves.empty())

@@ -45,6 +45,28 @@ std::vector<Eigen::Vector2d> blockPolygon(const BlockLayout& layout, const Block
   return poly;
 }
 
+/// The interior angle of a block at each corner (degrees), from the first and last
+/// pieces of its sides' polylines.
+std::vector<double> blockCornerAngles(const BlockLayout& layout, const Block& block) {
+  const std::size_t n = block.sides.size();
+  std::vector<Eigen::Vector2d> out(n), in(n);  // side k's first step from corner k; the last step into corner k
+  for (std::size_t k = 0; k < n; ++k) {
+    const BlockSide& side = block.sides[k];
+    std::vector<Eigen::Vector2d> pts;
+    for (std::size_t e = 0; e < side.edges.size(); ++e) {
+      const auto& p = layout.edges[side.edges[e]].polyline;
+      const bool rev = e < side.reversed.size() && side.reversed[e];
+      for (std::size_t q = 0; q < p.size(); ++q) pts.push_back(rev ? p[p.size() - 1 - q] : p[q]);
+    }
+    out[k] = pts[1] - pts[0];
+    in[(k + 1) % n] = pts[pts.size() - 1] - pts[pts.size() - 2];
+  }
+  std::vector<double> angle(n);
+  for (std::size_t k = 0; k < n; ++k)  // 180 minus the turn from the incoming to the outgoing direction
+    angle[k] = 180.0 - plane::degrees(std::atan2(plane::cross2(in[k], out[k]), in[k].dot(out[k])));
+  return angle;
+}
+
 /// Conflicting blocks tried per conversion step (each with its next patterns).
 constexpr int kConversionCandidates = 6;
 
@@ -149,8 +171,8 @@ IntervalAssignment assignWithPatterns(const BlockLayout& layout, const IntervalA
 /// target count (the integral of 1 / size) while the opposite side asks for at least
 /// kTransitionAsked times as many becomes a 3-to-1 transition. The plate with a
 /// hole, 0.015 at the hole and 0.12 away: as grids its sheets carry 28 to 33
-/// segments to the middle of the outer edges where 5.7 to 6.4 are asked; with its
-/// four outer blocks transitions 1,920 quads, SJ 0.692 / 0.960 / 0.703 and 179
+/// segments to the middle of the outer edges where 5.7 to 6.4 are asked; with three
+/// of its outer blocks transitions 1,918 quads, SJ 0.692 / 0.967 / 0.704 and 136
 /// irregular vertices, against 1,910, 0.947 / 0.989 / 0.950 and 4 as grids: the
 /// templates (at best 0.707) cost quality, what they buy is quads of the size asked.
 constexpr double kTransitionCarried = 3.0;
@@ -158,6 +180,8 @@ constexpr double kTransitionAsked = 2.0;
 /// Rounds of choosing: a fine count that changes size over a chain of blocks, each
 /// asking less than three to one, is cut down block after block.
 constexpr int kTransitionRounds = 4;
+/// A transition's block has every corner between this and 180 minus this (degrees).
+constexpr double kTransitionCornerDegrees = 60.0;
 
 /// Step 1 with a size field: solved with the patterns as they are (grids, and the
 /// conversions that solve makes), the grid blocks whose coarse side (targets T_c)
@@ -200,6 +224,12 @@ int chooseTransitions(const BlockLayout& layout, const IntervalAssignmentOptions
           count[s] += counts.edgeSegments[e];
         }
       if (!sized) continue;
+      // A template row needs a block near a rectangle: in a wedge (icon android, a
+      // corner of 20 degrees) its Coons rows fold.
+      const std::vector<double> corners = blockCornerAngles(layout, block);
+      if (std::any_of(corners.begin(), corners.end(),
+                      [](double a) { return a < kTransitionCornerDegrees || a > 180 - kTransitionCornerDegrees; }))
+        continue;
       const std::vector<Eigen::Vector2d> poly = blockPolygon(layout, block);
       double area = 0;
       for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)

@@ -282,8 +282,7 @@ TEST(BlockPattern, SizeFieldEndsAFineSheetInATransition) {
   testing::LayoutBuilder& lb = strip.lb;
   const int bottom = strip.bottom, top = strip.top;
   QuadMeshOptions o = stripOptions();
-  QuadMesh grid;
-  o.sizeFieldTransitions = false;
+  QuadMesh grid;  // the default: grids only
   ASSERT_NO_THROW(grid = meshBlocks(lb.layout, o));
   o.sizeFieldTransitions = true;
   QuadMesh mesh;
@@ -318,6 +317,7 @@ TEST(BlockPattern, NoTransitionOnAFixedCount) {
   // block stays a grid (and keeps the 100); the solve does not fail.
   StripLayout strip = stripLayout();
   QuadMeshOptions o = stripOptions();
+  o.sizeFieldTransitions = true;
   o.curveSegments = {100, 0, 0, 0};
   QuadMesh mesh;
   ASSERT_NO_THROW(mesh = meshBlocks(strip.lb.layout, o));

@@ -73,7 +73,7 @@ export interface RawSizeField {
 
 /**
  * `"sizeField": {"type": "distance", "curves": [ids], "sizeMin", "sizeMax", "distMin", "distMax"}` (Gmsh's
- * Distance + Threshold), and `"transitions": false` to keep every four-sided block a grid.
+ * Distance + Threshold), and `"transitions": true` to let blocks end fine sheets in 3-to-1 transitions.
  */
 function readSizeField(v: unknown): RawSizeField | undefined {
   if (v === undefined) return undefined;

@@ -116,7 +116,7 @@ export interface SizeField {
   readonly distMax: number;
   /**
    * Whether a block where the field makes a sheet carry its fine spacing three times
-   * too far may end it in a row of 3-to-1 transitions (default true; src/quad/block_pattern.hpp).
+   * too far may end it in a row of 3-to-1 transitions (default false; src/quad/block_pattern.hpp).
    */
   readonly transitions?: boolean;
 }

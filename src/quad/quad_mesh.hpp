@@ -60,10 +60,10 @@ struct QuadMeshOptions {
   /// least 3 times its target count while the opposite side asks for at least twice
   /// as many is meshed as a 3-to-1 transition (block_pattern.hpp, quad_mesh.cpp
   /// chooseTransitions), so that the fine sheet ends there. Off by default ("sizeField":
-  /// {"transitions": true} turns it on): on the corpus with a size field an earlier form
-  /// of the rule lowered the minimum of 13 of the 22 shapes that took them, the
-  /// templates' corners being 45 degrees at best and the counts they change moving
-  /// poor quads elsewhere.
+  /// {"transitions": true} turns it on): on the corpus with a size field they lowered
+  /// the minimum of 43 of the 70 shapes that took them and raised it in 12
+  /// (bench/corpus/size_field_transitions.mjs), the templates' corners being 45
+  /// degrees at best and the counts they change moving poor quads elsewhere.
   bool sizeFieldTransitions = false;
   /// A curved layout edge (on a curve, turning by more than 20 degrees along it)
   /// that balancing makes more than this many times coarser than its target gets at

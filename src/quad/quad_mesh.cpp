@@ -48,22 +48,21 @@ std::vector<Eigen::Vector2d> blockPolygon(const BlockLayout& layout, const Block
 /// The interior angle of a block at each corner (degrees), from the first and last
 /// pieces of its sides' polylines.
 std::vector<double> blockCornerAngles(const BlockLayout& layout, const Block& block) {
+  // The first piece of side k (from corner k) or its last one (into corner k + 1),
+  // in the side's direction.
+  auto piece = [&](const BlockSide& side, bool last) -> Eigen::Vector2d {
+    const std::size_t e = last ? side.edges.size() - 1 : 0;
+    const auto& p = layout.edges[side.edges[e]].polyline;
+    const std::size_t n = p.size();
+    const bool rev = e < side.reversed.size() && side.reversed[e];
+    if (last) return rev ? Eigen::Vector2d(p[0] - p[1]) : Eigen::Vector2d(p[n - 1] - p[n - 2]);
+    return rev ? Eigen::Vector2d(p[n - 2] - p[n - 1]) : Eigen::Vector2d(p[1] - p[0]);
+  };
   const std::size_t n = block.sides.size();
-  std::vector<Eigen::Vector2d> out(n), in(n);  // side k's first step from corner k; the last step into corner k
-  for (std::size_t k = 0; k < n; ++k) {
-    const BlockSide& side = block.sides[k];
-    std::vector<Eigen::Vector2d> pts;
-    for (std::size_t e = 0; e < side.edges.size(); ++e) {
-      const auto& p = layout.edges[side.edges[e]].polyline;
-      const bool rev = e < side.reversed.size() && side.reversed[e];
-      for (std::size_t q = 0; q < p.size(); ++q) pts.push_back(rev ? p[p.size() - 1 - q] : p[q]);
-    }
-    out[k] = pts[1] - pts[0];
-    in[(k + 1) % n] = pts[pts.size() - 1] - pts[pts.size() - 2];
-  }
   std::vector<double> angle(n);
-  for (std::size_t k = 0; k < n; ++k)  // 180 minus the turn from the incoming to the outgoing direction
-    angle[k] = 180.0 - plane::degrees(std::atan2(plane::cross2(in[k], out[k]), in[k].dot(out[k])));
+  for (std::size_t k = 0; k < n; ++k)  // 180 minus the turn from the piece into corner k to the one out of it
+    angle[k] = 180.0 - plane::degrees(
+                           plane::turnAngle(piece(block.sides[(k + n - 1) % n], true), piece(block.sides[k], false)));
   return angle;
 }
 
@@ -230,10 +229,7 @@ int chooseTransitions(const BlockLayout& layout, const IntervalAssignmentOptions
       if (std::any_of(corners.begin(), corners.end(),
                       [](double a) { return a < kTransitionCornerDegrees || a > 180 - kTransitionCornerDegrees; }))
         continue;
-      const std::vector<Eigen::Vector2d> poly = blockPolygon(layout, block);
-      double area = 0;
-      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-        area += 0.5 * (poly[j].x() * poly[i].y() - poly[i].x() * poly[j].y());
+      const double area = plane::signedArea(blockPolygon(layout, block));
       int fine = -1;
       double best = 0;
       for (int s = 0; s < 4; ++s) {
@@ -617,10 +613,11 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
       std::none_of(patterns.begin(), patterns.end(),
                    [](const BlockPattern& p) { return p.kind == PatternKind::Transition; })) {
     io.minimumSegments = leastSegments;
+    // The edges whose targets are the field's: those with a profile (not graded, not
+    // on a curve of fixed count), less those whose own count is fixed.
     std::vector<char> fieldEdge(layout.edges.size(), 0);
     for (std::size_t e = 0; e < layout.edges.size(); ++e)
-      fieldEdge[e] = !profiles[e].arc.empty() && !graded[e].graded &&
-                     !(e < options.fixedSegments.size() && options.fixedSegments[e] > 0);
+      fieldEdge[e] = !profiles[e].arc.empty() && !(e < options.fixedSegments.size() && options.fixedSegments[e] > 0);
     chooseTransitions(layout, io, fieldEdge, patterns, mesh.patternConversions, thinWarnings);
   }
   for (int round = 0;; ++round) {
@@ -699,11 +696,9 @@ QuadMesh meshWithPatterns(const BlockLayout& layout, const QuadMeshOptions& opti
     if (flat.empty()) break;
     for (int b : flat) {
       const std::vector<Eigen::Vector2d> poly = blockPolygon(layout, layout.blocks[b]);
-      double area = 0, perimeter = 0;
-      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-        area += 0.5 * (poly[j].x() * poly[i].y() - poly[i].x() * poly[j].y());
-        perimeter += (poly[i] - poly[j]).norm();
-      }
+      const double area = plane::signedArea(poly);
+      double perimeter = 0;
+      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) perimeter += (poly[i] - poly[j]).norm();
       std::ostringstream m;
       m << "quad mesh: block " << b << " (domain " << layout.blocks[b].domain << ")";
       // Clockwise as given: a malformed layout (the caller's). Counter-clockwise but

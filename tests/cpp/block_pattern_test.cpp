@@ -121,14 +121,24 @@ TEST(BlockPattern, AnyEvenSubdivisionOfTheSidesMeshes) {
   EXPECT_GT(converted, 0);  // the ladder was exercised
 }
 
+/// The square on the unit circle (one edge per side), and interval options that fix
+/// its sides' counts.
+BlockLayout squareBlock() {
+  std::mt19937 rng(1);
+  return polygonBlock(4, 0.0, rng);
+}
+IntervalAssignmentOptions fixedCounts(std::vector<int> counts) {
+  IntervalAssignmentOptions io;
+  io.size = 0.2;
+  io.fixedSegments = std::move(counts);
+  return io;
+}
+
 TEST(BlockPattern, RingLensTakesCountsNoOtherPatternTakes) {
   // A square with sides 13, 5, 5, 5: a grid needs 13 = 5; the ring lens between
   // corners 0 and 2 (inner sides 11, 3, 3, 3: lens sides 14 and 6) takes it.
-  std::mt19937 rng(1);
-  const BlockLayout layout = polygonBlock(4, 0.0, rng);
-  IntervalAssignmentOptions io;
-  io.size = 0.2;
-  io.fixedSegments = {13, 5, 5, 5};
+  const BlockLayout layout = squareBlock();
+  const IntervalAssignmentOptions io = fixedCounts({13, 5, 5, 5});
   EXPECT_THROW(assignIntervals(layout, io), IntervalInfeasible);
   const IntervalAssignment a = assignIntervals(layout, io, {ringLensPattern(4, 0, 2)});
   EXPECT_EQ(a.edgeSegments, (std::vector<int>{13, 5, 5, 5}));
@@ -140,11 +150,8 @@ TEST(BlockPattern, TransitionTakesThreeToOne) {
   EXPECT_STREQ(patternKindName(PatternKind::Transition), "transition");
   // 12 segments on side 0 against 4 on side 2: no grid, the transition with side 0
   // fine; with side 1 fine its rows ask for 4 = 3 x 4 and refuse.
-  std::mt19937 rng(1);
-  const BlockLayout layout = polygonBlock(4, 0.0, rng);
-  IntervalAssignmentOptions io;
-  io.size = 0.2;
-  io.fixedSegments = {12, 4, 4, 4};
+  const BlockLayout layout = squareBlock();
+  const IntervalAssignmentOptions io = fixedCounts({12, 4, 4, 4});
   EXPECT_THROW(assignIntervals(layout, io), IntervalInfeasible);
   EXPECT_EQ(assignIntervals(layout, io, {transitionPattern(0)}).edgeSegments, (std::vector<int>{12, 4, 4, 4}));
   EXPECT_THROW(assignIntervals(layout, io, {transitionPattern(1)}), IntervalInfeasible);

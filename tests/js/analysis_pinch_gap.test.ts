@@ -1,15 +1,18 @@
 // A pinch (loops of a domain sharing a vertex, web/lib/geometry/pinch.ts) is no narrow
 // gap between the loops (web/lib/analysis/loop_gap.ts): the distance between them goes
 // to zero at the shared vertex by construction. The gap is measured away from it, so
-// a hole whose apex touches the outer boundary keeps the default background size of
-// diagonal / 100 (not the floor, diagonal / 400, which made such inputs slow), while a
-// narrow gap elsewhere between the same loops is still found.
+// a hole whose apex touches the outer boundary keeps the background at diagonal / 100
+// everywhere (not graded to the floor, diagonal / 400, which made such inputs slow),
+// while a narrow gap elsewhere between the same loops is still found and the
+// background made finer there (TriangulationOptions.gradeNarrowGaps).
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import { narrowestLoopGap } from '../../web/lib/analysis/loop_gap.js';
 import { parseGeometry } from '../../web/lib/geometry/parse_geometry.js';
 import { createMesher, type Mesher } from '../../web/lib/index.js';
 import { defaultBackgroundSize } from '../../web/lib/mesher.js';
+import { triangulate } from '../../web/lib/triangulation/triangulate.js';
+import type { Geometry } from '../../web/lib/geometry/types.js';
 import type { P } from './geometry_helpers.js';
 
 const polyline = (id: string, points: P[]) => ({ id, type: 'polyline', points });
@@ -28,6 +31,9 @@ const apexInput = (b: P, c: P) => ({
   curves: [SQUARE, polyline('triangle', [[2, 0], b, c, [2, 0]])],
   domains: [{ id: 'plate', loops: [['square'], ['triangle']] }],
 });
+/** The finest size the default background triangulation asks for anywhere. */
+const finestBackground = (g: Geometry): number => triangulate(g, { size: defaultBackgroundSize(g) }).quality.finestSize;
+
 /** The input of reader_pinch.test.ts: the triangle (2, 0), (3, 2), (1, 2). */
 const apex = () => apexInput([3, 2], [1, 2]);
 
@@ -38,7 +44,7 @@ describe('the loop gap at a pinch', () => {
     expect(g.domains[0]!.loops).toHaveLength(2);
     const plain = g.diagonal / 100;
     expect(narrowestLoopGap(g, plain / 1.5)).toBeUndefined();
-    expect(defaultBackgroundSize(g)).toBeCloseTo(plain, 12);
+    expect(finestBackground(g)).toBeCloseTo(plain, 12);
   });
 
   it('the same whichever way the loops run', () => {
@@ -62,7 +68,7 @@ describe('the loop gap at a pinch', () => {
       ],
       domains: [{ id: 'plate', loops: [['square'], ['triangle']] }],
     });
-    expect(defaultBackgroundSize(g)).toBeCloseTo(g.diagonal / 100, 12);
+    expect(finestBackground(g)).toBeCloseTo(g.diagonal / 100, 12);
   });
 
   it('a narrow gap away from the shared vertex is still found', () => {
@@ -72,7 +78,7 @@ describe('the loop gap at a pinch', () => {
     expect(gap).toBeDefined();
     expect(gap!.width).toBeCloseTo(0.03, 9);
     expect(gap!.at[1]).toBeCloseTo(3.985, 9);
-    expect(defaultBackgroundSize(g)).toBeCloseTo(1.5 * 0.03, 9);
+    expect(finestBackground(g)).toBeCloseTo(1.5 * 0.03, 9);
   });
 
   it('a pinch with a narrow wedge is a finite gap, measured where the wedge leaves the pinch', () => {
@@ -85,7 +91,7 @@ describe('the loop gap at a pinch', () => {
     const sin = 0.2 / Math.hypot(1.5, 0.2);
     expect(gap!.width).toBeGreaterThan(0.9 * 2 * reach * sin);
     expect(gap!.width).toBeLessThan(reach);
-    expect(defaultBackgroundSize(g)).toBeGreaterThan(g.diagonal / 400);
+    expect(finestBackground(g)).toBeGreaterThan(g.diagonal / 400);
   });
 
   it('loops that do not share the vertex still measure the full gap (touching by a vertex on an edge is refused by the reader)', () => {
@@ -104,7 +110,7 @@ describe('the loop gap at a pinch', () => {
     });
     const gap = narrowestLoopGap(g, g.diagonal / 150);
     expect(gap!.width).toBeCloseTo(0.001, 12);
-    expect(defaultBackgroundSize(g)).toBeCloseTo(g.diagonal / 400, 12);
+    expect(finestBackground(g)).toBeCloseTo(g.diagonal / 400, 12);
   });
 });
 

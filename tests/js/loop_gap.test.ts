@@ -1,5 +1,5 @@
-// The narrowest gap between two loops of a domain (web/lib/analysis/loop_gap.ts) and
-// the default background size that stays below it (mesher.ts).
+// The narrowest gap between two loops of a domain (web/lib/analysis/loop_gap.ts); the
+// default background size (mesher.ts) no longer follows it (background_grading.test.ts).
 import { describe, expect, it } from 'vitest';
 
 import { narrowestLoopGap } from '../../web/lib/analysis/loop_gap.js';
@@ -42,12 +42,10 @@ describe('narrowest loop gap', () => {
     expect(gap!.width).toBeLessThan(0.011);
   });
 
-  it('keeps the default background size at diagonal / 100, below 1.5 gaps, but not below diagonal / 400', () => {
-    const near = squareWithHole(0.005);
-    expect(defaultBackgroundSize(near)).toBeCloseTo(0.0075, 12);
-    const touching = squareWithHole(0.0005);
-    expect(defaultBackgroundSize(touching)).toBeCloseTo(touching.diagonal / 400, 12);
-    const far = squareWithHole(0.2);
-    expect(defaultBackgroundSize(far)).toBeCloseTo(far.diagonal / 100, 12);
+  it('leaves the default background size at diagonal / 100 whatever the gaps (the triangulation grades them)', () => {
+    for (const gap of [0.0005, 0.005, 0.2]) {
+      const g = squareWithHole(gap);
+      expect(defaultBackgroundSize(g)).toBeCloseTo(g.diagonal / 100, 12);
+    }
   });
 });

@@ -2,7 +2,6 @@
 // report out. `mesh` runs the stages of PipelineRun in order (DESIGN.md); a failing
 // stage throws with the report of the stages that did run attached.
 import type { GeometricCorner } from './analysis/corners.js';
-import { narrowestLoopGap } from './analysis/loop_gap.js';
 import { checkQualityFloor, QUALITY_FLOOR, SHARP_CORNER_DEG, type QualityFloorCheck } from './analysis/quality_floor.js';
 import {
   backgroundSizeLadder,
@@ -32,7 +31,7 @@ export type { MeshMode, ResolvedMeshOptions } from './pipeline_run.js';
 export interface MeshOptions extends GeometryOptions {
   /** Target quad edge length. Default: bounding box diagonal / 50. */
   size?: number;
-  /** Background triangulation edge length. Default: diagonal / 100, below 1.5 x the narrowest gap between loops (defaultBackgroundSize). */
+  /** Background triangulation edge length. Default: diagonal / 100 (defaultBackgroundSize); finer in gaps between loops narrower than 1.5 times it. */
   backgroundSize?: number;
   mode?: MeshMode;
   /**
@@ -106,16 +105,14 @@ function checkPositive(name: string, value: number | undefined): void {
  * The default background size: diagonal / 100 whatever the quad size (the paper's
  * point: the partition is made once, and refining the quads must not refine the
  * field solve; at the paper's 9000-quad case this is 7,000 instead of 19,000
- * triangles, the same blocks, 2.5 times less field time), and below 1.5 times the
- * narrowest gap between two loops of a domain (else the layout merges the lines in
- * the gap: the aerofoil's slots), but never below diagonal / 400 (about 1e6
- * triangles at most: a finer default would make the field alone slow; an explicit
- * --background-size may go further).
+ * triangles, the same blocks, 2.5 times less field time). A gap between two loops of
+ * a domain narrower than 1.5 times it (the aerofoil's slots) is resolved by the
+ * triangulation itself, finer there only (TriangulationOptions.gradeNarrowGaps): the
+ * default was once lowered to 1.5 times the narrowest gap everywhere, which put the
+ * aerofoil's 6 x 4 box at its slots' resolution (25,800 vertices instead of 7,000).
  */
 export function defaultBackgroundSize(geometry: Geometry): number {
-  const plain = geometry.diagonal / 100;
-  const gap = narrowestLoopGap(geometry, plain / 1.5);
-  return gap === undefined ? plain : Math.max(geometry.diagonal / 400, Math.min(plain, 1.5 * gap.width));
+  return geometry.diagonal / 100;
 }
 
 /** The defaults of ../shared/CONTRACT.md section 2. */

@@ -32,6 +32,12 @@ export interface TriangulationReport {
   constrainedEdges: number;
   interfaceEdges: number;
   refinementRounds: number;
+  /**
+   * Added: the finest edge length the triangulation asked for anywhere: the background
+   * size, or 1.5 times the width of a narrow gap between two loops of a domain (not
+   * below diagonal / 400), where it is graded (TriangulationOptions.gradeNarrowGaps).
+   */
+  finestSize: number;
 }
 
 export interface FieldReport {

@@ -83,6 +83,7 @@ export function buildReport(run: PipelineRun, totalMs: number): Report {
       constrainedEdges: coreSummary.constrainedEdges,
       interfaceEdges: coreSummary.interfaceEdges,
       refinementRounds: triangulation.quality.refinementRounds,
+      finestSize: triangulation.quality.finestSize,
     };
   }
   if (run.mirrorAxes.length > 0)

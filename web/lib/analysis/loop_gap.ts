@@ -64,14 +64,15 @@ function sharedVertices(geometry: Geometry, loops: Geometry['domains'][number]['
 }
 
 /**
- * The narrowest loop-to-loop gap narrower than `reach`, or undefined. Curves are
- * sampled at `perPiece` points per piece (polyline pieces are straight: exact; arcs
- * and splines: a gap is overestimated by at most the chord sag). A pair of points
- * both within `pinchRadius` of a vertex their two loops share (a pinch) is no gap
- * (see the file comment); default 2 * reach.
+ * Every point of a domain's loops (curves sampled at `perPiece` points per piece:
+ * polyline pieces are straight, exact; arcs and splines: a gap is overestimated by at
+ * most the chord sag) that lies within `reach` of another loop of the same domain, with
+ * that distance: the sites of the narrow gaps (the whole length of an aerofoil's slot,
+ * both sides). A pair of points both within `pinchRadius` of a vertex their two loops
+ * share (a pinch) is no gap (see the file comment); default 2 * reach.
  */
-export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 64, pinchRadius = 2 * reach): LoopGap | undefined {
-  let best: LoopGap | undefined;
+export function loopGapSites(geometry: Geometry, reach: number, perPiece = 64, pinchRadius = 2 * reach): LoopGap[] {
+  const sites: LoopGap[] = [];
   for (const [d, domain] of geometry.domains.entries()) {
     if (domain.loops.length < 2) continue;
     const pinches = sharedVertices(geometry, domain.loops);
@@ -83,8 +84,8 @@ export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 6
     // At most about 200,000 points per domain (a huge polyline is sampled at its vertices).
     let pieces = 0;
     for (const loop of domain.loops) for (const lc of loop.curves) pieces += geometry.curves[lc.curve]!.pieces.length;
-    perPiece = Math.max(1, Math.min(perPiece, Math.floor(200000 / pieces)));
-    const loops = domain.loops.map((loop) => loop.curves.flatMap((lc) => curvePoints(geometry, lc.curve, perPiece)));
+    const perPieceHere = Math.max(1, Math.min(perPiece, Math.floor(200000 / pieces)));
+    const loops = domain.loops.map((loop) => loop.curves.flatMap((lc) => curvePoints(geometry, lc.curve, perPieceHere)));
     // Segments in a uniform grid of cells of size `reach`, tagged with their loop.
     const cells = new Map<string, { a: Vec2; b: Vec2; loop: number }[]>();
     const key = (x: number, y: number): string => `${Math.floor(x / reach)},${Math.floor(y / reach)}`;
@@ -104,15 +105,24 @@ export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 6
       for (const p of pts) {
         const cx = Math.floor(p[0] / reach),
           cy = Math.floor(p[1] / reach);
+        let nearest: LoopGap | undefined;
         for (let dx = -1; dx <= 1; ++dx)
           for (let dy = -1; dy <= 1; ++dy)
             for (const s of cells.get(`${cx + dx},${cy + dy}`) ?? []) {
               if (s.loop === li) continue;
               const { d: dist, q } = pointSegment(p, s.a, s.b);
-              if (dist < reach && (best === undefined || dist < best.width) && !nearPinch(li, s.loop, p, q))
-                best = { width: dist, at: [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2], domain: d };
+              if (dist < reach && (nearest === undefined || dist < nearest.width) && !nearPinch(li, s.loop, p, q))
+                nearest = { width: dist, at: [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2], domain: d };
             }
+        if (nearest !== undefined) sites.push(nearest);
       }
   }
+  return sites;
+}
+
+/** The narrowest loop-to-loop gap narrower than `reach` (loopGapSites), or undefined. */
+export function narrowestLoopGap(geometry: Geometry, reach: number, perPiece = 64, pinchRadius = 2 * reach): LoopGap | undefined {
+  let best: LoopGap | undefined;
+  for (const site of loopGapSites(geometry, reach, perPiece, pinchRadius)) if (best === undefined || site.width < best.width) best = site;
   return best;
 }

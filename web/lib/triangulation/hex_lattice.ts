@@ -5,9 +5,15 @@ import type { PointStore } from './points.js';
 import type { ChordSet } from './chords.js';
 import { SegmentGrid, pointBounds, segmentDistance2 } from './segment_grid.js';
 import { TriangulationError } from './errors.js';
+import type { BackgroundSizeField } from './background_size.js';
 
 export const CHORD_DROP = 0.65;
 export const SAMPLE_DROP = 0.75;
+/**
+ * A lattice of spacing s keeps its points where the background size field asks for
+ * at least this times s (graded lattices, addGradedLattice).
+ */
+export const LEVEL_KEEP = 0.75;
 
 export interface LatticeOptions {
   /** normalised spacing */
@@ -15,6 +21,8 @@ export interface LatticeOptions {
   rotation: number;
   /** refuse to make more lattice points than this */
   maxPoints: number;
+  /** Only points where this holds (normalised coordinates). */
+  keep?: (x: number, y: number) => boolean;
 }
 
 /** Append the lattice points; returns how many were added. */
@@ -112,6 +120,7 @@ export function addHexLattice(points: PointStore, chords: ChordSet, curveUses: I
   const cb = chords.b;
   points.reserve(Math.ceil(estimate));
   let added = 0;
+  const keep = opts.keep;
   for (let r = 0; r < rows; r++) {
     const j = r + j0;
     const v = j * dy;
@@ -149,12 +158,46 @@ export function addHexLattice(points: PointStore, chords: ChordSet, curveUses: I
             }
           }
         }
+        if (!drop && keep !== undefined && !keep(x, y)) drop = true;
         if (!drop) {
           points.add(x, y, false);
           added++;
         }
       }
     }
+  }
+  return added;
+}
+
+/**
+ * The lattice of a background graded at narrow gaps (background_size.ts): spacing h
+ * where the size field asks for at least LEVEL_KEEP h, and nested lattices of spacing
+ * h / 2, h / 4, ... where it asks for less, each where the field asks for its own
+ * spacing (LEVEL_KEEP s to 2 LEVEL_KEEP s), the finest wherever the field is below
+ * that. The refinement (refine.ts) then mends the seams between levels in a few rounds
+ * instead of filling the fine part from nothing (36 rounds on the aerofoil, each a
+ * full rebuild). Returns how many points were added.
+ */
+export function addGradedLattice(
+  points: PointStore,
+  chords: ChordSet,
+  curveUses: Int32Array,
+  opts: LatticeOptions,
+  sizeField: BackgroundSizeField | undefined,
+): number {
+  if (!sizeField?.graded) return addHexLattice(points, chords, curveUses, opts);
+  let added = addHexLattice(points, chords, curveUses, { ...opts, keep: (x, y) => sizeField.at(x, y) >= LEVEL_KEEP * opts.h });
+  for (let s = opts.h / 2; ; s /= 2) {
+    const finest = LEVEL_KEEP * s <= sizeField.minSize;
+    added += addHexLattice(points, chords, curveUses, {
+      ...opts,
+      h: s,
+      keep: (x, y) => {
+        const wanted = sizeField.at(x, y);
+        return wanted < 2 * LEVEL_KEEP * s && (finest || wanted >= LEVEL_KEEP * s);
+      },
+    });
+    if (finest) break;
   }
   return added;
 }

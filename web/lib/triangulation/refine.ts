@@ -3,6 +3,7 @@
 import type { CDT } from './constrained_delaunay.js';
 import type { ChordSet } from './chords.js';
 import { SegmentGrid, pointBounds } from './segment_grid.js';
+import type { BackgroundSizeField } from './background_size.js';
 
 export interface RefineContext {
   /** normalised target size */
@@ -17,6 +18,8 @@ export interface RefineContext {
   sharp: Uint8Array;
   /** edges shorter than this are never split further (1e-7 of the diagonal) */
   minLength: number;
+  /** Finer than h near narrow gaps: the longest edge allowed there is 1.9 times its size. */
+  sizeField?: BackgroundSizeField;
 }
 
 export interface RefinementWork {
@@ -26,6 +29,8 @@ export interface RefinementWork {
 }
 
 const OBTUSE_COS = -1e-9;
+/** The longest edge allowed, in units of the size asked (as lengthCap is 1.9 h_domain). */
+export const LENGTH_CAP = 1.9;
 
 /** Per (corner, domain): 1 when the domain's interior angle at the corner is below 60 degrees. */
 export function cornerSharpness(cdt: CDT, triDomain: Int32Array, cornerCount: number, nDomains: number): Uint8Array {
@@ -213,6 +218,7 @@ export function findRefinementWork(
   const badT: number[] = [];
   const badScore: number[] = [];
   const B = ctx.ratioBound;
+  const graded = ctx.sizeField?.graded === true;
   for (let t = 0; t < nt; t++) {
     const d = triDomain[t]!;
     if (d < 0) continue;
@@ -242,7 +248,9 @@ export function findRefinementWork(
     if (lmin2 < minLen2) continue;
     const area2 = Math.abs((x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0));
     const R = area2 > 0 ? Math.sqrt(l01 * l12 * l20) / (2 * area2) : Infinity;
-    const score = Math.max(R / Math.sqrt(lmin2) / B, Math.sqrt(lmax2) / ctx.lengthCap[d]!);
+    let cap = ctx.lengthCap[d]!;
+    if (graded) cap = Math.min(cap, LENGTH_CAP * ctx.sizeField!.at((x0 + x1 + x2) / 3, (y0 + y1 + y2) / 3));
+    const score = Math.max(R / Math.sqrt(lmin2) / B, Math.sqrt(lmax2) / cap);
     if (!(score > 1)) continue;
     if (sharpIn(opp, d)) continue;
     badT.push(t);

@@ -8,6 +8,7 @@ import type { Curve, CurveSample, Geometry } from '../geometry/types.js';
 import type { Normalisation } from './normalise.js';
 import { PointStore } from './points.js';
 import { TriangulationError } from './errors.js';
+import type { BackgroundSizeField } from './background_size.js';
 
 export interface BoundarySample {
   /** Point id in the PointStore. */
@@ -93,12 +94,18 @@ interface DenseTable {
   s: Float64Array;
   /** |curvature| in normalised units */
   k: Float64Array;
+  /** The points, normalised (for the background size field). */
+  x: Float64Array;
+  y: Float64Array;
 }
 
-function denseTable(piece: Curve['pieces'][number], m: number, scale: number): DenseTable {
+function denseTable(piece: Curve['pieces'][number], m: number, norm: Normalisation): DenseTable {
+  const { scale } = norm;
   const u = new Float64Array(m + 1);
   const s = new Float64Array(m + 1);
   const k = new Float64Array(m + 1);
+  const xs = new Float64Array(m + 1);
+  const ys = new Float64Array(m + 1);
   let px = 0;
   let py = 0;
   for (let i = 0; i <= m; i++) {
@@ -111,6 +118,8 @@ function denseTable(piece: Curve['pieces'][number], m: number, scale: number): D
     if (i > 0) s[i] = s[i - 1]! + Math.hypot(x - px, y - py);
     px = x;
     py = y;
+    xs[i] = (e.point[0] - norm.cx) * scale;
+    ys[i] = (e.point[1] - norm.cy) * scale;
   }
   // Rescale the chord sums to the exact length.
   const total = s[m]!;
@@ -119,7 +128,7 @@ function denseTable(piece: Curve['pieces'][number], m: number, scale: number): D
     const f = exact / total;
     for (let i = 0; i <= m; i++) s[i] = s[i]! * f;
   }
-  return { u, s, k };
+  return { u, s, k, x: xs, y: ys };
 }
 
 /**
@@ -130,12 +139,24 @@ function samplePiece(
   piece: Curve['pieces'][number],
   hLocal: number,
   maxTurn: number,
-  scale: number,
+  norm: Normalisation,
   minCount: number,
+  sizeField: BackgroundSizeField | undefined,
 ): { us: number[]; table: PieceTable } {
-  const L = piece.length * scale;
+  const L = piece.length * norm.scale;
   let m = Math.min(MAX_TABLE, Math.max(64, Math.ceil((16 * L) / hLocal)));
-  let tab = denseTable(piece, m, scale);
+  let tab = denseTable(piece, m, norm);
+  // Near a narrow gap the background size field asks for less than hLocal: the table
+  // then resolves that size as it resolves hLocal elsewhere.
+  const fieldAt = (i: number): number => (sizeField?.graded ? sizeField.at(tab.x[i]!, tab.y[i]!) : Infinity);
+  if (sizeField?.graded) {
+    let finest = hLocal;
+    for (let i = 0; i <= m; i++) finest = Math.min(finest, fieldAt(i));
+    if (finest < hLocal) {
+      m = Math.min(MAX_TABLE, Math.max(m, Math.ceil((16 * L) / finest)));
+      tab = denseTable(piece, m, norm);
+    }
+  }
   // Make the table fine enough to resolve the turning: no table step may turn by more
   // than maxTurn / 16 (the parameter may concentrate the curvature, e.g. at a nose).
   for (let attempt = 0; attempt < 6 && m < MAX_TABLE; attempt++) {
@@ -146,13 +167,13 @@ function samplePiece(
     }
     if (worst <= maxTurn / 16) break;
     m = Math.min(MAX_TABLE, Math.ceil((m * worst) / (maxTurn / 16)) + 1);
-    tab = denseTable(piece, m, scale);
+    tab = denseTable(piece, m, norm);
   }
   const { u, s, k } = tab;
   const sigma = new Float64Array(m + 1);
   for (let i = 0; i <= m; i++) {
     const ki = k[i]!;
-    sigma[i] = ki > 0 ? Math.min(hLocal, maxTurn / ki) : hLocal;
+    sigma[i] = Math.min(ki > 0 ? Math.min(hLocal, maxTurn / ki) : hLocal, fieldAt(i));
   }
   for (let i = 1; i <= m; i++) sigma[i] = Math.min(sigma[i]!, sigma[i - 1]! + SLOPE * (s[i]! - s[i - 1]!));
   for (let i = m - 1; i >= 0; i--) sigma[i] = Math.min(sigma[i]!, sigma[i + 1]! + SLOPE * (s[i + 1]! - s[i]!));
@@ -204,7 +225,7 @@ function samplePiece(
   // parameter gap says nothing about the distance.
   const at = (x: number): readonly [number, number] => {
     const p = piece.evaluate(x).point;
-    return [p[0] * scale, p[1] * scale];
+    return [p[0] * norm.scale, p[1] * norm.scale];
   };
   const distance = (a: number, b: number): number => {
     const p = at(a),
@@ -303,6 +324,8 @@ export interface SamplingOptions {
   h: number;
   /** radians */
   maxTurn: number;
+  /** Finer than h near narrow gaps (background_size.ts). */
+  sizeField?: BackgroundSizeField;
 }
 
 export function sampleCurves(geometry: Geometry, norm: Normalisation, points: PointStore, opts: SamplingOptions): Boundary {
@@ -373,7 +396,7 @@ export function sampleCurves(geometry: Geometry, norm: Normalisation, points: Po
         throw new TriangulationError('degenerate', `curve '${c.id}' has a piece (${k}) shorter than the merge tolerance`);
       }
       const minCount = c.closed && np === 1 ? 3 : c.closed && np === 2 ? 2 : 1;
-      const { us, table } = samplePiece(piece, hLocal, opts.maxTurn, norm.scale, minCount);
+      const { us, table } = samplePiece(piece, hLocal, opts.maxTurn, norm, minCount, opts.sizeField);
       tables.push(table);
       for (const u of us) {
         const p = piece.evaluate(u).point;

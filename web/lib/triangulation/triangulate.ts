@@ -6,19 +6,23 @@ import { PointStore } from './points.js';
 import { applySplits, sampleCurves, splitParameter } from './sample_curves.js';
 import { resolveChordCrossings } from './chord_crossings.js';
 import { buildChords, type ChordSet } from './chords.js';
-import { addHexLattice } from './hex_lattice.js';
+import { addGradedLattice } from './hex_lattice.js';
 import { buildCDT, type CDT } from './constrained_delaunay.js';
 import { domainChords, tagRegions } from './tag_regions.js';
-import { cornerSharpness, findRefinementWork, isSharpAnywhere, type RefineContext } from './refine.js';
+import { LENGTH_CAP, cornerSharpness, findRefinementWork, isSharpAnywhere, type RefineContext } from './refine.js';
 import { computeQuality } from './quality.js';
 import { boundaryTangents } from './tangents.js';
 import { TriangulationError } from './errors.js';
+import { BackgroundSizeField, GAP_RESOLUTION } from './background_size.js';
+import { loopGapSites } from '../analysis/loop_gap.js';
 
 export { TriangulationError } from './errors.js';
 export type { TriangulationErrorKind } from './errors.js';
 
 /** Refuse sizes that would make more interior points than this. */
 export const MAX_POINTS = 10_000_000;
+/** The finest size a narrow gap asks for, in units of the bbox diagonal. */
+export const GAP_FLOOR = 1 / 400;
 
 function checkOptions(options: TriangulationOptions): Required<TriangulationOptions> {
   const size = options.size;
@@ -39,7 +43,9 @@ function checkOptions(options: TriangulationOptions): Required<TriangulationOpti
   }
   const latticeRotation = options.latticeRotation ?? 0.38;
   if (!Number.isFinite(latticeRotation)) throw new TriangulationError('options', 'latticeRotation must be finite');
-  return { size, maxTurnDeg, minAngleDeg, maxRefinementRounds, latticeRotation };
+  const gradeNarrowGaps = options.gradeNarrowGaps ?? true;
+  if (typeof gradeNarrowGaps !== 'boolean') throw new TriangulationError('options', 'gradeNarrowGaps must be true or false');
+  return { size, maxTurnDeg, minAngleDeg, maxRefinementRounds, latticeRotation, gradeNarrowGaps };
 }
 
 export function triangulate(geometry: Geometry, options: TriangulationOptions): Triangulation {
@@ -54,21 +60,26 @@ export function triangulate(geometry: Geometry, options: TriangulationOptions): 
     throw new TriangulationError('too-large', `size ${opts.size} is below 1e-6 of the bbox diagonal: too many triangles`);
   }
   const nd = geometry.domains.length;
+  // Finer than h in the gaps between loops narrower than h / 1.5 (background_size.ts),
+  // never below diagonal / 400 there (the floor of the uniform rule this replaces).
+  const sizeField = opts.gradeNarrowGaps
+    ? new BackgroundSizeField(h, loopGapSites(geometry, opts.size / GAP_RESOLUTION), norm, Math.min(h, GAP_FLOOR))
+    : undefined;
   const points = new PointStore(4096);
-  const boundary = sampleCurves(geometry, norm, points, { h, maxTurn: (opts.maxTurnDeg * Math.PI) / 180 });
+  const boundary = sampleCurves(geometry, norm, points, { h, maxTurn: (opts.maxTurnDeg * Math.PI) / 180, sizeField });
   if (points.n < 3) throw new TriangulationError('empty', `geometry '${geometry.name}' has no curve in any loop`);
   if (points.n > MAX_POINTS) {
     throw new TriangulationError('too-large', `the boundary needs ${points.n} samples, more than ${MAX_POINTS}`);
   }
   resolveChordCrossings(boundary, geometry, norm, points, h);
   let chords: ChordSet = buildChords(boundary);
-  addHexLattice(points, chords, boundary.curveUses, { h, rotation: opts.latticeRotation, maxPoints: MAX_POINTS });
+  addGradedLattice(points, chords, boundary.curveUses, { h, rotation: opts.latticeRotation, maxPoints: MAX_POINTS }, sizeField);
 
   const names = (c: number): string => `curve '${geometry.curves[chords.curve[c]!]!.id}'`;
   const lengthCap = new Float64Array(nd);
   for (const d of geometry.domains) {
     const hd = d.size !== undefined && d.size > 0 ? Math.min(h, d.size * norm.scale) : h;
-    lengthCap[d.index] = 1.9 * hd;
+    lengthCap[d.index] = LENGTH_CAP * hd;
   }
   const ctx: RefineContext = {
     h,
@@ -78,6 +89,7 @@ export function triangulate(geometry: Geometry, options: TriangulationOptions): 
     nDomains: nd,
     sharp: new Uint8Array(0),
     minLength: 1e-7,
+    sizeField,
   };
 
   let cdt: CDT;
@@ -114,7 +126,19 @@ export function triangulate(geometry: Geometry, options: TriangulationOptions): 
     }
     if (points.n > MAX_POINTS) throw new TriangulationError('too-large', `refinement exceeded ${MAX_POINTS} points`);
   }
-  return assemble(geometry, norm, boundary, points, chords, cdt, triDomain, h, rounds, opts.size);
+  return assemble(
+    geometry,
+    norm,
+    boundary,
+    points,
+    chords,
+    cdt,
+    triDomain,
+    h,
+    rounds,
+    opts.size,
+    sizeField?.graded ? sizeField.minSize / norm.scale : opts.size,
+  );
 }
 
 function assemble(
@@ -128,6 +152,7 @@ function assemble(
   h: number,
   rounds: number,
   size: number,
+  finestSize: number,
 ): Triangulation {
   const { triangles: tri, coords, edgeChord } = cdt;
   const ntAll = tri.length / 3;
@@ -222,6 +247,7 @@ function assemble(
     constrainedEdges: chords.count,
     refinementRounds: rounds,
     size,
+    finestSize,
   };
   return {
     positions,

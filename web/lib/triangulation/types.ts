@@ -12,6 +12,13 @@ export interface TriangulationOptions {
   maxRefinementRounds?: number;
   /** Rotation of the interior hexagonal lattice (radians). Default 0.38. */
   latticeRotation?: number;
+  /**
+   * Finer triangles in the gaps between two loops of a domain narrower than size / 1.5
+   * (an aerofoil's slots, a hole next to the outer boundary): 1.5 times the gap's width
+   * there (not below diagonal / 400), graded back to size at slope 0.3
+   * (background_size.ts). Default true; false: uniform at size everywhere.
+   */
+  gradeNarrowGaps?: boolean;
 }
 
 export interface TriangulationQuality {
@@ -34,6 +41,8 @@ export interface TriangulationQuality {
   refinementRounds: number;
   /** The h used. */
   size: number;
+  /** The finest size asked anywhere: size, or less in a narrow gap (gradeNarrowGaps). */
+  finestSize: number;
 }
 
 export interface Triangulation {

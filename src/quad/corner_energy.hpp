@@ -132,8 +132,23 @@ class CornerEnergy {
       const double shape = (p.squaredNorm() + q.squaredNorm()) / c1;
       const double area = (1 + det * det) / c1;
       const double e = (1 - theta_) * shape + theta_ * area;
-      const double scale = Powered ? power * std::pow(e, power - 1) : 1.0;
-      energy += w * (Powered ? std::pow(e, power) : e);
+      double scale = 1.0, powered = e;
+      if constexpr (Powered) {
+        // The repair's power 2 by multiplication (std::pow was a tenth of the native
+        // instructions of a hard icon's quad stage, firefox; more in WebAssembly). The
+        // same values: pow(e, 1) is e, and e * e is pow(e, 2) correctly rounded. Not
+        // power 4 as e2 * e2 (two roundings where pow has one): the repair branches on
+        // the last bits, and on the corpus that moved 14 minima, 11 down, one quad of
+        // icon firefox below the quality floor.
+        if (power == 2) {
+          scale = 2 * e;
+          powered = e * e;
+        } else {
+          scale = power * std::pow(e, power - 1);
+          powered = std::pow(e, power);
+        }
+      }
+      energy += w * powered;
       // d det / dp = (q.y, -q.x), d det / dq = (-p.y, p.x).
       const Eigen::Vector2d detP(q.y(), -q.x()), detQ(-p.y(), p.x());
       const double dDet = ((1 - theta_) * (-shape * c2) + theta_ * (2 * det - area * c2)) / c1;

@@ -13,7 +13,7 @@ import { defaultBackgroundSize } from '../../web/lib/mesher.js';
 import { BackgroundSizeField, GAP_GRADING, GAP_RESOLUTION } from '../../web/lib/triangulation/background_size.js';
 import { normalisationOf } from '../../web/lib/triangulation/normalise.js';
 import { LENGTH_CAP } from '../../web/lib/triangulation/refine.js';
-import { triangulate } from '../../web/lib/triangulation/triangulate.js';
+import { GAP_FLOOR, triangulate } from '../../web/lib/triangulation/triangulate.js';
 import type { Triangulation } from '../../web/lib/triangulation/types.js';
 import { box, boxIds } from './geometry_helpers.js';
 
@@ -96,7 +96,8 @@ describe('a background graded at a narrow gap', () => {
 
   it('has no triangle longer than 1.9 times the size asked at its centroid', () => {
     const norm = normalisationOf(g);
-    const field = new BackgroundSizeField(size * norm.scale, loopGapSites(g, size / GAP_RESOLUTION), norm, 0);
+    const h = size * norm.scale;
+    const field = new BackgroundSizeField(h, loopGapSites(g, size / GAP_RESOLUTION), norm, Math.min(h, GAP_FLOOR));
     const p = graded.positions;
     const t = graded.triangles;
     let worst = 0;
@@ -113,7 +114,17 @@ describe('a background graded at a narrow gap', () => {
       worst = Math.max(worst, longest / (field.at((cx - norm.cx) * norm.scale, (cy - norm.cy) * norm.scale) / norm.scale));
     }
     expect(worst).toBeLessThanOrEqual(LENGTH_CAP);
-    expect(worst).toBeGreaterThan(1);
+    // The gap's own triangles are near the cap: the refinement stopped at it, not far below.
+    expect(worst).toBeGreaterThan(1.3);
+  });
+
+  it('leaves a shape without a narrow gap exactly as without grading', () => {
+    const wide = squareWithHole(0.2);
+    const a = triangulate(wide, { size });
+    const b = triangulate(wide, { size, gradeNarrowGaps: false });
+    expect(a.quality.finestSize).toBe(size);
+    expect(Array.from(a.positions)).toEqual(Array.from(b.positions));
+    expect(Array.from(a.triangles)).toEqual(Array.from(b.triangles));
   });
 
   it('keeps the 30-degree bound and costs a fraction of a uniform background at the gap size', () => {
@@ -129,6 +140,45 @@ describe('a background graded at a narrow gap', () => {
     expect(t.quality.finestSize).toBeCloseTo(tight.diagonal / 400, 12);
     expect(t.quality.minAngleDeg).toBeGreaterThanOrEqual(29.99);
   });
+});
+
+describe('gaps the grading must not miss', () => {
+  it('a long straight gap: its sides sampled near 1.5 gaps along their whole length, not only at 64 points per side', () => {
+    // A 10 x 1 box with a 9-long hole 0.03 above its bottom: 64 points per side are
+    // 0.14 apart, four times the reach; the queried points between them keep sites
+    // within a quarter of the reach of every point of the side.
+    const g = parseGeometry({
+      curves: [...box('o', 0, 0, 10, 1), ...box('h', 0.5, 0.03, 9.5, 0.5)],
+      domains: [{ id: 'strip', loops: [boxIds('o'), boxIds('h')] }],
+    });
+    const size = defaultBackgroundSize(g);
+    const t = triangulate(g, { size });
+    expect(t.quality.finestSize).toBeCloseTo(1.5 * 0.03, 12);
+    const chords = chordLengths(g, t, 'hb').sort((a, b) => a - b);
+    const median = chords[Math.floor(chords.length / 2)]!;
+    expect(median).toBeLessThan(1.5 * 0.03 * 1.15);
+    expect(chords[chords.length - 1]!).toBeLessThan(1.5 * 0.03 * 1.3);
+  });
+
+  it('a mirror-symmetric input whose hole straddles the axis: graded at the gaps of the whole input', async () => {
+    // The hole joins the outer boundary in the half domain's one loop, where no gap
+    // between two loops is left: the sites come from the whole input.
+    const { createMesher } = await import('../../web/lib/index.js');
+    const mesher = await createMesher();
+    const g = squareWithHole(0.004);
+    const r = mesher.mesh(g);
+    expect(r.report.symmetry?.copies).toBe(2);
+    expect(r.report.triangulation!.finestSize).toBeCloseTo(1.5 * 0.004, 12);
+    expect(r.report.quad.inverted).toBe(0);
+    // Its half alone has no gap between two loops: uniform at the background size.
+    const { fundamentalDomain } = await import('../../web/lib/geometry/fundamental_domain.js');
+    const { findMirrorAxes } = await import('../../web/lib/geometry/mirror_symmetry.js');
+    const axes = findMirrorAxes(g);
+    expect(axes).toHaveLength(1);
+    const half = fundamentalDomain(g, axes);
+    expect(half.geometry.domains[0]!.loops).toHaveLength(1);
+    expect(triangulate(half.geometry, { size: r.options.backgroundSize }).quality.finestSize).toBe(r.options.backgroundSize);
+  }, 600_000);
 });
 
 describe('the three-element aerofoil', () => {

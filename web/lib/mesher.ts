@@ -109,7 +109,7 @@ function checkPositive(name: string, value: number | undefined): void {
  * a domain narrower than 1.5 times it (the aerofoil's slots) is resolved by the
  * triangulation itself, finer there only (TriangulationOptions.gradeNarrowGaps): the
  * default was once lowered to 1.5 times the narrowest gap everywhere, which put the
- * aerofoil's 6 x 4 box at its slots' resolution (25,800 vertices instead of 7,000).
+ * aerofoil's 6 x 4 box at its slots' resolution (25,828 vertices instead of 5,827).
  */
 export function defaultBackgroundSize(geometry: Geometry): number {
   return geometry.diagonal / 100;

@@ -2,6 +2,7 @@
 // at (or stop after) any step: each call runs one stage of the paper on the result of
 // the previous one and keeps it. `Mesher.mesh` is these calls in order.
 import { findGeometricCorners, type GeometricCorner } from './analysis/corners.js';
+import { loopGapSites } from './analysis/loop_gap.js';
 import { projectPointsToCurves } from './analysis/project_to_curve.js';
 import type { CrossquadModule } from './core/load_module.js';
 import {
@@ -18,6 +19,7 @@ import type { Geometry } from './geometry/types.js';
 import { fundamentalDomain } from './geometry/fundamental_domain.js';
 import { findMirrorAxes, type MirrorAxis } from './geometry/mirror_symmetry.js';
 import { fundamentalCoreInput, unfoldedTriangulation } from './triangulation/fundamental_background.js';
+import { GAP_RESOLUTION } from './triangulation/background_size.js';
 import { triangulate } from './triangulation/triangulate.js';
 import type { Triangulation } from './triangulation/types.js';
 import type { CoreMeshInput, CoreMeshSummary } from '../../build-wasm/crossquad.mjs';
@@ -160,7 +162,10 @@ export class PipelineRun {
     const axes = this.mirrorAxes;
     const { domain, half } = this.timed('triangulate', () => {
       const domain = fundamentalDomain(this.geometry, axes);
-      return { domain, half: triangulate(domain.geometry, { size: this.options.backgroundSize }) };
+      // The gaps of the whole input (TriangulationOptions.gapSites).
+      const size = this.options.backgroundSize;
+      const gapSites = loopGapSites(this.geometry, size / GAP_RESOLUTION);
+      return { domain, half: triangulate(domain.geometry, { size, gapSites }) };
     });
     this.fundamentalTriangulation = half;
     const session = this.timed(

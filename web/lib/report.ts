@@ -33,9 +33,10 @@ export interface TriangulationReport {
   interfaceEdges: number;
   refinementRounds: number;
   /**
-   * Added: the finest edge length the triangulation asked for anywhere: the background
-   * size, or 1.5 times the width of a narrow gap between two loops of a domain (not
-   * below diagonal / 400), where it is graded (TriangulationOptions.gradeNarrowGaps).
+   * Added: the finest edge length the gap grading asked for: the background size, or
+   * 1.5 times the width of a narrow gap between two loops of a domain (not below
+   * diagonal / 400), where it is graded (TriangulationOptions.gradeNarrowGaps). A
+   * curve's or a domain's own size can ask for less.
    */
   finestSize: number;
 }

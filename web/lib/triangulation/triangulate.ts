@@ -24,7 +24,7 @@ export const MAX_POINTS = 10_000_000;
 /** The finest size a narrow gap asks for, in units of the bbox diagonal. */
 export const GAP_FLOOR = 1 / 400;
 
-function checkOptions(options: TriangulationOptions): Required<TriangulationOptions> {
+function checkOptions(options: TriangulationOptions): Required<Omit<TriangulationOptions, 'gapSites'>> {
   const size = options.size;
   if (typeof size !== 'number' || !Number.isFinite(size) || size <= 0) {
     throw new TriangulationError('options', `size must be a positive finite number, got ${String(size)}`);
@@ -61,9 +61,11 @@ export function triangulate(geometry: Geometry, options: TriangulationOptions): 
   }
   const nd = geometry.domains.length;
   // Finer than h in the gaps between loops narrower than h / 1.5 (background_size.ts),
-  // never below diagonal / 400 there (the floor of the uniform rule this replaces).
+  // never below diagonal / 400 there (the floor of the uniform rule this replaces; the
+  // diagonal of the geometry triangulated, a half domain's on the mirror path). An
+  // explicit size at or below that floor is uniform.
   const sizeField = opts.gradeNarrowGaps
-    ? new BackgroundSizeField(h, loopGapSites(geometry, opts.size / GAP_RESOLUTION), norm, Math.min(h, GAP_FLOOR))
+    ? new BackgroundSizeField(h, options.gapSites ?? loopGapSites(geometry, opts.size / GAP_RESOLUTION), norm, Math.min(h, GAP_FLOOR))
     : undefined;
   const points = new PointStore(4096);
   const boundary = sampleCurves(geometry, norm, points, { h, maxTurn: (opts.maxTurnDeg * Math.PI) / 180, sizeField });

@@ -1,6 +1,8 @@
 // The background triangulation T_h (paper section 1.2): what `triangulate` returns
 // and what crosses to the C++ core as flat typed arrays (no call per element).
 
+import type { LoopGap } from '../analysis/loop_gap.js';
+
 export interface TriangulationOptions {
   /** Target edge length h of the background triangles. */
   size: number;
@@ -19,6 +21,13 @@ export interface TriangulationOptions {
    * (background_size.ts). Default true; false: uniform at size everywhere.
    */
   gradeNarrowGaps?: boolean;
+  /**
+   * The gap sites to grade at (input coordinates; loopGapSites of analysis/loop_gap.ts).
+   * Default: found on the geometry triangulated. The mirror-symmetry path passes the
+   * whole input's: a hole that straddles the axis joins the outer boundary in one loop
+   * of the half, where no gap between two loops is left to find.
+   */
+  gapSites?: readonly LoopGap[];
 }
 
 export interface TriangulationQuality {
@@ -41,7 +50,10 @@ export interface TriangulationQuality {
   refinementRounds: number;
   /** The h used. */
   size: number;
-  /** The finest size asked anywhere: size, or less in a narrow gap (gradeNarrowGaps). */
+  /**
+   * The finest size the gap grading asks for: size, or less in a narrow gap
+   * (gradeNarrowGaps). A curve's or a domain's own size can ask for less.
+   */
   finestSize: number;
 }
 

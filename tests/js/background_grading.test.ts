@@ -143,23 +143,6 @@ describe('a background graded at a narrow gap', () => {
 });
 
 describe('gaps the grading must not miss', () => {
-  it('a long straight gap: its sides sampled near 1.5 gaps along their whole length, not only at 64 points per side', () => {
-    // A 10 x 1 box with a 9-long hole 0.03 above its bottom: 64 points per side are
-    // 0.14 apart, four times the reach; the queried points between them keep sites
-    // within a quarter of the reach of every point of the side.
-    const g = parseGeometry({
-      curves: [...box('o', 0, 0, 10, 1), ...box('h', 0.5, 0.03, 9.5, 0.5)],
-      domains: [{ id: 'strip', loops: [boxIds('o'), boxIds('h')] }],
-    });
-    const size = defaultBackgroundSize(g);
-    const t = triangulate(g, { size });
-    expect(t.quality.finestSize).toBeCloseTo(1.5 * 0.03, 12);
-    const chords = chordLengths(g, t, 'hb').sort((a, b) => a - b);
-    const median = chords[Math.floor(chords.length / 2)]!;
-    expect(median).toBeLessThan(1.5 * 0.03 * 1.15);
-    expect(chords[chords.length - 1]!).toBeLessThan(1.5 * 0.03 * 1.3);
-  });
-
   it('a mirror-symmetric input whose hole straddles the axis: graded at the gaps of the whole input', async () => {
     // The hole joins the outer boundary in the half domain's one loop, where no gap
     // between two loops is left: the sites come from the whole input.

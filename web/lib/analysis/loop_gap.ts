@@ -65,33 +65,14 @@ function sharedVertices(geometry: Geometry, loops: Geometry['domains'][number]['
 }
 
 /**
- * The points of a polyline and, between two of them farther apart than half the
- * reach (a long straight side sampled at 64 points), points along the chord at most
- * that far apart: every part of a gap's side then has a site within a quarter of the
- * reach, so that the graded size along it stays near 1.5 gaps.
- */
-function queryPoints(pts: readonly Vec2[], reach: number): Vec2[] {
-  const step = 0.5 * reach;
-  const out: Vec2[] = [];
-  for (let i = 0; i < pts.length; ++i) {
-    const a = pts[i]!;
-    out.push(a);
-    const b = pts[i + 1];
-    if (b === undefined) continue;
-    const n = Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / step);
-    for (let k = 1; k < n; ++k) out.push([a[0] + ((b[0] - a[0]) * k) / n, a[1] + ((b[1] - a[1]) * k) / n]);
-  }
-  return out;
-}
-
-/**
  * Every point of a domain's loops (curves sampled at `perPiece` points per piece:
  * polyline pieces are straight, exact; arcs and splines: a gap is overestimated by at
- * most the chord sag; points added along chords longer than reach / 2, queryPoints)
- * that lies within `reach` of another loop of the same domain, with
+ * most the chord sag) that lies within `reach` of another loop of the same domain, with
  * that distance: the sites of the narrow gaps (the whole length of an aerofoil's slot,
- * both sides). A pair of points both within `pinchRadius` of a vertex their two loops
- * share (a pinch) is no gap (see the file comment); default 2 * reach.
+ * both sides; along a long straight side only at those points: between two of them
+ * the size asked rises by 0.3 times half their spacing). A pair of points both within
+ * `pinchRadius` of a vertex their two loops share (a pinch) is no gap (see the file
+ * comment); default 2 * reach.
  */
 export function loopGapSites(geometry: Geometry, reach: number, perPiece = 64, pinchRadius = 2 * reach): LoopGap[] {
   const sites: LoopGap[] = [];
@@ -124,7 +105,7 @@ export function loopGapSites(geometry: Geometry, reach: number, perPiece = 64, p
         }
       }
     for (const [li, pts] of loops.entries())
-      for (const p of queryPoints(pts, reach)) {
+      for (const p of pts) {
         const cx = Math.floor(p[0] / reach),
           cy = Math.floor(p[1] / reach);
         let nearest: LoopGap | undefined;
